@@ -1,0 +1,5 @@
+"""``python -m playpen`` runs the command line."""
+
+from playpen.cli import main
+
+main()

@@ -1,0 +1,130 @@
+"""The ``playpen`` command line.
+
+Every failure a user can cause ends in one line on stderr and the exit code
+of its :class:`~playpen.errors.PlaypenError` (see ``playpen.errors``);
+``--debug`` shows the traceback instead.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from playpen.config import Config, apply_overrides, config_diff, load_config, replace, to_toml
+from playpen.errors import BadInput, PlaypenError
+from playpen.explore import run_exploration
+from playpen.progress import progress_bar
+from playpen.rundir import RunDir
+
+__all__ = ["app", "main"]
+
+app = typer.Typer(
+    name="playpen",
+    help="A robot that learns its own actions in a playpen, then plans with them.",
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    no_args_is_help=True,
+)
+
+ConfigOption = Annotated[
+    Path | None, typer.Option("--config", help="TOML file overriding the defaults.")
+]
+SetOption = Annotated[
+    list[str] | None,
+    typer.Option("--set", help="Override one key, e.g. --set explore.episodes=2 (repeatable)."),
+]
+SeedOption = Annotated[int | None, typer.Option("--seed", help="Override the config's seed.")]
+
+
+@app.callback()
+def _root(
+    debug: Annotated[bool, typer.Option("--debug", help="Show tracebacks of errors.")] = False,
+) -> None:
+    """A robot that learns its own actions in a playpen, then plans with them."""
+
+
+def effective_config(config: Path | None, overrides: list[str] | None, seed: int | None) -> Config:
+    """Defaults, then the file, then the overrides, then ``--seed``."""
+    result = Config()
+    if config is not None:
+        result = load_config(config, result)
+    result = apply_overrides(result, overrides or [])
+    if seed is not None:
+        result = replace(result, seed=seed)
+    return result
+
+
+@app.command("config")
+def config_command(
+    config: ConfigOption = None, set_: SetOption = None, seed: SeedOption = None
+) -> None:
+    """Print the effective config as TOML."""
+    typer.echo(to_toml(effective_config(config, set_, seed)), nl=False)
+
+
+@app.command("explore")
+def explore_command(
+    out: Annotated[Path, typer.Option("--out", help="Run folder to write.")],
+    config: ConfigOption = None,
+    set_: SetOption = None,
+    seed: SeedOption = None,
+    workers: Annotated[
+        int, typer.Option("--workers", help="Processes for the episodes (default: cores).")
+    ] = 0,
+    force: Annotated[bool, typer.Option("--force", help="Redo it even if up to date.")] = False,
+) -> None:
+    """Babble the motors in the playpen; write RUN/config.toml and RUN/trace.npz."""
+    cfg = effective_config(config, set_, seed)
+    if workers < 0:
+        raise BadInput(f"--workers: expected a number >= 0 (0 = one per core), got {workers}")
+    run = RunDir(out)
+    run.prepare()
+    if run.has(RunDir.CONFIG):
+        previous = run.read_config()
+        changed = config_diff(previous, cfg)
+        if changed and not force:
+            raise BadInput(
+                f"--out {out}: holds a run with another config ({', '.join(changed[:3])} "
+                "differ); use a new folder, or --force to redo it with this config"
+            )
+        if not changed and run.has(RunDir.TRACE) and not force:
+            run.read_trace()
+            typer.echo(f"{run.file(RunDir.TRACE)} is up to date (use --force to redo it)")
+            return
+    run.write_config(cfg)
+    seconds = cfg.explore.episodes * cfg.explore.minutes * 60
+    start = time.perf_counter()
+    with progress_bar("explore", total=seconds, unit="sim s") as advance:
+        trace = run_exploration(
+            cfg,
+            workers=workers or os.cpu_count() or 1,
+            progress=lambda frames: advance(frames / cfg.rate_hz),
+        )
+    path = run.write_trace(trace)
+    typer.echo(
+        f"wrote {path}: {len(trace['t'])} frames, {seconds:.0f} simulated s "
+        f"in {time.perf_counter() - start:.1f} s"
+    )
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Entry point: run the app, turning PlaypenErrors into one line and an exit code."""
+    args = sys.argv[1:] if argv is None else argv
+    debug = "--debug" in args
+    try:
+        app(args=args, prog_name="playpen")
+    except PlaypenError as err:
+        if debug:
+            raise
+        print(f"playpen: error: {err}", file=sys.stderr)
+        sys.exit(err.exit_code)
+    except KeyboardInterrupt:
+        if debug:
+            raise
+        print("playpen: interrupted", file=sys.stderr)
+        sys.exit(130)

@@ -1,0 +1,367 @@
+"""The one typed, frozen configuration of an experiment.
+
+Built from defaults, then a TOML file (``--config FILE``), then ``--set
+key=value`` overrides, in that order; every key is checked against the
+dataclasses below, so a misspelt key is an error that names it and suggests
+the closest, and a value of the wrong type or range is an error that names
+the key and says what was expected. ``to_toml`` writes the effective config
+back out; loading that text gives an equal :class:`Config`.
+
+>>> config = apply_overrides(Config(), ["explore.episodes=2"])
+>>> config.explore.episodes
+2
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import json
+import math
+import tomllib
+import types
+import typing
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field, fields, is_dataclass
+from pathlib import Path
+from typing import Any
+
+from playpen.errors import ConfigError
+from sim.errors import BadSpec
+from sim.specs import (
+    ExperimenterSpec,
+    LaserSpec,
+    ObjectsSpec,
+    RobotSpec,
+    WorldSpec,
+    check_scene,
+)
+from sim.types import Command
+
+__all__ = [
+    "CONFIG_SCHEMA",
+    "Config",
+    "ExploreConfig",
+    "apply_overrides",
+    "config_diff",
+    "config_keys",
+    "from_mapping",
+    "load_config",
+    "to_toml",
+]
+
+CONFIG_SCHEMA = 1
+
+
+@dataclass(frozen=True)
+class ExploreConfig:
+    """Motor babbling: ``episodes`` of ``minutes`` each, a new command every ``hold_seconds``.
+
+    ``motor_commands`` is the motor set M as (drive m/s, turn rad/s) pairs; the
+    default is the paper's {(0.15, 0), (0, 0.3), (0, -0.3)}.
+    """
+
+    episodes: int = 4
+    minutes: float = 5.0
+    hold_seconds: float = 2.0
+    motor_commands: tuple[tuple[float, float], ...] = ((0.15, 0.0), (0.0, 0.3), (0.0, -0.3))
+
+    def __post_init__(self) -> None:
+        if self.episodes < 1:
+            raise BadSpec("episodes", f"expected at least 1, got {self.episodes}")
+        for name in ("minutes", "hold_seconds"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise BadSpec(name, f"expected a positive number, got {value}")
+        if not self.motor_commands:
+            raise BadSpec("motor_commands", "expected at least one [drive, turn] pair, got none")
+        for pair in self.motor_commands:
+            if not all(math.isfinite(v) for v in pair):
+                raise BadSpec("motor_commands", f"expected finite numbers, got {list(pair)}")
+
+    @property
+    def commands(self) -> tuple[Command, ...]:
+        """The motor set as :class:`Command` values."""
+        return tuple(Command(*pair) for pair in self.motor_commands)
+
+
+@dataclass(frozen=True)
+class Config:
+    """Everything an experiment depends on besides code: same config, same results."""
+
+    schema: int = CONFIG_SCHEMA
+    seed: int = 0
+    rate_hz: float = 10.0
+    world: WorldSpec = field(default_factory=WorldSpec)
+    robot: RobotSpec = field(default_factory=RobotSpec)
+    laser: LaserSpec = field(default_factory=LaserSpec)
+    objects: ObjectsSpec = field(default_factory=ObjectsSpec)
+    experimenter: ExperimenterSpec = field(default_factory=ExperimenterSpec)
+    explore: ExploreConfig = field(default_factory=ExploreConfig)
+
+    def __post_init__(self) -> None:
+        if self.schema != CONFIG_SCHEMA:
+            raise BadSpec("schema", f"expected config schema {CONFIG_SCHEMA}, got {self.schema}")
+        if self.seed < 0:
+            raise BadSpec("seed", f"expected a whole number >= 0, got {self.seed}")
+        if not (math.isfinite(self.rate_hz) and self.rate_hz > 0):
+            raise BadSpec("rate_hz", f"expected a positive number, got {self.rate_hz}")
+        steps = self.world.physics_hz / self.rate_hz
+        if steps < 1 or abs(steps - round(steps)) > 1e-9:
+            raise BadSpec(
+                "rate_hz",
+                f"expected a rate that divides world.physics_hz ({self.world.physics_hz}) "
+                f"into whole physics steps, got {self.rate_hz}",
+            )
+        check_scene(self.world, self.robot, self.laser, self.objects, self.experimenter)
+        for drive, turn in self.explore.motor_commands:
+            if abs(drive) > self.robot.max_drive or abs(turn) > self.robot.max_turn:
+                raise BadSpec(
+                    "explore.motor_commands",
+                    f"expected |drive| <= robot.max_drive ({self.robot.max_drive}) and "
+                    f"|turn| <= robot.max_turn ({self.robot.max_turn}), got {[drive, turn]}",
+                )
+
+    @property
+    def frames_per_episode(self) -> int:
+        """Sensing frames in one exploration episode."""
+        return round(self.explore.minutes * 60.0 * self.rate_hz)
+
+    @property
+    def hold_frames(self) -> int:
+        """Frames a babbled command is held (at least one)."""
+        return max(1, round(self.explore.hold_seconds * self.rate_hz))
+
+
+# --- building from plain data ---------------------------------------------
+
+
+def config_keys(cls: type = Config, prefix: str = "") -> list[str]:
+    """Every dotted key a config accepts, in declaration order."""
+    keys = []
+    hints = typing.get_type_hints(cls)
+    for f in fields(cls):
+        kind = hints[f.name]
+        if is_dataclass(kind):
+            keys.extend(config_keys(kind, f"{prefix}{f.name}."))
+        else:
+            keys.append(prefix + f.name)
+    return keys
+
+
+def _unknown_key(key: str) -> ConfigError:
+    close = difflib.get_close_matches(key, config_keys(), n=1, cutoff=0.5)
+    hint = f"; did you mean '{close[0]}'?" if close else ""
+    return ConfigError(f"unknown config key '{key}'{hint}")
+
+
+def _describe(kind: Any) -> str:
+    if kind is float:
+        return "a number"
+    if kind is int:
+        return "a whole number"
+    if kind is bool:
+        return "true or false"
+    if kind is str:
+        return "a string"
+    args = typing.get_args(kind)
+    if args and args[-1] is Ellipsis:
+        return f"a list, each item {_describe(args[0])}"
+    if args:
+        return f"a list of {len(args)} numbers"
+    return str(kind)
+
+
+def _coerce(kind: Any, value: Any, key: str) -> Any:
+    """Check ``value`` against the type hint ``kind``; return it in that type."""
+
+    def bad() -> ConfigError:
+        return ConfigError(f"config key '{key}': expected {_describe(kind)}, got {value!r}")
+
+    if kind is float:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise bad()
+        return float(value)
+    if kind is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise bad()
+        return value
+    if kind is bool:
+        if not isinstance(value, bool):
+            raise bad()
+        return value
+    if kind is str:
+        if not isinstance(value, str):
+            raise bad()
+        return value
+    origin = typing.get_origin(kind)
+    if origin is tuple:
+        args = typing.get_args(kind)
+        if not isinstance(value, list | tuple):
+            raise bad()
+        if args and args[-1] is Ellipsis:
+            return tuple(_coerce(args[0], item, key) for item in value)
+        if len(value) != len(args):
+            raise bad()
+        return tuple(_coerce(a, item, key) for a, item in zip(args, value, strict=True))
+    if isinstance(kind, types.UnionType):  # pragma: no cover - no such field yet
+        raise bad()
+    raise bad()  # pragma: no cover
+
+
+def _build(cls: type, data: Mapping[str, Any], prefix: str) -> Any:
+    hints = typing.get_type_hints(cls)
+    names = {f.name for f in fields(cls)}
+    for key in data:
+        if key not in names:
+            raise _unknown_key(prefix + key)
+    kwargs = {}
+    for f in fields(cls):
+        if f.name not in data:
+            continue
+        kind = hints[f.name]
+        value = data[f.name]
+        key = prefix + f.name
+        if is_dataclass(kind):
+            if not isinstance(value, Mapping):
+                raise ConfigError(f"config key '{key}': expected a table of keys, got {value!r}")
+            kwargs[f.name] = _build(kind, value, key + ".")
+        else:
+            kwargs[f.name] = _coerce(kind, value, key)
+    try:
+        return cls(**kwargs)
+    except BadSpec as err:
+        name = err.field if "." in err.field else prefix + err.field
+        raise ConfigError(f"config key '{name}': {err.message}") from err
+
+
+def _as_data(obj: Any) -> Any:
+    if is_dataclass(obj):
+        return {f.name: _as_data(getattr(obj, f.name)) for f in fields(obj)}
+    if isinstance(obj, tuple):
+        return [_as_data(item) for item in obj]
+    return obj
+
+
+def _merge(base: dict[str, Any], update: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    merged = dict(base)
+    for key, value in update.items():
+        if key not in merged:
+            raise _unknown_key(prefix + key)
+        if isinstance(merged[key], dict):
+            if not isinstance(value, Mapping):
+                raise ConfigError(
+                    f"config key '{prefix}{key}': expected a table of keys, got {value!r}"
+                )
+            merged[key] = _merge(merged[key], value, f"{prefix}{key}.")
+        else:
+            merged[key] = value
+    return merged
+
+
+def from_mapping(data: Mapping[str, Any], base: Config | None = None) -> Config:
+    """``base`` (default: the defaults) with the keys of ``data`` replaced."""
+    merged = _merge(_as_data(base or Config()), data)
+    return _build(Config, merged, "")
+
+
+def load_config(path: Path, base: Config | None = None) -> Config:
+    """``base`` overridden by the TOML file at ``path``."""
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as err:
+        raise ConfigError(f"cannot read config file {path}: {err.strerror}") from err
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise ConfigError(f"config file {path} is not valid TOML: {err}") from err
+    return from_mapping(data, base)
+
+
+def _parse_value(text: str) -> Any:
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text  # a bare word: taken as a string, then type-checked
+
+
+def apply_overrides(config: Config, overrides: Iterable[str]) -> Config:
+    """``config`` with each ``key=value`` applied; values are TOML literals."""
+    for item in overrides:
+        key, sep, text = item.partition("=")
+        key = key.strip()
+        if not sep or not key:
+            raise ConfigError(f"override {item!r}: expected key=value, e.g. explore.episodes=2")
+        data: dict[str, Any] = {}
+        node = data
+        parts = key.split(".")
+        for part in parts[:-1]:
+            node = node.setdefault(part, {})
+        node[parts[-1]] = _parse_value(text.strip())
+        keys = config_keys()
+        if key not in keys:
+            inside = [k for k in keys if k.startswith(key + ".")]
+            if inside:
+                raise ConfigError(
+                    f"config key '{key}' is a section, not a value; "
+                    f"set one of its keys, e.g. '{inside[0]}'"
+                )
+            raise _unknown_key(key)
+        config = from_mapping(data, config)
+    return config
+
+
+def config_diff(a: Config, b: Config) -> list[str]:
+    """The dotted keys whose values differ between two configs."""
+
+    def flat(data: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        for key, value in data.items():
+            if isinstance(value, dict):
+                out.update(flat(value, f"{prefix}{key}."))
+            else:
+                out[prefix + key] = value
+        return out
+
+    fa, fb = flat(_as_data(a)), flat(_as_data(b))
+    return [key for key in fa if fa[key] != fb[key]]
+
+
+def replace(config: Config, **changes: Any) -> Config:
+    """``dataclasses.replace`` with the config's checks turned into ConfigError."""
+    try:
+        return dataclasses.replace(config, **changes)
+    except BadSpec as err:
+        raise ConfigError(f"config key '{err.field}': {err.message}") from err
+
+
+# --- writing ----------------------------------------------------------------
+
+
+def _toml_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int | float):
+        return repr(value)
+    if isinstance(value, str):
+        return json.dumps(value)
+    if isinstance(value, list):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    raise TypeError(f"cannot write {value!r} as TOML")  # pragma: no cover
+
+
+def _toml_table(data: dict[str, Any], name: str, out: list[str]) -> None:
+    scalars = {k: v for k, v in data.items() if not isinstance(v, dict)}
+    tables = {k: v for k, v in data.items() if isinstance(v, dict)}
+    if name and scalars:
+        out.append(f"\n[{name}]")
+    out.extend(f"{key} = {_toml_value(value)}" for key, value in scalars.items())
+    for key, value in tables.items():
+        _toml_table(value, f"{name}.{key}" if name else key, out)
+
+
+def to_toml(config: Config) -> str:
+    """The config as TOML text, keys in declaration order."""
+    out: list[str] = ["# playpen config: defaults < --config FILE < --set key=value"]
+    _toml_table(_as_data(config), "", out)
+    return "\n".join(out) + "\n"

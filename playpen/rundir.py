@@ -1,0 +1,143 @@
+"""The run folder: where every stage of an experiment reads and writes.
+
+Files are written atomically (a temporary file in the same folder, then
+``os.replace``), so an interrupted write never leaves half a file behind. A
+folder counts as a run when it holds ``config.toml``; a folder that holds
+anything else is refused rather than written into, so nothing of the user's is
+overwritten. Loading a damaged file, or one of another schema version, raises
+:class:`DamagedRunFile` naming the file.
+"""
+
+from __future__ import annotations
+
+import os
+import secrets
+import tomllib
+from collections.abc import Callable, Mapping
+from pathlib import Path
+from typing import IO
+
+import numpy as np
+
+from playpen.config import Config, ConfigError, from_mapping, to_toml
+from playpen.errors import BadInput, DamagedRunFile
+
+__all__ = ["TRACE_KEYS", "TRACE_SCHEMA", "RunDir"]
+
+TRACE_SCHEMA = 1
+TRACE_KEYS = (
+    "schema",
+    "rate_hz",
+    "t",
+    "episode",
+    "ranges",
+    "angles",
+    "robot_pose",
+    "motor",
+    "hand_moved",
+    "object_id",
+    "object_names",
+    "truth_object_pose",
+)
+
+
+class RunDir:
+    """A run folder at ``path``. :meth:`prepare` checks it before anything is written."""
+
+    CONFIG = "config.toml"
+    TRACE = "trace.npz"
+
+    def __init__(self, path: Path | str) -> None:
+        self.path = Path(path)
+
+    def prepare(self) -> None:
+        """Create the folder, or check that an existing one is empty or a run."""
+        if self.path.exists() and not self.path.is_dir():
+            raise BadInput(f"--out {self.path}: expected a folder, found a file")
+        if self.path.is_dir():
+            entries = sorted(p.name for p in self.path.iterdir())
+            if entries and self.CONFIG not in entries:
+                raise BadInput(
+                    f"--out {self.path}: holds {entries[0]!r} and no {self.CONFIG}, "
+                    "so it is not a playpen run; choose a new or empty folder"
+                )
+        try:
+            self.path.mkdir(parents=True, exist_ok=True)
+        except OSError as err:
+            raise BadInput(f"--out {self.path}: cannot create the folder: {err.strerror}") from err
+
+    def file(self, name: str) -> Path:
+        """Path of the run file ``name``."""
+        return self.path / name
+
+    def has(self, name: str) -> bool:
+        """Whether the run file ``name`` exists."""
+        return self.file(name).is_file()
+
+    # --- atomic writing ------------------------------------------------------
+
+    def write_atomic(self, name: str, write: Callable[[IO[bytes]], None]) -> Path:
+        """Write run file ``name`` through ``write(stream)``, all or nothing."""
+        target = self.file(name)
+        tmp = self.path / f".{name}.{os.getpid()}.{secrets.token_hex(4)}.tmp"
+        try:
+            with open(tmp, "xb") as stream:
+                write(stream)
+                stream.flush()
+                os.fsync(stream.fileno())
+            os.replace(tmp, target)
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise
+        return target
+
+    def write_text(self, name: str, text: str) -> Path:
+        """Write a text run file atomically."""
+        return self.write_atomic(name, lambda s: s.write(text.encode("utf-8")))
+
+    def write_arrays(self, name: str, arrays: Mapping[str, np.ndarray]) -> Path:
+        """Write an ``.npz`` run file atomically (uncompressed: ranges do not compress)."""
+        return self.write_atomic(name, lambda s: np.savez(s, **arrays))
+
+    # --- config ----------------------------------------------------------
+
+    def write_config(self, config: Config) -> Path:
+        """Write ``config.toml``."""
+        return self.write_text(self.CONFIG, to_toml(config))
+
+    def read_config(self) -> Config:
+        """The run's config; a damaged or foreign file raises DamagedRunFile."""
+        path = self.file(self.CONFIG)
+        try:
+            data = tomllib.loads(path.read_text(encoding="utf-8"))
+            return from_mapping(data)
+        except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError, ConfigError) as err:
+            raise DamagedRunFile(f"{path}: cannot be read as a playpen config ({err})") from err
+
+    # --- trace -----------------------------------------------------------
+
+    def write_trace(self, arrays: Mapping[str, np.ndarray]) -> Path:
+        """Write ``trace.npz`` (it must hold every key of :data:`TRACE_KEYS`)."""
+        missing = [key for key in TRACE_KEYS if key not in arrays]
+        if missing:
+            raise ValueError(f"trace lacks {missing}")  # a bug of ours, not the user's
+        return self.write_arrays(self.TRACE, arrays)
+
+    def read_trace(self) -> dict[str, np.ndarray]:
+        """The run's trace as a dict of arrays, checked for schema and keys."""
+        path = self.file(self.TRACE)
+        try:
+            with np.load(path, allow_pickle=False) as data:
+                arrays = {key: data[key] for key in data.files}
+        except (OSError, ValueError, EOFError) as err:
+            raise DamagedRunFile(f"{path}: cannot be read as a playpen trace ({err})") from err
+        schema = arrays.get("schema")
+        if schema is None or schema.shape != () or int(schema) != TRACE_SCHEMA:
+            raise DamagedRunFile(
+                f"{path}: expected trace schema {TRACE_SCHEMA}, "
+                f"got {None if schema is None else schema.tolist()}"
+            )
+        missing = [key for key in TRACE_KEYS if key not in arrays]
+        if missing:
+            raise DamagedRunFile(f"{path}: trace lacks the arrays {missing}")
+        return arrays

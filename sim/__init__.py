@@ -1,0 +1,41 @@
+"""The simulated playpen: a pybullet room, a differential-drive robot with a
+laser rangefinder, two pushable objects, the experimenter who tends them and
+the exploration policy. It imports nothing else of Playpen's.
+"""
+
+from sim.env import PlaypenEnv
+from sim.errors import BadSpec, SimError
+from sim.experimenter import Experimenter
+from sim.policies import ExplorationPolicy
+from sim.specs import (
+    BoxSpec,
+    CylinderSpec,
+    ExperimenterSpec,
+    LaserSpec,
+    ObjectsSpec,
+    RobotSpec,
+    WorldSpec,
+    check_scene,
+)
+from sim.types import Command, Pose2D, wrap_angle
+from sim.world import World
+
+__all__ = [
+    "BadSpec",
+    "BoxSpec",
+    "Command",
+    "CylinderSpec",
+    "Experimenter",
+    "ExperimenterSpec",
+    "ExplorationPolicy",
+    "LaserSpec",
+    "ObjectsSpec",
+    "PlaypenEnv",
+    "Pose2D",
+    "RobotSpec",
+    "SimError",
+    "World",
+    "WorldSpec",
+    "check_scene",
+    "wrap_angle",
+]

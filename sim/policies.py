@@ -1,0 +1,72 @@
+"""The exploration policy: motor babbling inside the playpen.
+
+Inside the playpen the robot draws a command at random from the motor set and
+holds it for ``hold_frames`` frames. Outside, it turns towards the playpen's
+centre and drives in, using the motor set's own commands: the strongest turn
+of the needed sign (or of either sign, if the set has only one), then the
+strongest forward drive once it faces the centre within one frame's turn.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from sim.errors import BadSpec
+from sim.types import Command, Pose2D, wrap_angle
+
+__all__ = ["ExplorationPolicy"]
+
+
+class ExplorationPolicy:
+    """Random commands from ``motor_commands`` inside a circle, homing outside it."""
+
+    def __init__(
+        self,
+        motor_commands: Sequence[Command],
+        hold_frames: int,
+        playpen_radius: float,
+        rate_hz: float,
+        rng: np.random.Generator,
+    ) -> None:
+        if not motor_commands:
+            raise BadSpec("motor_commands", "expected at least one command, got none")
+        if hold_frames < 1:
+            raise BadSpec("hold_frames", f"expected at least 1, got {hold_frames}")
+        self.commands = tuple(Command(*c) for c in motor_commands)
+        self._hold_frames = hold_frames
+        self._radius = playpen_radius
+        self._rng = rng
+        self._left = max((c for c in self.commands if c.turn > 0), key=_turn, default=None)
+        self._right = min((c for c in self.commands if c.turn < 0), key=_turn, default=None)
+        strongest = max(abs(c.turn) for c in self.commands)
+        self._tolerance = strongest / rate_hz
+        self._forward = max(self.commands, key=lambda c: c.drive)
+        self._held: Command | None = None
+        self._left_frames = 0
+
+    def act(self, pose: Pose2D) -> Command:
+        """The command for this frame, given the robot's pose in the map frame."""
+        if math.hypot(pose.x, pose.y) <= self._radius:
+            if self._held is None or self._left_frames == 0:
+                self._held = self.commands[int(self._rng.integers(len(self.commands)))]
+                self._left_frames = self._hold_frames
+            self._left_frames -= 1
+            return self._held
+        self._held = None
+        return self._homing(pose)
+
+    def _homing(self, pose: Pose2D) -> Command:
+        error = wrap_angle(math.atan2(-pose.y, -pose.x) - pose.yaw)
+        if abs(error) > self._tolerance:
+            preferred, other = (self._left, self._right) if error > 0 else (self._right, self._left)
+            turn = preferred or other
+            if turn is not None:
+                return turn
+        return self._forward
+
+
+def _turn(command: Command) -> float:
+    return command.turn

@@ -1,0 +1,283 @@
+"""Frozen descriptions of the world the simulator builds.
+
+Each spec checks its own fields when it is made, raising :class:`BadSpec` with
+the field's name, so a bad value is caught where it is written, not deep inside
+pybullet. The application's config composes these specs as its sections; the
+simulator never reads a config file itself.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+
+from sim.errors import BadSpec
+
+__all__ = [
+    "BoxSpec",
+    "CylinderSpec",
+    "ExperimenterSpec",
+    "LaserSpec",
+    "ObjectsSpec",
+    "RobotSpec",
+    "WorldSpec",
+    "check_scene",
+]
+
+
+def _check_positive(spec: object, *names: str) -> None:
+    for name in names:
+        value = getattr(spec, name)
+        if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
+            raise BadSpec(name, f"expected a positive number, got {value!r}")
+
+
+def _check_non_negative(spec: object, *names: str) -> None:
+    for name in names:
+        value = getattr(spec, name)
+        if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0):
+            raise BadSpec(name, f"expected a number >= 0, got {value!r}")
+
+
+@dataclass(frozen=True)
+class WorldSpec:
+    """The room, the virtual playpen in its middle, and the physics rate.
+
+    The room is a square of side ``room_size`` with static walls; the playpen is
+    a circle of ``playpen_radius`` around the room's centre with no walls.
+    ``physics_hz`` and ``solver_iterations`` trade accuracy for speed: 120 Hz
+    with 20 iterations moves the robot within 1 % of 240 Hz with 50 (the
+    default of pybullet) at a third of the cost (docs/architecture.md).
+    """
+
+    room_size: float = 4.0
+    wall_height: float = 0.6
+    wall_thickness: float = 0.1
+    playpen_radius: float = 0.6
+    physics_hz: float = 120.0
+    solver_iterations: int = 20
+    gravity: float = 9.81
+    floor_friction: float = 1.0
+
+    def __post_init__(self) -> None:
+        _check_positive(
+            self,
+            "room_size",
+            "wall_height",
+            "wall_thickness",
+            "playpen_radius",
+            "physics_hz",
+            "gravity",
+        )
+        _check_non_negative(self, "floor_friction")
+        if not isinstance(self.solver_iterations, int) or self.solver_iterations < 1:
+            raise BadSpec(
+                "solver_iterations",
+                f"expected a whole number >= 1, got {self.solver_iterations!r}",
+            )
+        if self.playpen_radius >= self.room_size / 2:
+            raise BadSpec(
+                "playpen_radius",
+                f"expected less than half the room ({self.room_size / 2} m), "
+                f"got {self.playpen_radius}",
+            )
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    """A round differential-drive robot, driven through its two wheels.
+
+    ``max_drive`` and ``max_turn`` bound the commands it accepts; ``wheel_force``
+    is the motors' maximum torque (N m).
+    """
+
+    radius: float = 0.2
+    height: float = 0.25
+    mass: float = 10.0
+    wheel_radius: float = 0.05
+    wheel_width: float = 0.03
+    wheel_friction: float = 1.0
+    wheel_force: float = 20.0
+    body_friction: float = 0.3
+    max_drive: float = 0.5
+    max_turn: float = 1.5
+
+    def __post_init__(self) -> None:
+        _check_positive(
+            self,
+            "radius",
+            "height",
+            "mass",
+            "wheel_radius",
+            "wheel_width",
+            "wheel_force",
+            "max_drive",
+            "max_turn",
+        )
+        _check_non_negative(self, "wheel_friction", "body_friction")
+        if self.wheel_radius >= self.radius / 2:
+            raise BadSpec(
+                "wheel_radius",
+                f"expected less than half the robot radius ({self.radius / 2} m), "
+                f"got {self.wheel_radius}",
+            )
+        if self.wheel_width >= self.radius / 2:
+            raise BadSpec(
+                "wheel_width",
+                f"expected less than half the robot radius ({self.radius / 2} m), "
+                f"got {self.wheel_width}",
+            )
+
+    @property
+    def track(self) -> float:
+        """Distance between the two wheels' contact points, m."""
+        return 2.0 * (self.radius - self.wheel_width)
+
+
+@dataclass(frozen=True)
+class LaserSpec:
+    """A planar laser rangefinder on top of the robot.
+
+    ``rays`` rays evenly spaced over ``fov_deg`` centred straight ahead, each at
+    the middle of its sector (180 rays over 180 degrees lie at -89.5 ... 89.5
+    degrees). A ray with no return reads ``max_range``; a return gets Gaussian
+    noise of ``noise_std`` metres.
+    """
+
+    rays: int = 180
+    fov_deg: float = 180.0
+    max_range: float = 4.0
+    noise_std: float = 0.01
+    height: float = 0.3
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.rays, int) or isinstance(self.rays, bool) or self.rays < 1:
+            raise BadSpec("rays", f"expected a whole number >= 1, got {self.rays!r}")
+        _check_positive(self, "fov_deg", "max_range", "height")
+        _check_non_negative(self, "noise_std")
+        if self.fov_deg > 360:
+            raise BadSpec("fov_deg", f"expected at most 360, got {self.fov_deg}")
+
+
+@dataclass(frozen=True)
+class BoxSpec:
+    """A box-shaped object (the recycling bin): footprint ``length`` x ``width``."""
+
+    length: float = 0.36
+    width: float = 0.28
+    height: float = 0.45
+    mass: float = 1.5
+    friction: float = 0.4
+
+    def __post_init__(self) -> None:
+        _check_positive(self, "length", "width", "height", "mass")
+        _check_non_negative(self, "friction")
+
+    @property
+    def footprint_radius(self) -> float:
+        """Radius of the smallest circle around the footprint, m."""
+        return math.hypot(self.length, self.width) / 2.0
+
+
+@dataclass(frozen=True)
+class CylinderSpec:
+    """An upright cylinder (the trash can)."""
+
+    radius: float = 0.14
+    height: float = 0.5
+    mass: float = 1.5
+    friction: float = 0.4
+
+    def __post_init__(self) -> None:
+        _check_positive(self, "radius", "height", "mass")
+        _check_non_negative(self, "friction")
+
+    @property
+    def footprint_radius(self) -> float:
+        """Radius of the smallest circle around the footprint, m."""
+        return self.radius
+
+
+@dataclass(frozen=True)
+class ObjectsSpec:
+    """The two pushable objects. Their order here is their ``object_id``."""
+
+    bin: BoxSpec = field(default_factory=BoxSpec)
+    can: CylinderSpec = field(default_factory=CylinderSpec)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """Object names in id order: ``("bin", "can")``."""
+        return tuple(f.name for f in fields(self))
+
+    def get(self, name: str) -> BoxSpec | CylinderSpec:
+        """The spec of the object called ``name``."""
+        if name not in self.names:
+            raise BadSpec("objects", f"expected one of {list(self.names)}, got {name!r}")
+        return getattr(self, name)
+
+
+@dataclass(frozen=True)
+class ExperimenterSpec:
+    """How the experimenter tends the playpen.
+
+    Episode ``i`` uses ``objects[i % len(objects)]``. A placed object's centre
+    lies within ``playpen_radius - place_margin`` of the centre, with at least
+    ``clearance`` metres between its footprint circle and the robot.
+    """
+
+    objects: tuple[str, ...] = ("bin", "can")
+    place_margin: float = 0.1
+    clearance: float = 0.03
+    place_tries: int = 100
+
+    def __post_init__(self) -> None:
+        if not self.objects:
+            raise BadSpec("objects", "expected at least one object name, got none")
+        _check_non_negative(self, "place_margin", "clearance")
+        if not isinstance(self.place_tries, int) or self.place_tries < 1:
+            raise BadSpec("place_tries", f"expected a whole number >= 1, got {self.place_tries!r}")
+
+
+def check_scene(
+    world: WorldSpec,
+    robot: RobotSpec,
+    laser: LaserSpec,
+    objects: ObjectsSpec,
+    experimenter: ExperimenterSpec,
+) -> None:
+    """Check that the specs fit together; raise :class:`BadSpec` naming the field.
+
+    The laser must sit above the robot's body and below the top of every object
+    (or it would never see them), and every object the experimenter uses must
+    exist and fit in the playpen.
+    """
+    if laser.height <= robot.height:
+        raise BadSpec(
+            "laser.height",
+            f"expected above the robot's body ({robot.height} m), got {laser.height}",
+        )
+    for name in objects.names:
+        spec = objects.get(name)
+        if laser.height >= spec.height:
+            raise BadSpec(
+                "laser.height",
+                f"expected below the top of the {name} ({spec.height} m), got {laser.height}",
+            )
+    if laser.max_range <= robot.radius:
+        raise BadSpec(
+            "laser.max_range",
+            f"expected more than the robot radius ({robot.radius} m), got {laser.max_range}",
+        )
+    for name in experimenter.objects:
+        if name not in objects.names:
+            raise BadSpec(
+                "experimenter.objects",
+                f"expected names from {list(objects.names)}, got {name!r}",
+            )
+    if experimenter.place_margin >= world.playpen_radius:
+        raise BadSpec(
+            "experimenter.place_margin",
+            f"expected less than the playpen radius ({world.playpen_radius} m), "
+            f"got {experimenter.place_margin}",
+        )

@@ -1,0 +1,257 @@
+"""The playpen world: one pybullet client holding the room, robot and objects.
+
+:class:`World` owns its client (``pybullet.DIRECT``) and closes it; every call
+passes that client id. The robot moves only by its wheel motors: a command
+(drive, turn) becomes two wheel speeds, and :meth:`World.step` advances the
+physics. :meth:`World.scan` casts the laser's rays in one batch.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sim.bodies import GREEN, ORANGE, build_floor_and_walls, build_object, build_robot
+from sim.errors import BadSpec
+from sim.pybullet_quiet import pb
+from sim.specs import LaserSpec, ObjectsSpec, RobotSpec, WorldSpec
+from sim.types import Command, Pose2D
+
+__all__ = ["World"]
+
+_COLORS = (GREEN, ORANGE)
+_SELF_GAP = 0.005  # rays start this far outside the robot's body, m
+
+
+class World:
+    """A pybullet playpen. Use as a context manager, or call :meth:`close`.
+
+    ``rng`` draws the laser's range noise and nothing else.
+    """
+
+    def __init__(
+        self,
+        world: WorldSpec,
+        robot: RobotSpec,
+        laser: LaserSpec,
+        objects: ObjectsSpec,
+        rng: np.random.Generator,
+    ) -> None:
+        self.world_spec = world
+        self.robot_spec = robot
+        self.laser_spec = laser
+        self.objects_spec = objects
+        self._rng = rng
+        self._client = pb.connect(pb.DIRECT)
+        try:
+            self._build()
+        except Exception:
+            pb.disconnect(physicsClientId=self._client)
+            raise
+        fov = math.radians(laser.fov_deg)
+        spacing = fov / laser.rays
+        self.angles = -fov / 2 + spacing * (np.arange(laser.rays) + 0.5)
+        self._cos = np.cos(self.angles)
+        self._sin = np.sin(self.angles)
+        self._ray_start = robot.radius + _SELF_GAP
+        self._half_track_over_r = robot.track / 2 / robot.wheel_radius
+        self._command = Command(0.0, 0.0)
+
+    # --- life cycle -------------------------------------------------------
+
+    def _build(self) -> None:
+        c = self._client
+        pb.setGravity(0, 0, -self.world_spec.gravity, physicsClientId=c)
+        pb.setTimeStep(1.0 / self.world_spec.physics_hz, physicsClientId=c)
+        pb.setPhysicsEngineParameter(
+            numSolverIterations=self.world_spec.solver_iterations,
+            deterministicOverlappingPairs=1,
+            physicsClientId=c,
+        )
+        self._static = build_floor_and_walls(self.world_spec, c)
+        self._robot = build_robot(self.robot_spec, c)
+        self._objects = {
+            name: build_object(self.objects_spec.get(name), _COLORS[i % len(_COLORS)], c)
+            for i, name in enumerate(self.objects_spec.names)
+        }
+        for name in self._objects:
+            self.park_object(name)
+
+    def close(self) -> None:
+        """Disconnect the pybullet client. Safe to call twice."""
+        if self._client >= 0:
+            pb.disconnect(physicsClientId=self._client)
+            self._client = -1
+
+    def __enter__(self) -> World:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    @property
+    def client(self) -> int:
+        """The pybullet client id (for renderers and bare benchmark loops)."""
+        return self._client
+
+    def steps_per_frame(self, rate_hz: float) -> int:
+        """Physics steps in one sensing frame at ``rate_hz``; must divide evenly."""
+        steps = self.world_spec.physics_hz / rate_hz
+        if rate_hz <= 0 or steps < 1 or abs(steps - round(steps)) > 1e-9:
+            raise BadSpec(
+                "rate_hz",
+                f"expected a rate that divides physics_hz ({self.world_spec.physics_hz}) "
+                f"into whole steps, got {rate_hz}",
+            )
+        return round(steps)
+
+    # --- robot ------------------------------------------------------------
+
+    def reset_robot(self, pose: Pose2D) -> None:
+        """Put the robot, at rest, at ``pose`` (a set-up step, not a motion)."""
+        quat = pb.getQuaternionFromEuler((0, 0, pose.yaw))
+        c = self._client
+        body = self._robot.body
+        pb.resetBasePositionAndOrientation(
+            body, (pose.x, pose.y, self.robot_spec.wheel_radius), quat, physicsClientId=c
+        )
+        pb.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=c)
+        for joint in (self._robot.left_wheel, self._robot.right_wheel):
+            pb.resetJointState(body, joint, 0.0, 0.0, physicsClientId=c)
+        self.command(Command(0.0, 0.0))
+
+    def command(self, command: Command) -> None:
+        """Set the wheel motors so the robot drives and turns as commanded."""
+        spec = self.robot_spec
+        if abs(command.drive) > spec.max_drive or abs(command.turn) > spec.max_turn:
+            raise BadSpec(
+                "command",
+                f"expected |drive| <= {spec.max_drive} and |turn| <= {spec.max_turn}, "
+                f"got {tuple(command)}",
+            )
+        self._command = command
+        forward = command.drive / spec.wheel_radius
+        spin = command.turn * self._half_track_over_r
+        pb.setJointMotorControlArray(
+            self._robot.body,
+            (self._robot.left_wheel, self._robot.right_wheel),
+            pb.VELOCITY_CONTROL,
+            targetVelocities=(forward - spin, forward + spin),
+            forces=(spec.wheel_force, spec.wheel_force),
+            physicsClientId=self._client,
+        )
+
+    def robot_pose(self) -> Pose2D:
+        """The robot's true planar pose."""
+        return self._pose_of(self._robot.body)
+
+    # --- objects ----------------------------------------------------------
+
+    @property
+    def object_names(self) -> tuple[str, ...]:
+        """Names of the objects, in id order."""
+        return self.objects_spec.names
+
+    def place_object(self, name: str, pose: Pose2D) -> None:
+        """Put object ``name`` upright and at rest at ``pose`` (the experimenter's hand)."""
+        spec = self.objects_spec.get(name)
+        body = self._objects[name]
+        quat = pb.getQuaternionFromEuler((0, 0, pose.yaw))
+        c = self._client
+        pb.resetBasePositionAndOrientation(
+            body, (pose.x, pose.y, spec.height / 2), quat, physicsClientId=c
+        )
+        pb.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=c)
+
+    def park_object(self, name: str) -> None:
+        """Take object ``name`` out of the room, far beyond the walls."""
+        index = self.object_names.index(name)
+        far = 10.0 * self.world_spec.room_size
+        self.place_object(name, Pose2D(far, far + 3.0 * index, 0.0))
+
+    def object_pose(self, name: str) -> Pose2D:
+        """The true planar pose of object ``name``."""
+        return self._pose_of(self._objects[name])
+
+    def object_upright(self, name: str, max_tilt: float = math.radians(30)) -> bool:
+        """Whether object ``name`` stands within ``max_tilt`` of upright."""
+        _, quat = pb.getBasePositionAndOrientation(
+            self._objects[name], physicsClientId=self._client
+        )
+        x, y, _, _ = quat
+        # z component of the body's up axis in the world frame
+        up_z = 1.0 - 2.0 * (x * x + y * y)
+        return up_z >= math.cos(max_tilt)
+
+    # --- time and sensing ------------------------------------------------
+
+    def step(self, steps: int = 1) -> None:
+        """Advance the physics by ``steps`` fixed time steps."""
+        c = self._client
+        for _ in range(steps):
+            pb.stepSimulation(physicsClientId=c)
+
+    def scan(self, pose: Pose2D | None = None) -> np.ndarray:
+        """One laser scan: ranges in m (float64), one per ray of :attr:`angles`.
+
+        ``pose`` is the robot's current pose if the caller has it already.
+
+        Rays start just outside the robot's body, so they never hit the robot;
+        ranges are measured from the laser's centre. A ray with no return reads
+        ``max_range`` exactly; returns get Gaussian noise and are clipped to
+        the sensor's span.
+        """
+        laser = self.laser_spec
+        if pose is None:
+            pose = self.robot_pose()
+        cos = np.cos(pose.yaw) * self._cos - np.sin(pose.yaw) * self._sin
+        sin = np.sin(pose.yaw) * self._cos + np.cos(pose.yaw) * self._sin
+        start = self._ray_start
+        frm = np.column_stack(
+            (pose.x + start * cos, pose.y + start * sin, np.full(laser.rays, laser.height))
+        )
+        to = np.column_stack(
+            (
+                pose.x + laser.max_range * cos,
+                pose.y + laser.max_range * sin,
+                np.full(laser.rays, laser.height),
+            )
+        )
+        hits = pb.rayTestBatch(frm, to, numThreads=1, physicsClientId=self._client)
+        fraction = np.fromiter((h[2] for h in hits), dtype=float, count=laser.rays)
+        hit = np.fromiter((h[0] >= 0 for h in hits), dtype=bool, count=laser.rays)
+        ranges = start + fraction * (laser.max_range - start)
+        if laser.noise_std > 0:
+            ranges = ranges + hit * self._rng.normal(0.0, laser.noise_std, laser.rays)
+        np.clip(ranges, start, laser.max_range, out=ranges)
+        ranges[~hit] = laser.max_range
+        return ranges
+
+    def render_top(self, width: int = 320, height: int = 320) -> np.ndarray:
+        """A top-down RGB image (height x width x 3, uint8) of the room's middle."""
+        c = self._client
+        span = self.world_spec.playpen_radius * 2.5
+        view = pb.computeViewMatrix(
+            cameraEyePosition=(0, 0, 6.0),
+            cameraTargetPosition=(0, 0, 0),
+            cameraUpVector=(0, 1, 0),
+            physicsClientId=c,
+        )
+        fov = math.degrees(2 * math.atan(span / 2 / 6.0))
+        proj = pb.computeProjectionMatrixFOV(fov, width / height, 0.1, 10.0, physicsClientId=c)
+        _, _, rgba, _, _ = pb.getCameraImage(
+            width,
+            height,
+            view,
+            proj,
+            renderer=pb.ER_TINY_RENDERER,
+            physicsClientId=c,
+        )
+        return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3].copy()
+
+    def _pose_of(self, body: int) -> Pose2D:
+        (x, y, _), quat = pb.getBasePositionAndOrientation(body, physicsClientId=self._client)
+        qx, qy, qz, qw = quat
+        yaw = math.atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
+        return Pose2D(x, y, yaw)
