@@ -95,6 +95,11 @@ class World:
         """The pybullet client id (for renderers and bare benchmark loops)."""
         return self._client
 
+    @property
+    def robot_body(self) -> int:
+        """The robot's pybullet body id (its wheel joints are 0 and 1)."""
+        return self._robot.body
+
     def steps_per_frame(self, rate_hz: float) -> int:
         """Physics steps in one sensing frame at ``rate_hz``; must divide evenly."""
         steps = self.world_spec.physics_hz / rate_hz

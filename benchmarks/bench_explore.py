@@ -1,0 +1,124 @@
+"""Exploration speed: `playpen explore` against a bare pybullet loop.
+
+Runs `playpen explore` (one worker, so on one core) on the default config, or
+a shortened one, then a bare loop over the same world that makes the same
+number of physics steps and laser ray casts with raw pybullet calls, replaying
+the motor commands the exploration recorded, with no policy, experimenter,
+noise or recording. Prints both wall times and their ratio.
+
+    .venv/bin/python benchmarks/bench_explore.py            # 4 x 5 simulated minutes
+    .venv/bin/python benchmarks/bench_explore.py --minutes 1
+
+Aims (issue 2): ratio <= 1.3; the default 20 simulated minutes <= 30 s.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from playpen.config import Config, apply_overrides
+from playpen.rundir import RunDir
+from sim.pybullet_quiet import pb
+from sim.types import Pose2D
+from sim.world import World
+
+
+def time_playpen_explore(overrides: list[str], out: Path) -> float:
+    sets = [arg for item in overrides for arg in ("--set", item)]
+    command = [sys.executable, "-m", "playpen", "explore", "--out", str(out), "--workers", "1"]
+    start = time.perf_counter()
+    subprocess.run([*command, *sets], check=True, stdout=subprocess.DEVNULL)
+    return time.perf_counter() - start
+
+
+def time_bare_loop(config: Config, trace: dict[str, np.ndarray]) -> float:
+    """Same physics steps and ray casts as the exploration, with nothing else."""
+    laser = config.laser
+    start_time = time.perf_counter()
+    for episode in range(config.explore.episodes):
+        rows = np.flatnonzero(trace["episode"] == episode)
+        with World(
+            config.world, config.robot, config.laser, config.objects, np.random.default_rng(0)
+        ) as world:
+            client = world.client
+            steps = world.steps_per_frame(config.rate_hz)
+            x, y, yaw = trace["robot_pose"][rows[0]]
+            world.reset_robot(Pose2D(x, y, yaw))
+            oid = int(trace["object_id"][rows[0]])
+            if oid >= 0:
+                name = str(trace["object_names"][oid])
+                world.place_object(name, Pose2D(*trace["truth_object_pose"][rows[0]]))
+            body = world.robot_body
+            radius = config.robot.radius
+            z = np.full(laser.rays, laser.height)
+            angles = world.angles
+            half_track = config.robot.track / 2
+            wheel = config.robot.wheel_radius
+            last = None
+            for row in rows:
+                (px, py, _), quat = pb.getBasePositionAndOrientation(body, physicsClientId=client)
+                heading = pb.getEulerFromQuaternion(quat)[2]
+                cos, sin = np.cos(angles + heading), np.sin(angles + heading)
+                frm = np.column_stack((px + radius * cos, py + radius * sin, z))
+                to = np.column_stack((px + laser.max_range * cos, py + laser.max_range * sin, z))
+                pb.rayTestBatch(frm, to, numThreads=1, physicsClientId=client)
+                drive, turn = trace["motor"][row]
+                if (drive, turn) != last:
+                    forward, spin = drive / wheel, turn * half_track / wheel
+                    pb.setJointMotorControlArray(
+                        body,
+                        (0, 1),
+                        pb.VELOCITY_CONTROL,
+                        targetVelocities=(forward - spin, forward + spin),
+                        forces=(config.robot.wheel_force,) * 2,
+                        physicsClientId=client,
+                    )
+                    last = (drive, turn)
+                for _ in range(steps):
+                    pb.stepSimulation(physicsClientId=client)
+    return time.perf_counter() - start_time
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--minutes", type=float, help="simulated minutes per episode")
+    parser.add_argument("--episodes", type=int, help="number of episodes")
+    args = parser.parse_args()
+    overrides = []
+    if args.minutes is not None:
+        overrides.append(f"explore.minutes={args.minutes}")
+    if args.episodes is not None:
+        overrides.append(f"explore.episodes={args.episodes}")
+    config = apply_overrides(Config(), overrides)
+    sim_seconds = config.explore.episodes * config.explore.minutes * 60
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "run"
+        explore = time_playpen_explore(overrides, out)
+        trace = RunDir(out).read_trace()
+    bare = time_bare_loop(config, trace)
+    frames = len(trace["t"])
+    steps = frames * round(config.world.physics_hz / config.rate_hz)
+    print(
+        f"simulated: {sim_seconds:.0f} s in {frames} frames, {steps} physics steps, "
+        f"{frames} scans of {config.laser.rays} rays"
+    )
+    print(
+        f"playpen explore (1 worker, whole command): {explore:6.2f} s wall "
+        f"({sim_seconds / explore:5.1f} x real time)"
+    )
+    print(f"bare pybullet loop, same steps and rays:   {bare:6.2f} s wall")
+    print(f"ratio explore / bare: {explore / bare:.2f}  (aim <= 1.3)")
+    if math.isclose(sim_seconds, 1200.0):
+        print(f"default 20 simulated minutes: {explore:.1f} s  (aim <= 30 s)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,136 @@
+"""The command line: what it writes, and one clear line with exit 2 for bad input."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tomllib
+
+import numpy as np
+import pytest
+
+from playpen.cli import main
+from playpen.config import Config, from_mapping
+from playpen.rundir import TRACE_KEYS, RunDir
+
+SHORT = ["--set", "explore.episodes=1", "--set", "explore.minutes=0.1"]
+
+
+def run_cli(capsys, *args: str) -> tuple[int, str, str]:
+    try:
+        main(list(args))
+        code = 0
+    except SystemExit as exit_:
+        code = exit_.code if isinstance(exit_.code, int) else (0 if exit_.code is None else 1)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_config_prints_the_effective_config(capsys, tmp_path):
+    path = tmp_path / "c.toml"
+    path.write_text("seed = 5\n")
+    code, out, _ = run_cli(capsys, "config", "--config", str(path), "--set", "laser.rays=90")
+    assert code == 0
+    config = from_mapping(tomllib.loads(out))
+    assert (config.seed, config.laser.rays) == (5, 90)
+
+
+def test_explore_writes_config_and_trace(capsys, tmp_path):
+    out = tmp_path / "run"
+    code, stdout, _ = run_cli(capsys, "explore", "--out", str(out), "--seed", "3", *SHORT)
+    assert code == 0, stdout
+    run = RunDir(out)
+    assert run.read_config().seed == 3
+    trace = run.read_trace()
+    assert set(TRACE_KEYS) <= set(trace)
+    assert trace["ranges"].shape == (60, 180)
+    assert not [p for p in out.iterdir() if p.name.startswith(".")]  # no temp files left
+
+
+def test_explore_again_keeps_an_up_to_date_run(capsys, tmp_path):
+    out = tmp_path / "run"
+    assert run_cli(capsys, "explore", "--out", str(out), *SHORT)[0] == 0
+    before = (out / "trace.npz").stat().st_mtime_ns
+    code, stdout, _ = run_cli(capsys, "explore", "--out", str(out), *SHORT)
+    assert code == 0
+    assert "up to date" in stdout
+    assert (out / "trace.npz").stat().st_mtime_ns == before
+
+
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [
+        (["--set", "explore.hold_second=2"], "did you mean 'explore.hold_seconds'"),
+        (["--set", "robot.radius=-0.2"], "'robot.radius': expected a positive number"),
+        (["--set", "explore.motor_commands=[]"], "expected at least one"),
+        (["--set", "rate_hz=0"], "'rate_hz'"),
+        (["--seed", "-1"], "'seed'"),
+        (["--workers", "-2"], "--workers"),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_2(capsys, tmp_path, args, fragment):
+    code, _, err = run_cli(capsys, "explore", "--out", str(tmp_path / "r"), *args)
+    assert code == 2
+    assert err.startswith("playpen: error: ")
+    assert fragment in err
+    assert err.count("\n") == 1
+    assert not (tmp_path / "r").exists()
+
+
+def test_a_folder_that_is_not_a_run_is_refused_and_left_alone(capsys, tmp_path):
+    (tmp_path / "notes.txt").write_text("mine")
+    code, _, err = run_cli(capsys, "explore", "--out", str(tmp_path), *SHORT)
+    assert code == 2
+    assert "notes.txt" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt"]
+
+
+def test_a_run_with_another_config_is_not_overwritten(capsys, tmp_path):
+    out = tmp_path / "run"
+    assert run_cli(capsys, "explore", "--out", str(out), *SHORT)[0] == 0
+    before = (out / "trace.npz").read_bytes()
+    code, _, err = run_cli(capsys, "explore", "--out", str(out), *SHORT, "--seed", "9")
+    assert code == 2
+    assert "seed" in err
+    assert (out / "trace.npz").read_bytes() == before
+    assert RunDir(out).read_config() == Config(
+        explore=Config().explore.__class__(episodes=1, minutes=0.1)
+    )
+
+
+def test_a_damaged_trace_is_named_with_exit_4(capsys, tmp_path):
+    out = tmp_path / "run"
+    assert run_cli(capsys, "explore", "--out", str(out), *SHORT)[0] == 0
+    (out / "trace.npz").write_bytes(b"not a zip")
+    code, _, err = run_cli(capsys, "explore", "--out", str(out), *SHORT)
+    assert code == 4
+    assert "trace.npz" in err
+
+
+def test_a_trace_of_another_schema_is_named(tmp_path):
+    run = RunDir(tmp_path)
+    np.savez(tmp_path / "trace.npz", schema=np.array(99))
+    with pytest.raises(Exception, match=r"trace\.npz: expected trace schema 1, got 99"):
+        run.read_trace()
+
+
+def test_the_installed_command_runs_without_a_traceback(tmp_path):
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "playpen",
+            "explore",
+            "--out",
+            str(tmp_path / "r"),
+            "--set",
+            "laser.fov_deg=400",
+        ],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert result.returncode == 2
+    assert result.stderr == (
+        "playpen: error: config key 'laser.fov_deg': expected at most 360, got 400.0\n"
+    )
