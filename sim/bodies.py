@@ -17,7 +17,6 @@ from sim.specs import BoxSpec, CylinderSpec, RobotSpec, WorldSpec
 __all__ = ["RobotBody", "build_floor_and_walls", "build_object", "build_robot"]
 
 _CASTER_RADIUS = 0.02
-_CHASSIS_CLEARANCE = 0.02  # gap between the floor and the chassis bottom, m
 _WHEEL_MASS = 0.3
 _CASTER_MASS = 0.05
 
@@ -72,7 +71,7 @@ def build_robot(robot: RobotSpec, client: int) -> RobotBody:
     the wheels carry the weight and the casters only keep the body level.
     """
     rw = robot.wheel_radius
-    chassis_z = _CHASSIS_CLEARANCE + robot.height / 2 - rw
+    chassis_z = robot.clearance + robot.height / 2 - rw
     chassis = pb.createCollisionShape(
         pb.GEOM_CYLINDER,
         radius=robot.radius,

@@ -93,6 +93,7 @@ class RobotSpec:
 
     radius: float = 0.2
     height: float = 0.25
+    clearance: float = 0.02
     mass: float = 10.0
     wheel_radius: float = 0.05
     wheel_width: float = 0.03
@@ -114,7 +115,7 @@ class RobotSpec:
             "max_drive",
             "max_turn",
         )
-        _check_non_negative(self, "wheel_friction", "body_friction")
+        _check_non_negative(self, "wheel_friction", "body_friction", "clearance")
         if self.wheel_radius >= self.radius / 2:
             raise BadSpec(
                 "wheel_radius",
@@ -127,6 +128,11 @@ class RobotSpec:
                 f"expected less than half the robot radius ({self.radius / 2} m), "
                 f"got {self.wheel_width}",
             )
+
+    @property
+    def top(self) -> float:
+        """Height of the top of the robot's body above the floor, m."""
+        return self.clearance + self.height
 
     @property
     def track(self) -> float:
@@ -248,14 +254,14 @@ def check_scene(
 ) -> None:
     """Check that the specs fit together; raise :class:`BadSpec` naming the field.
 
-    The laser must sit above the robot's body and below the top of every object
+    The laser must sit above the robot's body (so no ray can hit the robot) and below the top of every object
     (or it would never see them), and every object the experimenter uses must
     exist and fit in the playpen.
     """
-    if laser.height <= robot.height:
+    if laser.height <= robot.top:
         raise BadSpec(
             "laser.height",
-            f"expected above the robot's body ({robot.height} m), got {laser.height}",
+            f"expected above the top of the robot's body ({robot.top} m), got {laser.height}",
         )
     for name in objects.names:
         spec = objects.get(name)

@@ -21,7 +21,7 @@ from sim.types import Command, Pose2D
 __all__ = ["World"]
 
 _COLORS = (GREEN, ORANGE)
-_SELF_GAP = 0.005  # rays start this far outside the robot's body, m
+_RAY_START = 0.01  # rays start this far from the laser's centre, m
 
 
 class World:
@@ -43,6 +43,11 @@ class World:
         self.laser_spec = laser
         self.objects_spec = objects
         self._rng = rng
+        if laser.height <= robot.top:
+            raise BadSpec(
+                "laser.height",
+                f"expected above the top of the robot's body ({robot.top} m), got {laser.height}",
+            )
         self._client = pb.connect(pb.DIRECT)
         try:
             self._build()
@@ -54,7 +59,7 @@ class World:
         self.angles = -fov / 2 + spacing * (np.arange(laser.rays) + 0.5)
         self._cos = np.cos(self.angles)
         self._sin = np.sin(self.angles)
-        self._ray_start = robot.radius + _SELF_GAP
+        self._ray_start = _RAY_START
         self._half_track_over_r = robot.track / 2 / robot.wheel_radius
         self._command = Command(0.0, 0.0)
 
@@ -202,8 +207,9 @@ class World:
 
         ``pose`` is the robot's current pose if the caller has it already.
 
-        Rays start just outside the robot's body, so they never hit the robot;
-        ranges are measured from the laser's centre. A ray with no return reads
+        The laser sits on top of the robot, above its body (``check_scene``
+        insists), so no ray can hit the robot; ranges are measured from the
+        laser's centre, over the robot's centre. A ray with no return reads
         ``max_range`` exactly; returns get Gaussian noise and are clipped to
         the sensor's span.
         """
