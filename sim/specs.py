@@ -254,9 +254,9 @@ def check_scene(
 ) -> None:
     """Check that the specs fit together; raise :class:`BadSpec` naming the field.
 
-    The laser must sit above the robot's body (so no ray can hit the robot) and below the top of every object
-    (or it would never see them), and every object the experimenter uses must
-    exist and fit in the playpen.
+    The laser must sit above the robot's body (so no ray can hit the robot) and
+    below the top of every object (or it would never see them), and every
+    object the experimenter uses must exist and fit in the playpen.
     """
     if laser.height <= robot.top:
         raise BadSpec(

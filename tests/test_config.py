@@ -86,7 +86,7 @@ def test_config_diff_names_changed_keys():
         ("explore.motor_commands=[[0.1]]", "'explore.motor_commands': expected a list"),
         ("explore.motor_commands=[[0, 9]]", "robot.max_turn"),
         ("world.playpen_radius=3", "less than half the room"),
-        ("laser.height=0.1", "'laser.height': expected above the robot"),
+        ("laser.height=0.1", "'laser.height': expected above the top of the robot"),
         ("experimenter.objects=['chair']", "'experimenter.objects'"),
         ("world=3", "is a section"),
         ("seed", "expected key=value"),
