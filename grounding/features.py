@@ -1,0 +1,27 @@
+"""The perceptual features, named as the design names them (names are API).
+
+| name | dim | meaning |
+| --- | --- | --- |
+| ``robot-position`` | 2 | robot centre in the map frame, m |
+| ``robot-heading`` | 2 | unit vector of the robot's heading |
+| ``mean-index`` | 1 | mean bearing of the object image's rays, rad, 0 ahead, + left |
+| ``min-distance`` | 1 | closest range of the object image, m |
+| ``object-position`` | 2 | centre of the object's shape model in the map frame, m |
+| ``object-heading`` | 2 | unit vector of the shape model's orientation |
+
+A failure is NaN in every component.
+"""
+
+from __future__ import annotations
+
+__all__ = ["FEATURES", "OBJECT_FEATURES", "ROBOT_FEATURES"]
+
+ROBOT_FEATURES: dict[str, int] = {"robot-position": 2, "robot-heading": 2}
+OBJECT_FEATURES: dict[str, int] = {
+    "mean-index": 1,
+    "min-distance": 1,
+    "object-position": 2,
+    "object-heading": 2,
+}
+FEATURES: dict[str, int] = {**ROBOT_FEATURES, **OBJECT_FEATURES}
+"""Every feature's name and dimension, in the design's order."""

@@ -1,0 +1,258 @@
+"""The grounder: one scan and robot pose in, the perceptual features out.
+
+Per frame: find the object of interest against the background grid
+(:mod:`grounding.segment`), compute its image features (``mean-index``,
+``min-distance``), keep its track (:mod:`grounding.tracking`) and fit its
+shape model to read its pose (``object-position``, ``object-heading``). At a
+track's first frame the image is *recognised* against every model of the
+shape library (:func:`grounding.library.recognise`); within a track the
+recognised model is registered from the previous pose, and recognised afresh
+when that fit fails. An image no model explains still has its image
+features; its pose features are failures.
+
+:class:`Grounder` works frame by frame against a fixed library, so the same
+code grounds a recorded trace and a robot acting live. :func:`ground_trace`
+grounds a whole exploration: it builds the background grid and the shape
+library from the trace itself, then grounds every frame.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from grounding.features import FEATURES, OBJECT_FEATURES
+from grounding.icp import Fit, register, transform
+from grounding.library import build_library, recognise
+from grounding.occupancy import OccupancyGrid
+from grounding.scans import check_scans
+from grounding.segment import ObjectImage, find_objects, object_of_interest
+from grounding.shapes import ShapeModel
+from grounding.specs import GroundingSpec
+from grounding.tracking import Tracker
+
+__all__ = ["FrameGrounding", "Grounder", "TraceGrounding", "ground_trace"]
+
+
+@dataclass(frozen=True)
+class FrameGrounding:
+    """One frame's features (name to tuple), its track and recognised class (-1: none)."""
+
+    features: dict[str, tuple[float, ...]]
+    track: int = -1
+    object_class: int = -1
+    rays: int = 0
+
+
+@dataclass(frozen=True, eq=False)
+class TraceGrounding:
+    """A whole trace grounded: each feature as frames x dim, tracks, classes, the library."""
+
+    features: dict[str, np.ndarray]
+    object_track: np.ndarray
+    object_class: np.ndarray
+    object_rays: np.ndarray
+    grid: OccupancyGrid
+    models: list[ShapeModel]
+
+
+class Grounder:
+    """Grounds frames one at a time against a background grid and a shape library."""
+
+    def __init__(
+        self,
+        grid: OccupancyGrid,
+        angles: np.ndarray,
+        max_range: float,
+        spec: GroundingSpec,
+        models: list[ShapeModel],
+        rng: np.random.Generator,
+    ) -> None:
+        self.grid = grid
+        self.angles = np.asarray(angles, dtype=float)
+        self.max_range = max_range
+        self.spec = spec
+        self.models = models
+        self._rng = rng
+        self._tracker = Tracker(spec.max_speed, spec.jump_tolerance, spec.max_gap)
+        self._track = -1
+        self._class = -1
+        self._poses: list[tuple[float, float, float] | None] = []
+        self._evidence = np.zeros(0)
+        self._since_seed = np.zeros(0, dtype=int)
+
+    def step(
+        self, ranges: np.ndarray, pose: np.ndarray, t: float, session: int = 0
+    ) -> FrameGrounding:
+        """Ground one frame: the scan's ``ranges``, the robot ``pose`` (x, y, yaw), time ``t``."""
+        return self.interpret(self.perceive(ranges, pose), pose, t, session)
+
+    def perceive(self, ranges: np.ndarray, pose: np.ndarray) -> ObjectImage | None:
+        """The object of interest in one scan, or None."""
+        spec = self.spec
+        images = find_objects(
+            ranges,
+            self.angles,
+            pose,
+            self.grid,
+            self.max_range,
+            spec.range_jump,
+            spec.min_rays,
+            spec.smooth_rays,
+        )
+        return object_of_interest(images)
+
+    def interpret(
+        self, image: ObjectImage | None, pose: np.ndarray, t: float, session: int = 0
+    ) -> FrameGrounding:
+        """The features of a frame whose object image (or None) is already found."""
+        features = self._robot_features(pose)
+        track = self._tracker.update(t, session, None if image is None else image.points.mean(0))
+        if image is None:
+            features.update({name: (math.nan,) * dim for name, dim in OBJECT_FEATURES.items()})
+            self._track = -1
+            return FrameGrounding(features=features)
+        features["mean-index"] = (float(self.angles[image.first : image.last + 1].mean()),)
+        features["min-distance"] = (self._min_distance(image.ranges),)
+        fit = self._fit(image, pose, new_track=track != self._track)
+        self._track = track
+        if fit is None:
+            features["object-position"] = (math.nan, math.nan)
+            features["object-heading"] = (math.nan, math.nan)
+            return FrameGrounding(
+                features=features, track=track, object_class=self._class, rays=image.rays
+            )
+        model = self.models[self._class]
+        centre = transform(model.centre[None, :], fit.pose)[0]
+        features["object-position"] = (float(centre[0]), float(centre[1]))
+        if model.symmetric:
+            features["object-heading"] = (math.nan, math.nan)
+        else:
+            features["object-heading"] = (math.cos(fit.theta), math.sin(fit.theta))
+        return FrameGrounding(
+            features=features, track=track, object_class=self._class, rays=image.rays
+        )
+
+    def _robot_features(self, pose: np.ndarray) -> dict[str, tuple[float, ...]]:
+        spec = self.spec
+        x, y, yaw = (float(v) for v in pose)
+        if spec.position_noise > 0:
+            dx, dy = self._rng.normal(0.0, spec.position_noise, 2)
+            x, y = x + float(dx), y + float(dy)
+        if spec.heading_noise > 0:
+            yaw += float(self._rng.normal(0.0, spec.heading_noise))
+        return {"robot-position": (x, y), "robot-heading": (math.cos(yaw), math.sin(yaw))}
+
+    def _min_distance(self, ranges: np.ndarray) -> float:
+        window = min(self.spec.min_distance_window, len(ranges))
+        if window <= 1:
+            return float(ranges.min())
+        return float(np.convolve(ranges, np.full(window, 1.0 / window), "valid").min())
+
+    def _fit(self, image: ObjectImage, pose: np.ndarray, new_track: bool) -> Fit | None:
+        """Register every model; the track's class is the one with least evidence against it.
+
+        Evidence against a model is the sum, over the track's frames, of each
+        image point's distance to the model (capped at ``max_pair``). Each model
+        is registered from its own previous pose; a model whose fit fails is
+        sought afresh (from a ring of headings) at most every
+        ``reseed_frames`` frames.
+        """
+        spec = self.spec
+        count = len(self.models)
+        if new_track or len(self._poses) != count:
+            self._poses = [None] * count
+            self._evidence = np.zeros(count)
+            self._since_seed = np.full(count, spec.reseed_frames)
+        fits: list[Fit | None] = [None] * count
+        for index, model in enumerate(self.models):
+            fit = None
+            start = self._poses[index]
+            if start is not None:
+                fit = register(
+                    image.points,
+                    model.points,
+                    model.normals,
+                    model.tree,
+                    start,
+                    spec.track_iterations,
+                    spec.max_pair,
+                )
+                if fit.inliers < spec.match_inliers:
+                    fit = None
+            if fit is None and self._since_seed[index] >= spec.reseed_frames:
+                self._since_seed[index] = 0
+                found = recognise(image.points, [model], spec, viewpoint=pose[:2])
+                fit = None if found is None else found[1]
+            self._since_seed[index] += 1
+            self._poses[index] = None if fit is None else fit.pose
+            fits[index] = fit
+            score = spec.max_pair if fit is None else fit.score
+            self._evidence[index] += score * len(image.points)
+        if count == 0:
+            self._class = -1
+            return None
+        self._class = int(np.argmin(self._evidence))
+        fit = fits[self._class]
+        if fit is None or fit.rms > spec.match_residual:
+            return None
+        return fit
+
+
+def ground_trace(
+    ranges: np.ndarray,
+    angles: np.ndarray,
+    poses: np.ndarray,
+    t: np.ndarray,
+    max_range: float,
+    spec: GroundingSpec,
+    rng: np.random.Generator,
+    session: np.ndarray | None = None,
+) -> TraceGrounding:
+    """Ground every frame of a recorded trace.
+
+    Builds the background grid from the trace's scans, finds and tracks the
+    object images, learns the shape library from the tracks, then grounds each
+    frame against it. ``session`` (e.g. the episode) separates recordings: no
+    track spans two.
+    """
+    ranges = np.asarray(ranges, dtype=float)
+    angles = np.asarray(angles, dtype=float)
+    poses = np.asarray(poses, dtype=float)
+    check_scans(ranges, angles, poses)
+    n = len(ranges)
+    t = np.asarray(t, dtype=float)
+    sessions = np.zeros(n, dtype=np.int64) if session is None else np.asarray(session)
+    if t.shape != (n,) or sessions.shape != (n,):
+        raise ValueError(f"t and session: expected {n} values each")
+    grid = OccupancyGrid.build(ranges, angles, poses, max_range, spec)
+    finder = Grounder(grid, angles, max_range, spec, [], rng)
+    images = [finder.perceive(ranges[k], poses[k]) for k in range(n)]
+    tracker = Tracker(spec.max_speed, spec.jump_tolerance, spec.max_gap)
+    by_track: dict[int, list[tuple[np.ndarray, int]]] = {}
+    for k, image in enumerate(images):
+        centroid = None if image is None else image.points.mean(axis=0)
+        track = tracker.update(float(t[k]), int(sessions[k]), centroid)
+        if image is not None:
+            by_track.setdefault(track, []).append((image.points, image.rays))
+    models = build_library([by_track[key] for key in sorted(by_track)], spec)
+    grounder = Grounder(grid, angles, max_range, spec, models, rng)
+    features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
+    track = np.full(n, -1, dtype=np.int32)
+    cls = np.full(n, -1, dtype=np.int32)
+    rays = np.zeros(n, dtype=np.int32)
+    for k, image in enumerate(images):
+        frame = grounder.interpret(image, poses[k], float(t[k]), int(sessions[k]))
+        for name, value in frame.features.items():
+            features[name][k] = value
+        track[k], cls[k], rays[k] = frame.track, frame.object_class, frame.rays
+    return TraceGrounding(
+        features=features,
+        object_track=track,
+        object_class=cls,
+        object_rays=rays,
+        grid=grid,
+        models=models,
+    )

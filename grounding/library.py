@@ -1,0 +1,165 @@
+"""The shape library: the objects the robot has learned to tell apart.
+
+Built from a recorded trace in two steps (Modayil & Kuipers 2006, in outline):
+
+1. A *track model* per track: the track's first well-constrained image (at
+   least ``new_model_rays`` rays showing surfaces in two directions, so the
+   pose is pinned down) starts it; each later image is registered to it from
+   the previous pose, and images that fit closely (at least ``grow_inliers``
+   of their points within ``max_pair``, inlier RMS within ``grow_residual``)
+   and are themselves well constrained are added. Images of a single flat
+   face are registered but never added: along such a face nothing fixes the
+   position, and adding them would smear the model.
+2. *Classes*: track models, largest first, are registered into the classes
+   found so far that share their symmetry (round or not, see
+   :class:`ShapeModel`), from a ring of initial headings; one that fits a
+   class (at least ``merge_inliers`` of its points within ``max_pair``, inlier
+   RMS within ``match_residual``) is merged into it, any other starts a new
+   class.
+
+A class is one object's shape model; how many there are comes from the data.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from grounding.icp import Fit, estimate_normals, register
+from grounding.shapes import ShapeModel
+from grounding.specs import GroundingSpec
+
+__all__ = ["build_library", "constraint_of", "recognise", "to_model_frame"]
+
+SEEDS = 12  # initial headings tried when matching without a prior pose
+
+
+def constraint_of(points: np.ndarray) -> float:
+    """How well a point set alone pins down a position (see :class:`Fit`), 0..1."""
+    if len(points) < 3:
+        return 0.0
+    normals = estimate_normals(points, cKDTree(points))
+    eig = np.linalg.eigvalsh(normals.T @ normals)
+    return float(eig[0] / eig[1]) if eig[1] > 0 else 0.0
+
+
+def to_model_frame(points: np.ndarray, pose: tuple[float, float, float]) -> np.ndarray:
+    """Map points into the frame of a model seen at ``pose`` (the inverse of ``transform``)."""
+    theta, tx, ty = pose
+    c, s = math.cos(theta), math.sin(theta)
+    local = points - np.array([tx, ty])
+    return np.column_stack((c * local[:, 0] + s * local[:, 1], -s * local[:, 0] + c * local[:, 1]))
+
+
+def recognise(
+    points: np.ndarray,
+    models: Sequence[ShapeModel],
+    spec: GroundingSpec,
+    viewpoint: np.ndarray | None = None,
+    anchor: np.ndarray | None = None,
+    inliers: float | None = None,
+) -> tuple[int, Fit] | None:
+    """The model (index) and pose that best explain ``points``, or None if none fits.
+
+    Tries ``SEEDS`` headings per model, each placing the model's centre at
+    ``anchor`` if given, else a little behind the points as seen from
+    ``viewpoint`` (a scan shows an object's near side). The best fit counts
+    when at least ``match_inliers`` of the points lie within ``max_pair`` of
+    the model at an inlier RMS within ``match_residual``.
+    """
+    centroid = points.mean(axis=0)
+    away = np.zeros(2) if viewpoint is None else centroid - viewpoint
+    away = away / max(float(np.linalg.norm(away)), 1e-9)
+    best: tuple[float, int, Fit] | None = None
+    for index, model in enumerate(models):
+        behind = anchor if anchor is not None else centroid + 0.5 * model.radius * away
+        centre = model.centre
+        for k in range(SEEDS):
+            theta = -math.pi + 2 * math.pi * k / SEEDS
+            c, s = math.cos(theta), math.sin(theta)
+            init = (
+                theta,
+                behind[0] - (c * centre[0] - s * centre[1]),
+                behind[1] - (s * centre[0] + c * centre[1]),
+            )
+            fit = register(
+                points,
+                model.points,
+                model.normals,
+                model.tree,
+                init,
+                spec.icp_iterations,
+                spec.max_pair,
+            )
+            if best is None or fit.score < best[0]:
+                best = (fit.score, index, fit)
+    if best is None:
+        return None
+    _, index, fit = best
+    least = spec.match_inliers if inliers is None else inliers
+    if fit.inliers < least or fit.rms > spec.match_residual:
+        return None
+    return index, fit
+
+
+def _track_model(
+    frames: Sequence[tuple[np.ndarray, int]], spec: GroundingSpec
+) -> ShapeModel | None:
+    """The shape model of one track from its images ``(points, rays)`` in time order."""
+    model: ShapeModel | None = None
+    pose: tuple[float, float, float] | None = None
+    for points, rays in frames:
+        if model is None or pose is None:
+            if rays >= spec.new_model_rays and constraint_of(points) >= spec.min_constraint:
+                origin = points.mean(axis=0)
+                model = ShapeModel(points - origin, spec.voxel, spec.circle_tolerance)
+                pose = (0.0, float(origin[0]), float(origin[1]))
+            continue
+        fit = register(
+            points,
+            model.points,
+            model.normals,
+            model.tree,
+            pose,
+            spec.icp_iterations,
+            spec.max_pair,
+        )
+        if fit.inliers < spec.match_inliers:
+            break  # lost it: keep what was built
+        pose = fit.pose
+        if (
+            rays >= spec.new_model_rays
+            and fit.rms <= spec.grow_residual
+            and fit.inliers >= spec.grow_inliers
+            and fit.constraint >= spec.min_constraint
+        ):
+            model.add(to_model_frame(points, pose))
+    return model
+
+
+def build_library(
+    tracks: Sequence[Sequence[tuple[np.ndarray, int]]], spec: GroundingSpec
+) -> list[ShapeModel]:
+    """Shape models of the objects seen, one per class, from per-track image sequences."""
+    built = [_track_model(frames, spec) for frames in tracks]
+    models = [m for m in built if m is not None and m.views >= spec.model_min_views]
+    models.sort(key=lambda m: -len(m.points))
+    classes: list[ShapeModel] = []
+    for model in models:
+        alike = [c for c in classes if c.symmetric == model.symmetric]
+        found = recognise(
+            model.points, alike, spec, anchor=model.centre, inliers=spec.merge_inliers
+        )
+        if found is not None:
+            found = (classes.index(alike[found[0]]), found[1])
+        if found is None:
+            classes.append(
+                ShapeModel(model.points - model.centre, spec.voxel, spec.circle_tolerance)
+            )
+        else:
+            index, fit = found
+            classes[index].add(to_model_frame(model.points, fit.pose))
+    return classes

@@ -1,0 +1,125 @@
+"""The static background: an occupancy grid of space seen vacant.
+
+Each ray is evidence that the space along it is free, up to ``free_margin``
+short of its return, and that the cell of its return is occupied. A cell is
+*seen vacant* once it has at least ``min_free`` free observations and at
+least ``vacancy_ratio`` times as many free as occupied ones. Walls are hit
+every time they are seen and never seen through, so they are never vacant;
+the floor of the playpen is seen through whenever the object stands
+elsewhere. A return landing in a cell seen vacant is therefore non-static:
+something moved into space that was empty (paper, Figure 1b).
+
+The grid is built from the robot's own scans (every ``map_stride``-th frame of
+a trace); its extent is the bounding box of what those scans reached.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from scipy import ndimage
+
+from grounding.scans import check_scans, returns_mask
+from grounding.specs import GroundingSpec
+
+__all__ = ["OccupancyGrid"]
+
+_CHUNK = 64  # frames per vectorised block while building
+
+
+@dataclass(frozen=True, eq=False)
+class OccupancyGrid:
+    """Free and hit counts per cell; ``origin`` is the map position of cell (0, 0)'s corner."""
+
+    origin: tuple[float, float]
+    cell: float
+    free: np.ndarray
+    hits: np.ndarray
+    min_free: int
+    vacancy_ratio: float
+
+    @cached_property
+    def vacant_cells(self) -> np.ndarray:
+        """Boolean grid (rows = y, columns = x): cells seen vacant, with all 8 neighbours.
+
+        The neighbours guard the edge of static surfaces: a noisy return from a
+        wall can land in the cell just in front of it, which rays passing by
+        have seen free; requiring the whole 3 x 3 block keeps it static.
+        """
+        seen = (self.free >= self.min_free) & (self.free >= self.vacancy_ratio * self.hits)
+        return ndimage.binary_erosion(seen, structure=np.ones((3, 3), dtype=bool))
+
+    def cells_of(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(row, column, inside) of each map point; ``inside`` is False off the grid."""
+        col = np.floor((points[:, 0] - self.origin[0]) / self.cell).astype(np.int64)
+        row = np.floor((points[:, 1] - self.origin[1]) / self.cell).astype(np.int64)
+        rows, cols = self.free.shape
+        inside = (row >= 0) & (row < rows) & (col >= 0) & (col < cols)
+        return np.where(inside, row, 0), np.where(inside, col, 0), inside
+
+    def vacant(self, points: np.ndarray) -> np.ndarray:
+        """True for each map point that lies in space seen vacant (off the grid: False)."""
+        row, col, inside = self.cells_of(points)
+        return inside & self.vacant_cells[row, col]
+
+    @classmethod
+    def build(
+        cls,
+        ranges: np.ndarray,
+        angles: np.ndarray,
+        poses: np.ndarray,
+        max_range: float,
+        spec: GroundingSpec,
+    ) -> OccupancyGrid:
+        """Accumulate the evidence of every ``spec.map_stride``-th scan."""
+        ranges = np.asarray(ranges, dtype=float)
+        angles = np.asarray(angles, dtype=float)
+        poses = np.asarray(poses, dtype=float)
+        check_scans(ranges, angles, poses)
+        ranges = ranges[:: spec.map_stride]
+        poses = poses[:: spec.map_stride]
+        hit = returns_mask(ranges, max_range)
+        reach = np.where(
+            np.isnan(ranges), 0.0, np.minimum(np.nan_to_num(ranges, posinf=max_range), max_range)
+        )
+        heading = angles[None, :] + poses[:, 2:3]
+        cos, sin = np.cos(heading), np.sin(heading)
+        ends_x = poses[:, 0:1] + reach * cos
+        ends_y = poses[:, 1:2] + reach * sin
+        cell = spec.cell
+        low = np.array([min(ends_x.min(), poses[:, 0].min()), min(ends_y.min(), poses[:, 1].min())])
+        high = np.array(
+            [max(ends_x.max(), poses[:, 0].max()), max(ends_y.max(), poses[:, 1].max())]
+        )
+        origin = low - 2 * cell
+        shape = (
+            int(np.ceil((high[1] - origin[1]) / cell)) + 3,
+            int(np.ceil((high[0] - origin[0]) / cell)) + 3,
+        )
+        free = np.zeros(shape[0] * shape[1], dtype=np.int64)
+        hits = np.zeros_like(free)
+        step = cell / 2
+        samples = np.arange(0.0, max_range, step)
+        for lo in range(0, len(ranges), _CHUNK):
+            sl = slice(lo, lo + _CHUNK)
+            limit = (reach[sl] - spec.free_margin)[:, :, None]
+            along = samples[None, None, :]
+            keep = along < limit
+            px = poses[sl, 0, None, None] + along * cos[sl, :, None]
+            py = poses[sl, 1, None, None] + along * sin[sl, :, None]
+            col = np.floor((px[keep] - origin[0]) / cell).astype(np.int64)
+            row = np.floor((py[keep] - origin[1]) / cell).astype(np.int64)
+            free += np.bincount(row * shape[1] + col, minlength=free.size)
+        col = np.floor((ends_x[hit] - origin[0]) / cell).astype(np.int64)
+        row = np.floor((ends_y[hit] - origin[1]) / cell).astype(np.int64)
+        hits += np.bincount(row * shape[1] + col, minlength=hits.size)
+        return cls(
+            origin=(float(origin[0]), float(origin[1])),
+            cell=cell,
+            free=free.reshape(shape),
+            hits=hits.reshape(shape),
+            min_free=spec.min_free,
+            vacancy_ratio=spec.vacancy_ratio,
+        )

@@ -1,0 +1,149 @@
+"""Shape models: each object's points accumulated in its own frame.
+
+A :class:`ShapeModel` keeps the points registered to it on a ``voxel`` grid,
+averaging the points that fall in one voxel, so the model stays small and its
+noise shrinks as views accumulate. Its *centre* is what ``object-position``
+reports: the centre of the circle through the points when they lie on one
+(a round object: any arc of it gives the same centre), else the centre of the
+bounding box aligned with the surface's dominant directions (two faces of a
+box already give the whole box). A model whose points lie on a circle is rotationally symmetric,
+so no heading can be read from it: it reports ``symmetric``, and the object's
+heading is a failure.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from grounding.icp import estimate_normals
+
+__all__ = ["ShapeModel"]
+
+_MIN_POINTS_FOR_SHAPE = 12
+
+
+class ShapeModel:
+    """A growing point model of one object, in the object's own frame."""
+
+    def __init__(self, points: np.ndarray, voxel: float, circle_tolerance: float) -> None:
+        self.voxel = voxel
+        self.circle_tolerance = circle_tolerance
+        self._keys = np.empty(0, dtype=np.int64)
+        self._sums = np.empty((0, 2))
+        self._counts = np.empty(0)
+        self.views = 0
+        self.add(points)
+
+    # --- growing ---------------------------------------------------------
+
+    def add(self, points: np.ndarray) -> None:
+        """Merge ``points`` (model frame, n x 2) into the model."""
+        cells = np.floor(points / self.voxel).astype(np.int64)
+        keys = cells[:, 0] * 1_000_003 + cells[:, 1]
+        all_keys = np.concatenate((self._keys, keys))
+        all_sums = np.concatenate((self._sums, points))
+        all_counts = np.concatenate((self._counts, np.ones(len(points))))
+        unique, inverse = np.unique(all_keys, return_inverse=True)
+        sums = np.zeros((len(unique), 2))
+        np.add.at(sums, inverse, all_sums)
+        self._keys = unique
+        self._sums = sums
+        self._counts = np.bincount(inverse, weights=all_counts, minlength=len(unique))
+        self.views += 1
+        self._cache: dict[str, object] = {}
+
+    # --- what the model says --------------------------------------------
+
+    @property
+    def points(self) -> np.ndarray:
+        """The model's points (voxel means), n x 2, in the model frame."""
+        if "points" not in self._cache:
+            self._cache["points"] = self._sums / self._counts[:, None]
+        return self._cache["points"]  # type: ignore[return-value]
+
+    @property
+    def tree(self) -> cKDTree:
+        """A KD-tree over :attr:`points`."""
+        if "tree" not in self._cache:
+            self._cache["tree"] = cKDTree(self.points)
+        return self._cache["tree"]  # type: ignore[return-value]
+
+    @property
+    def normals(self) -> np.ndarray:
+        """Unit normals of :attr:`points`."""
+        if "normals" not in self._cache:
+            self._cache["normals"] = estimate_normals(self.points, self.tree)
+        return self._cache["normals"]  # type: ignore[return-value]
+
+    @property
+    def circle(self) -> tuple[float, float, float] | None:
+        """``(cx, cy, radius)`` when the points lie on a circle within tolerance, else None."""
+        if "circle" not in self._cache:
+            self._cache["circle"] = _fit_circle(self.points, self.circle_tolerance)
+        return self._cache["circle"]  # type: ignore[return-value]
+
+    @property
+    def symmetric(self) -> bool:
+        """Whether the model is round, so that it has no heading."""
+        return self.circle is not None
+
+    @property
+    def centre(self) -> np.ndarray:
+        """The object's centre in the model frame (see the module docstring)."""
+        if "centre" not in self._cache:
+            circle = self.circle
+            if circle is not None:
+                centre = np.array(circle[:2])
+            else:
+                centre = _aligned_box_centre(self.points, self.normals)
+            self._cache["centre"] = centre
+        return self._cache["centre"]  # type: ignore[return-value]
+
+    @property
+    def radius(self) -> float:
+        """Mean distance of the points from the centre."""
+        return float(np.linalg.norm(self.points - self.centre, axis=1).mean())
+
+
+def _fit_circle(points: np.ndarray, tolerance: float) -> tuple[float, float, float] | None:
+    """Algebraic (Kasa) circle fit; None unless the points lie on a circle.
+
+    "Lie on a circle": the RMS radial residual is within ``tolerance`` and the
+    radius is no larger than the points' own extent, which rules out a straight
+    face (an almost flat arc of huge radius fits it just as well).
+    """
+    if len(points) < _MIN_POINTS_FOR_SHAPE:
+        return None
+    x, y = points[:, 0], points[:, 1]
+    a = np.column_stack((x, y, np.ones_like(x)))
+    b = -(x * x + y * y)
+    (d, e, f), *_ = np.linalg.lstsq(a, b, rcond=None)
+    cx, cy = -d / 2, -e / 2
+    r2 = cx * cx + cy * cy - f
+    if r2 <= 0:
+        return None
+    r = math.sqrt(r2)
+    rms = float(np.sqrt(np.mean((np.hypot(x - cx, y - cy) - r) ** 2)))
+    extent = float(np.ptp(points, axis=0).max())
+    if rms > tolerance or r > extent:
+        return None
+    return (float(cx), float(cy), r)
+
+
+def _aligned_box_centre(points: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """Centre of the bounding box aligned with the surface's dominant directions.
+
+    The directions are the mean of the normals' angles taken modulo 90 degrees
+    (a box's faces all agree there), so two faces of a box already give the
+    box's axes and the box that completes them.
+    """
+    angle = np.arctan2(normals[:, 1], normals[:, 0])
+    axis = math.atan2(np.sin(4 * angle).sum(), np.cos(4 * angle).sum()) / 4
+    c, s = math.cos(axis), math.sin(axis)
+    rot = np.array([[c, s], [-s, c]])
+    local = points @ rot.T
+    mid = (local.min(axis=0) + local.max(axis=0)) / 2
+    return mid @ rot

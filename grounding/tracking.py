@@ -1,0 +1,47 @@
+"""Tracking: one identity per object across frames.
+
+A track continues while the object of interest keeps turning up where motion
+can explain it: its image's centroid moved at most ``max_speed * dt +
+jump_tolerance`` since it was last seen, and it was seen within ``max_gap``
+seconds, in the same recording session. Anything else (the experimenter
+lifting the object to a new place, a long time out of view, a new episode)
+starts a new track, so no change is ever measured across it.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+__all__ = ["Tracker"]
+
+
+class Tracker:
+    """Assigns track ids (0, 1, 2, ...) to successive sightings."""
+
+    def __init__(self, max_speed: float, jump_tolerance: float, max_gap: float) -> None:
+        self._max_speed = max_speed
+        self._tolerance = jump_tolerance
+        self._max_gap = max_gap
+        self._next = 0
+        self._current = -1
+        self._last: tuple[float, int, float, float] | None = None  # t, session, x, y
+
+    def update(self, t: float, session: int, centroid: np.ndarray | None) -> int:
+        """The track of this frame's sighting (``centroid`` in the map), -1 for none."""
+        if centroid is None:
+            return -1
+        x, y = float(centroid[0]), float(centroid[1])
+        last = self._last
+        continues = False
+        if last is not None and session == last[1]:
+            dt = t - last[0]
+            if 0 < dt <= self._max_gap:
+                jump = math.hypot(x - last[2], y - last[3])
+                continues = jump <= self._max_speed * dt + self._tolerance
+        if not continues:
+            self._current = self._next
+            self._next += 1
+        self._last = (t, session, x, y)
+        return self._current
