@@ -1,10 +1,13 @@
 """Exploration speed: `playpen explore` against a bare pybullet loop.
 
-Runs `playpen explore` (one worker, so on one core) on the default config, or
-a shortened one, then a bare loop over the same world that makes the same
-number of physics steps and laser ray casts with raw pybullet calls, replaying
-the motor commands the exploration recorded, with no policy, experimenter,
-noise or recording. Prints both wall times and their ratio.
+Runs the exploration stage of `playpen explore` (one worker, so on one core)
+on the default config, or a shortened one, then a bare loop over the same
+world that makes the same number of physics steps and laser ray casts with raw
+pybullet calls, replaying the motor commands the exploration recorded, with no
+policy, experimenter, noise or recording. Prints both wall times and their
+ratio, and the whole `playpen explore` command's time too (start-up, the
+exploration, grounding the trace, writing the run; grounding has its own
+benchmark, bench_grounding.py).
 
     .venv/bin/python benchmarks/bench_explore.py            # 4 x 5 simulated minutes
     .venv/bin/python benchmarks/bench_explore.py --minutes 1
@@ -25,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from playpen.config import Config, apply_overrides
-from playpen.rundir import RunDir
+from playpen.explore import run_exploration
 from sim.pybullet_quiet import pb
 from sim.types import Pose2D
 from sim.world import World
@@ -99,11 +102,12 @@ def main() -> None:
         overrides.append(f"explore.episodes={args.episodes}")
     config = apply_overrides(Config(), overrides)
     sim_seconds = config.explore.episodes * config.explore.minutes * 60
-    with tempfile.TemporaryDirectory() as tmp:
-        out = Path(tmp) / "run"
-        explore = time_playpen_explore(overrides, out)
-        trace = RunDir(out).read_trace()
+    start = time.perf_counter()
+    trace = run_exploration(config, workers=1)
+    explore = time.perf_counter() - start
     bare = time_bare_loop(config, trace)
+    with tempfile.TemporaryDirectory() as tmp:
+        command = time_playpen_explore(overrides, Path(tmp) / "run")
     frames = len(trace["t"])
     steps = frames * round(config.world.physics_hz / config.rate_hz)
     print(
@@ -111,13 +115,14 @@ def main() -> None:
         f"{frames} scans of {config.laser.rays} rays"
     )
     print(
-        f"playpen explore (1 worker, whole command): {explore:6.2f} s wall "
+        f"exploration stage (1 worker):            {explore:6.2f} s wall "
         f"({sim_seconds / explore:5.1f} x real time)"
     )
-    print(f"bare pybullet loop, same steps and rays:   {bare:6.2f} s wall")
-    print(f"ratio explore / bare: {explore / bare:.2f}  (aim <= 1.3)")
+    print(f"bare pybullet loop, same steps and rays: {bare:6.2f} s wall")
+    print(f"ratio exploration / bare: {explore / bare:.2f}  (aim <= 1.3)")
     if math.isclose(sim_seconds, 1200.0):
         print(f"default 20 simulated minutes: {explore:.1f} s  (aim <= 30 s)")
+    print(f"whole `playpen explore --workers 1`, incl. grounding: {command:6.2f} s wall")
 
 
 if __name__ == "__main__":

@@ -82,6 +82,9 @@ class Grounder:
         self._poses: list[tuple[float, float, float] | None] = []
         self._evidence = np.zeros(0)
         self._since_seed = np.zeros(0, dtype=int)
+        self._held: tuple[float, float, float] | None = None  # last good pose of the track
+        self._pinned: list[bool] = []  # per model: its pose has been pinned down in this track
+        self._checked: tuple[int, tuple[float, float, float] | None, Fit] | None = None
 
     def step(
         self, ranges: np.ndarray, pose: np.ndarray, t: float, session: int = 0
@@ -116,7 +119,11 @@ class Grounder:
             return FrameGrounding(features=features)
         features["mean-index"] = (float(self.angles[image.first : image.last + 1].mean()),)
         features["min-distance"] = (self._min_distance(image.ranges),)
-        fit = self._fit(image, pose, new_track=track != self._track)
+        new_track = track != self._track
+        if not new_track and self._lost(image):
+            track = self._tracker.split()
+            new_track = True
+        fit = self._fit(image, pose, new_track=new_track)
         self._track = track
         if fit is None:
             features["object-position"] = (math.nan, math.nan)
@@ -151,6 +158,29 @@ class Grounder:
             return float(ranges.min())
         return float(np.convolve(ranges, np.full(window, 1.0 / window), "valid").min())
 
+    def _lost(self, image: ObjectImage) -> bool:
+        """Whether the track's own model no longer fits where it was: the object was moved.
+
+        A push moves an object a little between frames, and the model follows;
+        a hand lifting it to a new place, or turning it, leaves the model's
+        previous pose explaining little of the new image.
+        """
+        if self._class < 0 or self._held is None:
+            return False
+        model = self.models[self._class]
+        fit = register(
+            image.points,
+            model.points,
+            model.normals,
+            model.tree,
+            self._held,
+            self.spec.track_iterations,
+            self.spec.max_pair,
+            reach=self.spec.track_reach,
+        )
+        self._checked = (self._class, self._held, fit)
+        return fit.inliers < self.spec.match_inliers
+
     def _fit(self, image: ObjectImage, pose: np.ndarray, new_track: bool) -> Fit | None:
         """Register every model; the track's class is the one with least evidence against it.
 
@@ -158,19 +188,30 @@ class Grounder:
         image point's distance to the model (capped at ``max_pair``). Each model
         is registered from its own previous pose; a model whose fit fails is
         sought afresh (from a ring of headings) at most every
-        ``reseed_frames`` frames.
+        ``reseed_frames`` frames. A pose is reported only once it has been pinned
+        down in the track, by an image showing surfaces in two directions
+        (``min_constraint``) or by a round model: a single flat face, sought
+        from scratch, fits anywhere along the model's faces.
         """
         spec = self.spec
         count = len(self.models)
         if new_track or len(self._poses) != count:
+            self._held = None
             self._poses = [None] * count
+            self._pinned = [False] * count
             self._evidence = np.zeros(count)
             self._since_seed = np.full(count, spec.reseed_frames)
         fits: list[Fit | None] = [None] * count
         for index, model in enumerate(self.models):
             fit = None
             start = self._poses[index]
-            if start is not None:
+            checked = self._checked
+            self._checked = None
+            if checked is not None and checked[0] == index and checked[1] == start:
+                fit = checked[2]  # registered already, by _lost
+                if fit.inliers < spec.match_inliers:
+                    fit = None
+            elif start is not None:
                 fit = register(
                     image.points,
                     model.points,
@@ -179,6 +220,7 @@ class Grounder:
                     start,
                     spec.track_iterations,
                     spec.max_pair,
+                    reach=spec.track_reach,
                 )
                 if fit.inliers < spec.match_inliers:
                     fit = None
@@ -186,6 +228,12 @@ class Grounder:
                 self._since_seed[index] = 0
                 found = recognise(image.points, [model], spec, viewpoint=pose[:2])
                 fit = None if found is None else found[1]
+                # one flat face sought from scratch fits anywhere along the model's faces
+                self._pinned[index] = fit is not None and (
+                    model.symmetric or fit.constraint >= spec.min_constraint
+                )
+            elif fit is not None and fit.constraint >= spec.min_constraint:
+                self._pinned[index] = True
             self._since_seed[index] += 1
             self._poses[index] = None if fit is None else fit.pose
             fits[index] = fit
@@ -196,8 +244,9 @@ class Grounder:
             return None
         self._class = int(np.argmin(self._evidence))
         fit = fits[self._class]
-        if fit is None or fit.rms > spec.match_residual:
+        if fit is None or fit.rms > spec.match_residual or not self._pinned[self._class]:
             return None
+        self._held = fit.pose
         return fit
 
 

@@ -2,8 +2,8 @@
 
 The model is a point set with unit normals, held in a scipy ``cKDTree``. Each
 iteration pairs every scan point with its nearest model point, drops pairs
-farther apart than ``max_pair``, and solves the linearised point-to-line least
-squares problem for a small rotation and translation (damped, so a direction
+farther apart than a pairing distance, and solves the linearised
+point-to-line least squares problem for a small rotation and translation (damped, so a direction
 the scan does not constrain, such as sliding along a single flat face, stays
 where the initial guess put it). Poses are ``(theta, tx, ty)`` taking model
 coordinates to map coordinates: ``p_map = R(theta) p_model + t``.
@@ -31,10 +31,11 @@ class Fit:
     count fully); ``inliers`` is the fraction of scan points within
     ``max_pair`` of the model, and ``rms`` their RMS distance to the nearest
     model point (point to point: a model smeared by bad registrations cannot
-    hide a misfit behind its meaningless normals, as point to line could). ``constraint`` is the ratio of the smallest to the
-    largest eigenvalue of the translational normal matrix: near 0 when the scan
-    shows a single flat face, so that sliding along it changes nothing; near
-    1 when faces in two directions (or an arc) pin the position down.
+    hide a misfit behind its meaningless normals, as point to line could).
+    ``constraint`` is the ratio of the smallest to the largest eigenvalue of
+    the normals' scatter matrix: near 0 when the scan shows a single flat
+    face, so that sliding along it changes nothing; near 1 when faces in two
+    directions (or an arc) pin the position down.
     """
 
     theta: float
@@ -55,9 +56,7 @@ def transform(points: np.ndarray, pose: tuple[float, float, float]) -> np.ndarra
     """Apply ``pose`` (model to map) to ``points`` (n x 2)."""
     theta, tx, ty = pose
     c, s = math.cos(theta), math.sin(theta)
-    return np.column_stack(
-        (c * points[:, 0] - s * points[:, 1] + tx, s * points[:, 0] + c * points[:, 1] + ty)
-    )
+    return points @ np.array([[c, s], [-s, c]]) + np.array([tx, ty])
 
 
 def inverse(pose: tuple[float, float, float]) -> tuple[float, float, float]:
@@ -87,25 +86,42 @@ def register(
     init: tuple[float, float, float],
     iterations: int,
     max_pair: float,
+    reach: float | None = None,
 ) -> Fit:
-    """Register ``scan`` (map frame) to ``model`` (model frame), starting from ``init``."""
+    """Register ``scan`` (map frame) to ``model`` (model frame), starting from ``init``.
+
+    Pairs are sought within ``reach`` (default ``max_pair``), which sets how far
+    off the initial guess may be; the fit is judged within ``max_pair``.
+    """
+    reach = max_pair if reach is None else reach
     # work with the map-to-model transform g, then report its inverse
     g = inverse(init)
     for _ in range(iterations):
         moved = transform(scan, g)
-        dist, idx = tree.query(moved, distance_upper_bound=max_pair)
-        keep = np.isfinite(dist)
-        if keep.sum() < 3:
+        dist, idx = tree.query(moved, distance_upper_bound=reach)
+        keep = dist < math.inf
+        if np.count_nonzero(keep) < 3:
             break
         p = moved[keep]
-        q = model[idx[keep]]
-        n = normals[idx[keep]]
-        residual = np.einsum("ij,ij->i", p - q, n)
-        jac = np.column_stack((n[:, 1] * p[:, 0] - n[:, 0] * p[:, 1], n[:, 0], n[:, 1]))
-        lhs = jac.T @ jac + _DAMPING * np.eye(3) * len(p)
-        step = np.linalg.solve(lhs, -jac.T @ residual)
-        g = _compose((float(step[0]), float(step[1]), float(step[2])), g)
-        if abs(step[0]) < 1e-5 and math.hypot(step[1], step[2]) < 1e-5:
+        sel = idx[keep]
+        n = normals[sel]
+        n0, n1 = n[:, 0], n[:, 1]
+        residual = (p[:, 0] - model[sel, 0]) * n0 + (p[:, 1] - model[sel, 1]) * n1
+        turn = n1 * p[:, 0] - n0 * p[:, 1]
+        step = _solve3(
+            float(turn @ turn),
+            float(turn @ n0),
+            float(turn @ n1),
+            float(n0 @ n0),
+            float(n0 @ n1),
+            float(n1 @ n1),
+            -float(turn @ residual),
+            -float(n0 @ residual),
+            -float(n1 @ residual),
+            _DAMPING * len(p),
+        )
+        g = _compose(step, g)
+        if abs(step[0]) < 1e-4 and math.hypot(step[1], step[2]) < 1e-4:
             break
     moved = transform(scan, g)
     dist, idx = tree.query(moved)
@@ -126,6 +142,38 @@ def register(
         inliers=float(near.mean()),
         rms=rms,
         constraint=constraint,
+    )
+
+
+def _solve3(
+    a00: float,
+    a01: float,
+    a02: float,
+    a11: float,
+    a12: float,
+    a22: float,
+    b0: float,
+    b1: float,
+    b2: float,
+    damping: float,
+) -> tuple[float, float, float]:
+    """Solve the damped symmetric 3 x 3 system by Cramer's rule (no numpy overhead)."""
+    a00 += damping
+    a11 += damping
+    a22 += damping
+    c00 = a11 * a22 - a12 * a12
+    c01 = a02 * a12 - a01 * a22
+    c02 = a01 * a12 - a02 * a11
+    det = a00 * c00 + a01 * c01 + a02 * c02
+    if det == 0.0:
+        return (0.0, 0.0, 0.0)
+    c11 = a00 * a22 - a02 * a02
+    c12 = a01 * a02 - a00 * a12
+    c22 = a00 * a11 - a01 * a01
+    return (
+        (c00 * b0 + c01 * b1 + c02 * b2) / det,
+        (c01 * b0 + c11 * b1 + c12 * b2) / det,
+        (c02 * b0 + c12 * b1 + c22 * b2) / det,
     )
 
 

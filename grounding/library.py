@@ -13,9 +13,15 @@ Built from a recorded trace in two steps (Modayil & Kuipers 2006, in outline):
 2. *Classes*: track models, largest first, are registered into the classes
    found so far that share their symmetry (round or not, see
    :class:`ShapeModel`), from a ring of initial headings; one that fits a
-   class (at least ``merge_inliers`` of its points within ``max_pair``, inlier
-   RMS within ``match_residual``) is merged into it, any other starts a new
-   class.
+   class is merged into it, any other starts a new class. "Fits": inlier RMS
+   within ``match_residual``, and at least ``merge_inliers`` of the points of
+   one of the two within ``max_pair`` of the other, so that a model which saw
+   more of the object than the class (or less) still joins it; and the model
+   must fit at least as well as its mirror image does (a round model is its
+   own mirror image, and is spared the test). Two corners of a box seen
+   alone are mirror images of each other, and one can be laid over the other
+   with most points agreeing; such a match says nothing, and merging it
+   would stretch the short face to the long one's length.
 
 A class is one object's shape model; how many there are comes from the data.
 """
@@ -28,7 +34,7 @@ from collections.abc import Sequence
 import numpy as np
 from scipy.spatial import cKDTree
 
-from grounding.icp import Fit, estimate_normals, register
+from grounding.icp import Fit, estimate_normals, register, transform
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
 
@@ -66,7 +72,8 @@ def recognise(
 
     Tries ``SEEDS`` headings per model, each placing the model's centre at
     ``anchor`` if given, else a little behind the points as seen from
-    ``viewpoint`` (a scan shows an object's near side). The best fit counts
+    ``viewpoint`` (a scan shows an object's near side), for ``seed_iterations``
+    iterations; the best is refined for ``icp_iterations``. It counts
     when at least ``match_inliers`` of the points lie within ``max_pair`` of
     the model at an inlier RMS within ``match_residual``.
     """
@@ -91,14 +98,26 @@ def recognise(
                 model.normals,
                 model.tree,
                 init,
-                spec.icp_iterations,
+                spec.seed_iterations,
                 spec.max_pair,
+                reach=spec.seed_reach,
             )
             if best is None or fit.score < best[0]:
                 best = (fit.score, index, fit)
     if best is None:
         return None
     _, index, fit = best
+    model = models[index]
+    fit = register(
+        points,
+        model.points,
+        model.normals,
+        model.tree,
+        fit.pose,
+        spec.icp_iterations,
+        spec.max_pair,
+        reach=spec.seed_reach,
+    )
     least = spec.match_inliers if inliers is None else inliers
     if fit.inliers < least or fit.rms > spec.match_residual:
         return None
@@ -140,6 +159,16 @@ def _track_model(
     return model
 
 
+def _overlap(model: ShapeModel, known: ShapeModel, spec: GroundingSpec) -> tuple[float, Fit] | None:
+    """How much two models agree once registered: the larger of the two inlier shares."""
+    found = recognise(model.points, [known], spec, anchor=model.centre, inliers=0.0)
+    if found is None:
+        return None
+    fit = found[1]
+    back, _ = model.tree.query(transform(known.points, fit.pose))
+    return max(fit.inliers, float((back < spec.max_pair).mean())), fit
+
+
 def build_library(
     tracks: Sequence[Sequence[tuple[np.ndarray, int]]], spec: GroundingSpec
 ) -> list[ShapeModel]:
@@ -149,17 +178,24 @@ def build_library(
     models.sort(key=lambda m: -len(m.points))
     classes: list[ShapeModel] = []
     for model in models:
-        alike = [c for c in classes if c.symmetric == model.symmetric]
-        found = recognise(
-            model.points, alike, spec, anchor=model.centre, inliers=spec.merge_inliers
-        )
-        if found is not None:
-            found = (classes.index(alike[found[0]]), found[1])
-        if found is None:
+        mirrored = ShapeModel(model.points * [-1.0, 1.0], spec.voxel, spec.circle_tolerance)
+        best: tuple[float, int, Fit] | None = None
+        for index, known in enumerate(classes):
+            if known.symmetric != model.symmetric:
+                continue
+            direct = _overlap(model, known, spec)
+            if direct is None or direct[0] < spec.merge_inliers:
+                continue
+            mirror = None if model.symmetric else _overlap(mirrored, known, spec)
+            if mirror is not None and mirror[0] > direct[0]:
+                continue  # its mirror image fits better: the match proves nothing
+            if best is None or direct[0] > best[0]:
+                best = (direct[0], index, direct[1])
+        if best is None:
             classes.append(
                 ShapeModel(model.points - model.centre, spec.voxel, spec.circle_tolerance)
             )
         else:
-            index, fit = found
+            _, index, fit = best
             classes[index].add(to_model_frame(model.points, fit.pose))
     return classes

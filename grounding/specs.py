@@ -42,15 +42,18 @@ class GroundingSpec:
     vacancy_ratio: float = 1.0
     range_jump: float = 0.08
     min_rays: int = 3
-    max_gap: float = 1.0
-    max_speed: float = 0.5
+    max_gap: float = 0.5
+    max_speed: float = 0.3
     jump_tolerance: float = 0.04
     min_distance_window: int = 3
     smooth_rays: int = 3
     voxel: float = 0.01
     icp_iterations: int = 15
+    seed_iterations: int = 6
     track_iterations: int = 5
     max_pair: float = 0.02
+    track_reach: float = 0.05
+    seed_reach: float = 0.1
     match_residual: float = 0.01
     match_inliers: float = 0.7
     merge_inliers: float = 0.9
@@ -72,6 +75,8 @@ class GroundingSpec:
             "max_speed",
             "voxel",
             "max_pair",
+            "track_reach",
+            "seed_reach",
             "match_residual",
             "grow_residual",
             "circle_tolerance",
@@ -100,6 +105,7 @@ class GroundingSpec:
             "min_distance_window",
             "smooth_rays",
             "icp_iterations",
+            "seed_iterations",
             "track_iterations",
             "new_model_rays",
             "reseed_frames",

@@ -5,7 +5,9 @@ can explain it: its image's centroid moved at most ``max_speed * dt +
 jump_tolerance`` since it was last seen, and it was seen within ``max_gap``
 seconds, in the same recording session. Anything else (the experimenter
 lifting the object to a new place, a long time out of view, a new episode)
-starts a new track, so no change is ever measured across it.
+starts a new track, so no change is ever measured across it. The grounder
+also splits a track when the object's shape model stops fitting where it was
+(see ``Grounder``), which catches a hand move to a nearby place.
 """
 
 from __future__ import annotations
@@ -44,4 +46,10 @@ class Tracker:
             self._current = self._next
             self._next += 1
         self._last = (t, session, x, y)
+        return self._current
+
+    def split(self) -> int:
+        """End the current track at this sighting; the sighting opens a new one."""
+        self._current = self._next
+        self._next += 1
         return self._current

@@ -18,6 +18,7 @@ import typer
 from playpen.config import Config, apply_overrides, config_diff, load_config, replace, to_toml
 from playpen.errors import BadInput, PlaypenError
 from playpen.explore import run_exploration
+from playpen.perceive import ground_exploration, grounding_arrays
 from playpen.progress import progress_bar
 from playpen.rundir import RunDir
 
@@ -78,7 +79,7 @@ def explore_command(
     ] = 0,
     force: Annotated[bool, typer.Option("--force", help="Redo it even if up to date.")] = False,
 ) -> None:
-    """Babble the motors in the playpen; write RUN/config.toml and RUN/trace.npz."""
+    """Babble the motors in the playpen, ground the scans; write RUN/config.toml, RUN/trace.npz."""
     cfg = effective_config(config, set_, seed)
     if workers < 0:
         raise BadInput(f"--workers: expected a number >= 0 (0 = one per core), got {workers}")
@@ -105,6 +106,8 @@ def explore_command(
             workers=workers or os.cpu_count() or 1,
             progress=lambda frames: advance(frames / cfg.rate_hz),
         )
+    grounded = ground_exploration(cfg, trace)
+    trace.update(grounding_arrays(grounded))
     path = run.write_trace(trace)
     typer.echo(
         f"wrote {path}: {len(trace['t'])} frames, {seconds:.0f} simulated s "

@@ -26,6 +26,8 @@ from dataclasses import dataclass, field, fields, is_dataclass
 from pathlib import Path
 from typing import Any
 
+from grounding.errors import BadParameter
+from grounding.specs import GroundingSpec
 from playpen.errors import ConfigError
 from sim.errors import BadSpec
 from sim.specs import (
@@ -98,6 +100,7 @@ class Config:
     objects: ObjectsSpec = field(default_factory=ObjectsSpec)
     experimenter: ExperimenterSpec = field(default_factory=ExperimenterSpec)
     explore: ExploreConfig = field(default_factory=ExploreConfig)
+    grounding: GroundingSpec = field(default_factory=GroundingSpec)
 
     def __post_init__(self) -> None:
         if self.schema != CONFIG_SCHEMA:
@@ -230,7 +233,7 @@ def _build(cls: type, data: Mapping[str, Any], prefix: str) -> Any:
             kwargs[f.name] = _coerce(kind, value, key)
     try:
         return cls(**kwargs)
-    except BadSpec as err:
+    except (BadSpec, BadParameter) as err:
         name = err.field if "." in err.field else prefix + err.field
         raise ConfigError(f"config key '{name}': {err.message}") from err
 
@@ -331,7 +334,7 @@ def replace(config: Config, **changes: Any) -> Config:
     """``dataclasses.replace`` with the config's checks turned into ConfigError."""
     try:
         return dataclasses.replace(config, **changes)
-    except BadSpec as err:
+    except (BadSpec, BadParameter) as err:
         raise ConfigError(f"config key '{err.field}': {err.message}") from err
 
 

@@ -1,7 +1,7 @@
 """Exploration: the episode loop that records the robot's motor babbling.
 
 An episode is a pure function of (config, episode index): its random streams
-come from ``SeedSequence(config.seed, spawn_key=(episode,))``, split into the
+come from ``SeedSequence(config.seed, spawn_key=(0, episode))``, split into the
 laser's noise, the experimenter's hand and the policy's choices, so episodes
 are independent and can run in any order or process. Each frame records what
 was sensed and the command then sent; the physics then advances one frame and
@@ -32,9 +32,13 @@ Progress = Callable[[int], None]
 _REPORT_EVERY = 100  # frames between progress reports within an episode
 
 
+EPISODE_STREAM = 0
+GROUNDING_STREAM = 1
+
+
 def episode_rngs(seed: int, episode: int) -> tuple[np.random.Generator, ...]:
     """The (laser noise, experimenter, policy) generators of one episode."""
-    root = np.random.SeedSequence(seed, spawn_key=(episode,))
+    root = np.random.SeedSequence(seed, spawn_key=(EPISODE_STREAM, episode))
     return tuple(np.random.default_rng(s) for s in root.spawn(3))
 
 

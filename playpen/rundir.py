@@ -19,13 +19,14 @@ from typing import IO
 
 import numpy as np
 
+from grounding.features import FEATURES
 from playpen.config import Config, ConfigError, from_mapping, to_toml
 from playpen.errors import BadInput, DamagedRunFile
 
-__all__ = ["TRACE_KEYS", "TRACE_SCHEMA", "RunDir"]
+__all__ = ["EXPLORATION_KEYS", "TRACE_KEYS", "TRACE_SCHEMA", "RunDir"]
 
-TRACE_SCHEMA = 1
-TRACE_KEYS = (
+TRACE_SCHEMA = 2
+EXPLORATION_KEYS = (
     "schema",
     "rate_hz",
     "t",
@@ -39,6 +40,9 @@ TRACE_KEYS = (
     "object_names",
     "truth_object_pose",
 )
+"""What an exploration records."""
+TRACE_KEYS = (*EXPLORATION_KEYS, *FEATURES, "object_track", "object_class")
+"""What ``trace.npz`` holds: the exploration and, per feature, its grounded values."""
 
 
 class RunDir:

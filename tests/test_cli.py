@@ -11,7 +11,7 @@ import pytest
 
 from playpen.cli import main
 from playpen.config import Config, from_mapping
-from playpen.rundir import TRACE_KEYS, RunDir
+from playpen.rundir import TRACE_KEYS, TRACE_SCHEMA, RunDir
 
 SHORT = ["--set", "explore.episodes=1", "--set", "explore.minutes=0.1"]
 
@@ -110,7 +110,9 @@ def test_a_damaged_trace_is_named_with_exit_4(capsys, tmp_path):
 def test_a_trace_of_another_schema_is_named(tmp_path):
     run = RunDir(tmp_path)
     np.savez(tmp_path / "trace.npz", schema=np.array(99))
-    with pytest.raises(Exception, match=r"trace\.npz: expected trace schema 1, got 99"):
+    with pytest.raises(
+        Exception, match=rf"trace\.npz: expected trace schema {TRACE_SCHEMA}, got 99"
+    ):
         run.read_trace()
 
 

@@ -9,7 +9,7 @@ import pytest
 
 from playpen.config import apply_overrides, replace
 from playpen.explore import run_episode, run_exploration
-from playpen.rundir import TRACE_KEYS
+from playpen.rundir import EXPLORATION_KEYS
 from sim.policies import ExplorationPolicy
 from sim.types import Command, Pose2D
 
@@ -54,7 +54,7 @@ def test_an_episode_does_not_depend_on_the_others(short_config):
 def test_trace_arrays_and_shapes(trace):
     config, tr = trace
     n = config.explore.episodes * config.frames_per_episode
-    assert set(TRACE_KEYS) <= set(tr)
+    assert set(EXPLORATION_KEYS) <= set(tr)
     assert tr["ranges"].shape == (n, config.laser.rays)
     assert tr["angles"].shape == (config.laser.rays,)
     for key, dim in (("robot_pose", 3), ("motor", 2), ("truth_object_pose", 3)):

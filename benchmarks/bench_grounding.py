@@ -1,0 +1,122 @@
+"""Grounding accuracy and speed on seeded explorations.
+
+For each seed: explore (4 x 5 simulated minutes by default, one worker, timed
+per frame: the simulation baseline), ground the trace, and print each
+feature's error against the simulator's ground truth, the failure rates,
+recognition accuracy, and grounding's time per frame next to the
+simulation's. The per-frame figure that matters in the loop is the *online*
+step (find the object, track it, fit the learned shape models), timed frame by
+frame against the finished library; building the background grid and the
+library is a one-off per run, reported separately.
+
+    .venv/bin/python benchmarks/bench_grounding.py                # seeds 0 1 2
+    .venv/bin/python benchmarks/bench_grounding.py --seeds 0 --minutes 2
+
+Aims (issue 3): mean-index within 2 deg, min-distance within 2 cm,
+object-position median <= 3 cm, bin heading median <= 10 deg, recognition
+>= 95 %; online grounding <= 1 ms per frame median.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from grounding.grounder import Grounder
+from playpen.accuracy import grounding_accuracy
+from playpen.config import Config, apply_overrides
+from playpen.explore import run_exploration
+from playpen.perceive import ground_exploration, grounding_arrays
+
+
+def online_step_times(config: Config, trace: dict, grounded) -> np.ndarray:
+    """Seconds per frame of Grounder.step against the run's grid and library."""
+    grounder = Grounder(
+        grounded.grid,
+        trace["angles"],
+        config.laser.max_range,
+        config.grounding,
+        grounded.models,
+        np.random.default_rng(0),
+    )
+    ranges = trace["ranges"].astype(float)
+    times = np.empty(len(ranges))
+    for k in range(len(ranges)):
+        start = time.perf_counter()
+        grounder.step(
+            ranges[k], trace["robot_pose"][k], float(trace["t"][k]), int(trace["episode"][k])
+        )
+        times[k] = time.perf_counter() - start
+    return times
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    parser.add_argument("--minutes", type=float, help="simulated minutes per episode")
+    args = parser.parse_args()
+    rows = []
+    for seed in args.seeds:
+        overrides = [f"seed={seed}"]
+        if args.minutes is not None:
+            overrides.append(f"explore.minutes={args.minutes}")
+        config = apply_overrides(Config(), overrides)
+        start = time.perf_counter()
+        trace = run_exploration(config, workers=1)
+        sim = (time.perf_counter() - start) / len(trace["t"])
+        start = time.perf_counter()
+        grounded = ground_exploration(config, trace)
+        batch = (time.perf_counter() - start) / len(trace["t"])
+        trace.update(grounding_arrays(grounded))
+        acc = grounding_accuracy(config, trace)
+        online = online_step_times(config, trace, grounded)
+        rows.append((seed, acc, sim, batch, online))
+        print(
+            f"seed {seed}: {acc.frames} frames, object in view (>= 5 rays) on {acc.frames_in_view}"
+        )
+        print(
+            f"  mean-index    error median {acc.mean_index_median_deg:.2f} deg, p95 "
+            f"{acc.mean_index_p95_deg:.2f} deg, within 2 deg {acc.mean_index_within_2deg:.1%}"
+        )
+        print(
+            f"  min-distance  error median {acc.min_distance_median_m * 100:.2f} cm, p95 "
+            f"{acc.min_distance_p95_m * 100:.2f} cm, within 2 cm {acc.min_distance_within_2cm:.1%}"
+        )
+        for name in acc.position_median_m:
+            print(
+                f"  object-position {name}: median {acc.position_median_m[name] * 100:.1f} cm, "
+                f"p90 {acc.position_p90_m[name] * 100:.1f} cm; object-heading median "
+                f"{acc.heading_median_deg[name]:.1f} deg"
+            )
+        print(
+            "  failure rate (object in view): "
+            + ", ".join(f"{k} {v:.1%}" for k, v in acc.failure_rate.items())
+        )
+        print(
+            f"  recognition (>= 10 rays) {acc.recognition:.1%} with {acc.classes} learned "
+            f"shape models; features out of view {acc.features_out_of_view}; hand moves "
+            f"joined to a track {acc.hand_moves_joined}"
+        )
+        print(
+            f"  time per frame: simulation {sim * 1e3:.2f} ms; grounding online step median "
+            f"{np.median(online) * 1e3:.2f} ms (p90 {np.quantile(online, 0.9) * 1e3:.2f} ms), "
+            f"ratio {np.median(online) / sim:.2f}; whole batch incl. grid and library "
+            f"{batch * 1e3:.2f} ms"
+        )
+    met = [
+        acc.mean_index_within_2deg >= 0.99
+        and acc.min_distance_p95_m <= 0.02
+        and max(acc.position_median_m.values()) <= 0.03
+        and acc.heading_median_deg["bin"] <= 10
+        and acc.recognition >= 0.95
+        and acc.features_out_of_view == 0
+        and acc.hand_moves_joined == 0
+        for _, acc, *_ in rows
+    ]
+    print(f"seeds meeting every accuracy aim: {sum(met)} of {len(met)}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,97 @@
+"""Grounding measured against the simulator's ground truth on the default exploration.
+
+One default run (4 x 5 simulated minutes, seed 0) is explored and grounded
+once for the module; the thresholds are the issue's. ``benchmarks/bench_grounding.py``
+prints the same figures for several seeds.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from playpen.accuracy import grounding_accuracy
+from playpen.config import Config
+from playpen.explore import run_exploration
+from playpen.perceive import ground_exploration, grounding_arrays
+
+
+@pytest.fixture(scope="module")
+def grounded():
+    config = Config()
+    trace = run_exploration(config, workers=2)
+    result = ground_exploration(config, trace)
+    trace.update(grounding_arrays(result))
+    return config, trace, result, grounding_accuracy(config, trace)
+
+
+def test_mean_index_is_within_2_degrees_of_the_visible_parts_centre(grounded):
+    *_, acc = grounded
+    assert acc.frames_in_view > 5000
+    assert acc.mean_index_within_2deg >= 0.99
+    assert acc.mean_index_median_deg <= 0.5
+
+
+def test_min_distance_is_within_2cm_of_the_true_closest_range(grounded):
+    *_, acc = grounded
+    assert acc.min_distance_p95_m <= 0.02
+    assert acc.min_distance_median_m <= 0.01
+
+
+def test_object_position_median_error_is_at_most_3cm(grounded):
+    *_, acc = grounded
+    assert acc.position_median_m["bin"] <= 0.03
+    assert acc.position_median_m["can"] <= 0.03
+
+
+def test_the_bins_heading_is_within_10_degrees(grounded):
+    *_, acc = grounded
+    assert acc.heading_median_deg["bin"] <= 10.0
+
+
+def test_the_can_is_learned_as_round_and_so_has_no_heading(grounded):
+    _, trace, result, _ = grounded
+    oid, cls = trace["object_id"], trace["object_class"]
+    round_classes = [i for i, m in enumerate(result.models) if m.symmetric]
+    boxy_classes = [i for i, m in enumerate(result.models) if not m.symmetric]
+    assert round_classes
+    assert boxy_classes
+    can = list(trace["object_names"]).index("can")
+    for c in round_classes:  # each round model is mostly the can
+        assert np.mean(oid[cls == c] == can) > 0.9
+    for c in boxy_classes:
+        assert np.mean(oid[cls == c] == can) < 0.1
+    on_round = np.isin(cls, round_classes)
+    assert np.isnan(trace["object-heading"][on_round]).all()
+    assert np.isfinite(trace["object-position"][on_round, 0]).mean() > 0.9
+
+
+def test_recognition_is_right_on_95_percent_of_well_seen_frames(grounded):
+    *_, acc = grounded
+    assert acc.recognition >= 0.95
+
+
+def test_no_feature_is_reported_when_the_object_is_out_of_view(grounded):
+    *_, acc = grounded
+    assert acc.features_out_of_view == 0
+
+
+def test_hand_moved_frames_never_join_the_track_before_them(grounded):
+    *_, acc = grounded
+    assert acc.hand_moves_joined == 0
+
+
+def test_failures_are_nan_in_every_component(grounded):
+    _, trace, _, _ = grounded
+    for name in ("mean-index", "min-distance", "object-position", "object-heading"):
+        values = trace[name]
+        nan = np.isnan(values)
+        assert (nan.all(axis=1) | ~nan.any(axis=1)).all(), name
+
+
+def test_robot_features_follow_the_pose(grounded):
+    _, trace, _, _ = grounded
+    assert np.allclose(trace["robot-position"], trace["robot_pose"][:, :2])
+    heading = trace["robot-heading"]
+    assert np.allclose(np.hypot(heading[:, 0], heading[:, 1]), 1.0)
+    assert np.allclose(np.arctan2(heading[:, 1], heading[:, 0]), trace["robot_pose"][:, 2])

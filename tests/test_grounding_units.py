@@ -1,0 +1,212 @@
+"""Grounding's pieces on hand-made data: scans, grid, images, tracks, ICP, shapes."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+from grounding.errors import BadParameter, BadScan
+from grounding.icp import estimate_normals, register, transform
+from grounding.occupancy import OccupancyGrid
+from grounding.scans import check_scans, returns_mask
+from grounding.segment import find_objects, object_of_interest
+from grounding.shapes import ShapeModel
+from grounding.specs import GroundingSpec
+from grounding.tracking import Tracker
+
+ANGLES = np.radians(np.arange(180) - 89.5)
+
+
+def _rectangle(length: float, width: float, step: float = 0.005) -> np.ndarray:
+    xs = np.arange(-length / 2, length / 2, step)
+    ys = np.arange(-width / 2, width / 2, step)
+    return np.vstack(
+        [
+            np.c_[xs, np.full_like(xs, -width / 2)],
+            np.c_[xs, np.full_like(xs, width / 2)],
+            np.c_[np.full_like(ys, -length / 2), ys],
+            np.c_[np.full_like(ys, length / 2), ys],
+        ]
+    )
+
+
+def _room_scan(pose: np.ndarray, half: float = 2.0, disc: tuple | None = None) -> np.ndarray:
+    """Ranges from ``pose`` to the walls of a square room, and to a disc (x, y, r) if given."""
+    heading = ANGLES + pose[2]
+    dx, dy = np.cos(heading), np.sin(heading)
+    with np.errstate(divide="ignore"):
+        tx = np.where(dx > 0, (half - pose[0]) / dx, (-half - pose[0]) / dx)
+        ty = np.where(dy > 0, (half - pose[1]) / dy, (-half - pose[1]) / dy)
+    ranges = np.minimum(np.abs(tx), np.abs(ty))
+    if disc is not None:
+        ox, oy = pose[0] - disc[0], pose[1] - disc[1]
+        b = ox * dx + oy * dy
+        c = ox * ox + oy * oy - disc[2] ** 2
+        root = b * b - c
+        with np.errstate(invalid="ignore"):
+            t = -b - np.sqrt(root)
+        ranges = np.where((root > 0) & (t > 0), np.minimum(ranges, t), ranges)
+    return ranges
+
+
+# --- scans ----------------------------------------------------------------
+
+
+def test_a_scan_that_does_not_match_its_angles_is_refused():
+    with pytest.raises(BadScan, match="expected frames x 180"):
+        check_scans(np.ones((2, 179)), ANGLES, np.zeros((2, 3)))
+
+
+def test_negative_ranges_and_bad_poses_are_refused():
+    ranges = np.ones((2, 180))
+    ranges[1, 7] = -0.5
+    with pytest.raises(BadScan, match="frame 1, ray 7"):
+        check_scans(ranges, ANGLES, np.zeros((2, 3)))
+    with pytest.raises(BadScan, match="x, y, yaw"):
+        check_scans(np.ones((2, 180)), ANGLES, np.zeros((2, 2)))
+
+
+def test_nan_inf_and_max_range_rays_are_not_returns():
+    ranges = np.array([1.0, np.nan, np.inf, 4.0, 3.99])
+    assert returns_mask(ranges, 4.0).tolist() == [True, False, False, False, True]
+
+
+# --- background -----------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def room_grid() -> OccupancyGrid:
+    rng = np.random.default_rng(0)
+    poses = np.column_stack(
+        (rng.uniform(-0.5, 0.5, 200), rng.uniform(-0.5, 0.5, 200), rng.uniform(-3, 3, 200))
+    )
+    ranges = np.array([_room_scan(p) for p in poses]) + rng.normal(0, 0.01, (200, 180))
+    return OccupancyGrid.build(ranges, ANGLES, poses, 4.0, GroundingSpec(map_stride=1))
+
+
+def test_walls_are_static_and_the_open_floor_is_vacant(room_grid):
+    wall = np.array([[2.0, 0.3], [-1.99, 1.0], [0.5, 2.01], [1.0, -2.0]])
+    floor = np.array([[0.0, 0.0], [0.7, -0.4], [-1.2, 1.1]])
+    assert not room_grid.vacant(wall).any()
+    assert room_grid.vacant(floor).all()
+    assert not room_grid.vacant(np.array([[9.0, 9.0]])).any()  # off the grid
+
+
+def test_an_object_in_seen_vacant_space_is_its_own_image(room_grid):
+    pose = np.array([-0.5, 0.0, 0.0])
+    scan = _room_scan(pose, disc=(0.3, 0.1, 0.14))
+    images = find_objects(scan, ANGLES, pose, room_grid, 4.0, 0.08, 3)
+    assert len(images) == 1
+    image = images[0]
+    assert np.allclose(np.hypot(*(image.points - [0.3, 0.1]).T), 0.14, atol=1e-6)
+    assert object_of_interest(images) is image
+    # the same scan without the disc shows nothing
+    assert find_objects(_room_scan(pose), ANGLES, pose, room_grid, 4.0, 0.08, 3) == []
+
+
+def test_missing_rays_never_join_an_object(room_grid):
+    pose = np.array([-0.5, 0.0, 0.0])
+    scan = _room_scan(pose, disc=(0.3, 0.1, 0.14))
+    full = find_objects(scan, ANGLES, pose, room_grid, 4.0, 0.08, 3)[0]
+    middle = (full.first + full.last) // 2
+    scan[middle] = np.nan
+    parts = find_objects(scan, ANGLES, pose, room_grid, 4.0, 0.08, 3)
+    assert all(not (p.first <= middle <= p.last) for p in parts)
+
+
+def test_two_objects_apart_in_range_are_two_images(room_grid):
+    pose = np.array([-0.6, 0.0, 0.0])
+    near = _room_scan(pose, disc=(-0.1, 0.0, 0.12))
+    far = _room_scan(pose, disc=(0.6, 0.25, 0.12))
+    scan = np.minimum(near, far)
+    images = find_objects(scan, ANGLES, pose, room_grid, 4.0, 0.08, 3)
+    assert len(images) == 2
+    assert object_of_interest(images).rays == max(im.rays for im in images)
+
+
+# --- tracking -------------------------------------------------------------
+
+
+def test_tracks_continue_with_motion_and_split_on_jumps_gaps_and_sessions():
+    tracker = Tracker(max_speed=0.3, jump_tolerance=0.04, max_gap=0.5)
+    a = tracker.update(0.0, 0, np.array([0.0, 0.0]))
+    assert tracker.update(0.1, 0, np.array([0.02, 0.0])) == a  # a push
+    b = tracker.update(0.2, 0, np.array([0.3, 0.0]))  # lifted by hand
+    assert b != a
+    assert tracker.update(0.3, 0, None) == -1
+    c = tracker.update(1.0, 0, np.array([0.3, 0.0]))  # unseen too long
+    assert c != b
+    d = tracker.update(1.1, 1, np.array([0.3, 0.0]))  # another episode
+    assert d != c
+
+
+# --- registration and shapes ------------------------------------------------
+
+
+def test_icp_recovers_a_known_pose_from_a_partial_noisy_view():
+    model = _rectangle(0.36, 0.28)
+    tree = cKDTree(model)
+    normals = estimate_normals(model, tree)
+    seen = model[(model[:, 1] < -0.13) | (model[:, 0] > 0.17)]  # two faces
+    truth = (0.4, 1.0, -0.5)
+    scan = transform(seen, truth) + np.random.default_rng(1).normal(0, 0.004, seen.shape)
+    fit = register(scan, model, normals, tree, (0.3, 0.96, -0.46), 30, 0.02, reach=0.1)
+    assert fit.theta == pytest.approx(truth[0], abs=0.01)
+    assert (fit.tx, fit.ty) == pytest.approx(truth[1:], abs=0.005)
+    assert fit.inliers > 0.95
+    assert fit.constraint > 0.15
+
+
+def test_a_single_face_does_not_constrain_the_position():
+    model = _rectangle(0.36, 0.28)
+    tree = cKDTree(model)
+    face = model[model[:, 1] < -0.13]
+    fit = register(face, model, estimate_normals(model, tree), tree, (0, 0, 0), 5, 0.02)
+    assert fit.constraint < 0.05
+
+
+def test_points_on_a_circle_make_a_round_model_with_its_centre():
+    angle = np.linspace(-2.0, 1.0, 60)  # an arc, as a scan shows it
+    arc = np.c_[0.1 + 0.14 * np.cos(angle), -0.2 + 0.14 * np.sin(angle)]
+    model = ShapeModel(arc, voxel=0.01, circle_tolerance=0.01)
+    assert model.symmetric
+    assert model.centre == pytest.approx([0.1, -0.2], abs=0.005)
+
+
+def test_two_faces_of_a_box_give_the_box_centre_and_no_symmetry():
+    corner = _rectangle(0.36, 0.28)
+    corner = corner[(corner[:, 1] > 0.13) | (corner[:, 0] > 0.17)]
+    c, s = math.cos(0.5), math.sin(0.5)
+    placed = corner @ np.array([[c, s], [-s, c]]) + [0.3, 0.2]
+    model = ShapeModel(placed, voxel=0.01, circle_tolerance=0.01)
+    assert not model.symmetric
+    assert model.centre == pytest.approx([0.3, 0.2], abs=0.01)
+
+
+def test_grounding_parameters_are_checked():
+    with pytest.raises(BadParameter, match="cell"):
+        GroundingSpec(cell=0.0)
+    with pytest.raises(BadParameter, match="min_rays"):
+        GroundingSpec(min_rays=0)
+
+
+def test_robot_pose_features_get_the_configured_noise(room_grid):
+    from grounding.grounder import Grounder
+
+    pose = np.array([0.2, -0.1, 0.7])
+    scan = _room_scan(pose)
+    quiet = Grounder(room_grid, ANGLES, 4.0, GroundingSpec(), [], np.random.default_rng(0))
+    frame = quiet.step(scan, pose, 0.0)
+    assert frame.features["robot-position"] == pytest.approx((0.2, -0.1))
+    assert math.atan2(*frame.features["robot-heading"][::-1]) == pytest.approx(0.7)
+    assert np.isnan(frame.features["mean-index"]).all()  # nothing in the room
+    spec = GroundingSpec(position_noise=0.01, heading_noise=0.02)
+    noisy = Grounder(room_grid, ANGLES, 4.0, spec, [], np.random.default_rng(0))
+    offsets = np.array(
+        [noisy.step(scan, pose, 0.1 * k).features["robot-position"] for k in range(400)]
+    )
+    assert np.std(offsets[:, 0]) == pytest.approx(0.01, rel=0.2)
+    assert np.mean(offsets[:, 0]) == pytest.approx(0.2, abs=0.003)
