@@ -35,6 +35,12 @@ from grounding.tracking import Tracker
 
 __all__ = ["FrameGrounding", "Grounder", "TraceGrounding", "ground_trace"]
 
+# Once a track has _SETTLE_FRAMES frames, a model with _TRAILING_RATIO times the
+# leader's evidence against it is registered only every _TRAILING_EVERY frames.
+_SETTLE_FRAMES = 10
+_TRAILING_RATIO = 2.0
+_TRAILING_EVERY = 5
+
 
 @dataclass(frozen=True)
 class FrameGrounding:
@@ -85,6 +91,8 @@ class Grounder:
         self._held: tuple[float, float, float] | None = None  # last good pose of the track
         self._pinned: list[bool] = []  # per model: its pose has been pinned down in this track
         self._checked: tuple[int, tuple[float, float, float] | None, Fit] | None = None
+        self._frames = 0  # frames of the current track
+        self._points = 0  # image points of the current track
 
     def step(
         self, ranges: np.ndarray, pose: np.ndarray, t: float, session: int = 0
@@ -158,6 +166,14 @@ class Grounder:
             return float(ranges.min())
         return float(np.convolve(ranges, np.full(window, 1.0 / window), "valid").min())
 
+    def _trailing(self, index: int, leader: int) -> bool:
+        """Whether model ``index`` may skip this frame: the track has settled on another."""
+        if leader < 0 or index == leader or self._frames < _SETTLE_FRAMES:
+            return False
+        if self._frames % _TRAILING_EVERY == 0:
+            return False
+        return bool(self._evidence[index] > _TRAILING_RATIO * self._evidence[leader])
+
     def _lost(self, image: ObjectImage) -> bool:
         """Whether the track's own model no longer fits where it was: the object was moved.
 
@@ -188,7 +204,8 @@ class Grounder:
         image point's distance to the model (capped at ``max_pair``). Each model
         is registered from its own previous pose; a model whose fit fails is
         sought afresh (from a ring of headings) at most every
-        ``reseed_frames`` frames. A pose is reported only once it has been pinned
+        ``reseed_frames`` frames; a model far behind the leader of a settled
+        track is registered only every few frames. A pose is reported only once it has been pinned
         down in the track, by an image showing surfaces in two directions
         (``min_constraint``) or by a round model: a single flat face, sought
         from scratch, fits anywhere along the model's faces.
@@ -201,12 +218,18 @@ class Grounder:
             self._pinned = [False] * count
             self._evidence = np.zeros(count)
             self._since_seed = np.full(count, spec.reseed_frames)
+            self._frames = 0
+            self._points = 0
         fits: list[Fit | None] = [None] * count
+        checked, self._checked = self._checked, None
+        leader = self._class
         for index, model in enumerate(self.models):
             fit = None
             start = self._poses[index]
-            checked = self._checked
-            self._checked = None
+            if self._trailing(index, leader):
+                # far behind the leader: registered only every few frames, charged its mean
+                self._evidence[index] *= 1 + len(image.points) / self._points
+                continue
             if checked is not None and checked[0] == index and checked[1] == start:
                 fit = checked[2]  # registered already, by _lost
                 if fit.inliers < spec.match_inliers:
@@ -239,6 +262,8 @@ class Grounder:
             fits[index] = fit
             score = spec.max_pair if fit is None else fit.score
             self._evidence[index] += score * len(image.points)
+        self._frames += 1
+        self._points += len(image.points)
         if count == 0:
             self._class = -1
             return None
