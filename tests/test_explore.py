@@ -107,14 +107,18 @@ def test_babbled_commands_come_from_the_motor_set_and_are_held(trace):
     assert held, "expected some command changes made after a full hold inside"
 
 
-def test_the_policy_holds_a_command_for_the_hold_time():
-    policy = ExplorationPolicy(
-        [Command(0.15, 0.0), Command(0.0, 0.3), Command(0.0, -0.3)],
-        hold_frames=20,
-        playpen_radius=0.6,
-        rate_hz=10.0,
-        rng=np.random.default_rng(0),
+PAPER_MOTOR_SET = (Command(0.15, 0.0), Command(0.0, 0.3), Command(0.0, -0.3))
+
+
+def _policy(commands=PAPER_MOTOR_SET) -> ExplorationPolicy:
+    """A policy over ``commands``, 2 s holds at 10 Hz, in the paper's playpen."""
+    return ExplorationPolicy(
+        commands, hold_frames=20, playpen_radius=0.6, rate_hz=10.0, rng=np.random.default_rng(0)
     )
+
+
+def test_the_policy_holds_a_command_for_the_hold_time():
+    policy = _policy()
     inside = Pose2D(0.0, 0.0, 0.0)
     commands = [policy.act(inside) for _ in range(200)]
     for block in range(10):
@@ -124,13 +128,7 @@ def test_the_policy_holds_a_command_for_the_hold_time():
 
 @pytest.mark.parametrize("yaw", [0.1, 1.5, 3.0, -2.0, -0.1])
 def test_outside_the_policy_turns_towards_the_centre_then_drives(yaw):
-    policy = ExplorationPolicy(
-        [Command(0.15, 0.0), Command(0.0, 0.3), Command(0.0, -0.3)],
-        hold_frames=20,
-        playpen_radius=0.6,
-        rate_hz=10.0,
-        rng=np.random.default_rng(0),
-    )
+    policy = _policy()
     pose = Pose2D(0.8, 0.0, yaw)  # the centre lies at bearing pi
     command = policy.act(pose)
     error = math.remainder(math.pi - yaw, 2 * math.pi)
@@ -142,13 +140,7 @@ def test_outside_the_policy_turns_towards_the_centre_then_drives(yaw):
 
 
 def test_a_policy_with_turns_of_one_sign_still_gets_home():
-    policy = ExplorationPolicy(
-        [Command(0.15, 0.0), Command(0.0, -0.3)],
-        hold_frames=20,
-        playpen_radius=0.6,
-        rate_hz=10.0,
-        rng=np.random.default_rng(0),
-    )
+    policy = _policy([Command(0.15, 0.0), Command(0.0, -0.3)])
     assert policy.act(Pose2D(0.8, 0.0, 2.0)) == Command(0.0, -0.3)
 
 
