@@ -174,6 +174,21 @@ class Grounder:
             return False
         return bool(self._evidence[index] > _TRAILING_RATIO * self._evidence[leader])
 
+    def _pins(self, image: ObjectImage, model: ShapeModel, fit: Fit, pose: np.ndarray) -> bool:
+        """Whether ``fit`` pins the model's pose down: the image shows surfaces in two
+        directions, and fits better than its own mirror image does.
+
+        A box corner seen alone fits the mirror-image corner of a box model with
+        most points agreeing, at a pose that is wrong by a face's length; its
+        mirror image then fits better still. Such a pose is not reported.
+        """
+        if fit.constraint < self.spec.min_constraint:
+            return False
+        mirrored = image.points.copy()
+        mirrored[:, 0] = 2 * mirrored[:, 0].mean() - mirrored[:, 0]
+        found = recognise(mirrored, [model], self.spec, viewpoint=pose[:2])
+        return found is None or found[1].score >= fit.score
+
     def _lost(self, image: ObjectImage) -> bool:
         """Whether the track's own model no longer fits where it was: the object was moved.
 
@@ -253,10 +268,10 @@ class Grounder:
                 fit = None if found is None else found[1]
                 # one flat face sought from scratch fits anywhere along the model's faces
                 self._pinned[index] = fit is not None and (
-                    model.symmetric or fit.constraint >= spec.min_constraint
+                    model.symmetric or self._pins(image, model, fit, pose)
                 )
-            elif fit is not None and fit.constraint >= spec.min_constraint:
-                self._pinned[index] = True
+            elif fit is not None and not self._pinned[index]:
+                self._pinned[index] = self._pins(image, model, fit, pose)
             self._since_seed[index] += 1
             self._poses[index] = None if fit is None else fit.pose
             fits[index] = fit
