@@ -41,6 +41,7 @@ from grounding.specs import GroundingSpec
 __all__ = ["build_library", "constraint_of", "recognise", "to_model_frame"]
 
 SEEDS = 12  # initial headings tried when matching without a prior pose
+_CONSENSUS_FROM = 3  # a class merged from this many track models keeps what two agree on
 
 
 def constraint_of(points: np.ndarray) -> float:
@@ -198,4 +199,7 @@ def build_library(
         else:
             _, index, fit = best
             classes[index].add(to_model_frame(model.points, fit.pose))
+    for known in classes:
+        if known.views >= _CONSENSUS_FROM:
+            known.require_support(2)
     return classes

@@ -34,7 +34,9 @@ class ShapeModel:
         self._keys = np.empty(0, dtype=np.int64)
         self._sums = np.empty((0, 2))
         self._counts = np.empty(0)
+        self._support = np.empty(0)
         self.views = 0
+        self.consensus = 1
         self.add(points)
 
     # --- growing ---------------------------------------------------------
@@ -49,11 +51,25 @@ class ShapeModel:
         unique, inverse = np.unique(all_keys, return_inverse=True)
         sums = np.zeros((len(unique), 2))
         np.add.at(sums, inverse, all_sums)
+        support = np.zeros(len(unique))
+        support[np.searchsorted(unique, self._keys)] += self._support
+        support[np.searchsorted(unique, np.unique(keys))] += 1
         self._keys = unique
         self._sums = sums
         self._counts = np.bincount(inverse, weights=all_counts, minlength=len(unique))
+        self._support = support
         self.views += 1
         self._cache: dict[str, object] = {}
+
+    def require_support(self, views: int) -> None:
+        """Keep only the voxels that at least ``views`` of the merged views touched.
+
+        A class model is the union of its track models; one track whose
+        registration slid along a face would stretch that face on its own.
+        Asking for two tracks' agreement drops such lone excursions.
+        """
+        self.consensus = views
+        self._cache = {}
 
     # --- what the model says --------------------------------------------
 
@@ -61,7 +77,10 @@ class ShapeModel:
     def points(self) -> np.ndarray:
         """The model's points (voxel means), n x 2, in the model frame."""
         if "points" not in self._cache:
-            self._cache["points"] = self._sums / self._counts[:, None]
+            keep = self._support >= self.consensus
+            if keep.sum() < _MIN_POINTS_FOR_SHAPE:
+                keep = np.ones(len(self._support), dtype=bool)
+            self._cache["points"] = self._sums[keep] / self._counts[keep, None]
         return self._cache["points"]  # type: ignore[return-value]
 
     @property
