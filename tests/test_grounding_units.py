@@ -210,3 +210,14 @@ def test_robot_pose_features_get_the_configured_noise(room_grid):
     )
     assert np.std(offsets[:, 0]) == pytest.approx(0.01, rel=0.2)
     assert np.mean(offsets[:, 0]) == pytest.approx(0.2, abs=0.003)
+
+
+def test_a_class_model_keeps_what_two_of_its_views_agree_on():
+    face = np.c_[np.linspace(-0.18, 0.18, 37), np.zeros(37)]
+    stretched = np.c_[np.linspace(-0.18, 0.30, 49), np.zeros(49)]  # one view slid along
+    model = ShapeModel(face, voxel=0.01, circle_tolerance=0.01)
+    model.add(face + [0.0, 0.001])
+    model.add(stretched)
+    assert model.points[:, 0].max() > 0.29
+    model.require_support(2)
+    assert model.points[:, 0].max() < 0.19
