@@ -216,7 +216,7 @@ def test_a_class_model_keeps_what_two_of_its_views_agree_on():
     face = np.c_[np.linspace(-0.18, 0.18, 37), np.zeros(37)]
     stretched = np.c_[np.linspace(-0.18, 0.30, 49), np.zeros(49)]  # one view slid along
     model = ShapeModel(face, voxel=0.01, circle_tolerance=0.01)
-    model.add(face + [0.0, 0.001])
+    model.add(face + np.array([0.0, 0.001]))
     model.add(stretched)
     assert model.points[:, 0].max() > 0.29
     model.require_support(2)
