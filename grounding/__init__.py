@@ -1,5 +1,14 @@
-"""Grounding: objects and perceptual features from raw laser scans (issue 3).
+"""Grounding: objects and perceptual features from raw laser scans.
 
-Takes plain arrays (ranges, ray angles, robot pose) and imports nothing else
-of Playpen's, so it could run on a log from a real robot.
+Takes plain arrays (ranges, ray angles, robot poses, times) and imports
+nothing else of Playpen's, so it could run on a log from a real robot.
+
+- ``scans``: checks and the treatment of NaN, inf and max-range returns
+- ``occupancy``: the static background, space seen vacant
+- ``segment``: the object image, non-static returns grouped by range continuity
+- ``tracking``: one identity per object across frames
+- ``icp``, ``shapes``, ``library``: shape models, learned by scan registration,
+  and recognition
+- ``grounder``: frame by frame (``Grounder``) or a whole trace (``ground_trace``)
+- ``features``: the feature names and dimensions (names are API)
 """
