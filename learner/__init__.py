@@ -1,4 +1,7 @@
-"""The learner: control laws mined from a trace of named features and motors (issue 4).
+"""The learner: control laws mined from a trace of named features and motors.
 
-Imports nothing else of Playpen's, so it could mine any such trace.
+Imports nothing else of Playpen's, so it could mine any such trace. So far
+(issue 4, in progress): ``trace`` (the input type), ``deltas`` (changes over
+the learner's time step), ``thresholds`` (significant change from the
+smoothed histogram's valley, or the two-sigma fallback).
 """

@@ -1,0 +1,116 @@
+"""The learner's first steps: the trace type, changes over a step, thresholds."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from learner.deltas import examples
+from learner.errors import BadTrace
+from learner.thresholds import change_threshold
+from learner.trace import FeatureTrace
+
+
+def _trace(n=40, **kwargs) -> FeatureTrace:
+    x = np.arange(n, dtype=float)
+    defaults = {
+        "features": {"x": x, "v": np.column_stack((x, -x))},
+        "motors": {"drive": np.ones(n), "turn": np.zeros(n)},
+        "rate_hz": 10.0,
+    }
+    defaults.update(kwargs)
+    return FeatureTrace(**defaults)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "fragment"),
+    [
+        ({"features": {}}, "at least one feature"),
+        ({"motors": {}}, "at least one motor"),
+        ({"features": {"x": np.zeros(0)}, "motors": {"drive": np.zeros(0)}}, "at least one frame"),
+        ({"motors": {"drive": np.ones(39), "turn": np.zeros(40)}}, "motor 'drive': expected 40"),
+        ({"features": {"x": np.full(40, np.nan)}}, "NaN in every frame"),
+        ({"skip": np.zeros(3, dtype=bool)}, "skip: expected 40"),
+        ({"angular": frozenset({"v"})}, "not a scalar feature"),
+        ({"rate_hz": 0.0}, "rate_hz"),
+    ],
+)
+def test_a_trace_that_does_not_hold_together_is_named(kwargs, fragment):
+    with pytest.raises(BadTrace, match=fragment):
+        _trace(**kwargs)
+
+
+def test_an_example_pairs_the_start_with_the_change_over_the_step():
+    ex = examples(_trace(), step_frames=5)
+    assert ex.start.tolist() == [0, 5, 10, 15, 20, 25, 30]
+    assert np.all(ex.deltas["x"] == 5.0)
+    assert np.all(ex.deltas["v"] == [5.0, -5.0])
+    assert np.array_equal(ex.features["x"][:, 0], ex.start.astype(float))
+
+
+def test_no_example_spans_a_session_a_skipped_frame_or_a_command_change():
+    n = 40
+    session = np.repeat([0, 1], 20)
+    skip = np.zeros(n, dtype=bool)
+    skip[7] = True  # a hand move into frame 7
+    turn = np.zeros(n)
+    turn[27:] = 0.3  # a new command from frame 27
+    ex = examples(_trace(session=session, skip=skip, motors={"turn": turn}), step_frames=5)
+    # 0-5 ok; 5-10 crosses the skip; 15-20 crosses sessions; 25-30 crosses the change
+    assert ex.start.tolist() == [0, 10, 20, 30]
+
+
+def test_a_failure_inside_the_step_leaves_that_change_undefined():
+    x = np.arange(40, dtype=float)
+    x[12] = np.nan
+    ex = examples(_trace(features={"x": x, "y": np.arange(40.0)}), step_frames=5)
+    undefined = ex.start[np.isnan(ex.deltas["x"][:, 0])]
+    assert undefined.tolist() == [10]
+    assert np.isfinite(ex.deltas["y"]).all()
+
+
+def test_angular_changes_are_wrapped():
+    angle = np.where(np.arange(20) < 10, 3.1, -3.1)
+    ex = examples(
+        _trace(n=20, features={"a": angle}, angular=frozenset({"a"})), step_frames=10, stride=1
+    )
+    assert np.max(np.abs(ex.deltas["a"])) == pytest.approx(2 * math.pi - 6.2)
+
+
+def test_a_bimodal_histogram_puts_the_threshold_in_its_valley():
+    rng = np.random.default_rng(0)
+    still = np.abs(rng.normal(0.0, 0.005, 3000))
+    moving = np.abs(rng.normal(0.075, 0.008, 1500))
+    threshold = change_threshold(np.concatenate((still, moving)))
+    assert threshold.natural
+    assert 0.02 < threshold.value < 0.055  # between the modes: 3 sigma above 0 and below 0.075
+
+
+def test_a_unimodal_histogram_falls_back_to_two_sigma():
+    rng = np.random.default_rng(0)
+    values = np.abs(rng.normal(0.0, 0.01, 4000))
+    threshold = change_threshold(values)
+    assert not threshold.natural
+    assert threshold.value == pytest.approx(values.mean() + 2 * values.std())
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.floats(min_value=1e-3, max_value=1e3))
+def test_scaling_the_changes_scales_the_threshold(scale):
+    rng = np.random.default_rng(1)
+    values = np.concatenate(
+        (np.abs(rng.normal(0, 0.005, 2000)), np.abs(rng.normal(0.07, 0.01, 800)))
+    )
+    base = change_threshold(values)
+    scaled = change_threshold(values * scale)
+    assert scaled.natural == base.natural
+    assert scaled.value == pytest.approx(base.value * scale, rel=1e-9)
+
+
+def test_too_few_changes_is_an_error():
+    with pytest.raises(BadTrace, match="at least 2"):
+        change_threshold(np.array([np.nan, 0.1]))
