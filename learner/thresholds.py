@@ -5,9 +5,13 @@ For a feature's change magnitudes |dp| (norms for vectors), the histogram over
 (``scipy.ndimage.gaussian_filter1d``) and its peaks found with
 ``scipy.signal.find_peaks``. A local minimum between two peaks is
 *significant* when it lies at most ``1 - depth`` times the lower of those two
-peaks (by default: at least half-way down from it). The threshold is the
-first significant minimum, scanning up from zero: the natural division
-between "not changing" and "changing". With none, it is the mean
+peaks (by default: at least half-way down from it) and at least ``min_mass``
+of the changes lie on either side of it (a dip in a sparse tail divides
+nothing). The threshold is the middle of the first significant minimum's
+floor, scanning up from zero: the natural division between "not changing"
+and "changing". Values that come in whole steps (the mean of a run of ray
+angles moves in half-ray steps) get one bin per step, so the histogram shows
+no comb of empty bins between them. With no such minimum, it is the mean
 plus two standard deviations of the magnitudes (the paper's fallback), and
 :attr:`Threshold.natural` says which.
 """
@@ -49,8 +53,20 @@ class Threshold:
     histogram: Histogram
 
 
+def _quantum(values: np.ndarray) -> float:
+    """The step of values that come in whole steps (a mean of ray angles), else 0."""
+    levels = np.unique(np.round(values, 9))
+    if len(levels) < 3 or len(levels) > len(values) / 3:
+        return 0.0  # continuous values: nearly every one different
+    return float(np.median(np.diff(levels)))
+
+
 def change_threshold(
-    magnitudes: np.ndarray, bins: int = 100, sigma: float = 2.0, depth: float = 0.5
+    magnitudes: np.ndarray,
+    bins: int = 100,
+    sigma: float = 2.0,
+    depth: float = 0.5,
+    min_mass: float = 0.05,
 ) -> Threshold:
     """The threshold of significant change for these change magnitudes (NaN ignored)."""
     values = np.asarray(magnitudes, dtype=float)
@@ -60,18 +76,31 @@ def change_threshold(
     top = float(np.quantile(values, 0.995))
     if top <= 0:
         top = float(values.max()) or 1.0
-    counts, edges = np.histogram(values, bins=bins, range=(0.0, top))
+    quantum = _quantum(values)
+    if quantum > top / bins:
+        # one bin per level, centred on it: finer bins would show a comb of empty gaps
+        edges = np.arange(-quantum / 2, top + quantum, quantum)
+    else:
+        edges = np.linspace(0.0, top, bins + 1)
+    counts, edges = np.histogram(values, bins=edges)
     smoothed = gaussian_filter1d(counts.astype(float), sigma, mode="constant")
     histogram = Histogram(edges=edges, counts=counts, smoothed=smoothed)
     # pad so that a peak in the first or last bin is found too
-    padded = np.concatenate(([0.0], smoothed, [0.0]))
-    peaks, _ = find_peaks(padded)
+    peaks, _ = find_peaks(np.concatenate(([0.0], smoothed, [0.0])))
     peaks = peaks - 1
+    below = np.cumsum(counts) / values.size
     for left, right in itertools.pairwise(peaks):
-        between = left + int(np.argmin(smoothed[left : right + 1]))
-        floor = smoothed[between]
-        if floor <= (1 - depth) * min(smoothed[left], smoothed[right]):
-            centres = histogram.centres
-            return Threshold(value=float(centres[between]), natural=True, histogram=histogram)
+        span = smoothed[left : right + 1]
+        floor = float(span.min())
+        lower_peak = min(smoothed[left], smoothed[right])
+        if floor > (1 - depth) * lower_peak:
+            continue
+        # the middle of the valley's floor, so an empty gap is split in two
+        flat = np.flatnonzero(span <= floor + 0.05 * (lower_peak - floor))
+        between = left + int(flat[len(flat) // 2])
+        if min(below[between], 1.0 - below[between]) < min_mass:
+            continue  # a dip in a sparse tail, not the division between two kinds of change
+        centres = histogram.centres
+        return Threshold(value=float(centres[between]), natural=True, histogram=histogram)
     fallback = float(values.mean() + 2 * values.std())
     return Threshold(value=fallback, natural=False, histogram=histogram)

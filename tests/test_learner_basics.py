@@ -114,3 +114,30 @@ def test_scaling_the_changes_scales_the_threshold(scale):
 def test_too_few_changes_is_an_error():
     with pytest.raises(BadTrace, match="at least 2"):
         change_threshold(np.array([np.nan, 0.1]))
+
+
+def test_changes_in_whole_steps_get_one_bin_per_step():
+    rng = np.random.default_rng(2)
+    quantum = math.radians(0.5)
+    still = rng.integers(0, 2, 3000)  # 0 or 1 step of jitter
+    moving = rng.integers(15, 19, 1500)  # turning: about 17 steps
+    threshold = change_threshold(np.concatenate((still, moving)) * quantum)
+    assert threshold.natural
+    assert 2 * quantum < threshold.value < 15 * quantum
+    widths = np.diff(threshold.histogram.edges)
+    assert np.allclose(widths, quantum)
+
+
+def test_a_dip_in_a_sparse_tail_is_not_a_natural_threshold():
+    rng = np.random.default_rng(3)
+    values = np.abs(rng.normal(0.0, 0.01, 5000))
+    values = np.concatenate((values, np.full(20, 0.08)))  # a few outliers far out
+    assert not change_threshold(values).natural
+
+
+def test_an_empty_valley_is_split_in_the_middle():
+    rng = np.random.default_rng(4)
+    values = np.concatenate((rng.uniform(0.0, 0.01, 2000), rng.uniform(0.09, 0.1, 2000)))
+    threshold = change_threshold(values)
+    assert threshold.natural
+    assert threshold.value == pytest.approx(0.05, abs=0.01)
