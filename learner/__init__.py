@@ -3,5 +3,7 @@
 Imports nothing else of Playpen's, so it could mine any such trace. So far
 (issue 4, in progress): ``trace`` (the input type), ``deltas`` (changes over
 the learner's time step), ``thresholds`` (significant change from the
-smoothed histogram's valley, or the two-sigma fallback).
+smoothed histogram's valley, or the two-sigma fallback), ``labels`` (up,
+down, direction), ``conjunction`` (the greedy, vectorised search for the
+context and result atoms).
 """

@@ -1,0 +1,85 @@
+"""The greedy conjunction and the labels, on synthetic examples with planted laws."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from learner.conjunction import Atom, grow_conjunction
+from learner.labels import direction, down, up
+
+TOLERANCE = 0.03  # planted thresholds come back within this (variables span ~1-2 units)
+
+
+def _planted(seed: int = 0, n: int = 6000, flip: float = 0.03):
+    rng = np.random.default_rng(seed)
+    variables = {
+        "a": rng.uniform(-1, 1, n),
+        "b": rng.uniform(0, 2, n),
+        "noise": rng.normal(size=n),
+        "turn": rng.choice([-0.3, 0.0, 0.3], n),
+    }
+    law = (variables["a"] <= 0.4) & (variables["b"] >= 0.5) & (variables["turn"] > 0.1)
+    positive = law ^ (rng.random(n) < flip)
+    return variables, positive
+
+
+def test_planted_atoms_are_recovered():
+    variables, positive = _planted()
+    found = grow_conjunction(variables, positive)
+    atoms = {a.variable: a for a in found.atoms}
+    assert set(atoms) == {"a", "b", "turn"}
+    assert atoms["a"].op == "<="
+    assert atoms["a"].threshold == pytest.approx(0.4, abs=TOLERANCE)
+    assert atoms["b"].op == ">="
+    assert atoms["b"].threshold == pytest.approx(0.5, abs=TOLERANCE)
+    assert atoms["turn"].op == ">="
+    assert 0.0 < atoms["turn"].threshold < 0.3
+    assert found.precision > 0.9
+    assert found.recall > 0.8
+
+
+def test_pure_noise_yields_no_atom():
+    rng = np.random.default_rng(1)
+    variables = {"a": rng.uniform(size=5000), "b": rng.normal(size=5000)}
+    found = grow_conjunction(variables, rng.random(5000) < 0.2)
+    assert found.atoms == ()
+
+
+def test_a_failed_feature_never_satisfies_its_atom():
+    atom = Atom("a", "<=", 1.0)
+    assert atom.holds(np.array([0.5, np.nan, 2.0])).tolist() == [True, False, False]
+
+
+@settings(max_examples=10, deadline=None)
+@given(st.integers(min_value=0, max_value=2**32 - 1))
+def test_the_result_does_not_depend_on_the_order_of_examples(seed):
+    variables, positive = _planted()
+    order = np.random.default_rng(seed).permutation(len(positive))
+    shuffled = grow_conjunction({k: v[order] for k, v in variables.items()}, positive[order])
+    assert shuffled == grow_conjunction(variables, positive)
+
+
+@settings(max_examples=10, deadline=None)
+@given(st.floats(min_value=1e-3, max_value=1e3))
+def test_scaling_a_variable_scales_its_thresholds_and_nothing_else(scale):
+    variables, positive = _planted()
+    base = grow_conjunction(variables, positive)
+    scaled = grow_conjunction({**variables, "a": variables["a"] * scale}, positive)
+    assert [a.variable for a in scaled.atoms] == [a.variable for a in base.atoms]
+    for mine, theirs in zip(scaled.atoms, base.atoms, strict=True):
+        factor = scale if mine.variable == "a" else 1.0
+        assert mine.op == theirs.op
+        assert mine.threshold == pytest.approx(theirs.threshold * factor, rel=1e-9)
+    assert (scaled.precision, scaled.recall) == (base.precision, base.recall)
+
+
+def test_labels_up_down_and_direction():
+    delta = np.array([0.2, -0.2, 0.05, np.nan])
+    assert up(delta, 0.1).tolist() == [True, False, False, False]
+    assert down(delta, 0.1).tolist() == [False, True, False, False]
+    moves = np.array([[0.1, 0.0], [0.0, 0.1], [0.01, 0.0], [np.nan, np.nan]])
+    heading = np.array([[1.0, 0.0]] * 4)
+    assert direction(moves, heading, 0.05, 0.1).tolist() == [True, False, False, False]
