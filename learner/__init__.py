@@ -5,5 +5,6 @@ Imports nothing else of Playpen's, so it could mine any such trace. So far
 the learner's time step), ``thresholds`` (significant change from the
 smoothed histogram's valley, or the two-sigma fallback), ``labels`` (up,
 down, direction), ``conjunction`` (the greedy, vectorised search for the
-context and result atoms).
+context and result atoms), ``laws`` (the law type and its JSON form),
+``mine`` (candidate laws from a trace).
 """

@@ -1,0 +1,119 @@
+"""Mining candidate control laws from a trace (paper, Learning Actions, steps 1-4).
+
+For every scalar feature: the threshold of significant change, then an
+``up`` and a ``down`` candidate (the paper generates both and lets evaluation
+discard the weak one). For every ordered pair of vector features of one
+dimension (p_j, p_k): a ``direction[p_k]`` candidate for p_j, searched only
+where the threshold eps' on 1 - cos(dp_j, p_k) has a natural minimum. For each
+candidate the greedy conjunction over the scalar features (context) and the
+motors (result) isolates the labelled changes; a candidate with fewer than
+``min_positives`` labelled changes, or whose conjunction found no atom, is no
+law: nothing changes reliably there.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import numpy as np
+
+from learner.conjunction import grow_conjunction
+from learner.deltas import Examples, examples
+from learner.labels import direction, direction_misalignment, down, up
+from learner.laws import ControlLaw, TrainFigures
+from learner.thresholds import change_threshold
+from learner.trace import FeatureTrace
+
+__all__ = ["mine_laws"]
+
+
+def _law(
+    ex: Examples,
+    prop: str,
+    description: str,
+    positive: np.ndarray,
+    valid: np.ndarray,
+    epsilon: float,
+    epsilon_prime: float | None,
+    min_positives: int,
+) -> ControlLaw | None:
+    if int(positive[valid].sum()) < min_positives:
+        return None
+    scalars = {n: v[valid, 0] for n, v in ex.features.items() if v.shape[1] == 1}
+    motors = {n: m[valid] for n, m in ex.motors.items()}
+    found = grow_conjunction({**scalars, **motors}, positive[valid])
+    if not found.atoms:
+        return None
+    inside = np.ones(int(valid.sum()), dtype=bool)
+    for atom in found.atoms:
+        source = motors if atom.variable in motors else scalars
+        inside &= atom.holds(source[atom.variable])
+    chosen = positive[valid] & inside
+    names = sorted(motors)
+    commands = Counter(tuple(float(motors[n][i]) for n in names) for i in np.flatnonzero(chosen))
+    command = commands.most_common(1)[0][0] if commands else tuple(0.0 for _ in names)
+    return ControlLaw(
+        id=f"{prop}:{description}",
+        property=prop,
+        description=description,
+        epsilon=float(epsilon),
+        epsilon_prime=None if epsilon_prime is None else float(epsilon_prime),
+        context=tuple(a for a in found.atoms if a.variable not in motors),
+        result=tuple(a for a in found.atoms if a.variable in motors),
+        command=tuple(zip(names, command, strict=True)),
+        train=TrainFigures(precision=found.precision, recall=found.recall, support=found.support),
+    )
+
+
+def mine_laws(trace: FeatureTrace, step_frames: int, min_positives: int = 20) -> list[ControlLaw]:
+    """The candidate control laws of ``trace`` for a learner step of ``step_frames``."""
+    ex = examples(trace, step_frames)
+    laws: list[ControlLaw] = []
+    dims = trace.dims
+    for prop in sorted(dims):
+        delta = ex.deltas[prop]
+        valid = np.isfinite(delta).all(axis=1)
+        if valid.sum() < 2:
+            continue
+        magnitude = np.linalg.norm(delta, axis=1)
+        epsilon = change_threshold(magnitude).value
+        if dims[prop] == 1:
+            for description, label in (("up", up), ("down", down)):
+                law = _law(
+                    ex,
+                    prop,
+                    description,
+                    label(delta, epsilon),
+                    valid,
+                    epsilon,
+                    None,
+                    min_positives,
+                )
+                if law is not None:
+                    laws.append(law)
+            continue
+        for other in sorted(dims):
+            if other == prop or dims[other] != dims[prop]:
+                continue
+            reference = ex.features[other]
+            usable = valid & np.isfinite(reference).all(axis=1)
+            moved = usable & (magnitude > epsilon)
+            if moved.sum() < 2:
+                continue
+            prime = change_threshold(direction_misalignment(delta[moved], reference[moved]))
+            if not prime.natural:
+                continue
+            positive = direction(delta, reference, epsilon, prime.value)
+            law = _law(
+                ex,
+                prop,
+                f"direction[{other}]",
+                positive,
+                usable,
+                epsilon,
+                prime.value,
+                min_positives,
+            )
+            if law is not None:
+                laws.append(law)
+    return laws
