@@ -8,15 +8,23 @@
 | ``min-distance`` | 1 | closest range of the object image, m |
 | ``object-position`` | 2 | centre of the object's shape model in the map frame, m |
 | ``object-heading`` | 2 | unit vector of the shape model's orientation |
+| ``robot-heading-angle`` | 1 | the robot's heading as an angle, rad (wrapped deltas) |
 
-A failure is NaN in every component.
+A failure is NaN in every component. ``robot-heading-angle`` is the scalar
+form of ``robot-heading`` that the self-model needs (a turning law moves it
+``up`` or ``down``); its changes must be wrapped to [-pi, pi), see
+:data:`ANGULAR`.
 """
 
 from __future__ import annotations
 
-__all__ = ["FEATURES", "OBJECT_FEATURES", "ROBOT_FEATURES"]
+__all__ = ["ANGULAR", "FEATURES", "OBJECT_FEATURES", "ROBOT_FEATURES"]
 
-ROBOT_FEATURES: dict[str, int] = {"robot-position": 2, "robot-heading": 2}
+ROBOT_FEATURES: dict[str, int] = {
+    "robot-position": 2,
+    "robot-heading": 2,
+    "robot-heading-angle": 1,
+}
 OBJECT_FEATURES: dict[str, int] = {
     "mean-index": 1,
     "min-distance": 1,
@@ -25,3 +33,6 @@ OBJECT_FEATURES: dict[str, int] = {
 }
 FEATURES: dict[str, int] = {**ROBOT_FEATURES, **OBJECT_FEATURES}
 """Every feature's name and dimension, in the design's order."""
+
+ANGULAR: frozenset[str] = frozenset({"robot-heading-angle"})
+"""Scalar features that are angles: their changes wrap around."""

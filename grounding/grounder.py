@@ -158,7 +158,11 @@ class Grounder:
             x, y = x + float(dx), y + float(dy)
         if spec.heading_noise > 0:
             yaw += float(self._rng.normal(0.0, spec.heading_noise))
-        return {"robot-position": (x, y), "robot-heading": (math.cos(yaw), math.sin(yaw))}
+        return {
+            "robot-position": (x, y),
+            "robot-heading": (math.cos(yaw), math.sin(yaw)),
+            "robot-heading-angle": (math.remainder(yaw, 2 * math.pi),),
+        }
 
     def _min_distance(self, ranges: np.ndarray) -> float:
         window = min(self.spec.min_distance_window, len(ranges))

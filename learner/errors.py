@@ -8,7 +8,7 @@ expected and what came.
 
 from __future__ import annotations
 
-__all__ = ["BadTrace", "LearnerError"]
+__all__ = ["BadParameter", "BadTrace", "LearnerError"]
 
 
 class LearnerError(Exception):
@@ -17,3 +17,12 @@ class LearnerError(Exception):
 
 class BadTrace(LearnerError, ValueError):
     """A trace of features and motors that does not hold together."""
+
+
+class BadParameter(LearnerError, ValueError):
+    """A learning parameter is out of range; ``field`` names it."""
+
+    def __init__(self, field: str, message: str) -> None:
+        super().__init__(f"{field}: {message}")
+        self.field = field
+        self.message = message

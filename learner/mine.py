@@ -7,8 +7,9 @@ dimension (p_j, p_k): a ``direction[p_k]`` candidate for p_j, searched only
 where the threshold eps' on 1 - cos(dp_j, p_k) has a natural minimum. For each
 candidate the greedy conjunction over the scalar features (context) and the
 motors (result) isolates the labelled changes; a candidate with fewer than
-``min_positives`` labelled changes, or whose conjunction found no atom, is no
-law: nothing changes reliably there.
+``spec.min_positives`` labelled changes, or whose conjunction found no atom,
+is no law: nothing changes reliably there. The step is ``spec.step_seconds``
+at the trace's rate.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from learner.conjunction import grow_conjunction
 from learner.deltas import Examples, examples
 from learner.labels import direction, direction_misalignment, down, up
 from learner.laws import ControlLaw, TrainFigures
+from learner.specs import LearnSpec
 from learner.thresholds import change_threshold
 from learner.trace import FeatureTrace
 
@@ -35,13 +37,19 @@ def _law(
     valid: np.ndarray,
     epsilon: float,
     epsilon_prime: float | None,
-    min_positives: int,
+    spec: LearnSpec,
 ) -> ControlLaw | None:
-    if int(positive[valid].sum()) < min_positives:
+    if int(positive[valid].sum()) < spec.min_positives:
         return None
     scalars = {n: v[valid, 0] for n, v in ex.features.items() if v.shape[1] == 1}
     motors = {n: m[valid] for n, m in ex.motors.items()}
-    found = grow_conjunction({**scalars, **motors}, positive[valid])
+    found = grow_conjunction(
+        {**scalars, **motors},
+        positive[valid],
+        min_gain=spec.min_gain,
+        z=spec.z,
+        max_atoms=spec.max_atoms,
+    )
     if not found.atoms:
         return None
     inside = np.ones(int(valid.sum()), dtype=bool)
@@ -65,9 +73,17 @@ def _law(
     )
 
 
-def mine_laws(trace: FeatureTrace, step_frames: int, min_positives: int = 20) -> list[ControlLaw]:
-    """The candidate control laws of ``trace`` for a learner step of ``step_frames``."""
+def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[ControlLaw]:
+    """The candidate control laws of ``trace``, mined as ``spec`` says."""
+    spec = spec or LearnSpec()
+    step_frames = max(1, round(spec.step_seconds * trace.rate_hz))
     ex = examples(trace, step_frames)
+
+    def threshold(values: np.ndarray):
+        return change_threshold(
+            values, bins=spec.bins, sigma=spec.sigma, depth=spec.depth, min_mass=spec.min_mass
+        )
+
     laws: list[ControlLaw] = []
     dims = trace.dims
     for prop in sorted(dims):
@@ -76,7 +92,7 @@ def mine_laws(trace: FeatureTrace, step_frames: int, min_positives: int = 20) ->
         if valid.sum() < 2:
             continue
         magnitude = np.linalg.norm(delta, axis=1)
-        epsilon = change_threshold(magnitude).value
+        epsilon = threshold(magnitude).value
         if dims[prop] == 1:
             for description, label in (("up", up), ("down", down)):
                 law = _law(
@@ -87,7 +103,7 @@ def mine_laws(trace: FeatureTrace, step_frames: int, min_positives: int = 20) ->
                     valid,
                     epsilon,
                     None,
-                    min_positives,
+                    spec,
                 )
                 if law is not None:
                     laws.append(law)
@@ -100,7 +116,7 @@ def mine_laws(trace: FeatureTrace, step_frames: int, min_positives: int = 20) ->
             moved = usable & (magnitude > epsilon)
             if moved.sum() < 2:
                 continue
-            prime = change_threshold(direction_misalignment(delta[moved], reference[moved]))
+            prime = threshold(direction_misalignment(delta[moved], reference[moved]))
             if not prime.natural:
                 continue
             positive = direction(delta, reference, epsilon, prime.value)
@@ -112,7 +128,7 @@ def mine_laws(trace: FeatureTrace, step_frames: int, min_positives: int = 20) ->
                 usable,
                 epsilon,
                 prime.value,
-                min_positives,
+                spec,
             )
             if law is not None:
                 laws.append(law)

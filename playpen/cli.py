@@ -18,6 +18,7 @@ import typer
 from playpen.config import Config, apply_overrides, config_diff, load_config, replace, to_toml
 from playpen.errors import BadInput, PlaypenError
 from playpen.explore import run_exploration
+from playpen.learn import learn_run
 from playpen.perceive import ground_exploration, grounding_arrays
 from playpen.progress import progress_bar
 from playpen.rundir import RunDir
@@ -113,6 +114,26 @@ def explore_command(
         f"wrote {path}: {len(trace['t'])} frames, {seconds:.0f} simulated s "
         f"in {time.perf_counter() - start:.1f} s"
     )
+
+
+@app.command("learn")
+def learn_command(
+    run: Annotated[Path, typer.Argument(help="Run folder holding config.toml and trace.npz.")],
+) -> None:
+    """Mine candidate control laws from RUN/trace.npz; write RUN/laws.json."""
+    folder = RunDir(run)
+    for name in (RunDir.CONFIG, RunDir.TRACE):
+        if not folder.has(name):
+            raise BadInput(f"{run}: expected a run folder with {name}; run `playpen explore` first")
+    laws = learn_run(folder)
+    for law in laws:
+        context = " and ".join(f"{a.variable} {a.op} {a.threshold:.3g}" for a in law.context)
+        result = " and ".join(f"{a.variable} {a.op} {a.threshold:.3g}" for a in law.result)
+        typer.echo(
+            f"{law.id}: when {context or 'anywhere'}, by {result or 'any command'} "
+            f"(train F {law.train.f_measure:.2f})"
+        )
+    typer.echo(f"wrote {folder.file('laws.json')}: {len(laws)} candidate laws")
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -28,6 +28,8 @@ from typing import Any
 
 from grounding.errors import BadParameter
 from grounding.specs import GroundingSpec
+from learner.errors import BadParameter as BadLearnParameter
+from learner.specs import LearnSpec
 from playpen.errors import ConfigError
 from sim.errors import BadSpec
 from sim.specs import (
@@ -53,6 +55,7 @@ __all__ = [
 ]
 
 CONFIG_SCHEMA = 1
+_PARAMETER_ERRORS = (BadSpec, BadParameter, BadLearnParameter)  # each names its field
 
 
 @dataclass(frozen=True)
@@ -101,6 +104,7 @@ class Config:
     experimenter: ExperimenterSpec = field(default_factory=ExperimenterSpec)
     explore: ExploreConfig = field(default_factory=ExploreConfig)
     grounding: GroundingSpec = field(default_factory=GroundingSpec)
+    learn: LearnSpec = field(default_factory=LearnSpec)
 
     def __post_init__(self) -> None:
         if self.schema != CONFIG_SCHEMA:
@@ -233,7 +237,7 @@ def _build(cls: type, data: Mapping[str, Any], prefix: str) -> Any:
             kwargs[f.name] = _coerce(kind, value, key)
     try:
         return cls(**kwargs)
-    except (BadSpec, BadParameter) as err:
+    except _PARAMETER_ERRORS as err:
         name = err.field if "." in err.field else prefix + err.field
         raise ConfigError(f"config key '{name}': {err.message}") from err
 
@@ -334,7 +338,7 @@ def replace(config: Config, **changes: Any) -> Config:
     """``dataclasses.replace`` with the config's checks turned into ConfigError."""
     try:
         return dataclasses.replace(config, **changes)
-    except (BadSpec, BadParameter) as err:
+    except _PARAMETER_ERRORS as err:
         raise ConfigError(f"config key '{err.field}': {err.message}") from err
 
 

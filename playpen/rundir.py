@@ -25,7 +25,7 @@ from playpen.errors import BadInput, DamagedRunFile
 
 __all__ = ["EXPLORATION_KEYS", "TRACE_KEYS", "TRACE_SCHEMA", "RunDir"]
 
-TRACE_SCHEMA = 2
+TRACE_SCHEMA = 3
 EXPLORATION_KEYS = (
     "schema",
     "rate_hz",

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 import tomllib
@@ -136,3 +137,35 @@ def test_the_installed_command_runs_without_a_traceback(tmp_path):
     assert result.stderr == (
         "playpen: error: config key 'laser.fov_deg': expected at most 360, got 400.0\n"
     )
+
+
+def test_learn_writes_laws_that_load_back_equal(capsys, tmp_path):
+    from playpen.learn import read_laws
+
+    out = tmp_path / "run"
+    short = ["--set", "explore.episodes=2", "--set", "explore.minutes=1"]
+    assert run_cli(capsys, "explore", "--out", str(out), *short)[0] == 0
+    code, stdout, _ = run_cli(capsys, "learn", str(out))
+    assert code == 0, stdout
+    data = json.loads((out / "laws.json").read_text())
+    assert data["schema"] == 1
+    laws = read_laws(RunDir(out))
+    assert [law.as_json() for law in laws] == data["laws"]
+    ids = {law.id for law in laws}
+    # the self-model comes out of even two minutes of babbling
+    assert {"robot-heading-angle:up", "robot-heading-angle:down"} <= ids
+
+
+def test_learn_without_a_trace_is_exit_2(capsys, tmp_path):
+    code, _, err = run_cli(capsys, "learn", str(tmp_path))
+    assert code == 2
+    assert "config.toml" in err
+
+
+def test_damaged_laws_are_named_with_exit_4(tmp_path):
+    from playpen.errors import DamagedRunFile
+    from playpen.learn import read_laws
+
+    (tmp_path / "laws.json").write_text('{"schema": 7, "laws": []}')
+    with pytest.raises(DamagedRunFile, match=r"laws\.json: expected laws schema 1, got 7"):
+        read_laws(RunDir(tmp_path))

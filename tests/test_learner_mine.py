@@ -6,6 +6,7 @@ import numpy as np
 
 from learner.laws import ControlLaw
 from learner.mine import mine_laws
+from learner.specs import LearnSpec
 from learner.trace import FeatureTrace
 
 
@@ -27,7 +28,7 @@ def _trace(seed: int = 0, holds: int = 600, hold: int = 10) -> FeatureTrace:
 
 
 def test_the_planted_law_is_mined_from_the_data():
-    laws = {law.id: law for law in mine_laws(_trace(), step_frames=5)}
+    laws = {law.id: law for law in mine_laws(_trace(), LearnSpec(step_seconds=0.5))}
     law = laws["x:up"]
     context = {(a.variable, a.op): a.threshold for a in law.context}
     result = {(a.variable, a.op): a.threshold for a in law.result}
@@ -40,5 +41,5 @@ def test_the_planted_law_is_mined_from_the_data():
 
 
 def test_laws_load_back_from_json_into_equal_objects():
-    for law in mine_laws(_trace(), step_frames=5):
+    for law in mine_laws(_trace(), LearnSpec(step_seconds=0.5)):
         assert ControlLaw.from_json(law.as_json()) == law

@@ -1,0 +1,46 @@
+"""Parameters of law mining, as one frozen spec (the config's ``learn`` section).
+
+``step_seconds`` is the learner's own time step (DESIGN.md, "Time"): per-frame
+changes at 10 Hz drown in laser noise. ``min_positives`` is the fewest labelled
+changes a candidate needs. The histogram (``bins``, ``sigma``, ``depth``,
+``min_mass``) and the conjunction (``min_gain``, ``z``, ``max_atoms``) are as
+``learner.thresholds`` and ``learner.conjunction`` describe.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from learner.errors import BadParameter
+
+__all__ = ["LearnSpec"]
+
+
+@dataclass(frozen=True)
+class LearnSpec:
+    """How control laws are mined."""
+
+    step_seconds: float = 0.5
+    min_positives: int = 20
+    bins: int = 100
+    sigma: float = 2.0
+    depth: float = 0.5
+    min_mass: float = 0.05
+    min_gain: float = 0.01
+    z: float = 3.29
+    max_atoms: int = 6
+
+    def __post_init__(self) -> None:
+        for name in ("step_seconds", "sigma", "z"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise BadParameter(name, f"expected a positive number, got {value!r}")
+        for name in ("depth", "min_mass", "min_gain"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and 0 <= value < 1):
+                raise BadParameter(name, f"expected a number in [0, 1), got {value!r}")
+        for name in ("min_positives", "bins", "max_atoms"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise BadParameter(name, f"expected a whole number >= 1, got {value!r}")
