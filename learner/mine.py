@@ -23,7 +23,7 @@ from learner.deltas import Examples, examples
 from learner.labels import direction, direction_misalignment, down, up
 from learner.laws import ControlLaw, TrainFigures
 from learner.specs import LearnSpec
-from learner.thresholds import change_threshold
+from learner.thresholds import alignment_threshold, change_threshold
 from learner.trace import FeatureTrace
 
 __all__ = ["mine_laws"]
@@ -116,7 +116,13 @@ def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[Contro
             moved = usable & (magnitude > epsilon)
             if moved.sum() < 2:
                 continue
-            prime = threshold(direction_misalignment(delta[moved], reference[moved]))
+            prime = alignment_threshold(
+                direction_misalignment(delta[moved], reference[moved]),
+                bins=spec.bins,
+                sigma=spec.sigma,
+                depth=spec.depth,
+                min_mass=spec.min_mass,
+            )
             if not prime.natural:
                 continue
             positive = direction(delta, reference, epsilon, prime.value)

@@ -2,23 +2,25 @@
 
 For a feature's change magnitudes |dp| (norms for vectors), the histogram over
 [0, 99.5th percentile] is smoothed with a Gaussian kernel
-(``scipy.ndimage.gaussian_filter1d``) and its peaks found with
-``scipy.signal.find_peaks``. A local minimum between two peaks is
-*significant* when it lies at most ``1 - depth`` times the lower of those two
-peaks (by default: at least half-way down from it) and at least ``min_mass``
+(``scipy.ndimage.gaussian_filter1d``) and its local minima found with
+``scipy.signal.find_peaks``. A local minimum is
+*significant* when it lies at most ``1 - depth`` times the lower of the
+highest peaks on either side of it (by default: at least half-way down, so a
+small bump in the valley does not hide it) and at least ``min_mass``
 of the changes lie on either side of it (a dip in a sparse tail divides
 nothing). The threshold is the middle of the first significant minimum's
 floor, scanning up from zero: the natural division between "not changing"
 and "changing". Values that come in whole steps (the mean of a run of ray
 angles moves in half-ray steps) get one bin per step, so the histogram shows
-no comb of empty bins between them. With no such minimum, it is the mean
+no comb of empty bins between them; the smoothing kernel keeps its width in
+the values' own units (``sigma`` bins of ``bins`` over the range). With no
+such minimum, it is the mean
 plus two standard deviations of the magnitudes (the paper's fallback), and
 :attr:`Threshold.natural` says which.
 """
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,7 +29,7 @@ from scipy.signal import find_peaks
 
 from learner.errors import BadTrace
 
-__all__ = ["Histogram", "Threshold", "change_threshold"]
+__all__ = ["Histogram", "Threshold", "alignment_threshold", "change_threshold"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -83,16 +85,20 @@ def change_threshold(
     else:
         edges = np.linspace(0.0, top, bins + 1)
     counts, edges = np.histogram(values, bins=edges)
-    smoothed = gaussian_filter1d(counts.astype(float), sigma, mode="constant")
+    # the kernel's width is sigma bins of the plain histogram, whatever bins are used
+    width = sigma * (top / bins) / float(edges[1] - edges[0])
+    smoothed = gaussian_filter1d(counts.astype(float), width, mode="constant")
     histogram = Histogram(edges=edges, counts=counts, smoothed=smoothed)
-    # pad so that a peak in the first or last bin is found too
-    peaks, _ = find_peaks(np.concatenate(([0.0], smoothed, [0.0])))
-    peaks = peaks - 1
     below = np.cumsum(counts) / values.size
-    for left, right in itertools.pairwise(peaks):
+    minima, _ = find_peaks(-np.concatenate(([np.inf], smoothed, [np.inf])))
+    for low in minima - 1:
+        if low <= 0 or low >= len(smoothed) - 1:
+            continue
+        left = int(np.argmax(smoothed[:low]))
+        right = low + 1 + int(np.argmax(smoothed[low + 1 :]))
+        lower_peak = min(smoothed[left], smoothed[right])
         span = smoothed[left : right + 1]
         floor = float(span.min())
-        lower_peak = min(smoothed[left], smoothed[right])
         if floor > (1 - depth) * lower_peak:
             continue
         # the middle of the valley's floor, so an empty gap is split in two
@@ -104,3 +110,35 @@ def change_threshold(
         return Threshold(value=float(centres[between]), natural=True, histogram=histogram)
     fallback = float(values.mean() + 2 * values.std())
     return Threshold(value=fallback, natural=False, histogram=histogram)
+
+
+def alignment_threshold(
+    misalignment: np.ndarray,
+    bins: int = 100,
+    sigma: float = 2.0,
+    depth: float = 0.5,
+    min_mass: float = 0.05,
+) -> Threshold:
+    """The threshold eps' on 1 - cos(dp_j, p_k), which lies in [0, 2].
+
+    The histogram spans that whole range, so that the aligned changes form a
+    mode at 0 whatever their spread. A significant minimum after it is the
+    natural division, as for :func:`change_threshold`; and when all but
+    ``min_mass`` of the changes lie in the first tenth of the range (every
+    change goes the reference's way), the end of that tenth is one too: the
+    division is between aligned and nothing.
+    """
+    values = np.asarray(misalignment, dtype=float)
+    values = values[np.isfinite(values)]
+    if values.size < 2:
+        raise BadTrace(f"changes: expected at least 2 defined changes, got {values.size}")
+    # a sentinel at 2 fixes the histogram's range to [0, 2]
+    found = change_threshold(
+        np.concatenate((values, [2.0])), bins=bins, sigma=sigma, depth=depth, min_mass=min_mass
+    )
+    if found.natural:
+        return found
+    tenth = 0.2
+    if np.mean(values <= tenth) >= 1 - min_mass:
+        return Threshold(value=tenth, natural=True, histogram=found.histogram)
+    return found

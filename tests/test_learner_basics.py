@@ -141,3 +141,16 @@ def test_an_empty_valley_is_split_in_the_middle():
     threshold = change_threshold(values)
     assert threshold.natural
     assert threshold.value == pytest.approx(0.05, abs=0.01)
+
+
+def test_alignment_threshold_when_every_change_follows_the_reference():
+    from learner.thresholds import alignment_threshold
+
+    rng = np.random.default_rng(5)
+    aligned = np.abs(rng.normal(0, 1e-4, 500))  # every change along the reference
+    found = alignment_threshold(aligned)
+    assert found.natural
+    assert found.value == pytest.approx(0.2)
+    # Not yet true, and so not asserted: changes in no preferred direction give
+    # 1 - cos an arcsine (U-shaped) distribution whose dip passes the valley
+    # test; telling it from a real division needs a comparison with that null.
