@@ -21,3 +21,20 @@ def world():
 def short_config() -> Config:
     """Two exploration episodes of 12 simulated seconds each."""
     return apply_overrides(Config(), ["explore.episodes=2", "explore.minutes=0.2"])
+
+
+@pytest.fixture(scope="session")
+def default_run():
+    """The default experiment's exploration (4 x 5 simulated minutes, seed 0), grounded.
+
+    Explored and grounded once per test session (about 45 s); tests must not
+    change its arrays.
+    """
+    from playpen.explore import run_exploration
+    from playpen.perceive import ground_exploration, grounding_arrays
+
+    config = Config()
+    trace = run_exploration(config, workers=2)
+    result = ground_exploration(config, trace)
+    trace.update(grounding_arrays(result))
+    return config, trace, result

@@ -11,17 +11,11 @@ import numpy as np
 import pytest
 
 from playpen.accuracy import grounding_accuracy
-from playpen.config import Config
-from playpen.explore import run_exploration
-from playpen.perceive import ground_exploration, grounding_arrays
 
 
 @pytest.fixture(scope="module")
-def grounded():
-    config = Config()
-    trace = run_exploration(config, workers=2)
-    result = ground_exploration(config, trace)
-    trace.update(grounding_arrays(result))
+def grounded(default_run):
+    config, trace, result = default_run
     return config, trace, result, grounding_accuracy(config, trace)
 
 

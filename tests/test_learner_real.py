@@ -1,0 +1,49 @@
+"""Mining the default exploration: the paper's laws must come out of the data."""
+
+from __future__ import annotations
+
+import pytest
+
+from learner.mine import mine_laws
+from playpen.learn import learner_trace
+
+
+@pytest.fixture(scope="module")
+def laws(default_run):
+    config, trace, _ = default_run
+    return {law.id: law for law in mine_laws(learner_trace(config, trace), config.learn)}
+
+
+def _result(law, motor):
+    return [a for a in law.result if a.variable == motor]
+
+
+def test_mean_index_goes_up_by_turning_right_and_down_by_turning_left(laws):
+    up, down = laws["mean-index:up"], laws["mean-index:down"]
+    (turn_up,) = _result(up, "turn")
+    (turn_down,) = _result(down, "turn")
+    assert turn_up.op == "<="
+    assert turn_up.threshold < 0
+    assert dict(up.command)["turn"] < 0
+    assert turn_down.op == ">="
+    assert turn_down.threshold > 0
+    assert dict(down.command)["turn"] > 0
+    # both only where the object is not already at that edge of the view
+    assert any(a.variable == "mean-index" and a.op == "<=" for a in up.context)
+    assert any(a.variable == "mean-index" and a.op == ">=" for a in down.context)
+
+
+def test_min_distance_goes_down_by_driving_towards_the_object(laws):
+    law = laws["min-distance:down"]
+    (drive,) = _result(law, "drive")
+    assert drive.op == ">="
+    assert drive.threshold > 0
+    assert dict(law.command)["drive"] > 0
+    assert {a.variable for a in law.context} == {"mean-index"}
+
+
+def test_the_self_model_comes_out_of_the_same_babbling(laws):
+    assert dict(laws["robot-heading-angle:up"].command)["turn"] > 0
+    assert dict(laws["robot-heading-angle:down"].command)["turn"] < 0
+    assert dict(laws["robot-position:direction[robot-heading]"].command)["drive"] > 0
+    assert laws["robot-position:direction[robot-heading]"].train.f_measure > 0.9
