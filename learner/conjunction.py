@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Atom", "Conjunction", "grow_conjunction"]
+__all__ = ["Atom", "Conjunction", "Figures", "grow_conjunction"]
 
 
 @dataclass(frozen=True)
@@ -44,10 +44,9 @@ class Atom:
 
 
 @dataclass(frozen=True)
-class Conjunction:
-    """Atoms in the order they were chosen, and the training figures of their conjunction."""
+class Figures:
+    """Precision, recall and support (examples inside) of a conjunction on its examples."""
 
-    atoms: tuple[Atom, ...]
     precision: float
     recall: float
     support: int
@@ -56,6 +55,13 @@ class Conjunction:
     def f_measure(self) -> float:
         """sqrt(precision * recall)."""
         return math.sqrt(self.precision * self.recall)
+
+
+@dataclass(frozen=True)
+class Conjunction(Figures):
+    """Atoms in the order they were chosen, with the figures of their conjunction."""
+
+    atoms: tuple[Atom, ...] = ()
 
 
 def _best_split(

@@ -11,27 +11,13 @@ later.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any
 
 from learner.conjunction import Atom
+from learner.conjunction import Figures as TrainFigures
 
 __all__ = ["ControlLaw", "TrainFigures"]
-
-
-@dataclass(frozen=True)
-class TrainFigures:
-    """Precision, recall and support of a law's conjunction on the training examples."""
-
-    precision: float
-    recall: float
-    support: int
-
-    @property
-    def f_measure(self) -> float:
-        """sqrt(precision * recall)."""
-        return math.sqrt(self.precision * self.recall)
 
 
 @dataclass(frozen=True)
