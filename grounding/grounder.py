@@ -59,7 +59,6 @@ class TraceGrounding:
     features: dict[str, np.ndarray]
     object_track: np.ndarray
     object_class: np.ndarray
-    object_rays: np.ndarray
     grid: OccupancyGrid
     models: list[ShapeModel]
 
@@ -335,17 +334,15 @@ def ground_trace(
     features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
     track = np.full(n, -1, dtype=np.int32)
     cls = np.full(n, -1, dtype=np.int32)
-    rays = np.zeros(n, dtype=np.int32)
     for k, image in enumerate(images):
         frame = grounder.interpret(image, poses[k], float(t[k]), int(sessions[k]))
         for name, value in frame.features.items():
             features[name][k] = value
-        track[k], cls[k], rays[k] = frame.track, frame.object_class, frame.rays
+        track[k], cls[k] = frame.track, frame.object_class
     return TraceGrounding(
         features=features,
         object_track=track,
         object_class=cls,
-        object_rays=rays,
         grid=grid,
         models=models,
     )
