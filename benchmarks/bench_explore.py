@@ -9,10 +9,11 @@ ratio, and the whole `playpen explore` command's time too (start-up, the
 exploration, grounding the trace, writing the run; grounding has its own
 benchmark, bench_grounding.py).
 
-    .venv/bin/python benchmarks/bench_explore.py            # 4 x 5 simulated minutes
+    .venv/bin/python benchmarks/bench_explore.py --episodes 4   # the paper's 4 x 5 minutes
+    .venv/bin/python benchmarks/bench_explore.py                # the default 8 x 5 minutes
     .venv/bin/python benchmarks/bench_explore.py --minutes 1
 
-Aims (issue 2): ratio <= 1.3; the default 20 simulated minutes <= 30 s.
+Aims (issue 2): ratio <= 1.3; 20 simulated minutes <= 30 s.
 """
 
 from __future__ import annotations
@@ -121,7 +122,7 @@ def main() -> None:
     print(f"bare pybullet loop, same steps and rays: {bare:6.2f} s wall")
     print(f"ratio exploration / bare: {explore / bare:.2f}  (aim <= 1.3)")
     if math.isclose(sim_seconds, 1200.0):
-        print(f"default 20 simulated minutes: {explore:.1f} s  (aim <= 30 s)")
+        print(f"20 simulated minutes: {explore:.1f} s  (aim <= 30 s)")
     print(f"whole `playpen explore --workers 1`, incl. grounding: {command:6.2f} s wall")
 
 

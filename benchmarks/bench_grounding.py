@@ -1,6 +1,6 @@
 """Grounding accuracy and speed on seeded explorations.
 
-For each seed: explore (4 x 5 simulated minutes by default, one worker, timed
+For each seed: explore (the default 8 x 5 simulated minutes, one worker, timed
 per frame: the simulation baseline), ground the trace, and print each
 feature's error against the simulator's ground truth, the failure rates,
 recognition accuracy, and grounding's time per frame next to the

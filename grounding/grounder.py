@@ -8,7 +8,10 @@ track's first frame the image is *recognised* against every model of the
 shape library (:func:`grounding.library.recognise`); within a track the
 recognised model is registered from the previous pose, and recognised afresh
 when that fit fails. An image no model explains still has its image
-features; its pose features are failures.
+features; its pose features are failures. So has an image the field of view
+cuts (it reaches the first or the last ray) to fewer than ``min_cut_rays``
+rays: the part in view no longer pins the object's centre, which then jumps
+by tens of centimetres.
 
 :class:`Grounder` works frame by frame against a fixed library, so the same
 code grounds a recorded trace and a robot acting live. :func:`ground_trace`
@@ -139,6 +142,14 @@ class Grounder:
                 features=features, track=track, object_class=self._class, rays=image.rays
             )
         model = self.models[self._class]
+        cut = image.first == 0 or image.last == len(self.angles) - 1
+        if cut and image.rays < self.spec.min_cut_rays:
+            # the field of view cuts the image: the little seen no longer pins the centre
+            features["object-position"] = (math.nan, math.nan)
+            features["object-heading"] = (math.nan, math.nan)
+            return FrameGrounding(
+                features=features, track=track, object_class=self._class, rays=image.rays
+            )
         centre = transform(model.centre[None, :], fit.pose)[0]
         features["object-position"] = (float(centre[0]), float(centre[1]))
         if model.symmetric:

@@ -25,7 +25,9 @@ class GroundingSpec:
     and at least ``vacancy_ratio`` times as many free as hit ones.
     Object image: non-static returns in runs of adjacent rays whose ranges
     differ by at most ``range_jump``, at least ``min_rays`` long; the largest
-    run is the object of interest.
+    run is the object of interest. An image the field of view cuts (it reaches
+    the first or the last ray) gives the object's pose only when it has at
+    least ``min_cut_rays`` rays: a smaller cut-off part does not pin the centre.
     Tracking: a new track starts after ``max_gap`` seconds unseen, or when the
     image's centroid moves more than ``max_speed * dt + jump_tolerance``.
     Shape models: points kept on a ``voxel`` grid, registered by ICP of at most
@@ -42,6 +44,7 @@ class GroundingSpec:
     vacancy_ratio: float = 1.0
     range_jump: float = 0.08
     min_rays: int = 3
+    min_cut_rays: int = 40
     max_gap: float = 0.5
     max_speed: float = 0.3
     jump_tolerance: float = 0.04
@@ -102,6 +105,7 @@ class GroundingSpec:
             "map_stride",
             "min_free",
             "min_rays",
+            "min_cut_rays",
             "min_distance_window",
             "smooth_rays",
             "icp_iterations",

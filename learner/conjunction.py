@@ -7,10 +7,13 @@ greedily, like splitting one branch of a decision tree. At each step every
 variable is sorted once within the current branch, positives are counted
 cumulatively, and every threshold of both directions is scored in one pass by
 the F-measure sqrt(precision * recall) the conjunction would have (recall
-counted against all positives). The best atom is added when it is
+counted against all positives). Each variable is sorted once for the whole
+search (:func:`sort_orders`); a branch keeps the examples of that order that
+it holds, so every step costs linear time per variable. The best atom is added when it is
 *significant*: it raises F by at least ``min_gain``, and the positive rate
 inside it beats the branch's by a one-sided binomial z-test at ``z`` (3.29,
-p < 0.0005). Otherwise, or after ``max_atoms`` atoms, the search stops. An
+p < 0.0005; examples that overlap in time count as fewer, see
+``overlap``). Otherwise, or after ``max_atoms`` atoms, the search stops. An
 example whose variable is NaN (a failed feature) never satisfies its atom.
 """
 
@@ -22,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Atom", "Conjunction", "Figures", "grow_conjunction"]
+__all__ = ["Atom", "Conjunction", "Figures", "grow_conjunction", "sort_orders"]
 
 
 @dataclass(frozen=True)
@@ -64,18 +67,22 @@ class Conjunction(Figures):
     atoms: tuple[Atom, ...] = ()
 
 
+def sort_orders(variables: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """Each variable's finite examples, in ascending order (stable): sorted once, reused."""
+    orders = {}
+    for name, values in variables.items():
+        order = np.argsort(values, kind="stable")
+        orders[name] = order[np.isfinite(values[order])]
+    return orders
+
+
 def _best_split(
-    values: np.ndarray, positive: np.ndarray, total_positive: int
+    v: np.ndarray, positive: np.ndarray, total_positive: int
 ) -> tuple[float, str, float, int, int]:
-    """Best (F, op, threshold, count, positives) over every threshold of one variable."""
-    finite = np.isfinite(values)
-    v = values[finite]
-    y = positive[finite]
+    """Best (F, op, threshold, count, positives) over every threshold of one sorted variable."""
     if v.size < 2:
         return (0.0, "<=", math.nan, 0, 0)
-    order = np.argsort(v, kind="stable")
-    v, y = v[order], y[order].astype(np.int64)
-    cum = np.cumsum(y)
+    cum = np.cumsum(positive, dtype=np.int64)
     # split after index i (between v[i] and v[i+1]) only where the value changes
     cut = np.flatnonzero(v[1:] > v[:-1])
     if cut.size == 0:
@@ -87,9 +94,7 @@ def _best_split(
     above_pos = cum[-1] - below_pos
     best = (0.0, "<=", math.nan, 0, 0)
     for op, count, pos in (("<=", below_count, below_pos), (">=", above_count, above_pos)):
-        with np.errstate(invalid="ignore", divide="ignore"):
-            f = np.sqrt((pos / count) * (pos / total_positive))
-        f = np.nan_to_num(f)
+        f = np.sqrt(pos / count * (pos / total_positive))
         i = int(np.argmax(f))
         if f[i] > best[0]:
             theta = float((v[cut[i]] + v[cut[i] + 1]) / 2)
@@ -103,21 +108,36 @@ def grow_conjunction(
     min_gain: float = 0.01,
     z: float = 3.29,
     max_atoms: int = 6,
+    overlap: float = 1.0,
+    inside: np.ndarray | None = None,
+    orders: Mapping[str, np.ndarray] | None = None,
 ) -> Conjunction:
-    """Grow the conjunction of atoms over ``variables`` that best isolates ``positive``."""
+    """Grow the conjunction of atoms over ``variables`` that best isolates ``positive``.
+
+    ``overlap`` is how many examples share each one's information (steps that
+    overlap in time): the z-test counts ``count / overlap`` independent ones.
+    Only the examples of ``inside`` (default: all) take part; ``orders`` are
+    the variables' :func:`sort_orders`, when the caller grows many
+    conjunctions over the same variables.
+    """
     positive = np.asarray(positive, dtype=bool)
+    inside = np.ones(len(positive), dtype=bool) if inside is None else inside.copy()
+    orders = sort_orders(variables) if orders is None else orders
+    positive = positive & inside
     total = int(positive.sum())
-    inside = np.ones(len(positive), dtype=bool)
     atoms: list[Atom] = []
-    precision = total / max(len(positive), 1)
+    precision = total / max(int(inside.sum()), 1)
     recall = 1.0
     current_f = math.sqrt(precision * recall)
     if total == 0:
-        return Conjunction(atoms=(), precision=0.0, recall=0.0, support=len(positive))
+        return Conjunction(atoms=(), precision=0.0, recall=0.0, support=int(inside.sum()))
+    names = sorted(variables)
     while len(atoms) < max_atoms:
         best: tuple[float, str, str, float, int, int] | None = None
-        for name in sorted(variables):
-            f, op, theta, count, pos = _best_split(variables[name][inside], positive[inside], total)
+        for name in names:
+            order = orders[name]
+            kept = order[inside[order]]  # the branch, still in sorted order
+            f, op, theta, count, pos = _best_split(variables[name][kept], positive[kept], total)
             if count and (best is None or f > best[0]):
                 best = (f, name, op, theta, count, pos)
         if best is None:
@@ -125,7 +145,7 @@ def grow_conjunction(
         f, name, op, theta, count, pos = best
         rate = precision
         gain_ok = f >= current_f + min_gain
-        spread = math.sqrt(max(rate * (1 - rate), 1e-12) / count)
+        spread = math.sqrt(max(rate * (1 - rate), 1e-12) * overlap / count)
         significant = (pos / count - rate) / spread >= z
         if not (gain_ok and significant):
             break

@@ -4,21 +4,23 @@ For every scalar feature: the threshold of significant change, then an
 ``up`` and a ``down`` candidate (the paper generates both and lets evaluation
 discard the weak one). For every ordered pair of vector features of one
 dimension (p_j, p_k): a ``direction[p_k]`` candidate for p_j, searched only
-where the threshold eps' on 1 - cos(dp_j, p_k) has a natural minimum. For each
+where the threshold eps' on 1 - cos(dp_j, p_k) is natural: the changes
+follow p_k more often than directions unrelated to it would
+(``alignment_threshold``). For each
 candidate the greedy conjunction over the scalar features (context) and the
 motors (result) isolates the labelled changes; a candidate with fewer than
 ``spec.min_positives`` labelled changes, or whose conjunction found no atom,
 is no law: nothing changes reliably there. The step is ``spec.step_seconds``
-at the trace's rate.
+at the trace's rate, and one starts every ``spec.stride_seconds``.
 """
 
 from __future__ import annotations
 
-from collections import Counter
+from dataclasses import dataclass
 
 import numpy as np
 
-from learner.conjunction import grow_conjunction
+from learner.conjunction import grow_conjunction, sort_orders
 from learner.deltas import Examples, examples
 from learner.labels import direction, direction_misalignment, down, up
 from learner.laws import ControlLaw, TrainFigures
@@ -29,37 +31,64 @@ from learner.trace import FeatureTrace
 __all__ = ["mine_laws"]
 
 
+@dataclass(frozen=True, eq=False)
+class _Search:
+    """What every candidate's conjunction searches over: the variables, sorted once."""
+
+    scalars: dict[str, np.ndarray]
+    motors: dict[str, np.ndarray]
+    orders: dict[str, np.ndarray]
+    overlap: float
+    spec: LearnSpec
+
+
+def _search(ex: Examples, overlap: float, spec: LearnSpec) -> _Search:
+    scalars = {n: v[:, 0] for n, v in ex.features.items() if v.shape[1] == 1}
+    motors = dict(ex.motors)
+    return _Search(scalars, motors, sort_orders({**scalars, **motors}), overlap, spec)
+
+
+def _most_common_command(commands: np.ndarray) -> tuple[float, ...]:
+    """The most common row of ``commands`` (the first in sorted order on a tie); zeros if none."""
+    if len(commands) == 0:
+        return tuple(0.0 for _ in range(commands.shape[1]))
+    rows, counts = np.unique(commands, axis=0, return_counts=True)
+    return tuple(float(v) for v in rows[int(np.argmax(counts))])
+
+
 def _law(
-    ex: Examples,
+    search: _Search,
     prop: str,
     description: str,
     positive: np.ndarray,
     valid: np.ndarray,
     epsilon: float,
     epsilon_prime: float | None,
-    spec: LearnSpec,
 ) -> ControlLaw | None:
-    if int(positive[valid].sum()) < spec.min_positives:
+    spec = search.spec
+    positive = positive & valid
+    if int(positive.sum()) < spec.min_positives * search.overlap:
         return None
-    scalars = {n: v[valid, 0] for n, v in ex.features.items() if v.shape[1] == 1}
-    motors = {n: m[valid] for n, m in ex.motors.items()}
+    scalars, motors = search.scalars, search.motors
     found = grow_conjunction(
         {**scalars, **motors},
-        positive[valid],
+        positive,
         min_gain=spec.min_gain,
         z=spec.z,
         max_atoms=spec.max_atoms,
+        overlap=search.overlap,
+        inside=valid,
+        orders=search.orders,
     )
     if not found.atoms:
         return None
-    inside = np.ones(int(valid.sum()), dtype=bool)
+    inside = valid.copy()
     for atom in found.atoms:
         source = motors if atom.variable in motors else scalars
         inside &= atom.holds(source[atom.variable])
-    chosen = positive[valid] & inside
+    chosen = positive & inside
     names = sorted(motors)
-    commands = Counter(tuple(float(motors[n][i]) for n in names) for i in np.flatnonzero(chosen))
-    command = commands.most_common(1)[0][0] if commands else tuple(0.0 for _ in names)
+    command = _most_common_command(np.column_stack([motors[n][chosen] for n in names]))
     return ControlLaw(
         id=f"{prop}:{description}",
         property=prop,
@@ -77,7 +106,10 @@ def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[Contro
     """The candidate control laws of ``trace``, mined as ``spec`` says."""
     spec = spec or LearnSpec()
     step_frames = max(1, round(spec.step_seconds * trace.rate_hz))
-    ex = examples(trace, step_frames)
+    stride = min(step_frames, max(1, round(spec.stride_seconds * trace.rate_hz)))
+    overlap = step_frames / stride
+    ex = examples(trace, step_frames, stride)
+    search = _search(ex, overlap, spec)
 
     def threshold(values: np.ndarray):
         return change_threshold(
@@ -96,14 +128,13 @@ def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[Contro
         if dims[prop] == 1:
             for description, label in (("up", up), ("down", down)):
                 law = _law(
-                    ex,
+                    search,
                     prop,
                     description,
                     label(delta, epsilon),
                     valid,
                     epsilon,
                     None,
-                    spec,
                 )
                 if law is not None:
                     laws.append(law)
@@ -118,23 +149,24 @@ def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[Contro
                 continue
             prime = alignment_threshold(
                 direction_misalignment(delta[moved], reference[moved]),
+                dim=dims[prop],
                 bins=spec.bins,
                 sigma=spec.sigma,
-                depth=spec.depth,
                 min_mass=spec.min_mass,
+                z=spec.z,
+                overlap=overlap,
             )
             if not prime.natural:
                 continue
             positive = direction(delta, reference, epsilon, prime.value)
             law = _law(
-                ex,
+                search,
                 prop,
                 f"direction[{other}]",
                 positive,
                 usable,
                 epsilon,
                 prime.value,
-                spec,
             )
             if law is not None:
                 laws.append(law)

@@ -1,8 +1,11 @@
 """Parameters of law mining, as one frozen spec (the config's ``learn`` section).
 
 ``step_seconds`` is the learner's own time step (DESIGN.md, "Time"): per-frame
-changes at 10 Hz drown in laser noise. ``min_positives`` is the fewest labelled
-changes a candidate needs. The histogram (``bins``, ``sigma``, ``depth``,
+changes at 10 Hz drown in laser noise. A step starts every ``stride_seconds``
+(by default every frame), so steps overlap and a rare change (a push) is seen
+in every phase; the statistical tests count a change once per step, not once
+per example (``overlap``). ``min_positives`` is the fewest labelled changes a
+candidate needs, counted in whole steps. The histogram (``bins``, ``sigma``, ``depth``,
 ``min_mass``) and the conjunction (``min_gain``, ``z``, ``max_atoms``) are as
 ``learner.thresholds`` and ``learner.conjunction`` describe.
 """
@@ -21,8 +24,9 @@ __all__ = ["LearnSpec"]
 class LearnSpec:
     """How control laws are mined."""
 
-    step_seconds: float = 0.5
-    min_positives: int = 20
+    step_seconds: float = 0.7
+    stride_seconds: float = 0.1
+    min_positives: int = 10
     bins: int = 100
     sigma: float = 2.0
     depth: float = 0.5
@@ -32,7 +36,7 @@ class LearnSpec:
     max_atoms: int = 6
 
     def __post_init__(self) -> None:
-        for name in ("step_seconds", "sigma", "z"):
+        for name in ("step_seconds", "stride_seconds", "sigma", "z"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise BadParameter(name, f"expected a positive number, got {value!r}")

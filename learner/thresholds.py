@@ -21,15 +21,23 @@ plus two standard deviations of the magnitudes (the paper's fallback), and
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.ndimage import gaussian_filter1d
 from scipy.signal import find_peaks
+from scipy.special import betainc
 
 from learner.errors import BadTrace
 
-__all__ = ["Histogram", "Threshold", "alignment_threshold", "change_threshold"]
+__all__ = [
+    "Histogram",
+    "Threshold",
+    "alignment_threshold",
+    "change_threshold",
+    "null_misalignment",
+]
 
 
 @dataclass(frozen=True, eq=False)
@@ -112,33 +120,64 @@ def change_threshold(
     return Threshold(value=fallback, natural=False, histogram=histogram)
 
 
+def null_misalignment(x: np.ndarray | float, dim: int) -> np.ndarray:
+    """P(1 - cos <= x) for a change whose direction is independent of the reference.
+
+    For a direction uniform on the unit sphere in ``dim`` dimensions, the
+    cosine c to any fixed vector has (1 + c) / 2 ~ Beta(a, a) with
+    a = (dim - 1) / 2, so 1 - cos <= x has the regularised incomplete beta
+    I_{x/2}(a, a): the arcsine law in the plane, whose density is U-shaped.
+
+    >>> round(float(null_misalignment(1.0, 2)), 9)  # half of all directions lie within 90 degrees
+    0.5
+    """
+    a = (dim - 1) / 2
+    return betainc(a, a, np.clip(np.asarray(x, dtype=float) / 2, 0.0, 1.0))
+
+
 def alignment_threshold(
     misalignment: np.ndarray,
+    dim: int = 2,
     bins: int = 100,
     sigma: float = 2.0,
-    depth: float = 0.5,
     min_mass: float = 0.05,
+    z: float = 3.29,
+    overlap: float = 1.0,
 ) -> Threshold:
     """The threshold eps' on 1 - cos(dp_j, p_k), which lies in [0, 2].
 
-    The histogram spans that whole range, so that the aligned changes form a
-    mode at 0 whatever their spread. A significant minimum after it is the
-    natural division, as for :func:`change_threshold`; and when all but
-    ``min_mass`` of the changes lie in the first tenth of the range (every
-    change goes the reference's way), the end of that tenth is one too: the
-    division is between aligned and nothing.
+    A valley in the histogram of 1 - cos cannot be the division here, as it
+    is for :func:`change_threshold`: changes whose direction has nothing to
+    do with p_k follow the U-shaped law of :func:`null_misalignment`, with
+    modes at 0 and 2 and a valley between, and changes against p_k (an
+    object that slides back) add a mode at 2 that moves the valley to 90
+    degrees. So eps' is read against that null instead: of the candidates
+    ``k / bins`` (k = 1 .. bins/2, up to 90 degrees), the one where the share
+    of changes within it exceeds the null's share the most (the one-sided
+    Kolmogorov-Smirnov point: beyond it the changes are no denser than
+    unrelated ones, so it is where the aligned mode ends). It is *natural*
+    (the changes do follow p_k) when that excess is at least ``min_mass``,
+    the share is at least twice the null's, and a one-sided binomial z-test
+    of the share against the null's reaches ``z`` (counting ``n / overlap``
+    independent changes when steps overlap in time). The histogram (over
+    [0, 2], smoothed as for
+    :func:`change_threshold`) is kept for pictures.
     """
     values = np.asarray(misalignment, dtype=float)
-    values = values[np.isfinite(values)]
+    values = np.sort(values[np.isfinite(values)])
     if values.size < 2:
         raise BadTrace(f"changes: expected at least 2 defined changes, got {values.size}")
-    # a sentinel at 2 fixes the histogram's range to [0, 2]
-    found = change_threshold(
-        np.concatenate((values, [2.0])), bins=bins, sigma=sigma, depth=depth, min_mass=min_mass
+    edges = np.linspace(0.0, 2.0, bins + 1)
+    counts, _ = np.histogram(values, bins=edges)
+    smoothed = gaussian_filter1d(counts.astype(float), sigma, mode="constant")
+    histogram = Histogram(edges=edges, counts=counts, smoothed=smoothed)
+    candidates = edges[1 : bins // 2 + 1]
+    share = np.searchsorted(values, candidates, side="right") / values.size
+    null = null_misalignment(candidates, dim)
+    excess = share - null
+    best = int(np.argmax(excess))
+    score = excess[best] / math.sqrt(null[best] * (1 - null[best]) * overlap / values.size)
+    natural = bool(
+        score >= z and share[best] >= 2 * null[best] and share[best] - null[best] >= min_mass
     )
-    if found.natural:
-        return found
-    tenth = 0.2
-    if np.mean(values <= tenth) >= 1 - min_mass:
-        return Threshold(value=tenth, natural=True, histogram=found.histogram)
-    return found
+    return Threshold(value=float(candidates[best]), natural=natural, histogram=histogram)

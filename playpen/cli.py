@@ -125,7 +125,10 @@ def learn_command(
     for name in (RunDir.CONFIG, RunDir.TRACE):
         if not folder.has(name):
             raise BadInput(f"{run}: expected a run folder with {name}; run `playpen explore` first")
-    laws = learn_run(folder)
+    learned = learn_run(folder)
+    for name in learned.absent:
+        typer.echo(f"{name}: never perceived in this run; no laws for it", err=True)
+    laws = learned.laws
     for law in laws:
         context = " and ".join(f"{a.variable} {a.op} {a.threshold:.3g}" for a in law.context)
         result = " and ".join(f"{a.variable} {a.op} {a.threshold:.3g}" for a in law.result)

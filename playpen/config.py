@@ -63,10 +63,14 @@ class ExploreConfig:
     """Motor babbling: ``episodes`` of ``minutes`` each, a new command every ``hold_seconds``.
 
     ``motor_commands`` is the motor set M as (drive m/s, turn rad/s) pairs; the
-    default is the paper's {(0.15, 0), (0, 0.3), (0, -0.3)}.
+    default is the paper's {(0.15, 0), (0, 0.3), (0, -0.3)}. The paper babbled
+    for 4 episodes; here 8 are the default, because the simulated robot pushes
+    its object in ~2 % of frames, and 4 x 5 minutes hold too few pushes for the
+    push law to pass the learner's tests (docs/architecture.md, "Exploration
+    length").
     """
 
-    episodes: int = 4
+    episodes: int = 8
     minutes: float = 5.0
     hold_seconds: float = 2.0
     motor_commands: tuple[tuple[float, float], ...] = ((0.15, 0.0), (0.0, 0.3), (0.0, -0.3))

@@ -25,7 +25,7 @@ def short_config() -> Config:
 
 @pytest.fixture(scope="session")
 def default_run():
-    """The default experiment's exploration (4 x 5 simulated minutes, seed 0), grounded.
+    """The default experiment's exploration (8 x 5 simulated minutes, seed 0), grounded.
 
     Explored and grounded once per test session (about 45 s); tests must not
     change its arrays.

@@ -169,3 +169,69 @@ def test_damaged_laws_are_named_with_exit_4(tmp_path):
     (tmp_path / "laws.json").write_text('{"schema": 7, "laws": []}')
     with pytest.raises(DamagedRunFile, match=r"laws\.json: expected laws schema 1, got 7"):
         read_laws(RunDir(tmp_path))
+
+
+@pytest.fixture(scope="module")
+def short_run(tmp_path_factory):
+    """A run of two simulated minutes, explored once for the learn tests below."""
+    out = tmp_path_factory.mktemp("learn") / "run"
+    args = [
+        "explore",
+        "--out",
+        str(out),
+        "--set",
+        "explore.episodes=2",
+        "--set",
+        "explore.minutes=1",
+    ]
+    main_exit = subprocess.run(
+        [sys.executable, "-m", "playpen", *args], capture_output=True, text=True, check=False
+    )
+    assert main_exit.returncode == 0, main_exit.stderr
+    return out
+
+
+def _rewrite_trace(source, target, change) -> None:
+    target.mkdir()
+    (target / "config.toml").write_bytes((source / "config.toml").read_bytes())
+    with np.load(source / "trace.npz") as data:
+        arrays = {key: data[key] for key in data.files}
+    change(arrays)
+    np.savez(target / "trace.npz", **arrays)
+
+
+def test_learn_leaves_out_a_feature_never_perceived_and_says_so(capsys, tmp_path, short_run):
+    run = tmp_path / "run"
+    _rewrite_trace(short_run, run, lambda a: a["object-heading"].fill(np.nan))
+    code, _, err = run_cli(capsys, "learn", str(run))
+    assert code == 0, err
+    assert "object-heading: never perceived in this run" in err
+    laws = json.loads((run / "laws.json").read_text())["laws"]
+    assert laws
+    assert not [law for law in laws if "object-heading" in law["id"]]
+
+
+@pytest.mark.parametrize(
+    ("change", "fragment"),
+    [
+        (lambda a: a.update(motor=a["motor"][:-5]), "expected"),
+        (
+            lambda a: a.update(
+                {k: v[:0] for k, v in a.items() if v.ndim and len(v) == len(a["t"])}
+            ),
+            "frame",
+        ),
+    ],
+    ids=["mismatched lengths", "no frames"],
+)
+def test_learn_names_a_trace_that_does_not_hold_together(
+    capsys, tmp_path, short_run, change, fragment
+):
+    run = tmp_path / "run"
+    _rewrite_trace(short_run, run, change)
+    code, _, err = run_cli(capsys, "learn", str(run))
+    assert code == 4
+    assert err.count("\n") == 1
+    assert "trace.npz" in err
+    assert fragment in err
+    assert not (run / "laws.json").exists()

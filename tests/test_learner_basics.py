@@ -11,7 +11,8 @@ from hypothesis import strategies as st
 
 from learner.deltas import examples
 from learner.errors import BadTrace
-from learner.thresholds import change_threshold
+from learner.labels import direction_misalignment
+from learner.thresholds import alignment_threshold, change_threshold, null_misalignment
 from learner.trace import FeatureTrace
 
 
@@ -143,14 +144,44 @@ def test_an_empty_valley_is_split_in_the_middle():
     assert threshold.value == pytest.approx(0.05, abs=0.01)
 
 
-def test_alignment_threshold_when_every_change_follows_the_reference():
-    from learner.thresholds import alignment_threshold
+def _misalignment(angles: np.ndarray) -> np.ndarray:
+    """1 - cos of changes at ``angles`` to a reference along x."""
+    delta = np.column_stack((np.cos(angles), np.sin(angles)))
+    return direction_misalignment(delta, np.tile([1.0, 0.0], (len(angles), 1)))
 
+
+def test_alignment_threshold_when_every_change_follows_the_reference():
     rng = np.random.default_rng(5)
-    aligned = np.abs(rng.normal(0, 1e-4, 500))  # every change along the reference
-    found = alignment_threshold(aligned)
+    found = alignment_threshold(_misalignment(rng.normal(0, 1e-3, 500)))
     assert found.natural
-    assert found.value == pytest.approx(0.2)
-    # Not yet true, and so not asserted: changes in no preferred direction give
-    # 1 - cos an arcsine (U-shaped) distribution whose dip passes the valley
-    # test; telling it from a real division needs a comparison with that null.
+    assert found.value <= 0.05
+
+
+@pytest.mark.parametrize("n", [30, 300, 3000])
+def test_directions_unrelated_to_the_reference_have_no_alignment_threshold(n):
+    # 1 - cos of uniform directions is U-shaped, with a valley a histogram test would take
+    for seed in range(5):
+        rng = np.random.default_rng(seed)
+        assert not alignment_threshold(_misalignment(rng.uniform(-np.pi, np.pi, n))).natural
+
+
+def test_alignment_threshold_takes_in_the_aligned_changes_among_unrelated_ones():
+    rng = np.random.default_rng(2)
+    aligned = rng.normal(0, np.radians(10), 300)  # the planted direction law
+    backwards = np.pi + rng.normal(0, np.radians(10), 100)  # some slide back
+    other = rng.uniform(-np.pi, np.pi, 600)
+    found = alignment_threshold(_misalignment(np.concatenate((aligned, backwards, other))))
+    assert found.natural
+    # within eps' lie nearly all aligned changes (10 degrees spread) and few others
+    within = np.degrees(np.arccos(1 - found.value))
+    assert 15 <= within <= 45
+
+
+def test_the_null_law_of_misalignment_matches_uniform_directions():
+    rng = np.random.default_rng(3)
+    for dim in (2, 3):
+        directions = rng.normal(size=(20000, dim))
+        reference = np.tile(np.eye(dim)[0], (20000, 1))
+        values = direction_misalignment(directions, reference)
+        for x in (0.1, 0.5, 1.0, 1.7):
+            assert np.mean(values <= x) == pytest.approx(float(null_misalignment(x, dim)), abs=0.01)

@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from learner.laws import ControlLaw
 from learner.mine import mine_laws
@@ -43,3 +46,82 @@ def test_the_planted_law_is_mined_from_the_data():
 def test_laws_load_back_from_json_into_equal_objects():
     for law in mine_laws(_trace(), LearnSpec(step_seconds=0.5)):
         assert ControlLaw.from_json(law.as_json()) == law
+
+
+def _moving_trace(seed: int = 0, holds: int = 400, hold: int = 20) -> FeatureTrace:
+    """p moves along h while driving; q wanders; h turns with turn."""
+    rng = np.random.default_rng(seed)
+    commands = np.array([(0.15, 0.0), (0.0, 0.3), (0.0, -0.3)])[rng.integers(0, 3, holds)]
+    drive, turn = np.repeat(commands, hold, axis=0).T
+    n = len(drive)
+    angle = np.cumsum(turn * 0.1 + rng.normal(0, 0.003, n))
+    h = np.column_stack((np.cos(angle), np.sin(angle)))
+    p = np.cumsum(h * (drive * 0.1)[:, None], axis=0) + rng.normal(0, 0.002, (n, 2))
+    q = np.cumsum(rng.normal(0, 0.01, (n, 2)), axis=0)
+    return FeatureTrace(
+        features={"p": p, "h": h, "q": q},
+        motors={"drive": drive, "turn": turn},
+        rate_hz=10.0,
+        session=np.arange(n) // 2000,
+    )
+
+
+def test_a_planted_direction_law_is_mined_and_unrelated_pairs_are_not():
+    laws = {law.id: law for law in mine_laws(_moving_trace())}
+    law = laws["p:direction[h]"]
+    assert [(a.variable, a.op) for a in law.result] == [("drive", ">=")]
+    assert 0 < law.result[0].threshold < 0.15
+    assert law.epsilon_prime is not None
+    assert law.epsilon_prime <= 0.1
+    assert law.train.f_measure > 0.95
+    # q follows nothing, and nothing follows q
+    assert not [i for i in laws if i.startswith("q:") or i.endswith("[q]")]
+
+
+def test_pure_noise_yields_no_law():
+    rng = np.random.default_rng(4)
+    n = 8000
+    trace = FeatureTrace(
+        features={
+            "a": np.cumsum(rng.normal(0, 0.01, n)),
+            "b": np.cumsum(rng.normal(0, 0.01, (n, 2)), axis=0),
+            "c": np.cumsum(rng.normal(0, 0.01, (n, 2)), axis=0),
+        },
+        motors={"drive": np.repeat(rng.choice([0.0, 0.15], n // 20), 20)},
+        rate_hz=10.0,
+    )
+    assert mine_laws(trace) == []
+
+
+def test_the_laws_do_not_depend_on_the_order_of_the_sessions():
+    trace = _trace()
+    order = np.argsort(-trace.session, kind="stable")  # last session first
+    shuffled = FeatureTrace(
+        features={k: v[order] for k, v in trace.features.items()},
+        motors={k: v[order] for k, v in trace.motors.items()},
+        rate_hz=trace.rate_hz,
+        session=trace.session[order],
+    )
+    assert mine_laws(shuffled) == mine_laws(trace)
+
+
+@settings(max_examples=8, deadline=None)
+@given(st.floats(min_value=1e-2, max_value=1e2))
+def test_scaling_a_feature_scales_its_thresholds_and_nothing_else(scale):
+    base = _trace()
+    scaled = FeatureTrace(
+        features={**base.features, "c": base.features["c"] * scale},
+        motors=base.motors,
+        rate_hz=base.rate_hz,
+        session=base.session,
+    )
+    before, after = mine_laws(base), mine_laws(scaled)
+    assert [law.id for law in before] == [law.id for law in after]
+    for old, new in zip(before, after, strict=True):
+        assert new.train == old.train
+        assert new.command == old.command
+        assert new.result == old.result
+        for a, b in zip(old.context, new.context, strict=True):
+            assert (a.variable, a.op) == (b.variable, b.op)
+            factor = scale if a.variable == "c" else 1.0
+            assert b.threshold == pytest.approx(a.threshold * factor, rel=1e-9)

@@ -39,7 +39,22 @@ def test_min_distance_goes_down_by_driving_towards_the_object(laws):
     assert drive.op == ">="
     assert drive.threshold > 0
     assert dict(law.command)["drive"] > 0
-    assert {a.variable for a in law.context} == {"mean-index"}
+    # only when the object is ahead: the image's mean bearing bounded on both sides
+    bounds = {a.op: a.threshold for a in law.context if a.variable == "mean-index"}
+    assert bounds["<="] > 0 > bounds[">="]
+
+
+def test_the_object_moves_along_the_heading_when_pushed(laws):
+    law = laws["object-position:direction[robot-heading]"]
+    (drive,) = _result(law, "drive")
+    assert drive.op == ">="
+    assert drive.threshold > 0
+    assert dict(law.command) == {"drive": 0.15, "turn": 0.0}
+    # only in contact: the laser centre within a robot radius and a few cm of the object
+    (near,) = [a for a in law.context if a.variable == "min-distance"]
+    assert near.op == "<="
+    assert near.threshold < 0.25
+    assert law.train.precision > 0.7
 
 
 def test_the_self_model_comes_out_of_the_same_babbling(laws):

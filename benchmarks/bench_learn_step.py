@@ -1,0 +1,122 @@
+"""The learner's time step: which steps give each feature a natural threshold.
+
+For a grounded run (``RUN/trace.npz``; explored with the default config when
+no run is given), measures each feature's change over steps of 0.1 .. 1.0 s
+and prints the threshold of significant change found in the histogram of
+|dp|, marked ``*`` where it sits at a significant valley (natural) rather than
+at the two-sigma fallback. Draws the smoothed histograms at the configured
+default step, with the threshold, to ``--figure`` (a PNG).
+
+    .venv/bin/python benchmarks/bench_learn_step.py                 # explores first (~1.5 min)
+    .venv/bin/python benchmarks/bench_learn_step.py --run runs/default --figure step.png
+
+The default ``learn.step_seconds`` is the shortest step at which every feature
+of the robot and of the object's image (all but object-position and
+object-heading, whose changes are mostly grounding jitter and rare pushes) has
+a natural threshold. Per-frame changes (0.1 s) drown in laser noise.
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from grounding.features import FEATURES
+from learner.deltas import examples
+from learner.thresholds import Threshold, change_threshold
+from playpen.config import Config
+from playpen.explore import run_exploration
+from playpen.learn import learner_trace, perceived_features
+from playpen.perceive import ground_exploration, grounding_arrays
+from playpen.rundir import RunDir
+
+STEPS = (0.1, 0.2, 0.3, 0.5, 0.7, 1.0)
+
+
+def load_or_explore(run: Path | None) -> tuple[Config, dict[str, np.ndarray]]:
+    if run is not None:
+        folder = RunDir(run)
+        return folder.read_config(), folder.read_trace()
+    config = Config()
+    start = time.perf_counter()
+    trace = run_exploration(config, workers=2)
+    trace.update(grounding_arrays(ground_exploration(config, trace)))
+    print(f"explored and grounded the default config in {time.perf_counter() - start:.0f} s")
+    return config, trace
+
+
+def thresholds(config: Config, trace: dict, step_seconds: float) -> dict[str, Threshold]:
+    learn = config.learn
+    feature_trace = learner_trace(config, trace, perceived_features(trace))
+    step = max(1, round(step_seconds * feature_trace.rate_hz))
+    stride = min(step, max(1, round(learn.stride_seconds * feature_trace.rate_hz)))
+    ex = examples(feature_trace, step, stride)
+    found = {}
+    for name, delta in ex.deltas.items():
+        magnitude = np.linalg.norm(delta[np.isfinite(delta).all(axis=1)], axis=1)
+        found[name] = change_threshold(
+            magnitude,
+            bins=learn.bins,
+            sigma=learn.sigma,
+            depth=learn.depth,
+            min_mass=learn.min_mass,
+        )
+    return found
+
+
+def draw(found: dict[str, Threshold], step_seconds: float, path: Path) -> None:
+    names = [n for n in FEATURES if n in found]
+    fig, axes = plt.subplots(2, (len(names) + 1) // 2, figsize=(3.2 * ((len(names) + 1) // 2), 5.6))
+    for ax, name in zip(axes.flat, names, strict=False):
+        t = found[name]
+        h = t.histogram
+        ax.bar(h.centres, h.counts, width=np.diff(h.edges), color="0.8", label="changes")
+        ax.plot(h.centres, h.smoothed, color="C0", label="smoothed")
+        ax.axvline(t.value, color="C3" if t.natural else "C1", linestyle="--")
+        kind = "valley" if t.natural else "2 sigma"
+        ax.set_title(f"{name}\neps = {t.value:.3g} ({kind})", fontsize=9)
+        ax.set_yscale("symlog", linthresh=10)
+        ax.tick_params(labelsize=7)
+    for ax in list(axes.flat)[len(names) :]:
+        ax.axis("off")
+    fig.suptitle(f"|change| over {step_seconds} s steps", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--run", type=Path, help="a grounded run folder (default: explore one)")
+    parser.add_argument("--figure", type=Path, help="where to draw the default step's histograms")
+    args = parser.parse_args()
+    config, trace = load_or_explore(args.run)
+    default = config.learn.step_seconds
+    steps = sorted(set(STEPS) | {default})
+    names = [n for n in FEATURES if n in perceived_features(trace)]
+    print(f"{'step s':>7} " + " ".join(f"{n[:16]:>17}" for n in names))
+    for step in steps:
+        found = thresholds(config, trace, step)
+        cells = " ".join(
+            f"{found[n].value:>16.4f}{'*' if found[n].natural else ' '}" for n in names
+        )
+        mark = "  <- learn.step_seconds" if step == default else ""
+        print(f"{step:>7.2f} {cells}{mark}")
+    print("* natural threshold (a significant valley); otherwise mean + 2 sigma")
+    figure = args.figure
+    if figure is None:
+        figure = Path(tempfile.gettempdir()) / "playpen-learn-step.png"
+    draw(thresholds(config, trace, default), default, figure)
+    print(f"histograms at the default step: {figure}")
+
+
+if __name__ == "__main__":
+    main()
