@@ -18,6 +18,9 @@ $(STAMP): pyproject.toml
 
 run: install
 	$(BIN)/playpen explore --out $(RUN)
+	$(BIN)/playpen learn $(RUN)
+	$(BIN)/playpen evaluate $(RUN)
+	$(BIN)/playpen report $(RUN)
 
 test: install lint
 	$(BIN)/python -m pytest
@@ -32,6 +35,7 @@ format: install
 
 bench: install
 	$(BIN)/python benchmarks/bench_explore.py
+	$(BIN)/python benchmarks/bench_learn.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache

@@ -71,6 +71,36 @@ class ShapeModel:
         self.consensus = views
         self._cache = {}
 
+    # --- its state, for storing ----------------------------------------
+
+    def state(self) -> dict[str, np.ndarray]:
+        """The arrays that make up the model (see :meth:`from_state`)."""
+        return {
+            "keys": self._keys.copy(),
+            "sums": self._sums.copy(),
+            "counts": self._counts.copy(),
+            "support": self._support.copy(),
+            "scalars": np.array(
+                [self.voxel, self.circle_tolerance, self.views, self.consensus], dtype=float
+            ),
+        }
+
+    @classmethod
+    def from_state(cls, state: dict[str, np.ndarray]) -> ShapeModel:
+        """The model whose :meth:`state` this is."""
+        voxel, tolerance, views, consensus = (float(v) for v in state["scalars"])
+        model = cls.__new__(cls)
+        model.voxel = voxel
+        model.circle_tolerance = tolerance
+        model._keys = np.asarray(state["keys"], dtype=np.int64)
+        model._sums = np.asarray(state["sums"], dtype=float).reshape(-1, 2)
+        model._counts = np.asarray(state["counts"], dtype=float)
+        model._support = np.asarray(state["support"], dtype=float)
+        model.views = int(views)
+        model.consensus = int(consensus)
+        model._cache = {}
+        return model
+
     # --- what the model says --------------------------------------------
 
     @property

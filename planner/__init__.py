@@ -1,4 +1,7 @@
-"""The planner: dependency graph, back-chaining executive and PDDL bridge (issues 5, 6).
+"""The planner: what the robot does with its laws.
 
-Imports only ``learner`` (the law types).
+``executive`` (back-chaining from a target law to a motor command),
+``dependency`` (the graph of which law meets which law's context, drawn as
+DOT, SVG and PNG), and the PDDL bridge (issue 6). Imports only ``learner``
+(the law types).
 """

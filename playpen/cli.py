@@ -17,10 +17,12 @@ import typer
 
 from playpen.config import Config, apply_overrides, config_diff, load_config, replace, to_toml
 from playpen.errors import BadInput, PlaypenError
+from playpen.evaluate import EVALUATION, evaluate_run, read_evaluation
 from playpen.explore import run_exploration
-from playpen.learn import learn_run
+from playpen.learn import LAWS, learn_run, read_laws
 from playpen.perceive import ground_exploration, grounding_arrays
 from playpen.progress import progress_bar
+from playpen.report import write_graph, write_report
 from playpen.rundir import RunDir
 
 __all__ = ["app", "main"]
@@ -80,7 +82,8 @@ def explore_command(
     ] = 0,
     force: Annotated[bool, typer.Option("--force", help="Redo it even if up to date.")] = False,
 ) -> None:
-    """Babble the motors in the playpen, ground the scans; write RUN/config.toml, RUN/trace.npz."""
+    """Babble the motors in the playpen, ground the scans; write RUN/config.toml, trace.npz
+    and perception.npz (the background grid and shape models, for acting later)."""
     cfg = effective_config(config, set_, seed)
     if workers < 0:
         raise BadInput(f"--workers: expected a number >= 0 (0 = one per core), got {workers}")
@@ -94,7 +97,8 @@ def explore_command(
                 f"--out {out}: holds a run with another config ({', '.join(changed[:3])} "
                 "differ); use a new folder, or --force to redo it with this config"
             )
-        if not changed and run.has(RunDir.TRACE) and not force:
+        done = run.has(RunDir.TRACE) and run.has(RunDir.PERCEPTION)
+        if not changed and done and not force:
             run.read_trace()
             typer.echo(f"{run.file(RunDir.TRACE)} is up to date (use --force to redo it)")
             return
@@ -110,6 +114,7 @@ def explore_command(
     grounded = ground_exploration(cfg, trace)
     trace.update(grounding_arrays(grounded))
     path = run.write_trace(trace)
+    run.write_perception(grounded.grid, grounded.models)
     typer.echo(
         f"wrote {path}: {len(trace['t'])} frames, {seconds:.0f} simulated s "
         f"in {time.perf_counter() - start:.1f} s"
@@ -137,6 +142,66 @@ def learn_command(
             f"(train F {law.train.f_measure:.2f})"
         )
     typer.echo(f"wrote {folder.file('laws.json')}: {len(laws)} candidate laws")
+
+
+WorkersOption = Annotated[
+    int, typer.Option("--workers", help="Processes for the episodes (default: cores).")
+]
+
+
+def _workers(workers: int) -> int:
+    if workers < 0:
+        raise BadInput(f"--workers: expected a number >= 0 (0 = one per core), got {workers}")
+    return workers or os.cpu_count() or 1
+
+
+@app.command("evaluate")
+def evaluate_command(
+    run: Annotated[Path, typer.Argument(help="Run folder holding laws.json.")],
+    workers: WorkersOption = 0,
+) -> None:
+    """Run every candidate law for one episode; write RUN/evaluation.json."""
+    folder = RunDir(run)
+    if not folder.has(RunDir.CONFIG):
+        raise BadInput(f"{run}: expected a run folder with {RunDir.CONFIG}")
+    count = len(read_laws(folder)) if folder.has(LAWS) else 0
+    with progress_bar("evaluate", total=count, unit="laws") as advance:
+        results = evaluate_run(folder, workers=_workers(workers), progress=advance)
+    for result in results:
+        verdict = "accepted" if result.accepted else "discarded"
+        typer.echo(
+            f"{result.law}: F {result.f_measure:.2f} (precision {result.precision:.2f}, "
+            f"recall {result.recall:.2f}), applicability {result.applicability:.2f}: {verdict}"
+        )
+    accepted = sum(r.accepted for r in results)
+    typer.echo(f"wrote {folder.file(EVALUATION)}: {accepted} of {len(results)} laws accepted")
+
+
+def _evaluated(run: Path) -> tuple[RunDir, Config, list, dict]:
+    folder = RunDir(run)
+    for name in (RunDir.CONFIG, LAWS, EVALUATION):
+        if not folder.has(name):
+            raise BadInput(f"{run}: expected {name}; run `playpen evaluate {run}` first")
+    return folder, folder.read_config(), read_laws(folder), read_evaluation(folder)
+
+
+@app.command("graph")
+def graph_command(
+    run: Annotated[Path, typer.Argument(help="Run folder holding evaluation.json.")],
+) -> None:
+    """Draw the accepted laws' dependency graph: RUN/dependency.dot, .svg and .png."""
+    folder, _, laws, evaluation = _evaluated(run)
+    for path in write_graph(folder, laws, evaluation):
+        typer.echo(f"wrote {path}")
+
+
+@app.command("report")
+def report_command(
+    run: Annotated[Path, typer.Argument(help="Run folder holding evaluation.json.")],
+) -> None:
+    """Write RUN/report.md: the accepted laws, the paper's Figure 4 table, the graph."""
+    folder, config, laws, evaluation = _evaluated(run)
+    typer.echo(f"wrote {write_report(folder, config, laws, evaluation)}")
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -45,6 +45,7 @@ from sim.types import Command
 __all__ = [
     "CONFIG_SCHEMA",
     "Config",
+    "EvaluateConfig",
     "ExploreConfig",
     "apply_overrides",
     "config_diff",
@@ -95,6 +96,34 @@ class ExploreConfig:
 
 
 @dataclass(frozen=True)
+class EvaluateConfig:
+    """Evaluating a candidate law by running it (paper, "Evaluation").
+
+    Each law gets one episode of ``minutes`` in which the robot, wherever it
+    would babble, runs the law through the back-chaining executive, choosing
+    a command every learner step. A law is accepted when the F-measure of
+    its runs is at least ``min_f_measure`` (the paper's 0.8) and its context
+    held in at least ``min_applicability`` of the decisions. The paper's
+    figure for the latter is lost from its text; 0.05 (one decision in 20)
+    keeps a law whose context back-chaining can bring about now and then and
+    drops one whose context the robot can hardly ever meet, which would be
+    of no use to a plan.
+    """
+
+    minutes: float = 5.0
+    min_f_measure: float = 0.8
+    min_applicability: float = 0.05
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.minutes) and self.minutes > 0):
+            raise BadSpec("minutes", f"expected a positive number, got {self.minutes}")
+        for name in ("min_f_measure", "min_applicability"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and 0 <= value <= 1):
+                raise BadSpec(name, f"expected a number in [0, 1], got {value}")
+
+
+@dataclass(frozen=True)
 class Config:
     """Everything an experiment depends on besides code: same config, same results."""
 
@@ -109,6 +138,7 @@ class Config:
     explore: ExploreConfig = field(default_factory=ExploreConfig)
     grounding: GroundingSpec = field(default_factory=GroundingSpec)
     learn: LearnSpec = field(default_factory=LearnSpec)
+    evaluate: EvaluateConfig = field(default_factory=EvaluateConfig)
 
     def __post_init__(self) -> None:
         if self.schema != CONFIG_SCHEMA:

@@ -28,6 +28,7 @@ from playpen.errors import BadInput, DamagedRunFile
 from playpen.rundir import RunDir
 
 __all__ = [
+    "LAWS",
     "LAWS_SCHEMA",
     "Learned",
     "learn_run",
@@ -57,7 +58,11 @@ def perceived_features(trace: dict[str, np.ndarray]) -> tuple[str, ...]:
 def learner_trace(
     config: Config, trace: dict[str, np.ndarray], features: tuple[str, ...] | None = None
 ) -> FeatureTrace:
-    """The learner's view of a grounded exploration trace (of ``features``, default all)."""
+    """The learner's view of a grounded trace (of ``features``, default all).
+
+    ``trace`` needs each feature by name, ``motor``, ``hand_moved`` and
+    ``episode``: an exploration's trace or an evaluation episode's arrays.
+    """
     names = tuple(FEATURES) if features is None else features
     return FeatureTrace(
         features={name: trace[name] for name in names},
@@ -90,15 +95,8 @@ def learn_run(run: RunDir) -> Learned:
 
 def read_laws(run: RunDir) -> list[ControlLaw]:
     """The laws of ``laws.json``; a damaged file or another schema raises DamagedRunFile."""
-    path = run.file(LAWS)
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise DamagedRunFile(f"{path}: cannot be read as playpen laws ({err})") from err
-    if not isinstance(data, dict) or data.get("schema") != LAWS_SCHEMA:
-        schema = data.get("schema") if isinstance(data, dict) else None
-        raise DamagedRunFile(f"{path}: expected laws schema {LAWS_SCHEMA}, got {schema}")
+    data = run.read_json(LAWS, "laws", LAWS_SCHEMA)
     try:
         return [ControlLaw.from_json(item) for item in data["laws"]]
     except (KeyError, TypeError, ValueError) as err:
-        raise DamagedRunFile(f"{path}: a law is malformed ({err!r})") from err
+        raise DamagedRunFile(f"{run.file(LAWS)}: a law is malformed ({err!r})") from err

@@ -10,22 +10,27 @@ overwritten. Loading a damaged file, or one of another schema version, raises
 
 from __future__ import annotations
 
+import json
 import os
 import secrets
 import tomllib
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import IO
 
 import numpy as np
 
 from grounding.features import FEATURES
+from grounding.occupancy import OccupancyGrid
+from grounding.shapes import ShapeModel
+from grounding.store import perception_arrays, perception_from_arrays
 from playpen.config import Config, ConfigError, from_mapping, to_toml
 from playpen.errors import BadInput, DamagedRunFile
 
-__all__ = ["EXPLORATION_KEYS", "TRACE_KEYS", "TRACE_SCHEMA", "RunDir"]
+__all__ = ["EXPLORATION_KEYS", "PERCEPTION_SCHEMA", "TRACE_KEYS", "TRACE_SCHEMA", "RunDir"]
 
 TRACE_SCHEMA = 3
+PERCEPTION_SCHEMA = 1
 EXPLORATION_KEYS = (
     "schema",
     "rate_hz",
@@ -50,6 +55,7 @@ class RunDir:
 
     CONFIG = "config.toml"
     TRACE = "trace.npz"
+    PERCEPTION = "perception.npz"
 
     def __init__(self, path: Path | str) -> None:
         self.path = Path(path)
@@ -127,21 +133,57 @@ class RunDir:
             raise ValueError(f"trace lacks {missing}")  # a bug of ours, not the user's
         return self.write_arrays(self.TRACE, arrays)
 
+    def write_perception(self, grid: OccupancyGrid, models: Sequence[ShapeModel]) -> Path:
+        """Write ``perception.npz``: the background grid and shape library grounding learned."""
+        arrays = perception_arrays(grid, models)
+        arrays["schema"] = np.array(PERCEPTION_SCHEMA)
+        return self.write_arrays(self.PERCEPTION, arrays)
+
+    def read_perception(self) -> tuple[OccupancyGrid, list[ShapeModel]]:
+        """The grid and shape models of ``perception.npz``; damaged or missing: an error."""
+        path = self.file(self.PERCEPTION)
+        if not path.exists():
+            raise BadInput(
+                f"{self.path}: expected {self.PERCEPTION} (written by `playpen explore`); "
+                "redo the run with `playpen explore --force`"
+            )
+        arrays = _read_arrays(path, "perception", PERCEPTION_SCHEMA)
+        try:
+            return perception_from_arrays(arrays)
+        except (KeyError, IndexError, ValueError) as err:
+            raise DamagedRunFile(f"{path}: lacks or mangles an array ({err!r})") from err
+
+    def read_json(self, name: str, what: str, schema: int) -> dict:
+        """The JSON object of run file ``name`` with ``"schema": schema``; else DamagedRunFile."""
+        path = self.file(name)
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+            raise DamagedRunFile(f"{path}: cannot be read as playpen {what} ({err})") from err
+        if not isinstance(data, dict) or data.get("schema") != schema:
+            found = data.get("schema") if isinstance(data, dict) else None
+            raise DamagedRunFile(f"{path}: expected {what} schema {schema}, got {found}")
+        return data
+
     def read_trace(self) -> dict[str, np.ndarray]:
         """The run's trace as a dict of arrays, checked for schema and keys."""
         path = self.file(self.TRACE)
-        try:
-            with np.load(path, allow_pickle=False) as data:
-                arrays = {key: data[key] for key in data.files}
-        except (OSError, ValueError, EOFError) as err:
-            raise DamagedRunFile(f"{path}: cannot be read as a playpen trace ({err})") from err
-        schema = arrays.get("schema")
-        if schema is None or schema.shape != () or int(schema) != TRACE_SCHEMA:
-            raise DamagedRunFile(
-                f"{path}: expected trace schema {TRACE_SCHEMA}, "
-                f"got {None if schema is None else schema.tolist()}"
-            )
+        arrays = _read_arrays(path, "trace", TRACE_SCHEMA)
         missing = [key for key in TRACE_KEYS if key not in arrays]
         if missing:
             raise DamagedRunFile(f"{path}: trace lacks the arrays {missing}")
         return arrays
+
+
+def _read_arrays(path: Path, what: str, schema: int) -> dict[str, np.ndarray]:
+    """The arrays of an ``.npz`` run file of schema ``schema``; else DamagedRunFile."""
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            arrays = {key: data[key] for key in data.files}
+    except (OSError, ValueError, EOFError) as err:
+        raise DamagedRunFile(f"{path}: cannot be read as a playpen {what} ({err})") from err
+    found = arrays.get("schema")
+    if found is None or found.shape != () or int(found) != schema:
+        got = None if found is None else found.tolist()
+        raise DamagedRunFile(f"{path}: expected {what} schema {schema}, got {got}")
+    return arrays

@@ -47,9 +47,18 @@ class ExplorationPolicy:
         self._held: Command | None = None
         self._left_frames = 0
 
+    def inside(self, pose: Pose2D) -> bool:
+        """Whether the robot is inside the playpen, where it babbles."""
+        return math.hypot(pose.x, pose.y) <= self._radius
+
+    def homing(self, pose: Pose2D) -> Command:
+        """The command that brings the robot back into the playpen."""
+        self._held = None
+        return self._homing(pose)
+
     def act(self, pose: Pose2D) -> Command:
         """The command for this frame, given the robot's pose in the map frame."""
-        if math.hypot(pose.x, pose.y) <= self._radius:
+        if self.inside(pose):
             if self._held is None or self._left_frames == 0:
                 self._held = self.commands[int(self._rng.integers(len(self.commands)))]
                 self._left_frames = self._hold_frames

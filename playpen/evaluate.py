@@ -1,0 +1,348 @@
+"""Evaluating candidate laws by running them (paper, "Evaluation").
+
+Each candidate law gets one evaluation episode, set up as exploration is:
+the experimenter tends the playpen, and outside it the robot homes. Inside,
+where it would babble, it runs the law through the back-chaining
+:class:`~planner.executive.Executive` over all the candidates, choosing a
+command every learner step (``learn.step_seconds``) and holding it for that
+step. It perceives online: every scan is grounded against the background
+grid and shape library learned while exploring (``perception.npz``).
+
+Laws are evaluated in rounds, those that call no other law first
+(:func:`evaluation_order`): a law may back-chain through the laws it is on a
+cycle with and through those already accepted, never through a candidate
+that failed. Without that, the approach law (whose context says
+``min-distance >= 0.29``: from nearer, one step cannot close a full eps)
+handed the push law's robot to the weak ``min-distance up`` candidate, which
+turned it away from every object it was about to touch.
+
+From the episode, at each decision whose step has a measurable change (the
+same rules as for learning: no hand move, no episode end, a feature that
+failed leaves its change undefined): the law *ran* when its own context held
+and its command was sent; the change *happened* when the law's label (up,
+down or direction, with the law's own eps and eps') holds over the step.
+precision = P(happened | ran), recall = P(ran | happened), F-measure =
+sqrt(precision * recall), applicability = P(context held) over those
+decisions. A law is accepted when F >= ``evaluate.min_f_measure`` and
+applicability >= ``evaluate.min_applicability``.
+
+Law ``i`` (in ``laws.json`` order) draws from
+``SeedSequence(seed, spawn_key=(2, i))``; the experimenter's objects take
+equal shares of its episode in turn, as they took turns while exploring.
+Each episode is a pure function of the run and ``i``, so the episodes of a
+round run in a process pool, in any order.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import multiprocessing
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import networkx as nx
+import numpy as np
+
+from grounding.features import FEATURES
+from grounding.grounder import Grounder
+from grounding.occupancy import OccupancyGrid
+from grounding.shapes import ShapeModel
+from learner.deltas import examples
+from learner.labels import direction, down, up
+from learner.laws import ControlLaw
+from planner.dependency import dependency_graph, layers
+from planner.executive import Executive
+from playpen.config import Config
+from playpen.errors import BadInput, DamagedRunFile
+from playpen.learn import learner_trace, read_laws
+from playpen.rundir import RunDir
+from sim.experimenter import Experimenter
+from sim.policies import ExplorationPolicy
+from sim.types import Command
+from sim.world import World
+
+__all__ = [
+    "EVALUATION",
+    "EVALUATION_SCHEMA",
+    "EVALUATION_STREAM",
+    "LawEvaluation",
+    "evaluate_run",
+    "evaluation_episode",
+    "evaluation_order",
+    "measure",
+    "read_evaluation",
+]
+
+EVALUATION = "evaluation.json"
+EVALUATION_SCHEMA = 1
+EVALUATION_STREAM = 2
+MOTORS = ("drive", "turn")
+
+Progress = Callable[[int], None]
+"""Called with a number of laws just evaluated."""
+
+
+@dataclass(frozen=True)
+class LawEvaluation:
+    """How one law did when run: the figures of ``evaluation.json``."""
+
+    law: str
+    precision: float
+    recall: float
+    f_measure: float
+    applicability: float
+    accepted: bool
+    frames: int
+    decisions: int
+    ran: int
+    changed: int
+
+    def as_json(self) -> dict[str, Any]:
+        """The figures as plain data (without the law's id, which keys them)."""
+        data = asdict(self)
+        del data["law"]
+        return data
+
+
+def _episode_rngs(seed: int, index: int) -> tuple[np.random.Generator, ...]:
+    """The (laser noise, experimenter, executive, grounding) generators of law ``index``."""
+    root = np.random.SeedSequence(seed, spawn_key=(EVALUATION_STREAM, index))
+    return tuple(np.random.default_rng(s) for s in root.spawn(4))
+
+
+def evaluation_episode(
+    config: Config,
+    laws: Sequence[ControlLaw],
+    index: int,
+    grid: OccupancyGrid,
+    models: list[ShapeModel],
+    available: Sequence[int] | None = None,
+) -> dict[str, np.ndarray]:
+    """Run law ``laws[index]`` for one evaluation episode; its per-frame arrays.
+
+    The executive back-chains over the laws ``available`` (indices into
+    ``laws``, default all; the target is always among them).
+
+    Besides the features (by name), ``motor``, ``hand_moved``, ``episode``
+    and ``robot_pose``: ``decided`` (a command was chosen at this frame),
+    ``ran`` (the law's own context held and its command was chosen) and
+    ``in_context`` (its context held), each meaningful where ``decided``.
+    """
+    target = laws[index]
+    n = round(config.evaluate.minutes * 60.0 * config.rate_hz)
+    decide_every = max(1, round(config.learn.step_seconds * config.rate_hz))
+    noise_rng, hand_rng, choice_rng, grounding_rng = _episode_rngs(config.seed, index)
+    chosen = set(range(len(laws)) if available is None else available) | {index}
+    usable = [law for i, law in enumerate(laws) if i in chosen]
+    executive = Executive(usable, config.explore.motor_commands, MOTORS, choice_rng)
+    features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
+    motor = np.empty((n, 2))
+    robot_pose = np.empty((n, 3))
+    hand_moved = np.zeros(n, dtype=bool)
+    decided = np.zeros(n, dtype=bool)
+    ran = np.zeros(n, dtype=bool)
+    with World(config.world, config.robot, config.laser, config.objects, noise_rng) as world:
+        steps = world.steps_per_frame(config.rate_hz)
+        grounder = Grounder(
+            grid, world.angles, config.laser.max_range, config.grounding, models, grounding_rng
+        )
+        hand = Experimenter(world, config.experimenter, hand_rng)
+        hand.set_robot_down()
+        names = config.experimenter.objects
+        turns = np.linspace(0, n, len(names) + 1).astype(int)[:-1]  # each object a share
+        # the policy only homes here; its random stream is never drawn from
+        policy = ExplorationPolicy(
+            config.explore.commands,
+            config.hold_frames,
+            config.world.playpen_radius,
+            config.rate_hz,
+            np.random.default_rng(0),
+        )
+        moved = True
+        held: Command | None = None
+        left = 0
+        last = None
+        for k in range(n):
+            if k in turns:
+                hand.start(names[int(np.flatnonzero(turns == k)[0])])
+                moved, held = True, None
+            pose = world.robot_pose()
+            robot_pose[k] = pose
+            scan = world.scan(pose)
+            frame = grounder.step(scan, np.asarray(robot_pose[k]), k / config.rate_hz)
+            for name, value in frame.features.items():
+                features[name][k] = value
+            hand_moved[k] = moved
+            if policy.inside(pose):
+                if held is None or left == 0:
+                    decision = executive.decide(target.id, frame.features)
+                    held = Command(*decision.command)
+                    left = decide_every
+                    decided[k] = True
+                    ran[k] = decision.law == target.id and len(decision.chain) == 1
+                left -= 1
+                command = held
+            else:
+                held = None
+                command = policy.homing(pose)
+            motor[k] = command
+            if command != last:
+                world.command(command)
+                last = command
+            world.step(steps)
+            moved = hand.tend()
+    return {
+        **features,
+        "motor": motor,
+        "robot_pose": robot_pose,
+        "hand_moved": hand_moved,
+        "episode": np.zeros(n, dtype=np.int32),
+        "decided": decided,
+        "ran": ran,
+    }
+
+
+def _labels(law: ControlLaw, ex) -> np.ndarray:
+    delta = ex.deltas[law.property]
+    if law.description == "up":
+        return up(delta, law.epsilon)
+    if law.description == "down":
+        return down(delta, law.epsilon)
+    reference = law.description.removeprefix("direction[").removesuffix("]")
+    if law.epsilon_prime is None:
+        raise ValueError(f"law {law.id!r}: a direction law needs eps'")
+    if reference not in ex.features:  # never perceived in this episode: never labelled
+        return np.zeros(ex.count, dtype=bool)
+    return direction(delta, ex.features[reference], law.epsilon, law.epsilon_prime)
+
+
+def measure(config: Config, law: ControlLaw, episode: dict[str, np.ndarray]) -> LawEvaluation:
+    """The law's figures from its evaluation episode (see the module docstring)."""
+    n = len(episode["motor"])
+    nothing = np.zeros(0, dtype=bool)
+    present = [name for name in FEATURES if not np.isnan(episode[name]).all()]
+    step = max(1, round(config.learn.step_seconds * config.rate_hz))
+    if law.property not in present or n <= step:
+        return _figures(config, law, n, nothing, nothing, nothing)
+    trace = learner_trace(config, episode, tuple(present))
+    ex = examples(trace, step, stride=1)
+    at = episode["decided"][ex.start]
+    defined = np.isfinite(ex.deltas[law.property][at]).all(axis=1)
+    happened = _labels(law, ex)[at] & defined
+    in_context = episode["ran"][ex.start][at]
+    return _figures(config, law, n, in_context & defined, happened, in_context)
+
+
+def _figures(
+    config: Config,
+    law: ControlLaw,
+    frames: int,
+    ran: np.ndarray,
+    happened: np.ndarray,
+    in_context: np.ndarray,
+) -> LawEvaluation:
+    hits = int((ran & happened).sum())
+    precision = hits / int(ran.sum()) if ran.any() else 0.0
+    recall = hits / int(happened.sum()) if happened.any() else 0.0
+    f_measure = math.sqrt(precision * recall)
+    applicability = float(in_context.mean()) if in_context.size else 0.0
+    accepted = (
+        f_measure >= config.evaluate.min_f_measure
+        and applicability >= config.evaluate.min_applicability
+    )
+    return LawEvaluation(
+        law=law.id,
+        precision=precision,
+        recall=recall,
+        f_measure=f_measure,
+        applicability=applicability,
+        accepted=bool(accepted),
+        frames=frames,
+        decisions=int(in_context.size),
+        ran=int(ran.sum()),
+        changed=int(happened.sum()),
+    )
+
+
+def _evaluate_one(args: tuple[str, int, tuple[int, ...]]) -> LawEvaluation:
+    path, index, available = args
+    run = RunDir(path)
+    config = run.read_config()
+    laws = read_laws(run)
+    grid, models = run.read_perception()
+    episode = evaluation_episode(config, laws, index, grid, models, available)
+    return measure(config, laws[index], episode)
+
+
+def evaluation_order(laws: Sequence[ControlLaw]) -> list[list[tuple[int, tuple[int, ...]]]]:
+    """Rounds of (law index, laws it may call besides the accepted ones of earlier rounds).
+
+    A round is a layer of the dependency graph of all candidates (laws that
+    call no other first). Within a round a law may call the laws it is on a
+    cycle with (``mean-index`` up and down meet each other's bounds); below
+    it, only the laws accepted in earlier rounds: a law that failed its own
+    evaluation is discarded, and no other law may lean on it.
+    """
+    graph = dependency_graph(laws)
+    layer_of = layers(graph)
+    cycles = {
+        node: component
+        for component in nx.strongly_connected_components(graph)
+        for node in component
+    }
+    index_of = {law.id: i for i, law in enumerate(laws)}
+    rounds: dict[int, list[tuple[int, tuple[int, ...]]]] = {}
+    for i, law in enumerate(laws):
+        mates = tuple(sorted(index_of[m] for m in cycles[law.id]))
+        rounds.setdefault(layer_of[law.id], []).append((i, mates))
+    return [rounds[layer] for layer in sorted(rounds)]
+
+
+def evaluate_run(
+    run: RunDir, workers: int = 1, progress: Progress | None = None
+) -> list[LawEvaluation]:
+    """Evaluate every candidate law of the run, round by round; write ``evaluation.json``."""
+    for name in (RunDir.CONFIG, RunDir.TRACE, "laws.json"):
+        if not run.has(name):
+            raise BadInput(
+                f"{run.path}: expected {name}; run `playpen explore` and `playpen learn` first"
+            )
+    laws = read_laws(run)
+    run.read_perception()  # fail here, once, on a missing or damaged file
+    found: dict[int, LawEvaluation] = {}
+    workers = max(1, workers)
+    context = multiprocessing.get_context("spawn")
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context) if workers > 1 else None
+    try:
+        for round_ in evaluation_order(laws):
+            accepted = tuple(i for i, result in found.items() if result.accepted)
+            jobs = [(str(run.path), i, tuple(sorted({*mates, *accepted}))) for i, mates in round_]
+            results = map(_evaluate_one, jobs) if pool is None else pool.map(_evaluate_one, jobs)
+            for (i, _), result in zip(round_, results, strict=True):
+                found[i] = result
+                if progress is not None:
+                    progress(1)
+    finally:
+        if pool is not None:
+            pool.shutdown()
+    ordered = [found[i] for i in range(len(laws))]
+    data = {
+        "schema": EVALUATION_SCHEMA,
+        "laws": {result.law: result.as_json() for result in ordered},
+    }
+    run.write_text(EVALUATION, json.dumps(data, indent=2) + "\n")
+    return ordered
+
+
+def read_evaluation(run: RunDir) -> dict[str, LawEvaluation]:
+    """The figures of ``evaluation.json`` by law id; damaged or another schema: an error."""
+    data = run.read_json(EVALUATION, "evaluation", EVALUATION_SCHEMA)
+    try:
+        return {law: LawEvaluation(law=law, **figures) for law, figures in data["laws"].items()}
+    except (KeyError, TypeError, AttributeError) as err:
+        raise DamagedRunFile(
+            f"{run.file(EVALUATION)}: an evaluation is malformed ({err!r})"
+        ) from err

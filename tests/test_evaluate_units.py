@@ -1,0 +1,83 @@
+"""Measuring a law from its evaluation episode, and the order laws are evaluated in."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from grounding.features import FEATURES
+from learner.conjunction import Atom, Figures
+from learner.laws import ControlLaw
+from playpen.config import Config
+from playpen.evaluate import evaluation_order, measure
+
+
+def _law(prop, desc, context=(), epsilon=0.1, epsilon_prime=None) -> ControlLaw:
+    return ControlLaw(
+        id=f"{prop}:{desc}",
+        property=prop,
+        description=desc,
+        epsilon=epsilon,
+        epsilon_prime=epsilon_prime,
+        context=tuple(context),
+        result=(),
+        command=(("drive", 0.0), ("turn", -0.3)),
+        train=Figures(1.0, 1.0, 1),
+    )
+
+
+def _episode(n: int, step: int, ran_every: int, works: float, rng) -> dict[str, np.ndarray]:
+    """mean-index rises by 0.2 over a step when the law ran and it worked, else stays."""
+    decided = np.zeros(n, dtype=bool)
+    decided[::step] = True
+    ran = decided & (np.arange(n) // step % ran_every == 0)
+    rise = np.zeros(n)
+    for start in np.flatnonzero(ran):
+        if rng.uniform() < works:
+            rise[start + 1 : start + step + 1] = 0.2 / step
+    episode = {name: np.zeros((n, dim)) for name, dim in FEATURES.items()}
+    episode["mean-index"] = np.cumsum(rise)[:, None] + rng.normal(0, 0.001, (n, 1))
+    motor = np.where(ran, 1.0, 0.0)
+    for start in np.flatnonzero(decided):  # the command is held over the step
+        motor[start : start + step] = motor[start]
+    episode["motor"] = np.column_stack((np.zeros(n), -0.3 * motor))
+    episode["hand_moved"] = np.zeros(n, dtype=bool)
+    episode["episode"] = np.zeros(n, dtype=np.int32)
+    episode["decided"] = decided
+    episode["ran"] = ran
+    return episode
+
+
+@pytest.mark.parametrize("works", [1.0, 0.5])
+def test_precision_is_the_share_of_runs_that_changed_the_feature(works):
+    config = Config()
+    step = round(config.learn.step_seconds * config.rate_hz)
+    episode = _episode(7000, step, 2, works, np.random.default_rng(1))
+    figures = measure(config, _law("mean-index", "up"), episode)
+    assert figures.precision == pytest.approx(works, abs=0.06)
+    assert figures.recall == pytest.approx(1.0)  # nothing else makes it rise
+    assert figures.applicability == pytest.approx(0.5, abs=0.01)
+    assert figures.f_measure == pytest.approx(np.sqrt(figures.precision * figures.recall))
+    assert figures.accepted == (works == 1.0)
+
+
+def test_a_law_whose_feature_was_never_perceived_scores_nothing():
+    config = Config()
+    step = round(config.learn.step_seconds * config.rate_hz)
+    episode = _episode(700, step, 2, 1.0, np.random.default_rng(1))
+    episode["min-distance"][:] = np.nan
+    figures = measure(config, _law("min-distance", "down"), episode)
+    assert (figures.f_measure, figures.applicability, figures.accepted) == (0.0, 0.0, False)
+
+
+def test_laws_that_call_none_are_evaluated_first_and_cycles_together():
+    push = _law("o", "direction[h]", [Atom("d", "<=", 0.2)], epsilon_prime=0.2)
+    approach = _law("d", "down", [Atom("m", "<=", 0.7), Atom("d", ">=", 0.3)])
+    away = _law("d", "up", [Atom("m", ">=", 1.3)])
+    left, right = _law("m", "up", [Atom("m", "<=", 1.1)]), _law("m", "down", [Atom("m", ">=", -1)])
+    laws = [push, approach, away, left, right]
+    rounds = evaluation_order(laws)
+    ids = [[laws[i].id for i, _ in r] for r in rounds]
+    assert ids == [["m:up", "m:down"], ["d:up"], ["d:down"], ["o:direction[h]"]]
+    # the turning laws meet each other's bounds: each may call the other
+    assert dict(rounds[0]) == {3: (3, 4), 4: (3, 4)}

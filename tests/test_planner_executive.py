@@ -1,0 +1,140 @@
+"""The back-chaining executive and the dependency graph, on hand-made laws."""
+
+from __future__ import annotations
+
+import networkx as nx
+import numpy as np
+import pydot
+import pytest
+
+from learner.conjunction import Atom, Figures
+from learner.laws import ControlLaw
+from planner.dependency import dependency_graph, draw, layers, to_dot
+from planner.errors import UnknownLaw
+from planner.executive import Executive
+
+MOTOR_SET = [(0.15, 0.0), (0.0, 0.3), (0.0, -0.3)]
+
+
+def law(prop: str, desc: str, context=(), drive=0.0, turn=0.0) -> ControlLaw:
+    return ControlLaw(
+        id=f"{prop}:{desc}",
+        property=prop,
+        description=desc,
+        epsilon=0.1,
+        epsilon_prime=None,
+        context=tuple(context),
+        result=(),
+        command=(("drive", drive), ("turn", turn)),
+        train=Figures(precision=1.0, recall=1.0, support=10),
+    )
+
+
+PUSH = law("object-position", "direction[robot-heading]", [Atom("min-distance", "<=", 0.2)], 0.15)
+APPROACH = law(
+    "min-distance",
+    "down",
+    [Atom("mean-index", "<=", 0.7), Atom("mean-index", ">=", -0.7)],
+    drive=0.15,
+)
+LEFT = law("mean-index", "up", [Atom("mean-index", "<=", 1.1)], turn=-0.3)
+RIGHT = law("mean-index", "down", [Atom("mean-index", ">=", -1.1)], turn=0.3)
+LAWS = [PUSH, APPROACH, LEFT, RIGHT]
+
+
+def executive(laws=LAWS, seed=0) -> Executive:
+    return Executive(laws, MOTOR_SET, ("drive", "turn"), np.random.default_rng(seed))
+
+
+def test_a_law_whose_context_holds_sends_its_own_command():
+    decision = executive().decide(PUSH.id, {"min-distance": 0.19, "mean-index": 0.0})
+    assert decision.command == (0.15, 0.0)
+    assert decision.law == PUSH.id
+    assert decision.chain == (PUSH.id,)
+    assert decision.unmet is None
+
+
+def test_an_unmet_atom_is_handed_down_the_chain():
+    # too far, and the object off to the left: push -> approach -> turn so mean-index falls
+    decision = executive().decide(PUSH.id, {"min-distance": 0.6, "mean-index": 0.9})
+    assert decision.chain == (PUSH.id, APPROACH.id, RIGHT.id)
+    assert decision.law == RIGHT.id
+    assert decision.command == (0.0, 0.3)
+    # far but ahead: the approach law drives
+    decision = executive().decide(PUSH.id, {"min-distance": 0.6, "mean-index": 0.1})
+    assert decision.chain == (PUSH.id, APPROACH.id)
+    assert decision.command == (0.15, 0.0)
+
+
+def test_a_missing_law_or_an_unseen_feature_gives_a_random_command():
+    without_approach = executive([PUSH, LEFT, RIGHT])
+    decision = without_approach.decide(PUSH.id, {"min-distance": 0.6, "mean-index": 0.0})
+    assert decision.law is None
+    assert decision.unmet == Atom("min-distance", "<=", 0.2)
+    assert decision.command in MOTOR_SET
+    # the object out of sight: its features are NaN and no law says which way to go
+    decision = executive().decide(PUSH.id, {"min-distance": np.nan, "mean-index": np.nan})
+    assert decision.law is None
+    assert decision.chain == (PUSH.id,)
+
+
+def test_random_commands_cover_the_motor_set_and_follow_the_generator():
+    ex = executive([PUSH], seed=3)
+    commands = [ex.decide(PUSH.id, {"min-distance": 1.0}).command for _ in range(60)]
+    assert set(commands) == set(MOTOR_SET)
+    again = executive([PUSH], seed=3)
+    assert [again.decide(PUSH.id, {"min-distance": 1.0}).command for _ in range(60)] == commands
+
+
+def test_a_cycle_ends_in_a_random_command():
+    # a needs b <= 0 (met by b down); b down needs a >= 1 (met by a up, the target itself)
+    a_up = law("a", "up", [Atom("b", "<=", 0.0)], drive=0.15)
+    b_down = law("b", "down", [Atom("a", ">=", 1.0)], turn=0.3)
+    decision = executive([a_up, b_down]).decide(a_up.id, {"a": 0.0, "b": 1.0})
+    assert decision.chain == (a_up.id, b_down.id)
+    assert decision.law is None
+    assert decision.unmet == Atom("a", ">=", 1.0)
+
+
+def test_an_unknown_target_is_named():
+    with pytest.raises(UnknownLaw, match="'x:up'"):
+        executive().decide("x:up", {})
+
+
+def test_the_graph_links_each_atom_to_the_law_that_meets_it():
+    graph = dependency_graph(LAWS)
+    edges = {(s, t, str(a.op)) for s, t, a in graph.edges(data="atom")}
+    assert edges == {
+        (PUSH.id, APPROACH.id, "<="),
+        (APPROACH.id, RIGHT.id, "<="),
+        (APPROACH.id, LEFT.id, ">="),
+        (LEFT.id, RIGHT.id, "<="),
+        (RIGHT.id, LEFT.id, ">="),
+    }
+    layer = layers(graph)
+    assert layer[PUSH.id] > layer[APPROACH.id] > layer[LEFT.id] == layer[RIGHT.id]
+
+
+def test_the_dot_text_parses_back_with_every_law_and_edge():
+    text = to_dot(dependency_graph(LAWS))
+    (parsed,) = pydot.graph_from_dot_data(text)
+    labels = {
+        n.get_label().strip('"') for n in parsed.get_nodes() if n.get_name().startswith("law")
+    }
+    assert "object-position\\ndirection[robot-heading]" in labels
+    assert len(labels) == len(LAWS)
+    assert len(parsed.get_edges()) == 5
+    again = nx.nx_pydot.from_pydot(parsed)
+    assert again.number_of_edges() == 5
+
+
+@pytest.mark.parametrize("suffix", [".svg", ".png"])
+def test_drawing_writes_a_valid_picture(tmp_path, suffix):
+    path = tmp_path / f"graph{suffix}"
+    draw(dependency_graph(LAWS), path)
+    data = path.read_bytes()
+    if suffix == ".png":
+        assert data.startswith(b"\x89PNG\r\n\x1a\n")
+    else:
+        assert b"<svg" in data[:2000]
+        assert b"min-distance" in data  # labels stay text
