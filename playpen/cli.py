@@ -179,9 +179,13 @@ def evaluate_command(
 
 def _evaluated(run: Path) -> tuple[RunDir, Config, list, dict]:
     folder = RunDir(run)
-    for name in (RunDir.CONFIG, LAWS, EVALUATION):
+    for name, stage in (
+        (RunDir.CONFIG, "explore --out"),
+        (LAWS, "learn"),
+        (EVALUATION, "evaluate"),
+    ):
         if not folder.has(name):
-            raise BadInput(f"{run}: expected {name}; run `playpen evaluate {run}` first")
+            raise BadInput(f"{run}: expected {name}; run `playpen {stage} {run}` first")
     return folder, folder.read_config(), read_laws(folder), read_evaluation(folder)
 
 

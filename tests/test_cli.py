@@ -235,3 +235,54 @@ def test_learn_names_a_trace_that_does_not_hold_together(
     assert "trace.npz" in err
     assert fragment in err
     assert not (run / "laws.json").exists()
+
+
+def _copy_run(source, target, *names) -> None:
+    target.mkdir()
+    for name in names:
+        (target / name).write_bytes((source / name).read_bytes())
+
+
+def test_evaluate_graph_and_report_need_the_stage_before(capsys, tmp_path, short_run):
+    run = tmp_path / "run"
+    _copy_run(short_run, run, "config.toml", "trace.npz", "perception.npz")
+    code, _, err = run_cli(capsys, "evaluate", str(run))
+    assert (code, err.count("\n")) == (2, 1)
+    assert "laws.json" in err
+    for command in ("graph", "report"):
+        code, _, err = run_cli(capsys, command, str(run))
+        assert code == 2
+        assert "laws.json; run `playpen learn" in err
+    assert run_cli(capsys, "learn", str(run))[0] == 0
+    code, _, err = run_cli(capsys, "report", str(run))
+    assert code == 2
+    assert "evaluation.json; run `playpen evaluate" in err
+
+
+def test_evaluate_without_perception_says_how_to_get_it(capsys, tmp_path, short_run):
+    run = tmp_path / "run"
+    _copy_run(short_run, run, "config.toml", "trace.npz")
+    assert run_cli(capsys, "learn", str(run))[0] == 0
+    code, _, err = run_cli(capsys, "evaluate", str(run))
+    assert code == 2
+    assert "perception.npz" in err
+    assert "--force" in err
+
+
+def test_evaluate_then_report_writes_every_file(capsys, tmp_path, short_run):
+    run = tmp_path / "run"
+    _copy_run(short_run, run, "config.toml", "trace.npz", "perception.npz")
+    assert run_cli(capsys, "learn", str(run))[0] == 0
+    code, out, err = run_cli(capsys, "evaluate", str(run), "--workers", "1")
+    assert code == 0, err
+    assert "laws accepted" in out
+    figures = json.loads((run / "evaluation.json").read_text())["laws"]
+    laws = json.loads((run / "laws.json").read_text())["laws"]
+    assert list(figures) == [law["id"] for law in laws]
+    assert run_cli(capsys, "report", str(run))[0] == 0
+    for name in ("report.md", "dependency.dot", "dependency.svg", "dependency.png"):
+        assert (run / name).stat().st_size > 0
+    (run / "evaluation.json").write_text('{"schema": 9, "laws": {}}')
+    code, _, err = run_cli(capsys, "report", str(run))
+    assert code == 4
+    assert "expected evaluation schema 1, got 9" in err

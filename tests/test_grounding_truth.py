@@ -90,3 +90,28 @@ def test_robot_features_follow_the_pose(grounded):
     heading = trace["robot-heading"]
     assert np.allclose(np.hypot(heading[:, 0], heading[:, 1]), 1.0)
     assert np.allclose(np.arctan2(heading[:, 1], heading[:, 0]), trace["robot_pose"][:, 2])
+
+
+def test_the_stored_grid_and_library_ground_online_as_the_batch_did(default_run, tmp_path):
+    from grounding.grounder import Grounder
+    from playpen.rundir import RunDir
+
+    config, trace, result = default_run
+    run = RunDir(tmp_path)
+    run.write_perception(result.grid, result.models)
+    grid, models = run.read_perception()
+    assert np.array_equal(grid.vacant_cells, result.grid.vacant_cells)
+    for a, b in zip(models, result.models, strict=True):
+        assert np.array_equal(a.points, b.points)
+        assert a.symmetric == b.symmetric
+    rng = np.random.default_rng(np.random.SeedSequence(config.seed, spawn_key=(1,)))
+    grounder = Grounder(
+        grid, trace["angles"], config.laser.max_range, config.grounding, models, rng
+    )
+    frames = range(600)  # the first minute of the first episode, frame by frame
+    for k in frames:
+        frame = grounder.step(trace["ranges"][k], trace["robot_pose"][k], float(trace["t"][k]))
+        for name, value in frame.features.items():
+            np.testing.assert_array_equal(
+                np.asarray(value), trace[name][k], err_msg=f"{name} @ {k}"
+            )

@@ -62,3 +62,34 @@ def test_the_self_model_comes_out_of_the_same_babbling(laws):
     assert dict(laws["robot-heading-angle:down"].command)["turn"] < 0
     assert dict(laws["robot-position:direction[robot-heading]"].command)["drive"] > 0
     assert laws["robot-position:direction[robot-heading]"].train.f_measure > 0.9
+
+
+def test_another_motor_set_gives_laws_in_its_own_commands():
+    # nothing of the default motor set is written into the learner: change it, and the
+    # self-model's thresholds and commands follow the new set
+    from playpen.config import Config, apply_overrides
+    from playpen.explore import run_exploration
+    from playpen.perceive import ground_exploration, grounding_arrays
+
+    config = apply_overrides(
+        Config(),
+        [
+            "explore.episodes=2",
+            "explore.minutes=1.5",
+            "explore.motor_commands=[[0.25, 0.0], [0.0, 0.5], [0.0, -0.5]]",
+        ],
+    )
+    trace = run_exploration(config, workers=2)
+    trace.update(grounding_arrays(ground_exploration(config, trace)))
+    laws = {law.id: law for law in mine_laws(learner_trace(config, trace), config.learn)}
+    turn_up = laws["robot-heading-angle:up"]
+    assert dict(turn_up.command) == {"drive": 0.0, "turn": 0.5}
+    (atom,) = turn_up.result
+    assert atom.variable == "turn"
+    assert 0.0 < atom.threshold < 0.5
+    assert dict(laws["robot-heading-angle:down"].command)["turn"] == -0.5
+    drive = laws["robot-position:direction[robot-heading]"]
+    assert dict(drive.command) == {"drive": 0.25, "turn": 0.0}
+    # a 0.7 s step now turns 0.35 rad (0.21 with the default set, where eps is 0.10):
+    # the threshold of significant change moves with it
+    assert 0.12 < turn_up.epsilon < 0.35
