@@ -41,7 +41,7 @@ def run_seed(config: Config, out: Path, workers: int) -> tuple[dict[str, bool], 
     trace = run_exploration(config, workers=workers)
     times["explore"] = time.perf_counter() - start
     start = time.perf_counter()
-    grounded = ground_exploration(config, trace)
+    grounded = ground_exploration(config, trace, workers=workers)
     trace.update(grounding_arrays(grounded))
     run.write_trace(trace)
     run.write_perception(grounded.grid, grounded.models)

@@ -48,7 +48,7 @@ def load_or_explore(run: Path | None) -> tuple[Config, dict[str, np.ndarray]]:
     config = Config()
     start = time.perf_counter()
     trace = run_exploration(config, workers=2)
-    trace.update(grounding_arrays(ground_exploration(config, trace)))
+    trace.update(grounding_arrays(ground_exploration(config, trace, workers=2)))
     print(f"explored and grounded the default config in {time.perf_counter() - start:.0f} s")
     return config, trace
 

@@ -36,7 +36,14 @@ from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
 from grounding.tracking import Tracker
 
-__all__ = ["FrameGrounding", "Grounder", "TraceGrounding", "ground_trace"]
+__all__ = [
+    "FrameGrounding",
+    "Grounder",
+    "TraceGrounding",
+    "ground_frames",
+    "ground_trace",
+    "learn_perception",
+]
 
 # Once a track has _SETTLE_FRAMES frames, a model with _TRAILING_RATIO times the
 # leader's evidence against it is registered only every _TRAILING_EVERY frames.
@@ -304,6 +311,83 @@ class Grounder:
         return fit
 
 
+def _check_frames(ranges, angles, poses, t, session):
+    ranges = np.asarray(ranges, dtype=float)
+    angles = np.asarray(angles, dtype=float)
+    poses = np.asarray(poses, dtype=float)
+    check_scans(ranges, angles, poses)
+    n = len(ranges)
+    t = np.asarray(t, dtype=float)
+    sessions = np.zeros(n, dtype=np.int64) if session is None else np.asarray(session)
+    if t.shape != (n,) or sessions.shape != (n,):
+        raise ValueError(f"t and session: expected {n} values each")
+    return ranges, angles, poses, t, sessions
+
+
+def learn_perception(
+    ranges: np.ndarray,
+    angles: np.ndarray,
+    poses: np.ndarray,
+    t: np.ndarray,
+    max_range: float,
+    spec: GroundingSpec,
+    session: np.ndarray | None = None,
+) -> tuple[OccupancyGrid, list[ShapeModel]]:
+    """What grounding learns from a recorded trace: the background grid and shape library.
+
+    Builds the grid from the trace's scans, finds and tracks the object
+    images (no track spans two sessions), and learns the library from the
+    tracks. Draws no random numbers.
+    """
+    ranges, angles, poses, t, sessions = _check_frames(ranges, angles, poses, t, session)
+    grid = OccupancyGrid.build(ranges, angles, poses, max_range, spec)
+    finder = Grounder(grid, angles, max_range, spec, [], np.random.default_rng(0))
+    tracker = Tracker(spec.max_speed, spec.jump_tolerance, spec.max_gap)
+    by_track: dict[int, list[tuple[np.ndarray, int]]] = {}
+    for k in range(len(ranges)):
+        image = finder.perceive(ranges[k], poses[k])
+        centroid = None if image is None else image.points.mean(axis=0)
+        track = tracker.update(float(t[k]), int(sessions[k]), centroid)
+        if image is not None:
+            by_track.setdefault(track, []).append((image.points, image.rays))
+    models = build_library([by_track[key] for key in sorted(by_track)], spec)
+    return grid, models
+
+
+def ground_frames(
+    grid: OccupancyGrid,
+    models: list[ShapeModel],
+    ranges: np.ndarray,
+    angles: np.ndarray,
+    poses: np.ndarray,
+    t: np.ndarray,
+    max_range: float,
+    spec: GroundingSpec,
+    rng: np.random.Generator,
+    session: np.ndarray | None = None,
+) -> TraceGrounding:
+    """Ground recorded frames one by one against a known grid and library.
+
+    Track ids start at 0; a caller grounding a trace in parts offsets them.
+    """
+    ranges, angles, poses, t, sessions = _check_frames(ranges, angles, poses, t, session)
+    n = len(ranges)
+    grounder = Grounder(grid, angles, max_range, spec, models, rng)
+    features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
+    track = np.full(n, -1, dtype=np.int32)
+    cls = np.full(n, -1, dtype=np.int32)
+    for k in range(n):
+        frame = grounder.interpret(
+            grounder.perceive(ranges[k], poses[k]), poses[k], float(t[k]), int(sessions[k])
+        )
+        for name, value in frame.features.items():
+            features[name][k] = value
+        track[k], cls[k] = frame.track, frame.object_class
+    return TraceGrounding(
+        features=features, object_track=track, object_class=cls, grid=grid, models=models
+    )
+
+
 def ground_trace(
     ranges: np.ndarray,
     angles: np.ndarray,
@@ -314,46 +398,9 @@ def ground_trace(
     rng: np.random.Generator,
     session: np.ndarray | None = None,
 ) -> TraceGrounding:
-    """Ground every frame of a recorded trace.
-
-    Builds the background grid from the trace's scans, finds and tracks the
-    object images, learns the shape library from the tracks, then grounds each
-    frame against it. ``session`` (e.g. the episode) separates recordings: no
-    track spans two.
+    """Ground every frame of a recorded trace: :func:`learn_perception`, then
+    :func:`ground_frames` over the whole trace. ``session`` (e.g. the episode)
+    separates recordings: no track spans two.
     """
-    ranges = np.asarray(ranges, dtype=float)
-    angles = np.asarray(angles, dtype=float)
-    poses = np.asarray(poses, dtype=float)
-    check_scans(ranges, angles, poses)
-    n = len(ranges)
-    t = np.asarray(t, dtype=float)
-    sessions = np.zeros(n, dtype=np.int64) if session is None else np.asarray(session)
-    if t.shape != (n,) or sessions.shape != (n,):
-        raise ValueError(f"t and session: expected {n} values each")
-    grid = OccupancyGrid.build(ranges, angles, poses, max_range, spec)
-    finder = Grounder(grid, angles, max_range, spec, [], rng)
-    images = [finder.perceive(ranges[k], poses[k]) for k in range(n)]
-    tracker = Tracker(spec.max_speed, spec.jump_tolerance, spec.max_gap)
-    by_track: dict[int, list[tuple[np.ndarray, int]]] = {}
-    for k, image in enumerate(images):
-        centroid = None if image is None else image.points.mean(axis=0)
-        track = tracker.update(float(t[k]), int(sessions[k]), centroid)
-        if image is not None:
-            by_track.setdefault(track, []).append((image.points, image.rays))
-    models = build_library([by_track[key] for key in sorted(by_track)], spec)
-    grounder = Grounder(grid, angles, max_range, spec, models, rng)
-    features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
-    track = np.full(n, -1, dtype=np.int32)
-    cls = np.full(n, -1, dtype=np.int32)
-    for k, image in enumerate(images):
-        frame = grounder.interpret(image, poses[k], float(t[k]), int(sessions[k]))
-        for name, value in frame.features.items():
-            features[name][k] = value
-        track[k], cls[k] = frame.track, frame.object_class
-    return TraceGrounding(
-        features=features,
-        object_track=track,
-        object_class=cls,
-        grid=grid,
-        models=models,
-    )
+    grid, models = learn_perception(ranges, angles, poses, t, max_range, spec, session)
+    return ground_frames(grid, models, ranges, angles, poses, t, max_range, spec, rng, session)

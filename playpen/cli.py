@@ -85,8 +85,7 @@ def explore_command(
     """Babble the motors in the playpen, ground the scans; write RUN/config.toml, trace.npz
     and perception.npz (the background grid and shape models, for acting later)."""
     cfg = effective_config(config, set_, seed)
-    if workers < 0:
-        raise BadInput(f"--workers: expected a number >= 0 (0 = one per core), got {workers}")
+    processes = _workers(workers)
     run = RunDir(out)
     run.prepare()
     if run.has(RunDir.CONFIG):
@@ -108,10 +107,10 @@ def explore_command(
     with progress_bar("explore", total=seconds, unit="sim s") as advance:
         trace = run_exploration(
             cfg,
-            workers=workers or os.cpu_count() or 1,
+            workers=processes,
             progress=lambda frames: advance(frames / cfg.rate_hz),
         )
-    grounded = ground_exploration(cfg, trace)
+    grounded = ground_exploration(cfg, trace, workers=processes)
     trace.update(grounding_arrays(grounded))
     path = run.write_trace(trace)
     run.write_perception(grounded.grid, grounded.models)

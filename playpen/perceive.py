@@ -1,37 +1,99 @@
 """Grounding a recorded exploration: the trace's scans and poses become features.
 
 The application's wiring of ``grounding``: it hands the trace's plain arrays
-to :func:`grounding.grounder.ground_trace` (which knows nothing of the
+to :mod:`grounding.grounder` (which knows nothing of the
 simulator) and returns the arrays the trace gains, each feature under its own
 name (frames x dim), plus ``object_track`` and ``object_class``. The robot-pose
-noise draws from the run's grounding stream,
-``SeedSequence(seed, spawn_key=(1,))``.
+noise of episode ``e`` draws from the run's grounding stream,
+``SeedSequence(seed, spawn_key=(1, e))``, so episodes can be grounded in
+parallel once the grid and library are learned.
 """
 
 from __future__ import annotations
 
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+
 import numpy as np
 
 from grounding.features import FEATURES
-from grounding.grounder import TraceGrounding, ground_trace
+from grounding.grounder import TraceGrounding, ground_frames, learn_perception
 from playpen.config import Config
 from playpen.explore import GROUNDING_STREAM
 
 __all__ = ["ground_exploration", "grounding_arrays"]
 
 
-def ground_exploration(config: Config, trace: dict[str, np.ndarray]) -> TraceGrounding:
-    """Ground every frame of an exploration trace."""
-    rng = np.random.default_rng(np.random.SeedSequence(config.seed, spawn_key=(GROUNDING_STREAM,)))
-    return ground_trace(
+def _ground_episode(args) -> TraceGrounding:
+    config, grid, models, part, episode = args
+    rng = np.random.default_rng(
+        np.random.SeedSequence(config.seed, spawn_key=(GROUNDING_STREAM, episode))
+    )
+    return ground_frames(
+        grid,
+        models,
+        part["ranges"],
+        part["angles"],
+        part["robot_pose"],
+        part["t"],
+        config.laser.max_range,
+        config.grounding,
+        rng,
+        session=part["episode"],
+    )
+
+
+def ground_exploration(
+    config: Config, trace: dict[str, np.ndarray], workers: int = 1
+) -> TraceGrounding:
+    """Ground every frame of an exploration trace; episodes in a pool of ``workers``.
+
+    The grid and library are learned from the whole trace, then each episode
+    is grounded on its own against them (the same with any number of
+    workers, bit for bit); track ids are numbered on across episodes.
+    """
+    grid, models = learn_perception(
         trace["ranges"],
         trace["angles"],
         trace["robot_pose"],
         trace["t"],
         config.laser.max_range,
         config.grounding,
-        rng,
         session=trace["episode"],
+    )
+    episodes = list(dict.fromkeys(int(e) for e in trace["episode"]))
+    jobs = []
+    for episode in episodes:
+        rows = trace["episode"] == episode
+        part = {key: trace[key][rows] for key in ("ranges", "robot_pose", "t", "episode")}
+        part["angles"] = trace["angles"]
+        jobs.append((config, grid, models, part, episode))
+    workers = max(1, min(workers, len(jobs)))
+    if workers == 1:
+        parts = [_ground_episode(job) for job in jobs]
+    else:
+        context = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+            parts = list(pool.map(_ground_episode, jobs))
+    tracks, offset = [], 0
+    for part in parts:
+        track = part.object_track.copy()
+        track[track >= 0] += offset
+        offset += int(part.object_track.max()) + 1 if (part.object_track >= 0).any() else 0
+        tracks.append(track)
+    n = len(trace["t"])
+    features = {name: np.empty((n, dim)) for name, dim in FEATURES.items()}
+    for name in FEATURES:
+        for episode, part in zip(episodes, parts, strict=True):
+            features[name][trace["episode"] == episode] = part.features[name]
+    track = np.empty(n, dtype=np.int32)
+    cls = np.empty(n, dtype=np.int32)
+    for episode, part, numbered in zip(episodes, parts, tracks, strict=True):
+        rows = trace["episode"] == episode
+        track[rows] = numbered
+        cls[rows] = part.object_class
+    return TraceGrounding(
+        features=features, object_track=track, object_class=cls, grid=grid, models=models
     )
 
 

@@ -35,6 +35,6 @@ def default_run():
 
     config = Config()
     trace = run_exploration(config, workers=2)
-    result = ground_exploration(config, trace)
+    result = ground_exploration(config, trace, workers=2)
     trace.update(grounding_arrays(result))
     return config, trace, result

@@ -80,7 +80,7 @@ def test_another_motor_set_gives_laws_in_its_own_commands():
         ],
     )
     trace = run_exploration(config, workers=2)
-    trace.update(grounding_arrays(ground_exploration(config, trace)))
+    trace.update(grounding_arrays(ground_exploration(config, trace, workers=2)))
     laws = {law.id: law for law in mine_laws(learner_trace(config, trace), config.learn)}
     turn_up = laws["robot-heading-angle:up"]
     assert dict(turn_up.command) == {"drive": 0.0, "turn": 0.5}
