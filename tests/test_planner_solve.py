@@ -1,0 +1,70 @@
+"""Solving with Fast Downward and pyperplan: the statuses a caller must handle."""
+
+from __future__ import annotations
+
+import pytest
+from unified_planning.shortcuts import (
+    BoolType,
+    Fluent,
+    InstantaneousAction,
+    Object,
+    Problem,
+    UserType,
+)
+
+from planner.errors import PlannerError
+from planner.solve import PlanStep, Status, solve
+
+
+def _corridor(cells: int, goal_cell: int, linked: bool = True) -> Problem:
+    """A robot at cell 0 of a corridor of ``cells``; the goal: stand in ``goal_cell``."""
+    cell = UserType("cell")
+    at = Fluent("at", BoolType(), c=cell)
+    link = Fluent("link", BoolType(), a=cell, b=cell)
+    move = InstantaneousAction("move", a=cell, b=cell)
+    a, b = move.parameters
+    move.add_precondition(at(a))
+    move.add_precondition(link(a, b))
+    move.add_effect(at(a), False)
+    move.add_effect(at(b), True)
+    problem = Problem("corridor")
+    problem.add_fluent(at, default_initial_value=False)
+    problem.add_fluent(link, default_initial_value=False)
+    problem.add_action(move)
+    objects = [Object(f"c{i}", cell) for i in range(cells)]
+    problem.add_objects(objects)
+    problem.set_initial_value(at(objects[0]), True)
+    for i in range(cells - 1):
+        if linked or i != cells // 2:
+            problem.set_initial_value(link(objects[i], objects[i + 1]), True)
+    problem.add_goal(at(objects[goal_cell]))
+    return problem
+
+
+@pytest.mark.parametrize("planner", ["fast-downward", "pyperplan"])
+def test_a_solvable_problem_gets_a_validated_plan(planner):
+    result = solve(_corridor(4, 3), planner=planner)
+    assert result.status is Status.SOLVED
+    assert result.solved
+    assert result.steps == tuple(PlanStep("move", (f"c{i}", f"c{i + 1}")) for i in range(3))
+    assert str(result.steps[0]) == "move(c0, c1)"
+
+
+@pytest.mark.parametrize("planner", ["fast-downward", "pyperplan"])
+def test_a_broken_corridor_is_unsolvable(planner):
+    result = solve(_corridor(6, 5, linked=False), planner=planner)
+    assert result.status is Status.UNSOLVABLE
+    assert result.steps == ()
+
+
+@pytest.mark.parametrize("planner", ["fast-downward", "pyperplan"])
+def test_running_out_of_time_is_a_timeout(planner):
+    result = solve(_corridor(4, 3), planner=planner, timeout=0.005)
+    assert result.status is Status.TIMEOUT
+
+
+def test_bad_arguments_are_named():
+    with pytest.raises(PlannerError, match="planner: expected one of fast-downward, pyperplan"):
+        solve(_corridor(2, 1), planner="lama")
+    with pytest.raises(PlannerError, match="timeout"):
+        solve(_corridor(2, 1), timeout=0)
