@@ -3,6 +3,7 @@
 ``executive`` (back-chaining from a target law to a motor command),
 ``dependency`` (the graph of which law meets which law's context, drawn as
 DOT, SVG and PNG), ``solve`` (Fast Downward or pyperplan under a timeout,
-every plan validated); the compilation of laws to PDDL is to come (issue 6).
+every plan validated), ``compile`` (the law domain: regions between the
+laws' thresholds, a law an action; the pose domain is to come, issue 6).
 Imports only ``learner`` (the law types) and unified-planning.
 """

@@ -1,0 +1,90 @@
+"""The law domain compiled from hand-made laws, solved by both planners."""
+
+from __future__ import annotations
+
+import pytest
+from unified_planning.io import PDDLWriter
+
+from learner.conjunction import Atom, Figures
+from learner.laws import ControlLaw
+from planner.compile import law_domain
+from planner.errors import PlannerError
+from planner.solve import Status, solve
+
+
+def law(prop, desc, context=(), drive=0.0, turn=0.0) -> ControlLaw:
+    return ControlLaw(
+        id=f"{prop}:{desc}",
+        property=prop,
+        description=desc,
+        epsilon=0.1,
+        epsilon_prime=0.3 if desc.startswith("direction") else None,
+        context=tuple(context),
+        result=(),
+        command=(("drive", drive), ("turn", turn)),
+        train=Figures(1.0, 1.0, 10),
+    )
+
+
+PUSH = law("object-position", "direction[robot-heading]", [Atom("min-distance", "<=", 0.2)], 0.15)
+APPROACH = law(
+    "min-distance", "down", [Atom("mean-index", "<=", 0.7), Atom("mean-index", ">=", -0.7)], 0.15
+)
+UP = law("mean-index", "up", [Atom("mean-index", "<=", 1.1)], turn=-0.3)
+DOWN = law("mean-index", "down", [Atom("mean-index", ">=", -1.1)], turn=0.3)
+LAWS = [PUSH, APPROACH, UP, DOWN]
+
+
+def test_landmarks_and_regions_come_from_the_context_thresholds():
+    domain = law_domain(LAWS)
+    assert domain.landmarks == {"mean-index": (-1.1, -0.7, 0.7, 1.1), "min-distance": (0.2,)}
+    assert domain.region_of("mean-index", 0.0) == 2
+    assert domain.region_of("mean-index", 1.3) == 4
+    assert domain.holds_in(Atom("mean-index", "<=", 0.7)) == [0, 1, 2]
+    assert domain.holds_in(Atom("mean-index", ">=", -0.7)) == [2, 3, 4]
+    assert domain.law_of["min-distance-down"] == APPROACH.id
+
+
+def test_each_up_down_law_moves_its_feature_one_region_under_its_context():
+    text = PDDLWriter(law_domain(LAWS).base).get_domain()
+    approach = text[text.index("(:action min-distance-down") :].split("(:action")[1]
+    assert "(min-distance-next ?dst ?src)" in approach  # down: to the region below
+    assert "(mean-index-below ?in-mean-index mean-index-r3)" in approach  # mean-index <= 0.7
+    assert "(mean-index-atleast ?in-mean-index mean-index-r2)" in approach  # mean-index >= -0.7
+    assert "(not (min-distance-in ?src))" in approach
+
+
+@pytest.mark.parametrize("planner", ["fast-downward", "pyperplan"])
+def test_reaching_the_push_context_from_far_and_to_the_side_is_turn_then_approach(planner):
+    domain = law_domain(LAWS)
+    problem = domain.problem(
+        {"mean-index": 1.0, "min-distance": 0.8}, goal_context=PUSH.context, goal_ran=[PUSH.id]
+    )
+    result = solve(problem, planner=planner)
+    assert result.status is Status.SOLVED
+    assert [domain.law_of[step.action] for step in result.steps] == [
+        DOWN.id,
+        APPROACH.id,
+        PUSH.id,
+    ]
+
+
+def test_an_approach_that_cannot_close_the_last_gap_makes_the_push_unreachable():
+    # the learned approach law holds only from 0.29 on; contact is below 0.2
+    floored = law(
+        "min-distance",
+        "down",
+        [Atom("min-distance", ">=", 0.29), *APPROACH.context],
+        drive=0.15,
+    )
+    domain = law_domain([PUSH, floored, UP, DOWN])
+    problem = domain.problem({"mean-index": 0.0, "min-distance": 0.8}, goal_ran=[PUSH.id])
+    assert solve(problem).status is Status.UNSOLVABLE
+
+
+def test_bad_starts_and_goals_are_named():
+    domain = law_domain(LAWS)
+    with pytest.raises(PlannerError, match="missing \\['min-distance'\\]"):
+        domain.problem({"mean-index": 0.0})
+    with pytest.raises(PlannerError, match="'x:up' is not in the law domain"):
+        domain.problem({"mean-index": 0.0, "min-distance": 1.0}, goal_ran=["x:up"])
