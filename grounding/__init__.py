@@ -9,6 +9,9 @@ nothing else of Playpen's, so it could run on a log from a real robot.
 - ``tracking``: one identity per object across frames
 - ``icp``, ``shapes``, ``library``: shape models, learned by scan registration,
   and recognition
-- ``grounder``: frame by frame (``Grounder``) or a whole trace (``ground_trace``)
+- ``grounder``: frame by frame (``Grounder``), online or from a record
+- ``batch``: a whole trace: the grid and library learned from it, then every
+  frame grounded (``learn_perception``, ``ground_frames``, ``ground_trace``)
+- ``store``: the grid and library as plain arrays, for acting later
 - ``features``: the feature names and dimensions (names are API)
 """

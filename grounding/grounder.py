@@ -14,9 +14,8 @@ rays: the part in view no longer pins the object's centre, which then jumps
 by tens of centimetres.
 
 :class:`Grounder` works frame by frame against a fixed library, so the same
-code grounds a recorded trace and a robot acting live. :func:`ground_trace`
-grounds a whole exploration: it builds the background grid and the shape
-library from the trace itself, then grounds every frame.
+code grounds a recorded trace (:mod:`grounding.batch`) and a robot acting
+live.
 """
 
 from __future__ import annotations
@@ -26,24 +25,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from grounding.features import FEATURES, OBJECT_FEATURES
+from grounding.features import OBJECT_FEATURES
 from grounding.icp import Fit, register, transform
-from grounding.library import build_library, recognise
+from grounding.library import recognise
 from grounding.occupancy import OccupancyGrid
-from grounding.scans import check_scans
 from grounding.segment import ObjectImage, find_objects, object_of_interest
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
 from grounding.tracking import Tracker
 
-__all__ = [
-    "FrameGrounding",
-    "Grounder",
-    "TraceGrounding",
-    "ground_frames",
-    "ground_trace",
-    "learn_perception",
-]
+__all__ = ["FrameGrounding", "Grounder"]
 
 # Once a track has _SETTLE_FRAMES frames, a model with _TRAILING_RATIO times the
 # leader's evidence against it is registered only every _TRAILING_EVERY frames.
@@ -60,17 +51,6 @@ class FrameGrounding:
     track: int = -1
     object_class: int = -1
     rays: int = 0
-
-
-@dataclass(frozen=True, eq=False)
-class TraceGrounding:
-    """A whole trace grounded: each feature as frames x dim, tracks, classes, the library."""
-
-    features: dict[str, np.ndarray]
-    object_track: np.ndarray
-    object_class: np.ndarray
-    grid: OccupancyGrid
-    models: list[ShapeModel]
 
 
 class Grounder:
@@ -309,98 +289,3 @@ class Grounder:
             return None
         self._held = fit.pose
         return fit
-
-
-def _check_frames(ranges, angles, poses, t, session):
-    ranges = np.asarray(ranges, dtype=float)
-    angles = np.asarray(angles, dtype=float)
-    poses = np.asarray(poses, dtype=float)
-    check_scans(ranges, angles, poses)
-    n = len(ranges)
-    t = np.asarray(t, dtype=float)
-    sessions = np.zeros(n, dtype=np.int64) if session is None else np.asarray(session)
-    if t.shape != (n,) or sessions.shape != (n,):
-        raise ValueError(f"t and session: expected {n} values each")
-    return ranges, angles, poses, t, sessions
-
-
-def learn_perception(
-    ranges: np.ndarray,
-    angles: np.ndarray,
-    poses: np.ndarray,
-    t: np.ndarray,
-    max_range: float,
-    spec: GroundingSpec,
-    session: np.ndarray | None = None,
-) -> tuple[OccupancyGrid, list[ShapeModel]]:
-    """What grounding learns from a recorded trace: the background grid and shape library.
-
-    Builds the grid from the trace's scans, finds and tracks the object
-    images (no track spans two sessions), and learns the library from the
-    tracks. Draws no random numbers.
-    """
-    ranges, angles, poses, t, sessions = _check_frames(ranges, angles, poses, t, session)
-    grid = OccupancyGrid.build(ranges, angles, poses, max_range, spec)
-    finder = Grounder(grid, angles, max_range, spec, [], np.random.default_rng(0))
-    tracker = Tracker(spec.max_speed, spec.jump_tolerance, spec.max_gap)
-    by_track: dict[int, list[tuple[np.ndarray, int]]] = {}
-    for k in range(len(ranges)):
-        image = finder.perceive(ranges[k], poses[k])
-        centroid = None if image is None else image.points.mean(axis=0)
-        track = tracker.update(float(t[k]), int(sessions[k]), centroid)
-        if image is not None:
-            by_track.setdefault(track, []).append((image.points, image.rays))
-    models = build_library([by_track[key] for key in sorted(by_track)], spec)
-    return grid, models
-
-
-def ground_frames(
-    grid: OccupancyGrid,
-    models: list[ShapeModel],
-    ranges: np.ndarray,
-    angles: np.ndarray,
-    poses: np.ndarray,
-    t: np.ndarray,
-    max_range: float,
-    spec: GroundingSpec,
-    rng: np.random.Generator,
-    session: np.ndarray | None = None,
-) -> TraceGrounding:
-    """Ground recorded frames one by one against a known grid and library.
-
-    Track ids start at 0; a caller grounding a trace in parts offsets them.
-    """
-    ranges, angles, poses, t, sessions = _check_frames(ranges, angles, poses, t, session)
-    n = len(ranges)
-    grounder = Grounder(grid, angles, max_range, spec, models, rng)
-    features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
-    track = np.full(n, -1, dtype=np.int32)
-    cls = np.full(n, -1, dtype=np.int32)
-    for k in range(n):
-        frame = grounder.interpret(
-            grounder.perceive(ranges[k], poses[k]), poses[k], float(t[k]), int(sessions[k])
-        )
-        for name, value in frame.features.items():
-            features[name][k] = value
-        track[k], cls[k] = frame.track, frame.object_class
-    return TraceGrounding(
-        features=features, object_track=track, object_class=cls, grid=grid, models=models
-    )
-
-
-def ground_trace(
-    ranges: np.ndarray,
-    angles: np.ndarray,
-    poses: np.ndarray,
-    t: np.ndarray,
-    max_range: float,
-    spec: GroundingSpec,
-    rng: np.random.Generator,
-    session: np.ndarray | None = None,
-) -> TraceGrounding:
-    """Ground every frame of a recorded trace: :func:`learn_perception`, then
-    :func:`ground_frames` over the whole trace. ``session`` (e.g. the episode)
-    separates recordings: no track spans two.
-    """
-    grid, models = learn_perception(ranges, angles, poses, t, max_range, spec, session)
-    return ground_frames(grid, models, ranges, angles, poses, t, max_range, spec, rng, session)

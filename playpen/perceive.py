@@ -1,7 +1,7 @@
 """Grounding a recorded exploration: the trace's scans and poses become features.
 
 The application's wiring of ``grounding``: it hands the trace's plain arrays
-to :mod:`grounding.grounder` (which knows nothing of the
+to :mod:`grounding.batch` (which knows nothing of the
 simulator) and returns the arrays the trace gains, each feature under its own
 name (frames x dim), plus ``object_track`` and ``object_class``. The robot-pose
 noise of episode ``e`` draws from the run's grounding stream,
@@ -16,8 +16,8 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
+from grounding.batch import TraceGrounding, ground_frames, learn_perception
 from grounding.features import FEATURES
-from grounding.grounder import TraceGrounding, ground_frames, learn_perception
 from playpen.config import Config
 from playpen.explore import GROUNDING_STREAM
 
