@@ -152,14 +152,16 @@ def evaluation_episode(
         hand = Experimenter(world, config.experimenter, hand_rng)
         hand.set_robot_down()
         names = config.experimenter.objects
-        turns = np.linspace(0, n, len(names) + 1).astype(int)[:-1]  # each object a share
-        # the policy only homes here; its random stream is never drawn from
+        # each object an equal share of the episode, in turn
+        starts = np.linspace(0, n, len(names) + 1).astype(int)[:-1]
+        turns = {int(k): name for k, name in zip(starts, names, strict=True)}
+        # the policy only homes here (inside, the executive chooses): it draws nothing
         policy = ExplorationPolicy(
             config.explore.commands,
             config.hold_frames,
             config.world.playpen_radius,
             config.rate_hz,
-            np.random.default_rng(0),
+            choice_rng,
         )
         moved = True
         held: Command | None = None
@@ -167,7 +169,7 @@ def evaluation_episode(
         last = None
         for k in range(n):
             if k in turns:
-                hand.start(names[int(np.flatnonzero(turns == k)[0])])
+                hand.start(turns[k])
                 moved, held = True, None
             pose = world.robot_pose()
             robot_pose[k] = pose
