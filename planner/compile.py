@@ -12,9 +12,10 @@ law, such as the push) becomes an action whose only effect is that it has
 been run (``ran-<action>``), so a goal can ask for it. Every action keeps a
 link back to its law (:attr:`LawDomain.law_of`).
 
-Static facts say which region is next to which (``<f>-next``), which lies
-below which (``<f>-below``) and which is at least which (``<f>-atleast``),
-so the domain needs no negative preconditions (pyperplan has none); the
+Static facts say which region is next to which (``<f>-next``) and, per
+landmark ``j``, which regions lie below it (``<f>-below-<j>``) and which
+from it on (``<f>-from-<j>``), so actions name no region (the domain has no
+constants) and need no negative preconditions (pyperplan has none); the
 current region of each feature is the fluent ``<f>-in``.
 
 >>> from learner.conjunction import Atom, Figures
@@ -126,7 +127,7 @@ def law_domain(laws: Sequence[ControlLaw], name: str = "laws") -> LawDomain:
     problem = Problem(name)
     regions: dict[str, tuple[Object, ...]] = {}
     fluents: dict[str, Fluent] = {}
-    statics: dict[str, tuple[Fluent, Fluent]] = {}
+    statics: dict[str, tuple[Fluent, list[Fluent], list[Fluent]]] = {}
     for feature, marks in landmarks.items():
         kind = UserType(f"{feature}-region")
         objects = tuple(Object(f"{feature}-r{i}", kind) for i in range(len(marks) + 1))
@@ -135,16 +136,18 @@ def law_domain(laws: Sequence[ControlLaw], name: str = "laws") -> LawDomain:
         fluents[feature] = Fluent(f"{feature}-in", BoolType(), r=kind)
         problem.add_fluent(fluents[feature], default_initial_value=False)
         following = Fluent(f"{feature}-next", BoolType(), a=kind, b=kind)
-        below = Fluent(f"{feature}-below", BoolType(), a=kind, b=kind)
-        atleast = Fluent(f"{feature}-atleast", BoolType(), a=kind, b=kind)
-        for static in (following, below, atleast):
-            problem.add_fluent(static, default_initial_value=False)
+        problem.add_fluent(following, default_initial_value=False)
+        for i in range(len(objects) - 1):
+            problem.set_initial_value(following(objects[i], objects[i + 1]), True)
+        # per landmark j: the regions below it (values <= landmark) and those from it on
+        below = [Fluent(f"{feature}-below-{j}", BoolType(), r=kind) for j in range(len(marks))]
+        atleast = [Fluent(f"{feature}-from-{j}", BoolType(), r=kind) for j in range(len(marks))]
+        for j in range(len(marks)):
+            problem.add_fluent(below[j], default_initial_value=False)
+            problem.add_fluent(atleast[j], default_initial_value=False)
+            for i, region in enumerate(objects):
+                problem.set_initial_value((below[j] if i <= j else atleast[j])(region), True)
         statics[feature] = (following, below, atleast)
-        for i, one in enumerate(objects):
-            for k, other in enumerate(objects):
-                if k == i + 1:
-                    problem.set_initial_value(following(one, other), True)
-                problem.set_initial_value((below if i < k else atleast)(one, other), True)
     law_of: dict[str, str] = {}
     ran: dict[str, Fluent] = {}
     for law in laws:
@@ -175,10 +178,9 @@ def law_domain(laws: Sequence[ControlLaw], name: str = "laws") -> LawDomain:
                 if moves and atom.variable == law.property
                 else action.parameter(_param(atom.variable))
             )
-            # p <= landmark j: the region lies below region j + 1; p >= j: at least region j + 1
-            edge = regions[atom.variable][landmarks[atom.variable].index(atom.threshold) + 1]
+            j = landmarks[atom.variable].index(atom.threshold)
             _, below, atleast = statics[atom.variable]
-            conditions.append((below if atom.op == "<=" else atleast)(here, edge))
+            conditions.append((below[j] if atom.op == "<=" else atleast[j])(here))
         if conditions:
             action.add_precondition(And(*conditions) if len(conditions) > 1 else conditions[0])
         if moves:

@@ -49,8 +49,8 @@ def test_each_up_down_law_moves_its_feature_one_region_under_its_context():
     text = PDDLWriter(law_domain(LAWS).base).get_domain()
     approach = text[text.index("(:action min-distance-down") :].split("(:action")[1]
     assert "(min-distance-next ?dst ?src)" in approach  # down: to the region below
-    assert "(mean-index-below ?in-mean-index mean-index-r3)" in approach  # mean-index <= 0.7
-    assert "(mean-index-atleast ?in-mean-index mean-index-r2)" in approach  # mean-index >= -0.7
+    assert "(mean-index-below-2 ?in-mean-index)" in approach  # mean-index <= 0.7, landmark 2
+    assert "(mean-index-from-1 ?in-mean-index)" in approach  # mean-index >= -0.7, landmark 1
     assert "(not (min-distance-in ?src))" in approach
 
 
