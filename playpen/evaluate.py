@@ -127,9 +127,9 @@ def evaluation_episode(
     ``laws``, default all; the target is always among them).
 
     Besides the features (by name), ``motor``, ``hand_moved``, ``episode``
-    and ``robot_pose``: ``decided`` (a command was chosen at this frame),
-    ``ran`` (the law's own context held and its command was chosen) and
-    ``in_context`` (its context held), each meaningful where ``decided``.
+    and ``robot_pose``: ``decided`` (a command was chosen at this frame) and
+    ``ran`` (the law's own context held, so its command was chosen: the
+    executive runs the target whenever it can), meaningful where ``decided``.
     """
     target = laws[index]
     n = round(config.evaluate.minutes * 60.0 * config.rate_hz)
@@ -184,7 +184,7 @@ def evaluation_episode(
                     held = Command(*decision.command)
                     left = decide_every
                     decided[k] = True
-                    ran[k] = decision.law == target.id and len(decision.chain) == 1
+                    ran[k] = decision.law == target.id
                 left -= 1
                 command = held
             else:
