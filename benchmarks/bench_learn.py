@@ -66,9 +66,7 @@ def synthetic_trace(frames: int, rng: np.random.Generator) -> FeatureTrace:
 
 def time_baseline(trace: FeatureTrace, spec: LearnSpec) -> float:
     """One argsort of every variable over the learner's examples."""
-    step = max(1, round(spec.step_seconds * trace.rate_hz))
-    stride = min(step, max(1, round(spec.stride_seconds * trace.rate_hz)))
-    ex = examples(trace, step, stride)
+    ex = examples(trace, *spec.frames(trace.rate_hz))
     columns = [v[:, 0] for v in ex.features.values() if v.shape[1] == 1]
     columns += list(ex.motors.values())
     start = time.perf_counter()

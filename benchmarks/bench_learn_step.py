@@ -21,6 +21,7 @@ from __future__ import annotations
 import argparse
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import matplotlib
@@ -56,9 +57,7 @@ def load_or_explore(run: Path | None) -> tuple[Config, dict[str, np.ndarray]]:
 def thresholds(config: Config, trace: dict, step_seconds: float) -> dict[str, Threshold]:
     learn = config.learn
     feature_trace = learner_trace(config, trace, perceived_features(trace))
-    step = max(1, round(step_seconds * feature_trace.rate_hz))
-    stride = min(step, max(1, round(learn.stride_seconds * feature_trace.rate_hz)))
-    ex = examples(feature_trace, step, stride)
+    ex = examples(feature_trace, *replace(learn, step_seconds=step_seconds).frames(config.rate_hz))
     found = {}
     for name, delta in ex.deltas.items():
         magnitude = np.linalg.norm(delta[np.isfinite(delta).all(axis=1)], axis=1)

@@ -105,8 +105,7 @@ def _law(
 def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[ControlLaw]:
     """The candidate control laws of ``trace``, mined as ``spec`` says."""
     spec = spec or LearnSpec()
-    step_frames = max(1, round(spec.step_seconds * trace.rate_hz))
-    stride = min(step_frames, max(1, round(spec.stride_seconds * trace.rate_hz)))
+    step_frames, stride = spec.frames(trace.rate_hz)
     overlap = step_frames / stride
     ex = examples(trace, step_frames, stride)
     search = _search(ex, overlap, spec)

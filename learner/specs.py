@@ -35,6 +35,11 @@ class LearnSpec:
     z: float = 3.29
     max_atoms: int = 6
 
+    def frames(self, rate_hz: float) -> tuple[int, int]:
+        """(step, stride) in frames at ``rate_hz``: each at least one, the stride at most a step."""
+        step = max(1, round(self.step_seconds * rate_hz))
+        return step, min(step, max(1, round(self.stride_seconds * rate_hz)))
+
     def __post_init__(self) -> None:
         for name in ("step_seconds", "stride_seconds", "sigma", "z"):
             value = getattr(self, name)

@@ -133,7 +133,7 @@ def evaluation_episode(
     """
     target = laws[index]
     n = round(config.evaluate.minutes * 60.0 * config.rate_hz)
-    decide_every = max(1, round(config.learn.step_seconds * config.rate_hz))
+    decide_every, _ = config.learn.frames(config.rate_hz)
     noise_rng, hand_rng, choice_rng, grounding_rng = _episode_rngs(config.seed, index)
     chosen = set(range(len(laws)) if available is None else available) | {index}
     usable = [law for i, law in enumerate(laws) if i in chosen]
@@ -226,7 +226,7 @@ def measure(config: Config, law: ControlLaw, episode: dict[str, np.ndarray]) -> 
     n = len(episode["motor"])
     nothing = np.zeros(0, dtype=bool)
     present = [name for name in FEATURES if not np.isnan(episode[name]).all()]
-    step = max(1, round(config.learn.step_seconds * config.rate_hz))
+    step, _ = config.learn.frames(config.rate_hz)
     if law.property not in present or n <= step:
         return _figures(config, law, n, nothing, nothing, nothing)
     trace = learner_trace(config, episode, tuple(present))

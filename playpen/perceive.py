@@ -62,10 +62,10 @@ def ground_exploration(
         session=trace["episode"],
     )
     episodes = list(dict.fromkeys(int(e) for e in trace["episode"]))
+    rows = [trace["episode"] == episode for episode in episodes]
     jobs = []
-    for episode in episodes:
-        rows = trace["episode"] == episode
-        part = {key: trace[key][rows] for key in ("ranges", "robot_pose", "t", "episode")}
+    for episode, mask in zip(episodes, rows, strict=True):
+        part = {key: trace[key][mask] for key in ("ranges", "robot_pose", "t", "episode")}
         part["angles"] = trace["angles"]
         jobs.append((config, grid, models, part, episode))
     workers = max(1, min(workers, len(jobs)))
@@ -75,23 +75,18 @@ def ground_exploration(
         context = multiprocessing.get_context("spawn")
         with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
             parts = list(pool.map(_ground_episode, jobs))
-    tracks, offset = [], 0
-    for part in parts:
-        track = part.object_track.copy()
-        track[track >= 0] += offset
-        offset += int(part.object_track.max()) + 1 if (part.object_track >= 0).any() else 0
-        tracks.append(track)
     n = len(trace["t"])
     features = {name: np.empty((n, dim)) for name, dim in FEATURES.items()}
-    for name in FEATURES:
-        for episode, part in zip(episodes, parts, strict=True):
-            features[name][trace["episode"] == episode] = part.features[name]
     track = np.empty(n, dtype=np.int32)
     cls = np.empty(n, dtype=np.int32)
-    for episode, part, numbered in zip(episodes, parts, tracks, strict=True):
-        rows = trace["episode"] == episode
-        track[rows] = numbered
-        cls[rows] = part.object_class
+    offset = 0  # track ids number on across episodes
+    for mask, part in zip(rows, parts, strict=True):
+        for name in FEATURES:
+            features[name][mask] = part.features[name]
+        seen = part.object_track >= 0
+        track[mask] = np.where(seen, part.object_track + offset, -1)
+        offset += int(part.object_track.max()) + 1 if seen.any() else 0
+        cls[mask] = part.object_class
     return TraceGrounding(
         features=features, object_track=track, object_class=cls, grid=grid, models=models
     )
