@@ -11,9 +11,14 @@ counted against all positives). Each variable is sorted once for the whole
 search (:func:`sort_orders`); a branch keeps the examples of that order that
 it holds, so every step costs linear time per variable. The best atom is added when it is
 *significant*: it raises F by at least ``min_gain``, and the positive rate
-inside it beats the branch's by a one-sided binomial z-test at ``z`` (3.29,
+inside it beats the branch's by a one-sided z-test at ``z`` (3.29,
 p < 0.0005; examples that overlap in time count as fewer, see
-``overlap``). Otherwise, or after ``max_atoms`` atoms, the search stops. An
+``overlap``). The examples inside are drawn from the branch, so the test
+carries the finite-population factor ``(branch - inside) / branch``: it is
+the two-proportion test of the examples the atom keeps against those it
+leaves out, which is what "separates positives from negatives" means (an
+atom that cuts off a small corner where the change never happens is
+judged by that corner, not diluted by the branch it leaves intact). Otherwise, or after ``max_atoms`` atoms, the search stops. An
 example whose variable is NaN (a failed feature) never satisfies its atom.
 """
 
@@ -145,8 +150,13 @@ def grow_conjunction(
         f, name, op, theta, count, pos = best
         rate = precision
         gain_ok = f >= current_f + min_gain
-        spread = math.sqrt(max(rate * (1 - rate), 1e-12) * overlap / count)
-        significant = (pos / count - rate) / spread >= z
+        branch = int(inside.sum())
+        # the inside is drawn from the branch: finite-population correction
+        # (the test of inside against the examples the atom leaves out)
+        spread = math.sqrt(
+            max(rate * (1 - rate), 1e-12) * overlap / count * max(branch - count, 0) / branch
+        )
+        significant = spread > 0 and (pos / count - rate) / spread >= z
         if not (gain_ok and significant):
             break
         atom = Atom(variable=name, op=op, threshold=theta)

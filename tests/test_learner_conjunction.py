@@ -83,3 +83,25 @@ def test_labels_up_down_and_direction():
     moves = np.array([[0.1, 0.0], [0.0, 0.1], [0.01, 0.0], [np.nan, np.nan]])
     heading = np.array([[1.0, 0.0]] * 4)
     assert direction(moves, heading, 0.05, 0.1).tolist() == [True, False, False, False]
+
+
+def test_a_split_that_cuts_off_a_small_failing_corner_is_significant():
+    # 10 % of the branch never succeeds, the rest half the time: the atom that
+    # cuts the corner off must be tested against the examples it leaves out
+    # (a subset tested against its own superset as a fixed rate looks 3x weaker)
+    rng = np.random.default_rng(3)
+    n = 400
+    v = rng.permutation(np.linspace(0.0, 1.0, n))
+    positive = (v >= 0.1) & (rng.random(n) < 0.5)
+    found = grow_conjunction({"v": v}, positive)
+    assert len(found.atoms) == 1
+    atom = found.atoms[0]
+    assert atom.op == ">="
+    assert atom.threshold == pytest.approx(0.1, abs=0.03)
+
+
+def test_a_split_of_pure_noise_is_not_significant():
+    rng = np.random.default_rng(4)
+    n = 400
+    found = grow_conjunction({"v": rng.random(n)}, rng.random(n) < 0.5)
+    assert found.atoms == ()

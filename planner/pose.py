@@ -1,0 +1,420 @@
+"""The pose domain: the floor in cells, the heading in sectors, actions from the laws.
+
+State. The object stands in a cell of a square lattice of side ``cell``
+anchored at the goal (cell ``(0, 0)`` is centred on the goal point, so
+reaching the goal cell is reaching the goal to within half a cell); the
+robot's position is kept *relative to the object*, as an offset in cells
+(the robot's own percepts of the object, ``min-distance`` and
+``mean-index``, are egocentric too); its heading is one of eight sectors of
+45 degrees, sector ``s`` centred on ``s * 45`` degrees, so that a sector's
+direction is a step to one of the eight neighbouring cells. Offsets nearer
+the object than the contact distance are not states: the robot would be
+inside the object. Keeping the robot relative to the object keeps the
+ground problem small (a move names two offsets and a sector, not the
+object's cell as well) and makes "the robot is in contact behind the
+object" one static fact per sector.
+
+Actions, each from one accepted law (:attr:`PoseDomain.law_of`):
+
+- ``move`` from ``robot-position direction[robot-heading]`` (the
+  self-model's drive law): the robot's offset moves one cell along its
+  heading's sector, between offsets that are not inside the object.
+- ``turn-up`` / ``turn-down`` from ``robot-heading-angle`` ``up`` / ``down``:
+  the heading moves one sector counter-clockwise / clockwise.
+- ``push`` from ``object-position direction[robot-heading]``: the object
+  moves one cell along the robot's sector, the robot with it (its offset
+  does not change). Its preconditions are the law's context translated into
+  cell relations: ``min-distance <= theta`` becomes "the robot's offset is the
+  contact offset of its sector", the offset of length ``contact`` straight
+  behind the object, where ``contact`` is the robot-to-object centre
+  distance at which the law's context holds (:class:`PoseGeometry`; the
+  application measures it from the run, per object); ``mean-index`` bounds
+  must admit the object dead ahead, which the contact offset puts it at.
+  An atom the domain cannot translate is refused with its name.
+
+Everything is lifted: the domain has no constants, and the cells, offsets,
+sectors and the static relations between them (``cell-step``,
+``offset-step``, ``contact``, ``sector-next``) are the problem's. Neither
+domain uses negative preconditions (pyperplan has none).
+
+>>> geometry = PoseGeometry(cell=0.1, contact=0.35, reach=1.0)
+>>> geometry.contact_offset(0), geometry.contact_offset(1)
+((-4, 0), (-2, -2))
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
+from unified_planning.shortcuts import And, BoolType, UserType
+
+from learner.laws import ControlLaw
+from planner.errors import PlannerError
+
+__all__ = [
+    "MOVE_LAW",
+    "PUSH_LAW",
+    "SECTORS",
+    "TURN_LAWS",
+    "PoseDomain",
+    "PoseGeometry",
+    "PoseState",
+    "pose_domain",
+    "sector_of",
+]
+
+SECTORS = 8
+"""Heading sectors: eight, one per neighbouring cell."""
+DIRECTIONS: tuple[tuple[int, int], ...] = (
+    (1, 0),
+    (1, 1),
+    (0, 1),
+    (-1, 1),
+    (-1, 0),
+    (-1, -1),
+    (0, -1),
+    (1, -1),
+)
+"""The cell step of each sector (sector s points at s * 45 degrees)."""
+
+MOVE_LAW = "robot-position:direction[robot-heading]"
+TURN_LAWS = {"turn-up": "robot-heading-angle:up", "turn-down": "robot-heading-angle:down"}
+PUSH_LAW = "object-position:direction[robot-heading]"
+
+Cell = tuple[int, int]
+
+
+def sector_of(heading: float) -> int:
+    """The sector whose 45-degree band holds ``heading`` (rad)."""
+    return round(heading / (2 * math.pi / SECTORS)) % SECTORS
+
+
+@dataclass(frozen=True)
+class PoseGeometry:
+    """The sizes the pose domain needs, in metres.
+
+    ``cell`` is the lattice's side; ``contact`` the robot-to-object centre
+    distance at which the push law's contact atom holds; ``reach`` how far
+    from the object the robot's offsets go (the problem widens it to take in
+    the robot's start); ``floor`` the radius, around the origin, of the floor
+    the object may be pushed on.
+    """
+
+    cell: float
+    contact: float
+    reach: float
+    floor: float = math.inf
+
+    def __post_init__(self) -> None:
+        for name in ("cell", "contact", "reach", "floor"):
+            value = getattr(self, name)
+            if not value > 0:
+                raise PlannerError(f"pose geometry: {name} must be positive, got {value}")
+        if self.contact < self.cell:
+            raise PlannerError(
+                f"pose geometry: contact ({self.contact} m) is shorter than a cell "
+                f"({self.cell} m); expected a smaller cell"
+            )
+
+    def contact_offset(self, sector: int) -> Cell:
+        """The robot's offset straight behind the object, ``contact`` away, along ``sector``."""
+        dx, dy = DIRECTIONS[sector]
+        steps = max(1, round(self.contact / (self.cell * math.hypot(dx, dy))))
+        return (-steps * dx, -steps * dy)
+
+    def allowed(self, offset: Cell) -> bool:
+        """Whether the robot may stand at ``offset``: not inside the object."""
+        length = math.hypot(*offset) * self.cell
+        return length >= self.contact - self.cell / 2 or offset in self._contacts
+
+    @property
+    def _contacts(self) -> frozenset[Cell]:
+        return frozenset(self.contact_offset(s) for s in range(SECTORS))
+
+
+@dataclass(frozen=True)
+class PoseState:
+    """An abstract state: the object's cell, the robot's offset from it, the robot's sector."""
+
+    cell: Cell
+    offset: Cell
+    sector: int
+
+    def after(self, action: str) -> PoseState:
+        """The state one action later (its nominal effect)."""
+        dx, dy = DIRECTIONS[self.sector]
+        if action == "move":
+            return PoseState(self.cell, (self.offset[0] + dx, self.offset[1] + dy), self.sector)
+        if action == "push":
+            return PoseState((self.cell[0] + dx, self.cell[1] + dy), self.offset, self.sector)
+        if action == "turn-up":
+            return PoseState(self.cell, self.offset, (self.sector + 1) % SECTORS)
+        if action == "turn-down":
+            return PoseState(self.cell, self.offset, (self.sector - 1) % SECTORS)
+        raise PlannerError(f"action: expected move, push, turn-up or turn-down, got {action!r}")
+
+
+@dataclass(frozen=True, eq=False)
+class PoseDomain:
+    """The pose domain's fluents and actions; :meth:`problem` adds a floor, a start and a goal.
+
+    ``law_of`` maps each action name to the id of the law it came from.
+    """
+
+    geometry: PoseGeometry
+    law_of: dict[str, str]
+    actions: tuple[InstantaneousAction, ...] = field(repr=False)
+    fluents: dict[str, Fluent] = field(repr=False)
+    types: dict[str, object] = field(repr=False)
+
+    def cells(self, goal: tuple[float, float]) -> list[Cell]:
+        """The lattice cells (anchored at ``goal``) whose centres lie on the floor."""
+        c, floor = self.geometry.cell, self.geometry.floor
+        span = math.ceil((floor + math.hypot(*goal)) / c) if math.isfinite(floor) else 0
+        if not math.isfinite(floor):
+            raise PlannerError("pose geometry: the floor must be finite to list its cells")
+        return [
+            (i, j)
+            for i in range(-span, span + 1)
+            for j in range(-span, span + 1)
+            if math.hypot(goal[0] + i * c, goal[1] + j * c) <= floor
+        ]
+
+    def cell_of(self, point: tuple[float, float], goal: tuple[float, float]) -> Cell:
+        """The lattice cell (anchored at ``goal``) nearest to ``point``."""
+        c = self.geometry.cell
+        return (round((point[0] - goal[0]) / c), round((point[1] - goal[1]) / c))
+
+    def centre(self, cell: Cell, goal: tuple[float, float]) -> tuple[float, float]:
+        """The centre of ``cell`` in metres."""
+        c = self.geometry.cell
+        return (goal[0] + cell[0] * c, goal[1] + cell[1] * c)
+
+    def state_of(
+        self,
+        robot: tuple[float, float],
+        heading: float,
+        obj: tuple[float, float],
+        goal: tuple[float, float],
+    ) -> PoseState:
+        """The abstract state of a robot at ``robot`` heading ``heading`` and the object at ``obj``.
+
+        The offset is the robot's displacement from the object in cells,
+        snapped to the nearest offset outside the object.
+        """
+        c = self.geometry.cell
+        dx, dy = (robot[0] - obj[0]) / c, (robot[1] - obj[1]) / c
+        offset = (round(dx), round(dy))
+        if not self.geometry.allowed(offset):
+            ring = range(
+                -math.ceil(self.geometry.contact / c) - 1, math.ceil(self.geometry.contact / c) + 2
+            )
+            options = [(i, j) for i in ring for j in ring if self.geometry.allowed((i, j))]
+            offset = min(options, key=lambda o: (math.hypot(o[0] - dx, o[1] - dy), o))
+        return PoseState(self.cell_of(obj, goal), offset, sector_of(heading))
+
+    def offsets(self, reach: float) -> list[Cell]:
+        """The robot's offsets within ``reach`` (m) of the object, not inside it."""
+        c = self.geometry.cell
+        span = math.ceil(reach / c)
+        return [
+            (i, j)
+            for i in range(-span, span + 1)
+            for j in range(-span, span + 1)
+            if math.hypot(i, j) * c <= reach and self.geometry.allowed((i, j))
+        ]
+
+    def problem(
+        self, start: PoseState, goal: tuple[float, float], name: str = "pose-problem"
+    ) -> Problem:
+        """The problem of pushing the object from ``start`` into the goal cell.
+
+        Raises :class:`PlannerError` when the object's start cell is off the floor.
+        """
+        cells = self.cells(goal)
+        if start.cell not in cells:
+            raise PlannerError(
+                f"start: the object's cell {start.cell} is off the floor "
+                f"(radius {self.geometry.floor} m)"
+            )
+        c = self.geometry.cell
+        reach = max(self.geometry.reach, math.hypot(*start.offset) * c + c)
+        offsets = self.offsets(reach)
+        if start.offset not in offsets:
+            offsets.append(start.offset)
+        span = max(abs(v) for point in (*cells, *offsets) for v in point) + 1
+        problem = Problem(name)
+        for fluent in self.fluents.values():
+            problem.add_fluent(fluent, default_initial_value=False)
+        for action in self.actions:
+            problem.add_action(action)
+        coord = {
+            v: Object(_coord_name("k", v), self.types["coord"]) for v in range(-span, span + 1)
+        }
+        delta = {v: Object(_coord_name("d", v), self.types["delta"]) for v in (-1, 0, 1)}
+        sector = [Object(f"s{s}", self.types["sector"]) for s in range(SECTORS)]
+        problem.add_objects([*coord.values(), *delta.values(), *sector])
+        f = self.fluents
+        init = problem.set_initial_value
+        for v, here in coord.items():
+            for d, by in delta.items():
+                if v + d in coord:
+                    init(f["sum"](here, by, coord[v + d]), True)
+        for s, (dx, dy) in enumerate(DIRECTIONS):
+            init(f["sector-next"](sector[s], sector[(s + 1) % SECTORS]), True)
+            init(f["heading-step"](sector[s], delta[dx], delta[dy]), True)
+            ox, oy = self.geometry.contact_offset(s)
+            init(f["contact"](coord[ox], coord[oy], sector[s]), True)
+        for i, j in cells:
+            init(f["on-floor"](coord[i], coord[j]), True)
+        for i, j in sorted(offsets):
+            init(f["free"](coord[i], coord[j]), True)
+        init(f["object-at"](coord[start.cell[0]], coord[start.cell[1]]), True)
+        init(f["robot-at"](coord[start.offset[0]], coord[start.offset[1]]), True)
+        init(f["facing"](sector[start.sector]), True)
+        problem.add_goal(f["object-at"](coord[0], coord[0]))
+        return problem
+
+
+def _coord_name(prefix: str, v: int) -> str:
+    return f"{prefix}-m{-v}" if v < 0 else f"{prefix}-p{v}"
+
+
+def _law(laws: Sequence[ControlLaw], law_id: str) -> ControlLaw | None:
+    return next((law for law in laws if law.id == law_id), None)
+
+
+def _check_push_context(law: ControlLaw) -> None:
+    for atom in law.context:
+        if atom.variable == "min-distance" and atom.op == "<=":
+            continue
+        dead_ahead = atom.threshold >= 0.0 if atom.op == "<=" else atom.threshold <= 0.0
+        if atom.variable == "mean-index" and dead_ahead:
+            continue
+        raise PlannerError(
+            f"law {law.id!r}: cannot translate the context atom "
+            f"{atom.variable} {atom.op} {atom.threshold:.3g} into cell relations"
+        )
+    if not any(a.variable == "min-distance" and a.op == "<=" for a in law.context):
+        raise PlannerError(
+            f"law {law.id!r}: expected a contact atom (min-distance <= theta) in its context"
+        )
+
+
+def _check_free_context(law: ControlLaw) -> None:
+    if law.context:
+        atom = law.context[0]
+        raise PlannerError(
+            f"law {law.id!r}: cannot translate the context atom "
+            f"{atom.variable} {atom.op} {atom.threshold:.3g} into cell relations"
+        )
+
+
+def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomain:
+    """Compile the accepted ``laws`` into the pose domain (see the module docstring).
+
+    Needs the push law, the self-model's drive law and at least one turning
+    law; a missing one is a :class:`PlannerError` that names it.
+    """
+    push, move = _law(laws, PUSH_LAW), _law(laws, MOVE_LAW)
+    turns = {name: _law(laws, law_id) for name, law_id in TURN_LAWS.items()}
+    for law_id, law in ((PUSH_LAW, push), (MOVE_LAW, move)):
+        if law is None:
+            raise PlannerError(f"pose domain: no accepted law {law_id!r}")
+    if not any(turns.values()):
+        raise PlannerError(
+            f"pose domain: no accepted turning law ({' or '.join(map(repr, TURN_LAWS.values()))})"
+        )
+    assert push is not None
+    assert move is not None
+    _check_push_context(push)
+    _check_free_context(move)
+    for law in turns.values():
+        if law is not None:
+            _check_free_context(law)
+    coord, delta, sector = UserType("coord"), UserType("delta"), UserType("sector")
+    f = {
+        "object-at": Fluent("object-at", BoolType(), x=coord, y=coord),
+        "robot-at": Fluent("robot-at", BoolType(), x=coord, y=coord),
+        "facing": Fluent("facing", BoolType(), s=sector),
+        "sum": Fluent("sum", BoolType(), a=coord, d=delta, b=coord),
+        "heading-step": Fluent("heading-step", BoolType(), s=sector, dx=delta, dy=delta),
+        "sector-next": Fluent("sector-next", BoolType(), a=sector, b=sector),
+        "contact": Fluent("contact", BoolType(), x=coord, y=coord, s=sector),
+        "free": Fluent("free", BoolType(), x=coord, y=coord),
+        "on-floor": Fluent("on-floor", BoolType(), x=coord, y=coord),
+    }
+    actions: list[InstantaneousAction] = []
+    law_of: dict[str, str] = {}
+
+    def stepping(action: InstantaneousAction, x1, y1, x2, y2):
+        s, dx, dy = (action.parameter(n) for n in ("s", "dx", "dy"))
+        return [
+            f["facing"](s),
+            f["heading-step"](s, dx, dy),
+            f["sum"](x1, dx, x2),
+            f["sum"](y1, dy, y2),
+        ]
+
+    step = InstantaneousAction(
+        "move", x1=coord, y1=coord, x2=coord, y2=coord, s=sector, dx=delta, dy=delta
+    )
+    x1, y1, x2, y2 = (step.parameter(n) for n in ("x1", "y1", "x2", "y2"))
+    step.add_precondition(
+        And(f["robot-at"](x1, y1), *stepping(step, x1, y1, x2, y2), f["free"](x2, y2))
+    )
+    step.add_effect(f["robot-at"](x1, y1), False)
+    step.add_effect(f["robot-at"](x2, y2), True)
+    actions.append(step)
+    law_of["move"] = move.id
+
+    for name, law in turns.items():
+        if law is None:
+            continue
+        turn = InstantaneousAction(name, a=sector, b=sector)
+        a, b = turn.parameters
+        link = f["sector-next"](a, b) if name == "turn-up" else f["sector-next"](b, a)
+        turn.add_precondition(And(f["facing"](a), link))
+        turn.add_effect(f["facing"](a), False)
+        turn.add_effect(f["facing"](b), True)
+        actions.append(turn)
+        law_of[name] = law.id
+
+    shove = InstantaneousAction(
+        "push",
+        rx=coord,
+        ry=coord,
+        x1=coord,
+        y1=coord,
+        x2=coord,
+        y2=coord,
+        s=sector,
+        dx=delta,
+        dy=delta,
+    )
+    rx, ry, x1, y1, x2, y2, s = (
+        shove.parameter(n) for n in ("rx", "ry", "x1", "y1", "x2", "y2", "s")
+    )
+    shove.add_precondition(
+        And(
+            f["robot-at"](rx, ry),
+            f["contact"](rx, ry, s),
+            f["object-at"](x1, y1),
+            *stepping(shove, x1, y1, x2, y2),
+            f["on-floor"](x2, y2),
+        )
+    )
+    shove.add_effect(f["object-at"](x1, y1), False)
+    shove.add_effect(f["object-at"](x2, y2), True)
+    actions.append(shove)
+    law_of["push"] = push.id
+    return PoseDomain(
+        geometry=geometry,
+        law_of=law_of,
+        actions=tuple(actions),
+        fluents=f,
+        types={"coord": coord, "delta": delta, "sector": sector},
+    )
