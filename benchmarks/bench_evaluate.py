@@ -24,7 +24,7 @@ import time
 from pathlib import Path
 
 from playpen.config import Config, apply_overrides, replace
-from playpen.evaluate import evaluate_run
+from playpen.evaluate import evaluate_run, final_laws
 from playpen.explore import run_exploration
 from playpen.findings import FINDINGS, paper_findings
 from playpen.learn import learn_run
@@ -53,7 +53,8 @@ def run_seed(config: Config, out: Path, workers: int) -> tuple[dict[str, bool], 
     results = evaluate_run(run, workers=workers)
     times["evaluate"] = time.perf_counter() - start
     accepted = {r.law: r.accepted for r in results}
-    return paper_findings(learned.laws, accepted), times
+    laws = final_laws(learned.laws, {r.law: r for r in results})
+    return paper_findings(laws, accepted), times
 
 
 def main() -> None:

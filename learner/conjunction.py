@@ -18,8 +18,9 @@ carries the finite-population factor ``(branch - inside) / branch``: it is
 the two-proportion test of the examples the atom keeps against those it
 leaves out, which is what "separates positives from negatives" means (an
 atom that cuts off a small corner where the change never happens is
-judged by that corner, not diluted by the branch it leaves intact). Otherwise, or after ``max_atoms`` atoms, the search stops. An
-example whose variable is NaN (a failed feature) never satisfies its atom.
+judged by that corner, not diluted by the branch it leaves intact).
+Otherwise, or after ``max_atoms`` atoms, the search stops. An example whose
+variable is NaN (a failed feature) never satisfies its atom.
 """
 
 from __future__ import annotations

@@ -6,17 +6,28 @@ of feature ``f`` (object ``f-r<i>``) holds the values from landmark ``i``
 (inclusive) to landmark ``i + 1`` (exclusive), with an open region at either
 end. An atom ``f <= theta`` (theta the landmark ``j``) holds in the regions
 below ``j``; ``f >= theta`` in the regions from ``j`` on. Each ``up`` or
-``down`` law becomes an action that moves its feature one region up or
-down, with its context atoms as preconditions; every other law (a direction
-law, such as the push) becomes an action whose only effect is that it has
-been run (``ran-<action>``), so a goal can ask for it. Every action keeps a
-link back to its law (:attr:`LawDomain.law_of`).
+``down`` law becomes an action with its context atoms as preconditions;
+every other law (a direction law, such as the push) becomes an action whose
+only effect is that it has been run (``ran-<action>``), so a goal can ask
+for it. Every action keeps a link back to its law (:attr:`LawDomain.law_of`).
 
-Static facts say which region is next to which (``<f>-next``) and, per
-landmark ``j``, which regions lie below it (``<f>-below-<j>``) and which
-from it on (``<f>-from-<j>``), so actions name no region (the domain has no
-constants) and need no negative preconditions (pyperplan has none); the
-current region of each feature is the fluent ``<f>-in``.
+What an up/down action does is what its law says: one step changes the
+feature by more than the law's eps, in its direction, and nothing bounds the
+change from above. From a region that is a set of outcomes (any region it
+can land in with such a change: :meth:`LawDomain.outcomes`), and a
+classical planner needs one; the domain offers each outcome as a choice
+(the all-outcomes determinisation of FF-Replan), so a plan is optimistic and
+the one who carries it out replans from what happens. Without it, an
+approach law that holds only from ``min-distance >= 0.29`` (from nearer, one
+step cannot close a whole eps before contact) would never reach a push
+law's ``min-distance <= 0.20``, though one step from 0.30 ends in contact.
+
+Static facts say which region a law's step can reach from which
+(``<action>-to``) and, per landmark ``j``, which regions lie below it
+(``<f>-below-<j>``) and which from it on (``<f>-from-<j>``), so actions
+name no region (the domain has no constants) and need no negative
+preconditions (pyperplan has none); the current region of each feature is
+the fluent ``<f>-in``.
 
 >>> from learner.conjunction import Atom, Figures
 >>> from learner.laws import ControlLaw
@@ -32,6 +43,7 @@ current region of each feature is the fluent ``<f>-in``.
 
 from __future__ import annotations
 
+import math
 import re
 from bisect import bisect_right
 from collections.abc import Mapping, Sequence
@@ -72,6 +84,23 @@ class LawDomain:
     def region_of(self, feature: str, value: float) -> int:
         """The index of the region of ``feature`` that holds ``value``."""
         return bisect_right(self.landmarks[feature], value)
+
+    def outcomes(self, law: ControlLaw, region: int) -> list[int]:
+        """The regions one step of up/down ``law`` can end in from ``region``.
+
+        Down: a region ``[c, d)`` below ``[a, b)`` is reached when some value
+        of it lies more than eps below some value of ``region``, ``c < b - eps``;
+        up, when ``d > a + eps``.
+        """
+        bounds = (-math.inf, *self.landmarks[law.property], math.inf)
+        low, high = bounds[region], bounds[region + 1]
+        if law.description == "down":
+            return [i for i in range(region) if bounds[i] < high - law.epsilon]
+        if law.description == "up":
+            return [
+                i for i in range(region + 1, len(bounds) - 1) if bounds[i + 1] > low + law.epsilon
+            ]
+        raise PlannerError(f"law {law.id!r}: only up and down laws move between regions")
 
     def holds_in(self, atom: Atom) -> list[int]:
         """The region indices of the atom's feature in which ``atom`` holds."""
@@ -127,7 +156,7 @@ def law_domain(laws: Sequence[ControlLaw], name: str = "laws") -> LawDomain:
     problem = Problem(name)
     regions: dict[str, tuple[Object, ...]] = {}
     fluents: dict[str, Fluent] = {}
-    statics: dict[str, tuple[Fluent, list[Fluent], list[Fluent]]] = {}
+    statics: dict[str, tuple[list[Fluent], list[Fluent]]] = {}
     for feature, marks in landmarks.items():
         kind = UserType(f"{feature}-region")
         objects = tuple(Object(f"{feature}-r{i}", kind) for i in range(len(marks) + 1))
@@ -135,10 +164,6 @@ def law_domain(laws: Sequence[ControlLaw], name: str = "laws") -> LawDomain:
         problem.add_objects(objects)
         fluents[feature] = Fluent(f"{feature}-in", BoolType(), r=kind)
         problem.add_fluent(fluents[feature], default_initial_value=False)
-        following = Fluent(f"{feature}-next", BoolType(), a=kind, b=kind)
-        problem.add_fluent(following, default_initial_value=False)
-        for i in range(len(objects) - 1):
-            problem.set_initial_value(following(objects[i], objects[i + 1]), True)
         # per landmark j: the regions below it (values <= landmark) and those from it on
         below = [Fluent(f"{feature}-below-{j}", BoolType(), r=kind) for j in range(len(marks))]
         atleast = [Fluent(f"{feature}-from-{j}", BoolType(), r=kind) for j in range(len(marks))]
@@ -147,9 +172,21 @@ def law_domain(laws: Sequence[ControlLaw], name: str = "laws") -> LawDomain:
             problem.add_fluent(atleast[j], default_initial_value=False)
             for i, region in enumerate(objects):
                 problem.set_initial_value((below[j] if i <= j else atleast[j])(region), True)
-        statics[feature] = (following, below, atleast)
+        statics[feature] = (below, atleast)
     law_of: dict[str, str] = {}
     ran: dict[str, Fluent] = {}
+    steps: dict[str, Fluent] = {}
+    domain = LawDomain(problem, landmarks, law_of, tuple(laws), regions, fluents, ran)
+    for law in laws:
+        if law.description not in ("up", "down"):
+            continue
+        objects = regions[law.property]
+        step = Fluent(f"{action_name(law)}-to", BoolType(), a=objects[0].type, b=objects[0].type)
+        problem.add_fluent(step, default_initial_value=False)
+        for i, src in enumerate(objects):
+            for j in domain.outcomes(law, i):
+                problem.set_initial_value(step(src, objects[j]), True)
+        steps[law.id] = step
     for law in laws:
         action_id = action_name(law)
         if action_id in law_of:
@@ -167,9 +204,7 @@ def law_domain(laws: Sequence[ControlLaw], name: str = "laws") -> LawDomain:
         conditions = []
         if moves:
             src, dst = action.parameter("src"), action.parameter("dst")
-            following = statics[law.property][0]
-            conditions += [fluents[law.property](src)]
-            conditions += [following(src, dst) if law.description == "up" else following(dst, src)]
+            conditions += [fluents[law.property](src), steps[law.id](src, dst)]
         for feature in others:
             conditions.append(fluents[feature](action.parameter(_param(feature))))
         for atom in law.context:
@@ -179,7 +214,7 @@ def law_domain(laws: Sequence[ControlLaw], name: str = "laws") -> LawDomain:
                 else action.parameter(_param(atom.variable))
             )
             j = landmarks[atom.variable].index(atom.threshold)
-            _, below, atleast = statics[atom.variable]
+            below, atleast = statics[atom.variable]
             conditions.append((below[j] if atom.op == "<=" else atleast[j])(here))
         if conditions:
             action.add_precondition(And(*conditions) if len(conditions) > 1 else conditions[0])
@@ -191,15 +226,7 @@ def law_domain(laws: Sequence[ControlLaw], name: str = "laws") -> LawDomain:
             problem.add_fluent(ran[action_id], default_initial_value=False)
             action.add_effect(ran[action_id](), True)
         problem.add_action(action)
-    return LawDomain(
-        base=problem,
-        landmarks=landmarks,
-        law_of=law_of,
-        laws=tuple(laws),
-        regions=regions,
-        fluents=fluents,
-        ran=ran,
-    )
+    return domain
 
 
 def _param(feature: str) -> str:

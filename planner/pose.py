@@ -232,12 +232,14 @@ class PoseDomain:
     ) -> Problem:
         """The problem of pushing the object from ``start`` into the goal cell.
 
-        Raises :class:`PlannerError` when the object's start cell is off the floor.
+        The goal cell must be on the floor (:class:`PlannerError` otherwise);
+        the object may start off it (pushed there by a bump), and every push
+        lands on it.
         """
         cells = self.cells(goal)
-        if start.cell not in cells:
+        if (0, 0) not in cells:
             raise PlannerError(
-                f"start: the object's cell {start.cell} is off the floor "
+                f"goal: ({goal[0]:g}, {goal[1]:g}) is off the floor "
                 f"(radius {self.geometry.floor} m)"
             )
         c = self.geometry.cell
@@ -245,7 +247,7 @@ class PoseDomain:
         offsets = self.offsets(reach)
         if start.offset not in offsets:
             offsets.append(start.offset)
-        span = max(abs(v) for point in (*cells, *offsets) for v in point) + 1
+        span = max(abs(v) for point in (*cells, *offsets, start.cell) for v in point) + 1
         problem = Problem(name)
         for fluent in self.fluents.values():
             problem.add_fluent(fluent, default_initial_value=False)

@@ -17,11 +17,13 @@ import typer
 
 from playpen.config import Config, apply_overrides, config_diff, load_config, replace, to_toml
 from playpen.errors import BadInput, PlaypenError
-from playpen.evaluate import EVALUATION, evaluate_run, read_evaluation
+from playpen.evaluate import EVALUATION, evaluate_run, final_laws, read_evaluation
 from playpen.explore import run_exploration
+from playpen.export import DEFAULT_GOAL, export_run
 from playpen.learn import LAWS, learn_run, read_laws
 from playpen.perceive import ground_exploration, grounding_arrays
 from playpen.progress import progress_bar
+from playpen.push import parse_point, push_run
 from playpen.report import write_graph, write_report
 from playpen.rundir import RunDir
 
@@ -185,7 +187,8 @@ def _evaluated(run: Path) -> tuple[RunDir, Config, list, dict]:
     ):
         if not folder.has(name):
             raise BadInput(f"{run}: expected {name}; run `playpen {stage} {run}` first")
-    return folder, folder.read_config(), read_laws(folder), read_evaluation(folder)
+    evaluation = read_evaluation(folder)
+    return folder, folder.read_config(), final_laws(read_laws(folder), evaluation), evaluation
 
 
 @app.command("graph")
@@ -205,6 +208,66 @@ def report_command(
     """Write RUN/report.md: the accepted laws, the paper's Figure 4 table, the graph."""
     folder, config, laws, evaluation = _evaluated(run)
     typer.echo(f"wrote {write_report(folder, config, laws, evaluation)}")
+
+
+@app.command("export")
+def export_command(
+    run: Annotated[Path, typer.Argument(help="Run folder holding evaluation.json.")],
+    goal: Annotated[
+        str, typer.Option("--goal", help="The pose problem's goal for the object, X,Y in m.")
+    ] = f"{DEFAULT_GOAL.x:g},{DEFAULT_GOAL.y:g}",
+) -> None:
+    """Write the accepted laws as PDDL: RUN/domain-laws.pddl, domain-pose.pddl and problems."""
+    folder, _, _, _ = _evaluated(run)
+    for name in export_run(folder, parse_point(goal, "--goal", allow_yaw=True)):
+        typer.echo(f"wrote {folder.file(name)}")
+
+
+@app.command("push")
+def push_command(
+    run: Annotated[Path, typer.Argument(help="Run folder holding evaluation.json.")],
+    object_name: Annotated[str, typer.Option("--object", help="bin or can.")],
+    goal: Annotated[
+        str, typer.Option("--goal", help="Where the object should end: X,Y in m (,YAW_DEG).")
+    ],
+    start: Annotated[
+        str | None,
+        typer.Option("--start", help="The object's start X,Y (default: a seeded free place)."),
+    ] = None,
+    tolerance: Annotated[
+        float | None, typer.Option("--tolerance", help="Success radius in m (plan.tolerance).")
+    ] = None,
+    planner: Annotated[
+        str | None, typer.Option("--planner", help="fast-downward or pyperplan (plan.planner).")
+    ] = None,
+    gif: Annotated[
+        Path | None, typer.Option("--gif", help="Write the push as an animated GIF here.")
+    ] = None,
+) -> None:
+    """Plan a push in the pose domain and carry it out with the laws; RUN/push-<n>.json."""
+    folder, config, _, _ = _evaluated(run)
+    target = parse_point(goal, "--goal", allow_yaw=True)
+    where = None if start is None else parse_point(start, "--start")
+    overrides = [] if tolerance is None else [f"plan.tolerance={tolerance!r}"]
+    overrides += [] if planner is None else [f"plan.planner={planner}"]
+    config = apply_overrides(config, overrides)
+    result, path = push_run(
+        folder,
+        object_name,
+        target,
+        None if where is None else (where.x, where.y),
+        gif,
+        config=config,
+    )
+    verdict = "reached" if result.success else "did not reach"
+    typer.echo(
+        f"the {object_name} {verdict} ({target.x:g}, {target.y:g}): error "
+        f"{result.final_error:.3f} m after {result.sim_seconds:.0f} s simulated, "
+        f"{len(result.steps)} steps, {result.replans} replans; wrote {path}"
+        + (f" and {gif}" if gif is not None else "")
+    )
+    if not result.success:
+        raise typer.Exit(1)
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -31,7 +31,7 @@ from grounding.specs import GroundingSpec
 from learner.errors import BadParameter as BadLearnParameter
 from learner.specs import LearnSpec
 from playpen.errors import ConfigError
-from playpen.sections import EvaluateConfig, ExploreConfig
+from playpen.sections import EvaluateConfig, ExploreConfig, PlanConfig
 from sim.errors import BadSpec
 from sim.specs import (
     ExperimenterSpec,
@@ -47,6 +47,7 @@ __all__ = [
     "Config",
     "EvaluateConfig",
     "ExploreConfig",
+    "PlanConfig",
     "apply_overrides",
     "config_diff",
     "config_keys",
@@ -75,6 +76,7 @@ class Config:
     grounding: GroundingSpec = field(default_factory=GroundingSpec)
     learn: LearnSpec = field(default_factory=LearnSpec)
     evaluate: EvaluateConfig = field(default_factory=EvaluateConfig)
+    plan: PlanConfig = field(default_factory=PlanConfig)
 
     def __post_init__(self) -> None:
         if self.schema != CONFIG_SCHEMA:

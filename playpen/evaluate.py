@@ -35,10 +35,11 @@ round run in a process pool, in any order.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import multiprocessing
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass
 from typing import Any
@@ -53,11 +54,12 @@ from grounding.shapes import ShapeModel
 from learner.deltas import examples
 from learner.labels import direction, down, up
 from learner.laws import ControlLaw
+from learner.mine import mine_laws
 from planner.dependency import dependency_graph, layers
 from planner.executive import Executive
 from playpen.config import Config
 from playpen.errors import BadInput, DamagedRunFile
-from playpen.learn import learner_trace, read_laws
+from playpen.learn import learner_trace, perceived_features, read_laws
 from playpen.rundir import RunDir
 from sim.experimenter import Experimenter
 from sim.policies import ExplorationPolicy
@@ -69,15 +71,18 @@ __all__ = [
     "EVALUATION_SCHEMA",
     "EVALUATION_STREAM",
     "LawEvaluation",
+    "accepted_laws",
     "evaluate_run",
     "evaluation_episode",
     "evaluation_order",
+    "final_laws",
     "measure",
     "read_evaluation",
+    "refine",
 ]
 
 EVALUATION = "evaluation.json"
-EVALUATION_SCHEMA = 1
+EVALUATION_SCHEMA = 2
 EVALUATION_STREAM = 2
 MOTORS = ("drive", "turn")
 
@@ -99,17 +104,22 @@ class LawEvaluation:
     decisions: int
     ran: int
     changed: int
+    refined: ControlLaw | None = None
 
     def as_json(self) -> dict[str, Any]:
-        """The figures as plain data (without the law's id, which keys them)."""
+        """The figures as plain data (without the law's id, which keys them); a refined
+        law is written out in full (``laws.json`` layout)."""
         data = asdict(self)
         del data["law"]
+        data["refined"] = None if self.refined is None else self.refined.as_json()
         return data
 
 
-def _episode_rngs(seed: int, index: int) -> tuple[np.random.Generator, ...]:
-    """The (laser noise, experimenter, executive, grounding) generators of law ``index``."""
-    root = np.random.SeedSequence(seed, spawn_key=(EVALUATION_STREAM, index))
+def _episode_rngs(seed: int, index: int, attempt: int = 0) -> tuple[np.random.Generator, ...]:
+    """The (laser noise, experimenter, executive, grounding) generators of law ``index``
+    (``attempt`` > 0: the episode of its ``attempt``-th refinement)."""
+    key = (EVALUATION_STREAM, index) if attempt == 0 else (EVALUATION_STREAM, index, attempt)
+    root = np.random.SeedSequence(seed, spawn_key=key)
     return tuple(np.random.default_rng(s) for s in root.spawn(4))
 
 
@@ -120,6 +130,7 @@ def evaluation_episode(
     grid: OccupancyGrid,
     models: list[ShapeModel],
     available: Sequence[int] | None = None,
+    attempt: int = 0,
 ) -> dict[str, np.ndarray]:
     """Run law ``laws[index]`` for one evaluation episode; its per-frame arrays.
 
@@ -134,7 +145,7 @@ def evaluation_episode(
     target = laws[index]
     n = round(config.evaluate.minutes * 60.0 * config.rate_hz)
     decide_every, _ = config.learn.frames(config.rate_hz)
-    noise_rng, hand_rng, choice_rng, grounding_rng = _episode_rngs(config.seed, index)
+    noise_rng, hand_rng, choice_rng, grounding_rng = _episode_rngs(config.seed, index, attempt)
     chosen = set(range(len(laws)) if available is None else available) | {index}
     usable = [law for i, law in enumerate(laws) if i in chosen]
     executive = Executive(usable, config.explore.motor_commands, MOTORS, choice_rng)
@@ -269,14 +280,59 @@ def _figures(
     )
 
 
-def _evaluate_one(args: tuple[str, int, tuple[int, ...]]) -> LawEvaluation:
-    path, index, available = args
+def refine(
+    config: Config,
+    exploration: dict[str, np.ndarray],
+    episodes: Sequence[dict[str, np.ndarray]],
+    law: ControlLaw,
+) -> ControlLaw | None:
+    """``law`` learned again from the exploration and ``episodes`` (its own evaluation
+    episodes), or None when that yields no law of its id or the same law."""
+    keys = (*FEATURES, "motor", "hand_moved", "episode")
+    parts = [{k: exploration[k] for k in keys}]
+    session = int(np.max(exploration["episode"])) + 1
+    for episode in episodes:
+        part = {k: episode[k] for k in keys}
+        part["episode"] = np.full(len(part["motor"]), session, dtype=np.int32)
+        parts.append(part)
+        session += 1
+    joined = {k: np.concatenate([np.asarray(p[k]) for p in parts]) for k in keys}
+    again = mine_laws(learner_trace(config, joined, perceived_features(joined)), config.learn)
+    found = next((candidate for candidate in again if candidate.id == law.id), None)
+    if found is None or (found.context, found.result, found.command) == (
+        law.context,
+        law.result,
+        law.command,
+    ):
+        return None
+    return found
+
+
+def _evaluate_one(args: tuple[str, int, tuple[int, ...], dict[int, dict]]) -> LawEvaluation:
+    path, index, available, replaced = args
     run = RunDir(path)
     config = run.read_config()
     laws = read_laws(run)
+    for i, data in replaced.items():
+        laws[i] = ControlLaw.from_json(data)
     grid, models = run.read_perception()
     episode = evaluation_episode(config, laws, index, grid, models, available)
-    return measure(config, laws[index], episode)
+    result = measure(config, laws[index], episode)
+    episodes = [episode]
+    exploration: dict[str, np.ndarray] | None = None
+    for attempt in range(1, config.evaluate.refine_rounds + 1):
+        if result.accepted or result.decisions == 0:
+            break
+        if exploration is None:
+            exploration = run.read_trace()
+        better = refine(config, exploration, episodes, laws[index])
+        if better is None:
+            break
+        laws[index] = better
+        episode = evaluation_episode(config, laws, index, grid, models, available, attempt)
+        episodes.append(episode)
+        result = dataclasses.replace(measure(config, better, episode), refined=better)
+    return result
 
 
 def evaluation_order(laws: Sequence[ControlLaw]) -> list[list[tuple[int, tuple[int, ...]]]]:
@@ -321,7 +377,15 @@ def evaluate_run(
     try:
         for round_ in evaluation_order(laws):
             accepted = tuple(i for i, result in found.items() if result.accepted)
-            jobs = [(str(run.path), i, tuple(sorted({*mates, *accepted}))) for i, mates in round_]
+            replaced = {
+                i: result.refined.as_json()
+                for i, result in found.items()
+                if result.accepted and result.refined is not None
+            }
+            jobs = [
+                (str(run.path), i, tuple(sorted({*mates, *accepted})), replaced)
+                for i, mates in round_
+            ]
             results = map(_evaluate_one, jobs) if pool is None else pool.map(_evaluate_one, jobs)
             for (i, _), result in zip(round_, results, strict=True):
                 found[i] = result
@@ -339,12 +403,38 @@ def evaluate_run(
     return ordered
 
 
+def final_laws(
+    laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation]
+) -> list[ControlLaw]:
+    """The candidates as evaluated: a law refined in its evaluation replaced by the refinement."""
+    return [
+        evaluation[law.id].refined
+        if law.id in evaluation and evaluation[law.id].refined is not None
+        else law
+        for law in laws
+    ]
+
+
+def accepted_laws(run: RunDir) -> list[ControlLaw]:
+    """The run's accepted laws, as evaluated (refinements applied)."""
+    evaluation = read_evaluation(run)
+    return [law for law in final_laws(read_laws(run), evaluation) if evaluation[law.id].accepted]
+
+
 def read_evaluation(run: RunDir) -> dict[str, LawEvaluation]:
     """The figures of ``evaluation.json`` by law id; damaged or another schema: an error."""
     data = run.read_json(EVALUATION, "evaluation", EVALUATION_SCHEMA)
     try:
-        return {law: LawEvaluation(law=law, **figures) for law, figures in data["laws"].items()}
-    except (KeyError, TypeError, AttributeError) as err:
+        found = {}
+        for law, figures in data["laws"].items():
+            refined = figures.get("refined")
+            figures = {
+                **figures,
+                "refined": None if refined is None else ControlLaw.from_json(refined),
+            }
+            found[law] = LawEvaluation(law=law, **figures)
+        return found
+    except (KeyError, TypeError, AttributeError, ValueError) as err:
         raise DamagedRunFile(
             f"{run.file(EVALUATION)}: an evaluation is malformed ({err!r})"
         ) from err

@@ -1,4 +1,4 @@
-"""The config sections the application owns: exploring and evaluating.
+"""The config sections the application owns: exploring, evaluating, planning pushes.
 
 The other sections belong to their layers (``sim.specs``, ``grounding.specs``,
 ``learner.specs``); :class:`playpen.config.Config` gathers them all.
@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from sim.errors import BadSpec
 from sim.types import Command
 
-__all__ = ["EvaluateConfig", "ExploreConfig"]
+__all__ = ["PLANNERS", "EvaluateConfig", "ExploreConfig", "PlanConfig"]
 
 
 @dataclass(frozen=True)
@@ -64,16 +64,67 @@ class EvaluateConfig:
     keeps a law whose context back-chaining can bring about now and then and
     drops one whose context the robot can hardly ever meet, which would be
     of no use to a plan.
+
+    ``refine_rounds``: a law that fails is learned again from the
+    exploration plus its own evaluation episodes (the experience of running
+    it, which holds the failures the exploration had too few of); when that
+    changes the law, the changed law is evaluated in a fresh episode and
+    that episode's figures decide. 0 is the paper's protocol (no second
+    chance). One round is the default: it is what gives the push law the
+    bearing bounds it needs (docs/architecture.md, "Refinement").
     """
 
     minutes: float = 5.0
     min_f_measure: float = 0.8
     min_applicability: float = 0.05
+    refine_rounds: int = 1
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.minutes) and self.minutes > 0):
             raise BadSpec("minutes", f"expected a positive number, got {self.minutes}")
+        if self.refine_rounds < 0:
+            raise BadSpec(
+                "refine_rounds", f"expected a whole number >= 0, got {self.refine_rounds}"
+            )
         for name in ("min_f_measure", "min_applicability"):
             value = getattr(self, name)
             if not (math.isfinite(value) and 0 <= value <= 1):
                 raise BadSpec(name, f"expected a number in [0, 1], got {value}")
+
+
+PLANNERS = ("fast-downward", "pyperplan")
+
+
+@dataclass(frozen=True)
+class PlanConfig:
+    """Planning in the pose domain and carrying plans out (``playpen push``).
+
+    ``cell`` is the side of the floor's cells (m): at 0.1 the goal cell's
+    centre, which is the goal, is within 5 cm of anything in the cell, well
+    inside the default ``tolerance`` (m) of a push demo; the robot's drive
+    law covers about one cell per learner step. ``planner`` is the engine
+    (``fast-downward`` or ``pyperplan``, which is only fit for small
+    problems), ``timeout`` its limit per plan (s). A plan step runs its law
+    for at most ``step_budget`` learner steps; a push ends after
+    ``max_seconds`` of simulated time or ``max_replans`` replans.
+    """
+
+    cell: float = 0.1
+    planner: str = "fast-downward"
+    timeout: float = 10.0
+    tolerance: float = 0.10
+    step_budget: int = 8
+    max_seconds: float = 240.0
+    max_replans: int = 60
+
+    def __post_init__(self) -> None:
+        for name in ("cell", "timeout", "tolerance", "max_seconds"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise BadSpec(name, f"expected a positive number, got {value}")
+        if self.planner not in PLANNERS:
+            raise BadSpec("planner", f"expected one of {', '.join(PLANNERS)}, got {self.planner!r}")
+        if self.step_budget < 1:
+            raise BadSpec("step_budget", f"expected at least 1, got {self.step_budget}")
+        if self.max_replans < 0:
+            raise BadSpec("max_replans", f"expected a whole number >= 0, got {self.max_replans}")

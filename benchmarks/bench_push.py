@@ -1,0 +1,176 @@
+"""Goal-directed pushes: the planner and the laws against the executive's greedy chaining.
+
+For each object, ``--goals`` seeded random goals in the playpen (each at
+least 0.25 m from the object's seeded start): the push with the pose-domain
+planner (``playpen push``), and, on the same start and goal, the paper's
+executive alone (the push law run by back-chaining until the object happens
+to be within the tolerance, with the same time budget). Prints the success
+rate (final error within ``plan.tolerance``, 0.10 m), the median simulated
+time to the goal, replans, planner time per plan, and the ratio of the two
+success rates. Pushes run in a process pool.
+
+    .venv/bin/python benchmarks/bench_push.py --run runs/default
+    .venv/bin/python benchmarks/bench_push.py          # makes the default run first (~4 min)
+
+Aims (issue 6): at least 90 % success with the planner, planner time under
+1 s per plan.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import multiprocessing
+import os
+import statistics
+import tempfile
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+from playpen.config import Config
+from playpen.evaluate import accepted_laws, evaluate_run
+from playpen.explore import run_exploration
+from playpen.learn import learn_run
+from playpen.perceive import ground_exploration, grounding_arrays
+from playpen.push import Goal, push_episode, run_pose_domain
+from playpen.rundir import RunDir
+
+BENCH_STREAM = 4
+MIN_TRAVEL = 0.25
+
+
+def make_default_run(path: Path, workers: int) -> RunDir:
+    run = RunDir(path)
+    run.prepare()
+    config = Config()
+    run.write_config(config)
+    trace = run_exploration(config, workers=workers)
+    grounded = ground_exploration(config, trace, workers=workers)
+    trace.update(grounding_arrays(grounded))
+    run.write_trace(trace)
+    run.write_perception(grounded.grid, grounded.models)
+    learn_run(run)
+    evaluate_run(run, workers=workers)
+    return run
+
+
+def tasks(config: Config, objects: list[str], count: int) -> list[tuple[str, int, tuple, tuple]]:
+    """(object, index, start, goal) per push: seeded, the goal MIN_TRAVEL from the start."""
+    radius = config.world.playpen_radius - config.experimenter.place_margin
+    found = []
+    for o, name in enumerate(objects):
+        rng = np.random.default_rng(
+            np.random.SeedSequence(config.seed, spawn_key=(BENCH_STREAM, o))
+        )
+        while len([t for t in found if t[0] == name]) < count:
+            points = []
+            for _ in range(2):
+                r, theta = radius * math.sqrt(rng.random()), rng.uniform(-math.pi, math.pi)
+                points.append((r * math.cos(theta), r * math.sin(theta)))
+            if math.dist(*points) >= MIN_TRAVEL:
+                index = 1000 * (o + 1) + len([t for t in found if t[0] == name])
+                found.append((name, index, points[0], points[1]))
+    return found
+
+
+def one(args: tuple[str, str, int, tuple, tuple, bool]) -> dict:
+    path, name, index, start, goal, greedy = args
+    run = RunDir(path)
+    config = run.read_config()
+    laws = accepted_laws(run)
+    domain = run_pose_domain(run, config, laws)
+    grid, models = run.read_perception()
+    began = time.perf_counter()
+    result = push_episode(
+        config,
+        laws,
+        domain.geometry,
+        grid,
+        models,
+        name,
+        Goal(*goal),
+        index=index,
+        start=start,
+        greedy=greedy,
+    )
+    record = result.as_json()
+    record["wall_seconds"] = time.perf_counter() - began
+    record["greedy"] = greedy
+    return record
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--run", type=Path, help="an evaluated run (default: make one)")
+    parser.add_argument("--goals", type=int, default=20, help="goals per object")
+    parser.add_argument("--objects", nargs="+", default=["bin", "can"])
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--no-greedy", action="store_true", help="skip the greedy baseline")
+    parser.add_argument("--out", type=Path, help="write every push record here (JSON)")
+    args = parser.parse_args()
+    if args.run is None:
+        folder = Path(tempfile.mkdtemp(prefix="bench-push-")) / "run"
+        print(f"making the default run in {folder} ...", flush=True)
+        run = make_default_run(folder, args.workers)
+    else:
+        run = RunDir(args.run)
+    config = run.read_config()
+    jobs = [
+        (str(run.path), name, index, start, goal, greedy)
+        for greedy in ((False,) if args.no_greedy else (False, True))
+        for name, index, start, goal in tasks(config, args.objects, args.goals)
+    ]
+    began = time.perf_counter()
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=args.workers, mp_context=context) as pool:
+        records = list(pool.map(one, jobs))
+    wall = time.perf_counter() - began
+    if args.out:
+        args.out.write_text(json.dumps(records, indent=1) + "\n")
+    rates = {}
+    print(f"run {run.path} (seed {config.seed}), {args.goals} goals per object, wall {wall:.0f} s")
+    header = "policy   object  success  median sim s (reached)  median replans  plan s median / max"
+    print(header)
+    for greedy in (False, True):
+        for name in args.objects:
+            mine = [r for r in records if r["greedy"] == greedy and r["object"] == name]
+            if not mine:
+                continue
+            ok = [r for r in mine if r["success"]]
+            rate = len(ok) / len(mine)
+            rates[(greedy, name)] = rate
+            sim = statistics.median(r["sim_seconds"] for r in ok) if ok else float("nan")
+            replans = statistics.median(r["replans"] for r in mine)
+            plans = [s for r in mine for s in r["planner_seconds"]]
+            plan = f"{statistics.median(plans):.2f} / {max(plans):.2f}" if plans else "-"
+            policy = "greedy" if greedy else "planner"
+            print(
+                f"{policy:8s} {name:6s}  {rate:6.0%}   {sim:10.1f}              "
+                f"{replans:6.0f}          {plan}"
+            )
+    for greedy in (False, True):
+        mine = [r for r in records if r["greedy"] == greedy]
+        if mine:
+            rates[(greedy, "all")] = sum(r["success"] for r in mine) / len(mine)
+    planner_rate = rates.get((False, "all"), float("nan"))
+    greedy_rate = rates.get((True, "all"), float("nan"))
+    print(f"success: planner {planner_rate:.0%} (aim >= 90 %), greedy executive {greedy_rate:.0%}")
+    if greedy_rate > 0:
+        print(f"ratio planner / greedy success: {planner_rate / greedy_rate:.1f}x")
+    else:
+        print("ratio planner / greedy success: greedy reached no goal")
+    plans = [s for r in records if not r["greedy"] for s in r["planner_seconds"]]
+    if plans:
+        share = sum(s < 1.0 for s in plans) / len(plans)
+        print(
+            f"planner time per plan: median {statistics.median(plans):.2f} s, "
+            f"{share:.0%} under 1 s (aim: under 1 s), {len(plans)} plans"
+        )
+
+
+if __name__ == "__main__":
+    main()

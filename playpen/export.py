@@ -1,0 +1,159 @@
+"""Exporting a run's accepted laws as PDDL: the law domain and the pose domain.
+
+``playpen export RUN`` writes four files into the run folder:
+
+- ``domain-laws.pddl`` and ``problem-laws.pddl``: the law domain of the
+  accepted laws on the object's features (:func:`planner.compile.law_domain`),
+  with the problem of bringing about the push law's context, and running it,
+  from the object far away and to the side: ``min-distance`` above, and
+  ``mean-index`` beyond, every threshold the laws use.
+- ``domain-pose.pddl`` and ``problem-pose.pddl``: the pose domain
+  (:func:`planner.pose.pose_domain`) with the problem of pushing the object
+  from ``start`` to ``goal`` (defaults :data:`DEFAULT_START`,
+  :data:`DEFAULT_ROBOT`, :data:`DEFAULT_GOAL`).
+
+The text is deterministic: the same run gives the same bytes, in any
+process. Each file starts with a comment naming the run's seed and, for
+each action, the law it came from.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from unified_planning.io import PDDLWriter
+
+from learner.laws import ControlLaw
+from planner.compile import LawDomain, law_domain
+from planner.errors import PlannerError
+from planner.pose import PUSH_LAW
+from playpen.errors import BadInput
+from playpen.evaluate import EVALUATION, accepted_laws
+from playpen.push import Goal, run_pose_domain
+from playpen.rundir import RunDir
+
+__all__ = [
+    "DEFAULT_GOAL",
+    "DEFAULT_ROBOT",
+    "DEFAULT_START",
+    "EXPORTS",
+    "PddlFiles",
+    "export_run",
+    "law_problem_start",
+    "object_laws",
+    "pddl_files",
+]
+
+EXPORTS = ("domain-laws.pddl", "problem-laws.pddl", "domain-pose.pddl", "problem-pose.pddl")
+DEFAULT_START = (-0.2, 0.1)
+"""The exported pose problem's object start (m)."""
+DEFAULT_ROBOT = (-0.7, -0.3, 0.0)
+"""The exported pose problem's robot start: x, y (m), heading (rad)."""
+DEFAULT_GOAL = Goal(0.3, -0.1)
+"""The exported pose problem's goal (m)."""
+
+_ROBOT_PROPERTIES = ("robot-position", "robot-heading", "robot-heading-angle")
+
+
+@dataclass(frozen=True)
+class PddlFiles:
+    """The four texts of an export, by file name."""
+
+    texts: dict[str, str]
+
+
+def object_laws(laws: Sequence[ControlLaw]) -> list[ControlLaw]:
+    """The laws on the object's features (the law domain's): the self-model's are left out."""
+    return [law for law in laws if law.property not in _ROBOT_PROPERTIES]
+
+
+def law_problem_start(domain: LawDomain) -> dict[str, float]:
+    """The object far away and to the side: each feature in the highest of its regions
+    in which a law that moves it still applies (by its atoms on that feature), so
+    that the laws have something to do; at the middle of the region, or just above
+    the last landmark when that region is the open top one."""
+    start = {}
+    for feature, marks in sorted(domain.landmarks.items()):
+        bounds = (-math.inf, *marks, math.inf)
+        movers = [
+            law
+            for law in domain.laws
+            if law.property == feature and law.description in ("up", "down")
+        ]
+        usable = [
+            i
+            for i in range(len(marks) + 1)
+            if any(
+                all(i in domain.holds_in(a) for a in law.context if a.variable == feature)
+                for law in movers
+            )
+        ]
+        top = max(usable, default=len(marks))
+        low, high = bounds[top], bounds[top + 1]
+        if not marks:
+            start[feature] = 0.0
+        elif math.isinf(high):
+            start[feature] = low + 0.05
+        elif math.isinf(low):
+            start[feature] = high - 0.05
+        else:
+            start[feature] = (low + high) / 2
+    return start
+
+
+def _header(seed: int, law_of: dict[str, str]) -> str:
+    lines = [f"; exported by playpen from a run with seed {seed}"]
+    lines += [f"; action {action}: law {law}" for action, law in sorted(law_of.items())]
+    return "\n".join(lines) + "\n"
+
+
+def pddl_files(
+    run: RunDir,
+    goal: Goal = DEFAULT_GOAL,
+    start: tuple[float, float] = DEFAULT_START,
+    robot: tuple[float, float, float] = DEFAULT_ROBOT,
+) -> PddlFiles:
+    """The four PDDL texts of the run's accepted laws (nothing is written)."""
+    if not run.has(EVALUATION):
+        raise BadInput(f"{run.path}: expected {EVALUATION}; run `playpen evaluate` first")
+    config = run.read_config()
+    laws = accepted_laws(run)
+    texts: dict[str, str] = {}
+    on_object = object_laws(laws)
+    push = next((law for law in on_object if law.id == PUSH_LAW), None)
+    if push is None:
+        raise BadInput(f"{run.path}: no accepted law {PUSH_LAW!r} to export a push for")
+    domain = law_domain(on_object, name="playpen-laws")
+    problem = domain.problem(law_problem_start(domain), (), [push.id], name="playpen-laws")
+    writer = PDDLWriter(problem)
+    header = _header(config.seed, domain.law_of)
+    texts["domain-laws.pddl"] = header + writer.get_domain()
+    texts["problem-laws.pddl"] = header + writer.get_problem()
+    pose = run_pose_domain(run, config, laws)
+    if goal.yaw is not None:
+        raise BadInput("--goal: a yaw was given, but no accepted law controls object-heading")
+    target = (goal.x, goal.y)
+    state = pose.state_of(robot[:2], robot[2], start, target)
+    try:
+        problem = pose.problem(state, target, name="playpen-pose")
+    except PlannerError as err:
+        raise BadInput(f"--goal: {err}") from err
+    writer = PDDLWriter(problem)
+    geometry = pose.geometry
+    header = _header(config.seed, pose.law_of) + (
+        f"; cells of {geometry.cell:g} m; contact at {geometry.contact:.3f} m (the push law's "
+        f"context, measured); floor radius {geometry.floor:g} m\n"
+    )
+    texts["domain-pose.pddl"] = header + writer.get_domain()
+    texts["problem-pose.pddl"] = header + writer.get_problem()
+    return PddlFiles(texts)
+
+
+def export_run(run: RunDir, goal: Goal = DEFAULT_GOAL) -> list[str]:
+    """Write the run's four PDDL files; their names."""
+    files = pddl_files(run, goal)
+    for name in EXPORTS:
+        run.write_text(name, files.texts[name])
+    return list(EXPORTS)

@@ -1,0 +1,618 @@
+"""Goal-directed pushes: plan in the pose domain, carry the plan out with the laws.
+
+``playpen push`` puts the robot and one object down (at ``--start``, else at
+a seeded free place), reads the abstract state off the robot's own percepts
+(its pose, and the object's grounded position, the last one seen while the
+object is out of view), plans in the pose domain (:mod:`planner.pose`) and
+runs the plan step by step. A step runs the law its action came from
+through the back-chaining executive, deciding every learner step, and
+watching every frame for the step's effect (the robot in the next offset,
+the heading in the next sector, the object in the next cell); it ends when
+the effect is observed or after ``plan.step_budget`` learner steps. When
+the state after a step is not the one the plan expected, the robot replans
+from what it observes. The push ends when the object is within
+``plan.tolerance`` of the goal (by perception, which is what the robot
+knows; the error reported is the true one), when the planner finds no plan,
+after ``plan.max_replans`` replans, or after ``plan.max_seconds`` of
+simulated time.
+
+The geometry is the run's: the contact distance of the push law is the
+median robot-to-object centre distance over the exploration frames in which
+its context held (:func:`contact_distance`), so "in contact" in the pose
+domain is what the law's ``min-distance`` threshold meant in the data.
+
+The greedy baseline (``greedy=True``) runs the push law through the
+executive with no planner, as the paper's robot would, and stops when the
+object happens to be within the tolerance.
+
+Push ``n`` of a run draws from ``SeedSequence(seed, spawn_key=(3, n))``:
+placements, laser noise, the executive's random commands and grounding.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from grounding.grounder import Grounder
+from grounding.occupancy import OccupancyGrid
+from grounding.shapes import ShapeModel
+from learner.laws import ControlLaw
+from planner.errors import PlannerError
+from planner.executive import Executive
+from planner.pose import (
+    PUSH_LAW,
+    SECTORS,
+    TURN_LAWS,
+    PoseDomain,
+    PoseGeometry,
+    PoseState,
+    pose_domain,
+)
+from planner.solve import PlanResult, PlanStep, Status, solve
+from playpen.config import Config
+from playpen.errors import BadInput, PlanningFailed
+from playpen.evaluate import accepted_laws
+from playpen.rundir import RunDir
+from sim.types import Command, Pose2D
+from sim.world import World
+
+__all__ = [
+    "PUSH_STREAM",
+    "Goal",
+    "PushResult",
+    "StepOutcome",
+    "contact_distance",
+    "parse_point",
+    "pose_geometry",
+    "push_episode",
+    "push_run",
+    "run_pose_domain",
+    "write_gif",
+]
+
+PUSH_STREAM = 3
+MOTORS = ("drive", "turn")
+_SETTLE_FRAMES = 5
+_SIGHTINGS = 5  # object sightings the estimate is the median of
+_SLACK = 0.75  # cells (or sectors) off the plan's state before a step counts as deviated
+_PLACE_TRIES = 200
+
+Frame = Callable[[World], None]
+
+
+@dataclass(frozen=True)
+class Goal:
+    """Where the object should end: ``x``, ``y`` (m), optionally ``yaw`` (rad)."""
+
+    x: float
+    y: float
+    yaw: float | None = None
+
+
+def parse_point(text: str, what: str, allow_yaw: bool = False) -> Goal:
+    """``X,Y`` (or ``X,Y,YAW_DEG`` when ``allow_yaw``) as a :class:`Goal`; BadInput otherwise."""
+    parts = [p.strip() for p in text.split(",")]
+    shape = "X,Y[,YAW_DEG]" if allow_yaw else "X,Y"
+    if len(parts) not in ((2, 3) if allow_yaw else (2,)):
+        raise BadInput(f"{what}: expected {shape} in metres (yaw in degrees), got {text!r}")
+    try:
+        values = [float(p) for p in parts]
+    except ValueError:
+        raise BadInput(f"{what}: expected {shape} as numbers, got {text!r}") from None
+    if not all(math.isfinite(v) for v in values):
+        raise BadInput(f"{what}: expected finite numbers, got {text!r}")
+    yaw = math.radians(values[2]) if len(values) == 3 else None
+    return Goal(values[0], values[1], yaw)
+
+
+def contact_distance(config: Config, trace: dict[str, np.ndarray], law: ControlLaw) -> float:
+    """Median robot-to-object centre distance in the trace's frames where ``law``'s context held."""
+    held = np.ones(len(trace["robot-position"]), dtype=bool)
+    for atom in law.context:
+        held &= atom.holds(np.asarray(trace[atom.variable])[:, 0])
+    gap = np.linalg.norm(trace["object-position"] - trace["robot-position"], axis=1)
+    held &= np.isfinite(gap) & ~np.asarray(trace["hand_moved"], dtype=bool)
+    if not held.any():
+        raise BadInput(f"law {law.id!r}: its context never held in the exploration trace")
+    return float(np.median(gap[held]))
+
+
+def pose_geometry(config: Config, contact: float) -> PoseGeometry:
+    """The pose domain's sizes: the config's cell, the run's contact, the playpen's floor."""
+    cell = config.plan.cell
+    return PoseGeometry(
+        cell=cell,
+        contact=contact,
+        reach=contact + 3 * cell,
+        floor=config.world.playpen_radius,
+    )
+
+
+@dataclass(frozen=True)
+class StepOutcome:
+    """One plan step as it went: ``outcome`` is ``done`` (its effect was observed),
+    ``deviated`` (it ended in a state the plan did not expect) or ``budget``."""
+
+    action: str
+    arguments: tuple[str, ...]
+    law: str
+    outcome: str
+    sim_seconds: float
+
+
+@dataclass(frozen=True)
+class PushResult:
+    """A push demo's record: the figures of ``push-<n>.json``."""
+
+    object: str
+    goal: tuple[float, float]
+    start: dict[str, list[float]]
+    plan: tuple[str, ...]
+    steps: tuple[StepOutcome, ...]
+    replans: int
+    final_error: float
+    sim_seconds: float
+    success: bool
+    planner_seconds: tuple[float, ...]
+    status: str
+    message: str = ""
+    frames: tuple[np.ndarray, ...] = field(default=(), repr=False, compare=False)
+
+    def as_json(self) -> dict[str, Any]:
+        """The record as plain data (without the animation's frames)."""
+        data = asdict(self)
+        del data["frames"]
+        data["steps"] = [asdict(s) for s in self.steps]
+        return data
+
+
+class _Body:
+    """The robot in the world: commands, frames, percepts, and what it believes."""
+
+    def __init__(
+        self, config: Config, world: World, grounder: Grounder, record: int | None
+    ) -> None:
+        self.config = config
+        self.world = world
+        self.grounder = grounder
+        self.steps = world.steps_per_frame(config.rate_hz)
+        self.frame = 0
+        self.features: dict[str, tuple[float, ...]] = {}
+        self.object: tuple[float, float] | None = None
+        self.record = record
+        self.images: list[np.ndarray] = []
+        self._last: Command | None = None
+        self._sightings: list[tuple[float, ...]] = []
+
+    @property
+    def seconds(self) -> float:
+        return self.frame / self.config.rate_hz
+
+    def tick(self, command: Command) -> None:
+        """Send ``command`` (when new), step one frame, perceive."""
+        if command != self._last:
+            self.world.command(command)
+            self._last = command
+        self.world.step(self.steps)
+        self.frame += 1
+        self.sense()
+
+    def sense(self) -> None:
+        pose = self.world.robot_pose()
+        scan = self.world.scan(pose)
+        grounded = self.grounder.step(scan, np.asarray(pose), self.seconds)
+        self.features = grounded.features
+        position = grounded.features.get("object-position")
+        if position is not None and all(math.isfinite(v) for v in position):
+            # the object stands still unless pushed: the median of the last few
+            # sightings rides out a misrecognised frame
+            self._sightings = [*self._sightings[-(_SIGHTINGS - 1) :], position[:2]]
+            x, y = np.median(np.asarray(self._sightings, dtype=float), axis=0)
+            self.object = (float(x), float(y))
+        if self.record and self.frame % self.record == 0:
+            self.images.append(self.world.render_top())
+
+    def robot(self) -> tuple[tuple[float, float], float]:
+        """The robot's position and heading, as it perceives them."""
+        x, y = self.features["robot-position"]
+        hx, hy = self.features["robot-heading"]
+        return (float(x), float(y)), math.atan2(hy, hx)
+
+
+def _free_place(
+    rng: np.random.Generator, radius: float, keep_off: tuple[float, float] | None, gap: float
+) -> tuple[float, float]:
+    for _ in range(_PLACE_TRIES):
+        r = radius * math.sqrt(rng.random())
+        theta = rng.uniform(-math.pi, math.pi)
+        x, y = r * math.cos(theta), r * math.sin(theta)
+        if keep_off is None or math.hypot(x - keep_off[0], y - keep_off[1]) >= gap:
+            return (x, y)
+    raise BadInput(f"found no free place within {radius} m in {_PLACE_TRIES} draws")
+
+
+def _rngs(seed: int, index: int) -> tuple[np.random.Generator, ...]:
+    """(placement, laser noise, executive, grounding) generators of push ``index``."""
+    root = np.random.SeedSequence(seed, spawn_key=(PUSH_STREAM, index))
+    return tuple(np.random.default_rng(s) for s in root.spawn(4))
+
+
+def _reached(body: _Body, goal: Goal, tolerance: float) -> bool:
+    return body.object is not None and math.dist(body.object, (goal.x, goal.y)) <= tolerance
+
+
+def push_episode(
+    config: Config,
+    laws: Sequence[ControlLaw],
+    geometry: PoseGeometry,
+    grid: OccupancyGrid,
+    models: list[ShapeModel],
+    object_name: str,
+    goal: Goal,
+    index: int = 0,
+    start: tuple[float, float] | None = None,
+    robot_start: Pose2D | None = None,
+    greedy: bool = False,
+    record_every: int | None = None,
+) -> PushResult:
+    """Push ``object_name`` to ``goal`` with the accepted ``laws`` (see the module docstring)."""
+    plan_config = config.plan
+    if object_name not in config.objects.names:
+        raise BadInput(
+            f"--object: expected one of {', '.join(config.objects.names)}, got {object_name!r}"
+        )
+    if goal.yaw is not None:
+        raise BadInput(
+            "goal: a yaw was given, but no accepted law controls object-heading "
+            "(the pose domain moves the object's position only)"
+        )
+    floor = geometry.floor
+    if math.hypot(goal.x, goal.y) > floor:
+        raise BadInput(
+            f"goal: ({goal.x:g}, {goal.y:g}) is outside the reachable floor, "
+            f"the playpen of radius {floor} m around (0, 0)"
+        )
+    domain = pose_domain(laws, geometry)
+    place_rng, noise_rng, choice_rng, grounding_rng = _rngs(config.seed, index)
+    spec = config.objects.get(object_name)
+    margin = config.experimenter.place_margin
+    if start is None:
+        start = _free_place(place_rng, floor - margin, None, 0.0)
+    elif math.hypot(*start) > floor:
+        raise BadInput(
+            f"--start: ({start[0]:g}, {start[1]:g}) is outside the playpen "
+            f"(radius {floor} m around (0, 0))"
+        )
+    yaw = place_rng.uniform(-math.pi, math.pi)
+    if robot_start is None:
+        gap = config.robot.radius + spec.footprint_radius + config.experimenter.clearance
+        xy = _free_place(place_rng, floor, start, gap)
+        robot_start = Pose2D(xy[0], xy[1], place_rng.uniform(-math.pi, math.pi))
+    by_id = {law.id: law for law in laws}
+    executive = Executive(list(laws), config.explore.motor_commands, MOTORS, choice_rng)
+    decide_every, _ = config.learn.frames(config.rate_hz)
+    budget = plan_config.step_budget * decide_every
+    limit = round(plan_config.max_seconds * config.rate_hz)
+    target = (goal.x, goal.y)
+    steps: list[StepOutcome] = []
+    first_plan: tuple[str, ...] = ()
+    planner_seconds: list[float] = []
+    replans = 0
+    status, message = Status.SOLVED, ""
+    with World(config.world, config.robot, config.laser, config.objects, noise_rng) as world:
+        for other in world.object_names:
+            world.park_object(other)
+        world.place_object(object_name, Pose2D(start[0], start[1], yaw))
+        world.reset_robot(robot_start)
+        grounder = Grounder(
+            grid, world.angles, config.laser.max_range, config.grounding, models, grounding_rng
+        )
+        body = _Body(config, world, grounder, record_every)
+        body.sense()
+        for _ in range(_SETTLE_FRAMES):
+            body.tick(Command(0.0, 0.0))
+
+        def run_law(law_id: str, done: Callable[[], bool]) -> bool:
+            held, left, used = Command(0.0, 0.0), 0, 0
+            while used < budget and body.frame < limit:
+                if done():
+                    return True
+                if left == 0:
+                    held = Command(*executive.decide(law_id, body.features).command)
+                    left = decide_every
+                body.tick(held)
+                left -= 1
+                used += 1
+            return done()
+
+        # look around (the first turning law) until the object is in view
+        turning = next(law for law in laws if law.id in TURN_LAWS.values())
+        turn_rate = abs(dict(turning.command).get("turn", 0.0)) or 0.3
+        look = math.ceil(2 * math.pi / turn_rate * config.rate_hz / decide_every) + 1
+        for _ in range(look):
+            if body.object is not None:
+                break
+            run_law(turning.id, lambda: body.object is not None)
+        view = _View(domain, body, target, by_id[PUSH_LAW])
+
+        def reached() -> bool:
+            return _reached(body, goal, plan_config.tolerance)
+
+        if greedy:
+            while body.frame < limit and not reached():
+                run_law(PUSH_LAW, reached)
+        else:
+            while body.frame < limit and not reached():
+                if body.object is None:
+                    status, message = Status.ERROR, "the robot has not seen the object"
+                    break
+                state = view.state()
+                result = _plan(domain, state, target, plan_config)
+                planner_seconds.append(result.seconds)
+                if not result.solved:
+                    status, message = result.status, result.message
+                    break
+                if not result.steps:
+                    message = "the object is in the goal cell but not within the tolerance"
+                    break
+                if not first_plan:
+                    first_plan = tuple(str(s) for s in result.steps)
+                deviated = _execute(view, result.steps, state, run_law, steps, reached)
+                if not deviated:
+                    continue
+                replans += 1
+                if replans > plan_config.max_replans:
+                    message = f"gave up after {plan_config.max_replans} replans"
+                    break
+        truth = world.object_pose(object_name)
+        final_error = math.dist((truth.x, truth.y), target)
+        sim_seconds = body.seconds
+        images = tuple(body.images)
+    success = final_error <= plan_config.tolerance
+    if not success and not message and body.frame >= limit:
+        message = f"out of time after {plan_config.max_seconds:g} s"
+    return PushResult(
+        object=object_name,
+        goal=target,
+        start={
+            "object": [start[0], start[1], yaw],
+            "robot": [robot_start.x, robot_start.y, robot_start.yaw],
+        },
+        plan=first_plan,
+        steps=tuple(steps),
+        replans=replans,
+        final_error=final_error,
+        sim_seconds=sim_seconds,
+        success=success,
+        planner_seconds=tuple(planner_seconds),
+        status=status.value,
+        message=message,
+        frames=images,
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class _View:
+    """The abstract state as the robot reads it off its percepts."""
+
+    domain: PoseDomain
+    body: _Body
+    target: tuple[float, float]
+    push: ControlLaw
+
+    def _continuous(self) -> tuple[tuple[float, float], tuple[float, float], float]:
+        robot, heading = self.body.robot()
+        assert self.body.object is not None
+        obj, c = self.body.object, self.domain.geometry.cell
+        offset = ((robot[0] - obj[0]) / c, (robot[1] - obj[1]) / c)
+        cell = ((obj[0] - self.target[0]) / c, (obj[1] - self.target[1]) / c)
+        return offset, cell, heading
+
+    def in_contact(self) -> bool:
+        """Whether the push law's context holds now."""
+        features = self.body.features
+        return all(
+            bool(atom.holds(np.asarray(features[atom.variable][0], dtype=float)))
+            for atom in self.push.context
+        )
+
+    def state(self) -> PoseState:
+        """The observed state; in contact (the push law's context holds) near the
+        contact offset of the robot's sector, the robot *is* at that offset."""
+        robot, heading = self.body.robot()
+        assert self.body.object is not None
+        state = self.domain.state_of(robot, heading, self.body.object, self.target)
+        offset, _, _ = self._continuous()
+        contact = self.domain.geometry.contact_offset(state.sector)
+        if self.in_contact() and _gap(offset, contact) <= 1.0:
+            state = PoseState(state.cell, contact, state.sector)
+        return state
+
+    def near(self, expected: PoseState) -> bool:
+        """Whether the percepts are within slack of ``expected`` (no deviation)."""
+        offset, cell, heading = self._continuous()
+        sector = 2 * math.pi / SECTORS
+        turn = (heading - expected.sector * sector + math.pi) % (2 * math.pi) - math.pi
+        if abs(turn) > _SLACK * sector or _gap(cell, expected.cell) > _SLACK:
+            return False
+        contact = self.domain.geometry.contact_offset(expected.sector)
+        if expected.offset == contact and self.in_contact() and _gap(offset, contact) <= 1.0:
+            return True
+        return _gap(offset, expected.offset) <= _SLACK
+
+
+def _gap(a: Sequence[float], b: Sequence[float]) -> float:
+    return max(abs(a[0] - b[0]), abs(a[1] - b[1]))
+
+
+def _plan(
+    domain: PoseDomain, state: PoseState, target: tuple[float, float], plan_config
+) -> PlanResult:
+    try:
+        problem = domain.problem(state, target)
+    except PlannerError as err:
+        return PlanResult(Status.UNSOLVABLE, plan_config.planner, message=str(err))
+    return solve(problem, plan_config.planner, plan_config.timeout)
+
+
+def _execute(
+    view: _View,
+    plan: Sequence[PlanStep],
+    state: PoseState,
+    run_law: Callable[[str, Callable[[], bool]], bool],
+    steps: list[StepOutcome],
+    reached: Callable[[], bool],
+) -> bool:
+    """Run ``plan`` from ``state``; whether it deviated (and needs a new plan)."""
+    body = view.body
+    for step in plan:
+        expected = state.after(step.action)
+        law_id = view.domain.law_of[step.action]
+        began = body.seconds
+
+        def arrived(expected: PoseState = expected, action: str = step.action) -> bool:
+            now = view.state()
+            if action == "push":
+                return now.cell == expected.cell or reached()
+            if action == "move":
+                return now.offset == expected.offset
+            return now.sector == expected.sector
+
+        done = run_law(law_id, arrived)
+        fine = view.near(expected)
+        outcome = "done" if done and fine else ("deviated" if done else "budget")
+        steps.append(
+            StepOutcome(
+                step.action, step.arguments, law_id, outcome, round(body.seconds - began, 3)
+            )
+        )
+        if reached():
+            return False
+        if not (done and fine):
+            return True
+        state = expected
+    return False
+
+
+def run_pose_domain(run: RunDir, config: Config, laws: Sequence[ControlLaw]) -> PoseDomain:
+    """The run's pose domain: its accepted laws, its contact distance, the config's cell."""
+    push = next((law for law in laws if law.id == PUSH_LAW), None)
+    if push is None:
+        raise BadInput(
+            f"{run.path}: no accepted law {PUSH_LAW!r}, so nothing can push "
+            "(see the run's evaluation.json)"
+        )
+    arrays = run.read_trace()
+    contact = contact_distance(config, arrays, push)
+    try:
+        return pose_domain(laws, pose_geometry(config, contact))
+    except PlannerError as err:
+        raise BadInput(f"{run.path}: {err}") from err
+
+
+def _next_name(run: RunDir) -> str:
+    n = 1
+    while run.has(f"push-{n}.json"):
+        n += 1
+    return f"push-{n}.json"
+
+
+def push_run(
+    run: RunDir,
+    object_name: str,
+    goal: Goal,
+    start: tuple[float, float] | None = None,
+    gif: Path | None = None,
+    config: Config | None = None,
+) -> tuple[PushResult, Path]:
+    """One push demo in ``run`` (with ``config``, default the run's); writes ``push-<n>.json``.
+
+    Bad goals are refused before anything is simulated (BadInput); a first
+    plan that cannot be found is PlanningFailed, after the record is written.
+    """
+    config = run.read_config() if config is None else config
+    if object_name not in config.objects.names:
+        raise BadInput(
+            f"--object: expected one of {', '.join(config.objects.names)}, got {object_name!r}"
+        )
+    if goal.yaw is not None:
+        raise BadInput(
+            "--goal: a yaw was given, but no accepted law controls object-heading "
+            "(the pose domain moves the object's position only); give X,Y"
+        )
+    laws = accepted_laws(run)
+    domain = run_pose_domain(run, config, laws)
+    grid, models = run.read_perception()
+    name = _next_name(run)
+    index = int(name.removeprefix("push-").removesuffix(".json"))
+    result = push_episode(
+        config,
+        laws,
+        domain.geometry,
+        grid,
+        models,
+        object_name,
+        goal,
+        index=index,
+        start=start,
+        record_every=_GIF_EVERY if gif is not None else None,
+    )
+    path = run.write_text(name, json.dumps(result.as_json(), indent=2) + "\n")
+    if gif is not None:
+        write_gif(gif, result, config)
+    if not result.plan and result.status != Status.SOLVED.value:
+        raise PlanningFailed(
+            f"no plan to push the {object_name} to ({goal.x:g}, {goal.y:g}): "
+            f"the planner said {result.status}"
+            + (f" ({result.message})" if result.message else "")
+            + f"; the record is in {path}"
+        )
+    return result, path
+
+
+_GIF_EVERY = 5  # frames between the animation's pictures (0.5 s at 10 Hz)
+
+
+def write_gif(path: Path, result: PushResult, config: Config) -> Path:
+    """The push as an animated GIF (pybullet's top view), the goal drawn in as a ring."""
+    from PIL import Image, ImageDraw
+
+    if not result.frames:
+        raise BadInput(f"{path}: the push recorded no pictures to animate")
+    height, width = result.frames[0].shape[:2]
+    span = config.world.playpen_radius * 2.5  # render_top's field of view
+
+    def pixel(x: float, y: float) -> tuple[float, float]:
+        return ((x / span + 0.5) * width, (0.5 - y / span) * height)
+
+    gx, gy = pixel(*result.goal)
+    radius = config.plan.tolerance / span * width
+    pictures = []
+    for frame in result.frames:
+        picture = Image.fromarray(frame)
+        draw = ImageDraw.Draw(picture)
+        draw.ellipse(
+            (gx - radius, gy - radius, gx + radius, gy + radius), outline=(220, 30, 30), width=2
+        )
+        draw.line((gx - 4, gy, gx + 4, gy), fill=(220, 30, 30))
+        draw.line((gx, gy - 4, gx, gy + 4), fill=(220, 30, 30))
+        pictures.append(picture.convert("P", palette=Image.Palette.ADAPTIVE))
+    path.parent.mkdir(parents=True, exist_ok=True)
+    temp = path.with_name(path.name + ".part")
+    pictures[0].save(
+        temp,
+        format="GIF",
+        save_all=True,
+        append_images=pictures[1:],
+        duration=round(1000 * _GIF_EVERY / config.rate_hz / 4),  # 4x real time
+        loop=0,
+    )
+    temp.replace(path)
+    return path

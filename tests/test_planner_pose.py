@@ -1,0 +1,158 @@
+"""The pose domain compiled from hand-made laws: its actions, states, problems and plans."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from pddl.parser.domain import DomainParser
+from pddl.parser.problem import ProblemParser
+from unified_planning.io import PDDLReader, PDDLWriter
+
+from learner.conjunction import Atom
+from planner.errors import PlannerError
+from planner.pose import MOVE_LAW, PUSH_LAW, PoseGeometry, PoseState, pose_domain, sector_of
+from planner.solve import Status, solve
+from tests.test_planner_compile import law
+
+PUSH = law(
+    "object-position",
+    "direction[robot-heading]",
+    [
+        Atom("min-distance", "<=", 0.2),
+        Atom("mean-index", ">=", -0.9),
+        Atom("mean-index", "<=", 0.8),
+    ],
+    drive=0.15,
+)
+MOVE = law("robot-position", "direction[robot-heading]", drive=0.15)
+LEFT = law("robot-heading-angle", "up", turn=0.3)
+RIGHT = law("robot-heading-angle", "down", turn=-0.3)
+LAWS = [PUSH, MOVE, LEFT, RIGHT]
+GEOMETRY = PoseGeometry(cell=0.1, contact=0.34, reach=0.6, floor=0.6)
+SMALL = PoseGeometry(cell=0.1, contact=0.1, reach=0.2, floor=0.1)
+
+
+def _action(text: str, name: str) -> str:
+    return text[text.index(f"(:action {name}") :].split("(:action")[1]
+
+
+def test_each_action_comes_from_its_law_and_the_push_keeps_its_context():
+    domain = pose_domain(LAWS, GEOMETRY)
+    assert domain.law_of == {
+        "move": MOVE_LAW,
+        "turn-up": LEFT.id,
+        "turn-down": RIGHT.id,
+        "push": PUSH_LAW,
+    }
+    problem = domain.problem(PoseState((-3, 0), (-6, 0), 0), (0.0, 0.0))
+    text = PDDLWriter(problem).get_domain()
+    push = _action(text, "push")
+    # min-distance <= theta became: the robot stands at its sector's contact offset
+    assert "(contact ?rx ?ry ?s)" in push
+    assert "(facing ?s)" in push
+    assert "(heading-step ?s ?dx ?dy)" in push
+    assert "(not (object-at ?x1 ?y1))" in push
+    assert "(object-at ?x2 ?y2)" in push
+    assert "robot-at ?rx ?ry)" in push
+    assert "(not (robot-at" not in push  # the robot goes along
+    move = _action(text, "move")
+    assert "(free ?x2 ?y2)" in move
+    assert "(not (robot-at ?x1 ?y1))" in move
+    assert "(sector-next ?a_0 ?b_0)" in _action(text, "turn-up")
+    assert "(sector-next ?b_0 ?a_0)" in _action(text, "turn-down")
+
+
+def test_the_contact_offset_is_derived_from_the_contact_distance():
+    assert GEOMETRY.contact_offset(0) == (-3, 0)  # 0.34 m behind, along +x
+    assert GEOMETRY.contact_offset(2) == (0, -3)
+    assert GEOMETRY.contact_offset(1) == (-2, -2)  # 0.34 / (0.1 * sqrt 2) = 2.4
+    farther = PoseGeometry(cell=0.1, contact=0.46, reach=0.6)
+    assert farther.contact_offset(0) == (-5, 0)
+    assert not GEOMETRY.allowed((-1, 0))
+    assert not GEOMETRY.allowed((0, 2))  # inside the object
+    assert GEOMETRY.allowed((-3, 0))
+    assert GEOMETRY.allowed((-2, -2))
+    assert GEOMETRY.allowed((4, 1))
+
+
+def test_states_are_read_off_positions_relative_to_the_goal_and_the_object():
+    domain = pose_domain(LAWS, GEOMETRY)
+    goal = (0.3, -0.1)
+    state = domain.state_of((-0.5, 0.02), math.radians(50), (-0.2, 0.1), goal)
+    assert state == PoseState(cell=(-5, 2), offset=(-3, -1), sector=1)
+    assert domain.centre((0, 0), goal) == goal
+    assert sector_of(math.radians(-100)) == 6
+    # a robot reported inside the object is snapped to the nearest offset outside it
+    inside = domain.state_of((-0.15, 0.1), 0.0, (-0.2, 0.1), goal)
+    assert GEOMETRY.allowed(inside.offset)
+    assert inside.after("push").cell == (inside.cell[0] + 1, inside.cell[1])
+    assert inside.after("turn-down").sector == 7
+
+
+@pytest.mark.parametrize("planner", ["fast-downward", "pyperplan"])
+def test_a_short_push_is_a_move_into_contact_then_pushes(planner):
+    domain = pose_domain(LAWS, SMALL)
+    start = domain.state_of((-0.3, 0.0), 0.0, (-0.1, 0.0), (0.0, 0.0))
+    result = solve(domain.problem(start, (0.0, 0.0)), planner=planner, timeout=60)
+    assert result.status is Status.SOLVED
+    assert [s.action for s in result.steps] == ["move", "push"]
+
+
+def test_a_push_in_the_full_playpen_plans_around_the_object_within_a_second():
+    domain = pose_domain(LAWS, GEOMETRY)
+    goal = (-0.3, 0.0)
+    # the robot starts on the wrong side: it must go around the object
+    start = domain.state_of((-0.6, 0.0), 0.0, (0.2, 0.0), goal)
+    result = solve(domain.problem(start, goal))
+    assert result.status is Status.SOLVED
+    assert result.seconds < 5.0  # generous for CI; the benchmark measures it
+    state = start
+    for step in result.steps:
+        state = state.after(step.action)
+        assert GEOMETRY.allowed(state.offset)  # never through the object
+    assert state.cell == (0, 0)
+    assert "push" in [s.action for s in result.steps]
+
+
+def test_the_pose_pddl_reads_back_and_parses_independently():
+    domain = pose_domain(LAWS, SMALL)
+    start = domain.state_of((-0.3, 0.0), 0.0, (-0.1, 0.0), (0.0, 0.0))
+    writer = PDDLWriter(domain.problem(start, (0.0, 0.0), name="small"))
+    domain_text, problem_text = writer.get_domain(), writer.get_problem()
+    assert (domain_text, problem_text) == (
+        PDDLWriter(domain.problem(start, (0.0, 0.0), name="small")).get_domain(),
+        PDDLWriter(domain.problem(start, (0.0, 0.0), name="small")).get_problem(),
+    )
+    again = PDDLReader().parse_problem_string(domain_text, problem_text)
+    assert sorted(a.name for a in again.actions) == ["move", "push", "turn-down", "turn-up"]
+    assert solve(again).status is Status.SOLVED
+    parsed = DomainParser()(domain_text)
+    assert {a.name for a in parsed.actions} == {"move", "push", "turn-down", "turn-up"}
+    assert ProblemParser()(problem_text).name == "small-problem"
+
+
+def test_missing_and_untranslatable_laws_are_named():
+    with pytest.raises(PlannerError, match=r"no accepted law 'object-position"):
+        pose_domain([MOVE, LEFT], GEOMETRY)
+    with pytest.raises(PlannerError, match="no accepted turning law"):
+        pose_domain([PUSH, MOVE], GEOMETRY)
+    odd = law(
+        "object-position",
+        "direction[robot-heading]",
+        [Atom("min-distance", "<=", 0.2), Atom("object-heading", ">=", 0.1)],
+    )
+    with pytest.raises(PlannerError, match="cannot translate the context atom object-heading"):
+        pose_domain([odd, MOVE, LEFT], GEOMETRY)
+    aside = law(
+        "object-position",
+        "direction[robot-heading]",
+        [Atom("min-distance", "<=", 0.2), Atom("mean-index", ">=", 0.3)],
+    )
+    with pytest.raises(PlannerError, match=r"mean-index >= 0\.3"):
+        pose_domain([aside, MOVE, LEFT], GEOMETRY)
+    with pytest.raises(PlannerError, match=r"contact .* shorter than a cell"):
+        PoseGeometry(cell=0.2, contact=0.1, reach=1.0)
+    domain = pose_domain(LAWS, GEOMETRY)
+    with pytest.raises(PlannerError, match="off the floor"):
+        domain.problem(PoseState((0, 0), (-3, 0), 0), (0.9, 0.0))
