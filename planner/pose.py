@@ -34,7 +34,8 @@ Actions, each from one accepted law (:attr:`PoseDomain.law_of`):
 
 Everything is lifted: the domain has no constants, and the cells, offsets,
 sectors and the static relations between them (``cell-step``,
-``offset-step``, ``contact``, ``sector-next``) are the problem's. Neither
+``sum``, ``heading-step``, ``contact-x``/``contact-y``, ``free``,
+``on-floor``, ``sector-next``) are the problem's. Neither
 domain uses negative preconditions (pyperplan has none).
 
 >>> geometry = PoseGeometry(cell=0.1, contact=0.35, reach=1.0)
@@ -47,6 +48,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
 from unified_planning.shortcuts import And, BoolType, UserType
@@ -55,6 +57,7 @@ from learner.laws import ControlLaw
 from planner.errors import PlannerError
 
 __all__ = [
+    "DIRECTIONS",
     "MOVE_LAW",
     "PUSH_LAW",
     "SECTORS",
@@ -126,9 +129,11 @@ class PoseGeometry:
         return (-steps * dx, -steps * dy)
 
     def allowed(self, offset: Cell) -> bool:
-        """Whether the robot may stand at ``offset``: not inside the object."""
+        """Whether the robot may stand at ``offset``: a contact offset, or clear of the
+        object by half a cell more than the contact distance (so that moving around
+        the object does not graze it; a box's corners stand out of its median contact)."""
         length = math.hypot(*offset) * self.cell
-        return length >= self.contact - self.cell / 2 or offset in self._contacts
+        return length >= self.contact + self.cell / 2 or offset in self._contacts
 
     @property
     def _contacts(self) -> frozenset[Cell]:
@@ -170,17 +175,18 @@ class PoseDomain:
     fluents: dict[str, Fluent] = field(repr=False)
     types: dict[str, object] = field(repr=False)
 
-    def cells(self, goal: tuple[float, float]) -> list[Cell]:
-        """The lattice cells (anchored at ``goal``) whose centres lie on the floor."""
+    def cells(self, goal: tuple[float, float], margin: float = 0.0) -> list[Cell]:
+        """The lattice cells (anchored at ``goal``) whose centres lie on the floor, or
+        within ``margin`` beyond its edge."""
         c, floor = self.geometry.cell, self.geometry.floor
-        span = math.ceil((floor + math.hypot(*goal)) / c) if math.isfinite(floor) else 0
         if not math.isfinite(floor):
             raise PlannerError("pose geometry: the floor must be finite to list its cells")
+        span = math.ceil((floor + margin + math.hypot(*goal)) / c)
         return [
             (i, j)
             for i in range(-span, span + 1)
             for j in range(-span, span + 1)
-            if math.hypot(goal[0] + i * c, goal[1] + j * c) <= floor
+            if math.hypot(goal[0] + i * c, goal[1] + j * c) <= floor + margin
         ]
 
     def cell_of(self, point: tuple[float, float], goal: tuple[float, float]) -> Cell:
@@ -232,12 +238,13 @@ class PoseDomain:
     ) -> Problem:
         """The problem of pushing the object from ``start`` into the goal cell.
 
-        The goal cell must be on the floor (:class:`PlannerError` otherwise);
-        the object may start off it (pushed there by a bump), and every push
-        lands on it.
+        The goal cell must be on the floor (:class:`PlannerError` otherwise).
+        The object's cells reach a contact distance beyond the floor's edge,
+        so that an object bumped just off it can be pushed back; from farther
+        off it the problem is unsolvable.
         """
-        cells = self.cells(goal)
-        if (0, 0) not in cells:
+        cells = self.cells(goal, margin=self.geometry.contact)
+        if (0, 0) not in self.cells(goal):
             raise PlannerError(
                 f"goal: ({goal[0]:g}, {goal[1]:g}) is off the floor "
                 f"(radius {self.geometry.floor} m)"
@@ -248,7 +255,7 @@ class PoseDomain:
         if start.offset not in offsets:
             offsets.append(start.offset)
         span = max(abs(v) for point in (*cells, *offsets, start.cell) for v in point) + 1
-        problem = Problem(name)
+        problem = _PoseProblem(name)
         for fluent in self.fluents.values():
             problem.add_fluent(fluent, default_initial_value=False)
         for action in self.actions:
@@ -269,7 +276,8 @@ class PoseDomain:
             init(f["sector-next"](sector[s], sector[(s + 1) % SECTORS]), True)
             init(f["heading-step"](sector[s], delta[dx], delta[dy]), True)
             ox, oy = self.geometry.contact_offset(s)
-            init(f["contact"](coord[ox], coord[oy], sector[s]), True)
+            init(f["contact-x"](coord[ox], sector[s]), True)
+            init(f["contact-y"](coord[oy], sector[s]), True)
         for i, j in cells:
             init(f["on-floor"](coord[i], coord[j]), True)
         for i, j in sorted(offsets):
@@ -279,6 +287,20 @@ class PoseDomain:
         init(f["facing"](sector[start.sector]), True)
         problem.add_goal(f["object-at"](coord[0], coord[0]))
         return problem
+
+
+class _PoseProblem(Problem):
+    """A problem that works out its kind once: unified-planning recomputes it on
+    every access (a dozen per solve, a quarter of the time on a full playpen).
+    A pose problem is not changed after :meth:`PoseDomain.problem` builds it."""
+
+    _kind_once: Any = None
+
+    @property
+    def kind(self):  # type: ignore[override]
+        if self._kind_once is None:
+            self._kind_once = super().kind
+        return self._kind_once
 
 
 def _coord_name(prefix: str, v: int) -> str:
@@ -345,7 +367,8 @@ def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomai
         "sum": Fluent("sum", BoolType(), a=coord, d=delta, b=coord),
         "heading-step": Fluent("heading-step", BoolType(), s=sector, dx=delta, dy=delta),
         "sector-next": Fluent("sector-next", BoolType(), a=sector, b=sector),
-        "contact": Fluent("contact", BoolType(), x=coord, y=coord, s=sector),
+        "contact-x": Fluent("contact-x", BoolType(), x=coord, s=sector),
+        "contact-y": Fluent("contact-y", BoolType(), y=coord, s=sector),
         "free": Fluent("free", BoolType(), x=coord, y=coord),
         "on-floor": Fluent("on-floor", BoolType(), x=coord, y=coord),
     }
@@ -403,7 +426,8 @@ def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomai
     shove.add_precondition(
         And(
             f["robot-at"](rx, ry),
-            f["contact"](rx, ry, s),
+            f["contact-x"](rx, s),
+            f["contact-y"](ry, s),
             f["object-at"](x1, y1),
             *stepping(shove, x1, y1, x2, y2),
             f["on-floor"](x2, y2),

@@ -47,6 +47,7 @@ from learner.laws import ControlLaw
 from planner.errors import PlannerError
 from planner.executive import Executive
 from planner.pose import (
+    DIRECTIONS,
     PUSH_LAW,
     SECTORS,
     TURN_LAWS,
@@ -82,6 +83,7 @@ MOTORS = ("drive", "turn")
 _SETTLE_FRAMES = 5
 _SIGHTINGS = 5  # object sightings the estimate is the median of
 _SLACK = 0.75  # cells (or sectors) off the plan's state before a step counts as deviated
+_CENTRED = 0.3  # a turn ends this near (in sectors) its sector's centre
 _PLACE_TRIES = 200
 
 Frame = Callable[[World], None]
@@ -435,8 +437,18 @@ class _View:
             state = PoseState(state.cell, contact, state.sector)
         return state
 
+    def centred(self, sector: int) -> bool:
+        """Whether the heading is within :data:`_CENTRED` of ``sector``'s centre."""
+        _, heading = self.body.robot()
+        width = 2 * math.pi / SECTORS
+        turn = (heading - sector * width + math.pi) % (2 * math.pi) - math.pi
+        return abs(turn) <= _CENTRED * width
+
     def near(self, expected: PoseState) -> bool:
-        """Whether the percepts are within slack of ``expected`` (no deviation)."""
+        """Whether the percepts are within slack of ``expected`` (no deviation): the
+        observed state is ``expected``, or each of its parts is near it."""
+        if self.state() == expected:
+            return True
         offset, cell, heading = self._continuous()
         sector = 2 * math.pi / SECTORS
         turn = (heading - expected.sector * sector + math.pi) % (2 * math.pi) - math.pi
@@ -445,6 +457,12 @@ class _View:
         contact = self.domain.geometry.contact_offset(expected.sector)
         if expected.offset == contact and self.in_contact() and _gap(offset, contact) <= 1.0:
             return True
+        rounded = (round(offset[0]), round(offset[1]))
+        if not self.domain.geometry.allowed(rounded):
+            # too near the object to be a state of its own: it is the expected
+            # offset when that is a neighbour (else every turn in place, shifting
+            # the robot's centre a little, would flip it between two offsets)
+            return _gap(offset, expected.offset) <= 1.0
         return _gap(offset, expected.offset) <= _SLACK
 
 
@@ -476,14 +494,26 @@ def _execute(
         expected = state.after(step.action)
         law_id = view.domain.law_of[step.action]
         began = body.seconds
+        robot_from, _ = body.robot()
 
-        def arrived(expected: PoseState = expected, action: str = step.action) -> bool:
+        def arrived(
+            expected: PoseState = expected,
+            action: str = step.action,
+            robot_from: tuple[float, float] = robot_from,
+        ) -> bool:
             now = view.state()
             if action == "push":
                 return now.cell == expected.cell or reached()
             if action == "move":
-                return now.offset == expected.offset
-            return now.sector == expected.sector
+                # there, or as far along the sector as the step goes (a heading a
+                # little off the sector's centre passes beside the cell)
+                robot, _ = body.robot()
+                dx, dy = DIRECTIONS[expected.sector]
+                length = math.hypot(dx, dy)
+                cell = view.domain.geometry.cell
+                along = ((robot[0] - robot_from[0]) * dx + (robot[1] - robot_from[1]) * dy) / length
+                return now.offset == expected.offset or along >= (length - 0.25) * cell
+            return view.centred(expected.sector)
 
         done = run_law(law_id, arrived)
         fine = view.near(expected)

@@ -49,7 +49,8 @@ def test_each_action_comes_from_its_law_and_the_push_keeps_its_context():
     text = PDDLWriter(problem).get_domain()
     push = _action(text, "push")
     # min-distance <= theta became: the robot stands at its sector's contact offset
-    assert "(contact ?rx ?ry ?s)" in push
+    assert "(contact-x ?rx ?s)" in push
+    assert "(contact-y ?ry ?s)" in push
     assert "(facing ?s)" in push
     assert "(heading-step ?s ?dx ?dy)" in push
     assert "(not (object-at ?x1 ?y1))" in push
@@ -70,6 +71,7 @@ def test_the_contact_offset_is_derived_from_the_contact_distance():
     farther = PoseGeometry(cell=0.1, contact=0.46, reach=0.6)
     assert farther.contact_offset(0) == (-5, 0)
     assert not GEOMETRY.allowed((-1, 0))
+    assert not GEOMETRY.allowed((-3, 1))  # grazing: nearer than contact + half a cell
     assert not GEOMETRY.allowed((0, 2))  # inside the object
     assert GEOMETRY.allowed((-3, 0))
     assert GEOMETRY.allowed((-2, -2))
@@ -79,8 +81,8 @@ def test_the_contact_offset_is_derived_from_the_contact_distance():
 def test_states_are_read_off_positions_relative_to_the_goal_and_the_object():
     domain = pose_domain(LAWS, GEOMETRY)
     goal = (0.3, -0.1)
-    state = domain.state_of((-0.5, 0.02), math.radians(50), (-0.2, 0.1), goal)
-    assert state == PoseState(cell=(-5, 2), offset=(-3, -1), sector=1)
+    state = domain.state_of((-0.62, 0.02), math.radians(50), (-0.2, 0.1), goal)
+    assert state == PoseState(cell=(-5, 2), offset=(-4, -1), sector=1)
     assert domain.centre((0, 0), goal) == goal
     assert sector_of(math.radians(-100)) == 6
     # a robot reported inside the object is snapped to the nearest offset outside it
