@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 RUN ?= runs/default
 
-.PHONY: install run test lint format bench clean
+.PHONY: install run test lint format bench domains clean
 
 install: $(STAMP)
 
@@ -32,6 +32,10 @@ lint: install
 format: install
 	$(BIN)/ruff format .
 	$(BIN)/ruff check --fix .
+
+# domains/: the default run's PDDL (a test checks it is regenerated unchanged)
+domains: run
+	$(BIN)/playpen export $(RUN) --out domains --examples
 
 bench: install
 	$(BIN)/python benchmarks/bench_explore.py

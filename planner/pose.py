@@ -38,9 +38,9 @@ sectors and the static relations between them (``cell-step``,
 ``on-floor``, ``sector-next``) are the problem's. Neither
 domain uses negative preconditions (pyperplan has none).
 
->>> geometry = PoseGeometry(cell=0.1, contact=0.35, reach=1.0)
+>>> geometry = PoseGeometry(cell=0.1, contact=0.34, reach=1.0)
 >>> geometry.contact_offset(0), geometry.contact_offset(1)
-((-4, 0), (-2, -2))
+((-3, 0), (-2, -2))
 """
 
 from __future__ import annotations

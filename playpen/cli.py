@@ -216,11 +216,18 @@ def export_command(
     goal: Annotated[
         str, typer.Option("--goal", help="The pose problem's goal for the object, X,Y in m.")
     ] = f"{DEFAULT_GOAL.x:g},{DEFAULT_GOAL.y:g}",
+    out: Annotated[
+        Path | None, typer.Option("--out", help="Write into this folder instead of RUN.")
+    ] = None,
+    examples: Annotated[
+        bool, typer.Option("--examples", help="Also write the example problems of domains/.")
+    ] = False,
 ) -> None:
     """Write the accepted laws as PDDL: RUN/domain-laws.pddl, domain-pose.pddl and problems."""
     folder, _, _, _ = _evaluated(run)
-    for name in export_run(folder, parse_point(goal, "--goal", allow_yaw=True)):
-        typer.echo(f"wrote {folder.file(name)}")
+    target = parse_point(goal, "--goal", allow_yaw=True)
+    for path in export_run(folder, target, out, examples):
+        typer.echo(f"wrote {path}")
 
 
 @app.command("push")

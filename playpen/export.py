@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 from unified_planning.io import PDDLWriter
 
@@ -38,8 +39,10 @@ __all__ = [
     "DEFAULT_GOAL",
     "DEFAULT_ROBOT",
     "DEFAULT_START",
+    "EXAMPLES",
     "EXPORTS",
     "PddlFiles",
+    "example_files",
     "export_run",
     "law_problem_start",
     "object_laws",
@@ -151,9 +154,31 @@ def pddl_files(
     return PddlFiles(texts)
 
 
-def export_run(run: RunDir, goal: Goal = DEFAULT_GOAL) -> list[str]:
-    """Write the run's four PDDL files; their names."""
-    files = pddl_files(run, goal)
-    for name in EXPORTS:
-        run.write_text(name, files.texts[name])
-    return list(EXPORTS)
+EXAMPLES: tuple[tuple[str, tuple[float, float], tuple[float, float, float], Goal], ...] = (
+    ("problem-pose-across.pddl", (0.35, 0.0), (0.8, 0.3, math.pi), Goal(-0.35, 0.0)),
+    ("problem-pose-behind.pddl", (0.0, -0.3), (0.0, 0.2, -math.pi / 2), Goal(0.2, 0.3)),
+)
+"""More pose problems for ``domains/`` (name, object start, robot start, goal): a push
+across the playpen, and one where the robot starts on the wrong side of the object."""
+
+
+def example_files(run: RunDir) -> dict[str, str]:
+    """The exported files and the :data:`EXAMPLES` problems, by file name."""
+    texts = dict(pddl_files(run).texts)
+    for name, start, robot, goal in EXAMPLES:
+        texts[name] = pddl_files(run, goal, start, robot).texts["problem-pose.pddl"]
+    return dict(sorted(texts.items()))
+
+
+def export_run(
+    run: RunDir, goal: Goal = DEFAULT_GOAL, out: Path | None = None, examples: bool = False
+) -> list[Path]:
+    """Write the run's four PDDL files (into ``out``, default the run folder; with
+    ``examples``, the :data:`EXAMPLES` problems too); the paths written."""
+    texts = example_files(run) if examples else pddl_files(run, goal).texts
+    if examples and goal != DEFAULT_GOAL:
+        texts.update(pddl_files(run, goal).texts)
+    target = run if out is None else RunDir(out)
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+    return [target.write_text(name, text) for name, text in texts.items()]

@@ -38,3 +38,26 @@ def default_run():
     result = ground_exploration(config, trace, workers=2)
     trace.update(grounding_arrays(result))
     return config, trace, result
+
+
+@pytest.fixture(scope="session")
+def default_evaluated(default_run, tmp_path_factory):
+    """The default run's folder, learned and evaluated as `playpen evaluate` does it
+    (5-minute episodes, one refinement round): (run, config, laws as evaluated, results).
+
+    Made once per session (about two minutes on two cores); tests that write into
+    it must only add files of their own.
+    """
+    from playpen.evaluate import evaluate_run, final_laws
+    from playpen.learn import learn_run
+    from playpen.rundir import RunDir
+
+    config, trace, grounded = default_run
+    run = RunDir(tmp_path_factory.mktemp("default") / "run")
+    run.prepare()
+    run.write_config(config)
+    run.write_trace(trace)
+    run.write_perception(grounded.grid, grounded.models)
+    laws = learn_run(run).laws
+    results = evaluate_run(run, workers=2)
+    return run, config, final_laws(laws, {r.law: r for r in results}), results

@@ -1,0 +1,110 @@
+"""Exporting the default run as PDDL: files, round trips, and the committed domains/."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from pddl.parser.domain import DomainParser
+from pddl.parser.problem import ProblemParser
+from unified_planning.io import PDDLReader, PDDLWriter
+
+from planner.solve import Status, solve
+from playpen.cli import main
+from playpen.export import EXPORTS, example_files
+
+DOMAINS = Path(__file__).resolve().parent.parent / "domains"
+
+
+@pytest.fixture(scope="module")
+def exported(default_evaluated, tmp_path_factory):
+    run = default_evaluated[0]
+    out = tmp_path_factory.mktemp("export")
+    main(["export", str(run.path), "--out", str(out), "--examples"])  # returns on success
+    return run, out
+
+
+def _body(text: str) -> list[str]:
+    """PDDL lines but comments and the names unified-planning derives."""
+    return [
+        line
+        for line in text.splitlines()
+        if not line.startswith(";") and "(define" not in line and "(:domain" not in line
+    ]
+
+
+def test_domains_are_regenerated_unchanged_from_the_default_seed(exported):
+    run, out = exported
+    committed = sorted(p.name for p in DOMAINS.glob("*.pddl"))
+    assert committed == sorted(example_files(run)), "regenerate with `make domains`"
+    for name in committed:
+        assert (out / name).read_text() == (DOMAINS / name).read_text(), name
+
+
+def test_the_export_is_the_same_text_in_another_process(exported):
+    run, out = exported
+    script = (
+        "import sys; from playpen.rundir import RunDir; from playpen.export import pddl_files;"
+        "sys.stdout.write(pddl_files(RunDir(sys.argv[1])).texts['problem-laws.pddl'])"
+    )
+    other = subprocess.run(
+        [sys.executable, "-c", script, str(run.path)],
+        capture_output=True,
+        text=True,
+        check=True,
+        env={"PYTHONHASHSEED": "4321", "PATH": "/usr/bin:/bin"},
+    )
+    assert other.stdout == (out / "problem-laws.pddl").read_text()
+
+
+@pytest.mark.parametrize("kind", ["laws", "pose"])
+def test_the_exported_pddl_reads_back_and_parses_independently(exported, kind):
+    _, out = exported
+    domain_text = (out / f"domain-{kind}.pddl").read_text()
+    problem_text = (out / f"problem-{kind}.pddl").read_text()
+    again = PDDLReader().parse_problem_string(domain_text, problem_text)
+    writer = PDDLWriter(again)
+    assert _body(writer.get_domain()) == _body(domain_text)
+    assert _body(writer.get_problem()) == _body(problem_text)
+    assert DomainParser()(domain_text).name.startswith("playpen-")
+    assert ProblemParser()(problem_text).name.startswith("playpen-")
+
+
+def test_the_law_problem_is_the_chain_of_the_dependency_graph_by_both_planners(exported):
+    _, out = exported
+    problem = PDDLReader().parse_problem(
+        str(out / "domain-laws.pddl"), str(out / "problem-laws.pddl")
+    )
+    for planner in ("fast-downward", "pyperplan"):
+        result = solve(problem, planner=planner, timeout=60)
+        assert result.status is Status.SOLVED, planner
+        actions = [step.action for step in result.steps]
+        # turn the object into view, approach, push: the graph's push -> approach -> turn
+        assert actions[-1] == "object-position-direction-robot-heading"
+        assert actions[-2] == "min-distance-down"
+        assert set(actions[:-2]) <= {"mean-index-up", "mean-index-down"}
+        assert actions[:-2]
+
+
+def test_the_pose_problems_solve(exported):
+    _, out = exported
+    for name in ["problem-pose.pddl", *example_files_names(out)]:
+        problem = PDDLReader().parse_problem(str(out / "domain-pose.pddl"), str(out / name))
+        result = solve(problem)
+        assert result.status is Status.SOLVED, name
+        assert "push" in {step.action for step in result.steps}
+
+
+def example_files_names(out: Path) -> list[str]:
+    return sorted(p.name for p in out.glob("problem-pose-*.pddl"))
+
+
+def test_the_run_folder_gets_the_four_files(default_evaluated, capsys):
+    run = default_evaluated[0]
+    main(["export", str(run.path)])
+    written = capsys.readouterr().out
+    for name in EXPORTS:
+        assert run.file(name).stat().st_size > 0
+        assert name in written
