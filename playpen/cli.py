@@ -170,6 +170,11 @@ def evaluate_command(
         results = evaluate_run(folder, workers=_workers(workers), progress=advance)
     for result in results:
         verdict = "accepted" if result.accepted else "discarded"
+        if result.refined is not None:
+            context = " and ".join(
+                f"{a.variable} {a.op} {a.threshold:.3g}" for a in result.refined.context
+            )
+            verdict += f" (as refined by its run: when {context or 'anywhere'})"
         typer.echo(
             f"{result.law}: F {result.f_measure:.2f} (precision {result.precision:.2f}, "
             f"recall {result.recall:.2f}), applicability {result.applicability:.2f}: {verdict}"

@@ -26,8 +26,16 @@ sqrt(precision * recall), applicability = P(context held) over those
 decisions. A law is accepted when F >= ``evaluate.min_f_measure`` and
 applicability >= ``evaluate.min_applicability``.
 
+A law that fails is refined (:func:`refine`, ``evaluate.refine_rounds``
+times at most): learned again from the exploration plus its own evaluation
+episodes; when that gives a different law (another context, result or
+command), the new law is run in a fresh episode, and its figures, with the
+law itself under ``refined``, are the ones kept. Later rounds chain
+through the refined versions of accepted laws (:func:`final_laws`).
+
 Law ``i`` (in ``laws.json`` order) draws from
-``SeedSequence(seed, spawn_key=(2, i))``; the experimenter's objects take
+``SeedSequence(seed, spawn_key=(2, i))`` (its ``r``-th refinement from
+``(2, i, r)``); the experimenter's objects take
 equal shares of its episode in turn, as they took turns while exploring.
 Each episode is a pure function of the run and ``i``, so the episodes of a
 round run in a process pool, in any order.

@@ -87,7 +87,8 @@ def table_section(laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvalua
                 f"{figures.f_measure:.2f}",
                 f"{figures.precision:.2f}",
                 f"{figures.recall:.2f}",
-                "accepted" if figures.accepted else "discarded",
+                ("accepted" if figures.accepted else "discarded")
+                + (" (refined)" if figures.refined is not None else ""),
             ]
         dim = FEATURES.get(law.property, "?")
         lines.append(
@@ -97,7 +98,8 @@ def table_section(laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvalua
         "",
         "Applicability is the share of the law's evaluation decisions in which its context held; "
         "precision, recall and F-measure (their geometric mean) are measured from its evaluation "
-        "episode, not from training.",
+        "episode, not from training. A refined law failed its first episode, was learned "
+        "again with that episode's experience, and these are the figures of its fresh episode.",
         "",
     ]
     return "\n".join(lines)
