@@ -32,11 +32,11 @@ from pathlib import Path
 import numpy as np
 
 from playpen.config import Config
-from playpen.evaluate import accepted_laws, evaluate_run
+from playpen.evaluate import evaluate_run
 from playpen.explore import run_exploration
 from playpen.learn import learn_run
 from playpen.perceive import ground_exploration, grounding_arrays
-from playpen.push import Goal, push_episode, run_pose_domain
+from playpen.push import Goal, push_in_run
 from playpen.rundir import RunDir
 
 BENCH_STREAM = 4
@@ -81,22 +81,8 @@ def one(args: tuple[str, str, int, tuple, tuple, bool]) -> dict:
     path, name, index, start, goal, greedy = args
     run = RunDir(path)
     config = run.read_config()
-    laws = accepted_laws(run)
-    domain = run_pose_domain(run, config, laws)
-    grid, models = run.read_perception()
     began = time.perf_counter()
-    result = push_episode(
-        config,
-        laws,
-        domain.geometry,
-        grid,
-        models,
-        name,
-        Goal(*goal),
-        index=index,
-        start=start,
-        greedy=greedy,
-    )
+    result = push_in_run(run, config, name, Goal(*goal), index, start=start, greedy=greedy)
     record = result.as_json()
     record["wall_seconds"] = time.perf_counter() - began
     record["greedy"] = greedy

@@ -26,8 +26,10 @@ PDDL identifiers).
 
 from __future__ import annotations
 
+import contextlib
 import enum
 import multiprocessing
+import tempfile
 import time
 import warnings
 from dataclasses import dataclass
@@ -93,7 +95,14 @@ _STATUS = {
 def _solve_here(problem: Problem, planner: str, timeout: float | None) -> tuple[Status, tuple, str]:
     """Solve in this process; (status, steps, message), the plan validated."""
     get_environment().credits_stream = None
-    with warnings.catch_warnings():
+    # Fast Downward's driver writes its translation (output.sas) into the working
+    # directory: two planners in one folder (a process pool) would read each
+    # other's. Each solve runs in a directory of its own.
+    with (
+        tempfile.TemporaryDirectory(prefix="playpen-plan-") as scratch,
+        contextlib.chdir(scratch),
+        warnings.catch_warnings(),
+    ):
         warnings.filterwarnings("ignore", message=".*does not support timeout.*")
         with OneshotPlanner(name=planner) as engine:
             result = engine.solve(problem, timeout=timeout)

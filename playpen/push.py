@@ -69,10 +69,12 @@ __all__ = [
     "Goal",
     "PushResult",
     "StepOutcome",
+    "check_request",
     "contact_distance",
     "parse_point",
     "pose_geometry",
     "push_episode",
+    "push_in_run",
     "push_run",
     "run_pose_domain",
     "write_gif",
@@ -266,21 +268,8 @@ def push_episode(
 ) -> PushResult:
     """Push ``object_name`` to ``goal`` with the accepted ``laws`` (see the module docstring)."""
     plan_config = config.plan
-    if object_name not in config.objects.names:
-        raise BadInput(
-            f"--object: expected one of {', '.join(config.objects.names)}, got {object_name!r}"
-        )
-    if goal.yaw is not None:
-        raise BadInput(
-            "goal: a yaw was given, but no accepted law controls object-heading "
-            "(the pose domain moves the object's position only)"
-        )
     floor = geometry.floor
-    if math.hypot(goal.x, goal.y) > floor:
-        raise BadInput(
-            f"goal: ({goal.x:g}, {goal.y:g}) is outside the reachable floor, "
-            f"the playpen of radius {floor} m around (0, 0)"
-        )
+    check_request(config, object_name, goal, floor)
     domain = pose_domain(laws, geometry)
     place_rng, noise_rng, choice_rng, grounding_rng = _rngs(config.seed, index)
     spec = config.objects.get(object_name)
@@ -547,6 +536,54 @@ def run_pose_domain(run: RunDir, config: Config, laws: Sequence[ControlLaw]) -> 
         raise BadInput(f"{run.path}: {err}") from err
 
 
+def check_request(config: Config, object_name: str, goal: Goal, floor: float) -> None:
+    """Refuse, with BadInput naming why, a push that cannot be asked for."""
+    if object_name not in config.objects.names:
+        raise BadInput(
+            f"--object: expected one of {', '.join(config.objects.names)}, got {object_name!r}"
+        )
+    if goal.yaw is not None:
+        raise BadInput(
+            "--goal: a yaw was given, but no accepted law controls object-heading "
+            "(the pose domain moves the object's position only); give X,Y"
+        )
+    if math.hypot(goal.x, goal.y) > floor:
+        raise BadInput(
+            f"--goal: ({goal.x:g}, {goal.y:g}) is outside the reachable floor, "
+            f"the playpen of radius {floor} m around (0, 0)"
+        )
+
+
+def push_in_run(
+    run: RunDir,
+    config: Config,
+    object_name: str,
+    goal: Goal,
+    index: int,
+    start: tuple[float, float] | None = None,
+    greedy: bool = False,
+    record_every: int | None = None,
+) -> PushResult:
+    """:func:`push_episode` with the run's accepted laws, geometry and perception."""
+    check_request(config, object_name, goal, config.world.playpen_radius)
+    laws = accepted_laws(run)
+    domain = run_pose_domain(run, config, laws)
+    grid, models = run.read_perception()
+    return push_episode(
+        config,
+        laws,
+        domain.geometry,
+        grid,
+        models,
+        object_name,
+        goal,
+        index=index,
+        start=start,
+        greedy=greedy,
+        record_every=record_every,
+    )
+
+
 def _next_name(run: RunDir) -> str:
     n = 1
     while run.has(f"push-{n}.json"):
@@ -568,29 +605,14 @@ def push_run(
     plan that cannot be found is PlanningFailed, after the record is written.
     """
     config = run.read_config() if config is None else config
-    if object_name not in config.objects.names:
-        raise BadInput(
-            f"--object: expected one of {', '.join(config.objects.names)}, got {object_name!r}"
-        )
-    if goal.yaw is not None:
-        raise BadInput(
-            "--goal: a yaw was given, but no accepted law controls object-heading "
-            "(the pose domain moves the object's position only); give X,Y"
-        )
-    laws = accepted_laws(run)
-    domain = run_pose_domain(run, config, laws)
-    grid, models = run.read_perception()
     name = _next_name(run)
     index = int(name.removeprefix("push-").removesuffix(".json"))
-    result = push_episode(
+    result = push_in_run(
+        run,
         config,
-        laws,
-        domain.geometry,
-        grid,
-        models,
         object_name,
         goal,
-        index=index,
+        index,
         start=start,
         record_every=_GIF_EVERY if gif is not None else None,
     )

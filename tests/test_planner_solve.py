@@ -68,3 +68,11 @@ def test_bad_arguments_are_named():
         solve(_corridor(2, 1), planner="lama")
     with pytest.raises(PlannerError, match="timeout"):
         solve(_corridor(2, 1), timeout=0)
+
+
+def test_fast_downward_leaves_the_working_directory_alone(tmp_path, monkeypatch):
+    # its driver writes output.sas into the working directory; two planners in
+    # one folder (a process pool of pushes) read each other's translations
+    monkeypatch.chdir(tmp_path)
+    assert solve(_corridor(4, 3)).status is Status.SOLVED
+    assert list(tmp_path.iterdir()) == []
