@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
+
 import pytest
 from unified_planning.shortcuts import (
     BoolType,
@@ -70,9 +73,22 @@ def test_bad_arguments_are_named():
         solve(_corridor(2, 1), timeout=0)
 
 
-def test_fast_downward_leaves_the_working_directory_alone(tmp_path, monkeypatch):
-    # its driver writes output.sas into the working directory; two planners in
-    # one folder (a process pool of pushes) read each other's translations
+def test_fast_downward_runs_outside_the_working_directory(tmp_path, monkeypatch):
+    # its driver writes output.sas into the working directory while it runs: two
+    # planners in one folder (a process pool of pushes) read each other's
+    import subprocess
+
+    seen = []
+    popen = subprocess.Popen
+
+    def spy(*args, **kwargs):
+        if "fast-downward" in " ".join(map(str, args[0])):
+            seen.append(kwargs.get("cwd") or os.getcwd())
+        return popen(*args, **kwargs)
+
     monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(subprocess, "Popen", spy)
     assert solve(_corridor(4, 3)).status is Status.SOLVED
+    assert seen
+    assert all(Path(where).resolve() != tmp_path.resolve() for where in seen)
     assert list(tmp_path.iterdir()) == []
