@@ -17,10 +17,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 run: install
-	$(BIN)/playpen explore --out $(RUN)
-	$(BIN)/playpen learn $(RUN)
-	$(BIN)/playpen evaluate $(RUN)
-	$(BIN)/playpen report $(RUN)
+	$(BIN)/playpen run --out $(RUN)
 
 test: install lint
 	$(BIN)/python -m pytest

@@ -10,6 +10,7 @@ from __future__ import annotations
 import os
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Annotated
 
@@ -19,12 +20,12 @@ from playpen.config import Config, apply_overrides, config_diff, load_config, re
 from playpen.errors import BadInput, PlaypenError
 from playpen.evaluate import EVALUATION, evaluate_run, final_laws, read_evaluation
 from playpen.explore import run_exploration
-from playpen.export import DEFAULT_GOAL, export_run
+from playpen.export import DEFAULT_GOAL, EXPORTS, export_run
 from playpen.learn import LAWS, learn_run, read_laws
 from playpen.perceive import ground_exploration, grounding_arrays
 from playpen.progress import progress_bar
-from playpen.push import parse_point, push_run
-from playpen.report import write_graph, write_report
+from playpen.push import parse_point, push_run, run_demo
+from playpen.report import GRAPH_FILES, REPORT, write_graph, write_report
 from playpen.rundir import RunDir
 
 __all__ = ["app", "main"]
@@ -280,6 +281,74 @@ def push_command(
     )
     if not result.success:
         raise typer.Exit(1)
+
+
+def _stale(folder: RunDir, outputs: Sequence[str], inputs: Sequence[str]) -> bool:
+    """Whether a stage must run: an output is missing or older than an input."""
+    if not all(folder.has(name) for name in outputs):
+        return True
+    newest = max(folder.file(name).stat().st_mtime for name in inputs)
+    return min(folder.file(name).stat().st_mtime for name in outputs) < newest
+
+
+@app.command("run")
+def run_command(
+    out: Annotated[Path, typer.Option("--out", help="Run folder to write (or continue).")],
+    config: ConfigOption = None,
+    set_: SetOption = None,
+    seed: SeedOption = None,
+    workers: WorkersOption = 0,
+    force: Annotated[bool, typer.Option("--force", help="Redo every stage.")] = False,
+) -> None:
+    """The whole experiment: explore, learn, evaluate, graph, export, push demos, report.
+
+    A stage is skipped when its outputs in RUN are newer than its inputs (and the
+    run's config is this one); --force redoes them all.
+    """
+    times: dict[str, float] = {}
+
+    def stage(
+        name: str, outputs: Sequence[str], inputs: Sequence[str], work, needs_push: bool = False
+    ) -> None:
+        if not force and not _stale(folder, outputs, inputs):
+            typer.echo(f"{name}: up to date")
+            return
+        began = time.perf_counter()
+        try:
+            work()
+        except BadInput as err:
+            if not needs_push:
+                raise
+            # a run whose push law failed its evaluation has nothing to push with
+            typer.echo(f"{name}: skipped: {err}", err=True)
+        times[name] = time.perf_counter() - began
+
+    began = time.perf_counter()
+    explore_command(out, config, set_, seed, workers, force)
+    times["explore"] = time.perf_counter() - began
+    folder = RunDir(out)
+    cfg = folder.read_config()
+    explored = (RunDir.CONFIG, RunDir.TRACE, RunDir.PERCEPTION)
+    stage("learn", [LAWS], explored, lambda: learn_command(out))
+    stage("evaluate", [EVALUATION], [LAWS], lambda: evaluate_command(out, workers))
+    stage("graph", GRAPH_FILES, [EVALUATION], lambda: graph_command(out))
+    stage("export", EXPORTS, [EVALUATION], lambda: export_command(out), needs_push=True)
+    demos = [f"demo-{name}.json" for name in cfg.objects.names]
+
+    def push_demos() -> None:
+        for name in cfg.objects.names:
+            result, record, gif = run_demo(folder, cfg, name)
+            verdict = "reached" if result.success else "did not reach"
+            typer.echo(
+                f"demo: the {name} {verdict} its goal (error {result.final_error:.3f} m, "
+                f"{result.sim_seconds:.0f} simulated s, {result.replans} replans); "
+                f"wrote {record} and {gif}"
+            )
+
+    stage("push demos", demos, [EVALUATION], push_demos, needs_push=True)
+    stage("report", [REPORT], [EVALUATION, *demos], lambda: report_command(out))
+    typer.echo("stage times: " + ", ".join(f"{k} {v:.0f} s" for k, v in times.items()))
+    typer.echo(f"report: {folder.file(REPORT)}")
 
 
 def main(argv: list[str] | None = None) -> None:

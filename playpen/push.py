@@ -10,11 +10,13 @@ watching every frame for the step's effect (the robot in the next offset,
 the heading in the next sector, the object in the next cell); it ends when
 the effect is observed or after ``plan.step_budget`` learner steps. When
 the state after a step is not the one the plan expected, the robot replans
-from what it observes. The push ends when the object is within
-``plan.tolerance`` of the goal (by perception, which is what the robot
-knows; the error reported is the true one), when the planner finds no plan,
+from what it observes. The push ends when the robot sees the object in
+the goal cell (within half a cell's diagonal of the goal: 7 cm for 10 cm
+cells, which leaves its perception a margin inside ``plan.tolerance``; or
+within the tolerance, if that is tighter), when the planner finds no plan,
 after ``plan.max_replans`` replans, or after ``plan.max_seconds`` of
-simulated time.
+simulated time. Success is judged on the simulator's truth: the object's
+final distance from the goal within ``plan.tolerance``.
 
 The geometry is the run's: the contact distance of the push law is the
 median robot-to-object centre distance over the exploration frames in which
@@ -65,17 +67,20 @@ from sim.types import Command, Pose2D
 from sim.world import World
 
 __all__ = [
+    "DEMO_STREAM",
     "PUSH_STREAM",
     "Goal",
     "PushResult",
     "StepOutcome",
     "check_request",
     "contact_distance",
+    "demo_task",
     "parse_point",
     "pose_geometry",
     "push_episode",
     "push_in_run",
     "push_run",
+    "run_demo",
     "run_pose_domain",
     "write_gif",
 ]
@@ -333,8 +338,13 @@ def push_episode(
             run_law(turning.id, lambda: body.object is not None)
         view = _View(domain, body, target, by_id[PUSH_LAW])
 
+        # the robot stops when it sees the object in the goal cell (within half the
+        # cell's diagonal of the goal, inside the tolerance by the margin of its
+        # perception), or within the tolerance when that is the tighter
+        aim = min(plan_config.tolerance, geometry.cell * math.sqrt(0.5))
+
         def reached() -> bool:
-            return _reached(body, goal, plan_config.tolerance)
+            return _reached(body, goal, aim)
 
         if greedy:
             while body.frame < limit and not reached():
@@ -668,3 +678,37 @@ def write_gif(path: Path, result: PushResult, config: Config) -> Path:
     )
     temp.replace(path)
     return path
+
+
+DEMO_STREAM = 5
+_DEMO_TRAVEL = 0.3
+
+
+def demo_task(config: Config, object_index: int) -> tuple[tuple[float, float], Goal]:
+    """The seeded (start, goal) of ``playpen run``'s push demo for object ``object_index``:
+    both in the playpen, within its placing margin, at least 0.3 m apart."""
+    rng = np.random.default_rng(
+        np.random.SeedSequence(config.seed, spawn_key=(DEMO_STREAM, object_index))
+    )
+    radius = config.world.playpen_radius - config.experimenter.place_margin
+    while True:
+        points = []
+        for _ in range(2):
+            r, theta = radius * math.sqrt(rng.random()), rng.uniform(-math.pi, math.pi)
+            points.append((r * math.cos(theta), r * math.sin(theta)))
+        if math.dist(*points) >= _DEMO_TRAVEL:
+            return points[0], Goal(*points[1])
+
+
+def run_demo(run: RunDir, config: Config, object_name: str) -> tuple[PushResult, Path, Path]:
+    """``playpen run``'s push demo of ``object_name``: ``demo-<object>.json`` and ``.gif``."""
+    index = config.objects.names.index(object_name)
+    start, goal = demo_task(config, index)
+    result = push_in_run(
+        run, config, object_name, goal, DEMO_STREAM * 1000 + index, start, record_every=_GIF_EVERY
+    )
+    record = run.write_text(
+        f"demo-{object_name}.json", json.dumps(result.as_json(), indent=2) + "\n"
+    )
+    gif = write_gif(run.file(f"demo-{object_name}.gif"), result, config)
+    return result, record, gif

@@ -12,6 +12,7 @@ writes ``report.md``.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -172,5 +173,32 @@ def write_report(
         laws_section(laws, evaluation),
         table_section(laws, evaluation),
         graph_section(),
+        demos_section(run),
     ]
-    return run.write_text(REPORT, "\n".join(sections))
+    return run.write_text(REPORT, "\n".join(section for section in sections if section))
+
+
+def demos_section(run: RunDir) -> str:
+    """The run's push demos (``demo-<object>.json`` and ``.gif``), when it has any."""
+    records = sorted(run.path.glob("demo-*.json"))
+    if not records:
+        return ""
+    lines = [
+        "## Push demos",
+        "",
+        "| object | goal | reached | final error | simulated s | plan steps | replans |",
+        "| --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    pictures = []
+    for path in records:
+        data = json.loads(path.read_text())
+        goal = ", ".join(f"{v:.2f}" for v in data["goal"])
+        lines.append(
+            f"| {data['object']} | ({goal}) | {'yes' if data['success'] else 'no'} | "
+            f"{data['final_error']:.3f} m | {data['sim_seconds']:.0f} | {len(data['plan'])} | "
+            f"{data['replans']} |"
+        )
+        gif = path.with_suffix(".gif")
+        if gif.exists():
+            pictures += [f"![push demo: the {data['object']}]({gif.name})", ""]
+    return "\n".join([*lines, "", *pictures])
