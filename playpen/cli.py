@@ -284,10 +284,14 @@ def push_command(
 
 
 def _stale(folder: RunDir, outputs: Sequence[str], inputs: Sequence[str]) -> bool:
-    """Whether a stage must run: an output is missing or older than an input."""
+    """Whether a stage must run: an output is missing or older than an input (an
+    input that is not there, such as the demos of a run that has none, is none)."""
     if not all(folder.has(name) for name in outputs):
         return True
-    newest = max(folder.file(name).stat().st_mtime for name in inputs)
+    there = [name for name in inputs if folder.has(name)]
+    if not there:
+        return False
+    newest = max(folder.file(name).stat().st_mtime for name in there)
     return min(folder.file(name).stat().st_mtime for name in outputs) < newest
 
 

@@ -22,8 +22,16 @@ DOMAINS = Path(__file__).resolve().parent.parent / "domains"
 def exported(default_evaluated, tmp_path_factory):
     run = default_evaluated[0]
     out = tmp_path_factory.mktemp("export")
-    main(["export", str(run.path), "--out", str(out), "--examples"])  # returns on success
+    assert _exit_code(["export", str(run.path), "--out", str(out), "--examples"]) == 0
     return run, out
+
+
+def _exit_code(argv) -> int:
+    try:
+        main(argv)
+    except SystemExit as stop:
+        return stop.code if isinstance(stop.code, int) else (0 if stop.code is None else 1)
+    return 0
 
 
 def _body(text: str) -> list[str]:
@@ -103,7 +111,7 @@ def example_files_names(out: Path) -> list[str]:
 
 def test_the_run_folder_gets_the_four_files(default_evaluated, capsys):
     run = default_evaluated[0]
-    main(["export", str(run.path)])
+    assert _exit_code(["export", str(run.path)]) == 0
     written = capsys.readouterr().out
     for name in EXPORTS:
         assert run.file(name).stat().st_size > 0
