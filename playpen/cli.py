@@ -8,6 +8,7 @@ of its :class:`~playpen.errors.PlaypenError` (see ``playpen.errors``);
 from __future__ import annotations
 
 import os
+import shutil
 import sys
 import time
 from collections.abc import Sequence
@@ -29,6 +30,9 @@ from playpen.report import GRAPH_FILES, REPORT, write_graph, write_report
 from playpen.rundir import RunDir
 
 __all__ = ["app", "main"]
+
+EPISODES = "episodes"
+"""Where ``playpen explore`` keeps each finished episode until the trace is written."""
 
 app = typer.Typer(
     name="playpen",
@@ -104,6 +108,8 @@ def explore_command(
             run.read_trace()
             typer.echo(f"{run.file(RunDir.TRACE)} is up to date (use --force to redo it)")
             return
+        if changed or force:
+            shutil.rmtree(run.file(EPISODES), ignore_errors=True)  # another experiment's
     run.write_config(cfg)
     seconds = cfg.explore.episodes * cfg.explore.minutes * 60
     start = time.perf_counter()
@@ -112,11 +118,13 @@ def explore_command(
             cfg,
             workers=processes,
             progress=lambda frames: advance(frames / cfg.rate_hz),
+            keep=run.file(EPISODES),
         )
     grounded = ground_exploration(cfg, trace, workers=processes)
     trace.update(grounding_arrays(grounded))
     path = run.write_trace(trace)
     run.write_perception(grounded.grid, grounded.models)
+    shutil.rmtree(run.file(EPISODES), ignore_errors=True)  # the trace holds them now
     typer.echo(
         f"wrote {path}: {len(trace['t'])} frames, {seconds:.0f} simulated s "
         f"in {time.perf_counter() - start:.1f} s"

@@ -14,12 +14,13 @@ from __future__ import annotations
 
 import multiprocessing
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
 
 import numpy as np
 
 from playpen.config import Config
-from playpen.rundir import TRACE_SCHEMA
+from playpen.rundir import TRACE_SCHEMA, RunDir
 from sim.experimenter import Experimenter
 from sim.policies import ExplorationPolicy
 from sim.world import World
@@ -111,29 +112,76 @@ def _episode_job(args: tuple[Config, int]) -> dict[str, np.ndarray]:
     return run_episode(config, episode)
 
 
+def _kept(keep: Path, episode: int) -> Path:
+    return keep / f"episode-{episode}.npz"
+
+
+def _read_kept(config: Config, keep: Path, episode: int) -> dict[str, np.ndarray] | None:
+    """A kept episode's arrays, or None when it is not there or not whole."""
+    path = _kept(keep, episode)
+    if not path.exists():
+        return None
+    try:
+        with np.load(path) as data:
+            part = {key: data[key] for key in data.files}
+    except (OSError, ValueError, EOFError):
+        return None  # a torn file: run the episode again
+    if len(part.get("t", ())) != config.frames_per_episode:
+        return None
+    return part
+
+
 def run_exploration(
-    config: Config, workers: int = 1, progress: Progress | None = None
+    config: Config,
+    workers: int = 1,
+    progress: Progress | None = None,
+    keep: Path | None = None,
 ) -> dict[str, np.ndarray]:
     """All exploration episodes, concatenated in episode order, as trace arrays.
 
     With ``workers > 1`` the episodes run in a process pool; the result is the
-    same as with one worker, bit for bit.
+    same as with one worker, bit for bit. With ``keep`` (a folder), each
+    finished episode is written there at once (``episode-<i>.npz``, atomically)
+    and an episode already there is read back instead of run: an interrupted
+    exploration loses only the episodes that were in progress, and the
+    result is the same as an uninterrupted one's (episodes are pure functions
+    of config and index). The caller clears ``keep`` when the config changes.
     """
     episodes = range(config.explore.episodes)
-    workers = max(1, min(workers, len(episodes)))
-    if workers == 1:
-        parts = [run_episode(config, e, progress) for e in episodes]
-    else:
-        parts = []
-        context = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-            for part in pool.map(_episode_job, [(config, e) for e in episodes]):
-                parts.append(part)
+    parts: dict[int, dict[str, np.ndarray]] = {}
+    if keep is not None:
+        keep.mkdir(parents=True, exist_ok=True)
+        for e in episodes:
+            part = _read_kept(config, keep, e)
+            if part is not None:
+                parts[e] = part
                 if progress is not None:
                     progress(config.frames_per_episode)
+
+    def finished(e: int, part: dict[str, np.ndarray]) -> None:
+        parts[e] = part
+        if keep is not None:
+            RunDir(keep).write_arrays(_kept(keep, e).name, part)
+
+    todo = [e for e in episodes if e not in parts]
+    workers = max(1, min(workers, len(todo)))
+    if workers == 1:
+        for e in todo:
+            finished(e, run_episode(config, e, progress))
+    else:
+        context = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+            futures = {pool.submit(_episode_job, (config, e)): e for e in todo}
+            for future in as_completed(futures):
+                finished(futures[future], future.result())
+                if progress is not None:
+                    progress(config.frames_per_episode)
+    ordered = [parts[e] for e in episodes]
     shared = ("angles", "object_names")
-    trace = {key: np.concatenate([p[key] for p in parts]) for key in parts[0] if key not in shared}
-    trace.update({key: parts[0][key] for key in shared})
+    trace = {
+        key: np.concatenate([p[key] for p in ordered]) for key in ordered[0] if key not in shared
+    }
+    trace.update({key: ordered[0][key] for key in shared})
     trace["schema"] = np.array(TRACE_SCHEMA)
     trace["rate_hz"] = np.array(config.rate_hz)
     return trace

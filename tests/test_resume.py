@@ -1,0 +1,59 @@
+"""Interrupting an exploration loses only the episode in progress; rerunning finishes it."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from playpen import explore
+from tests.test_cli import run_cli
+
+SHORT = ["--set", "explore.episodes=3", "--set", "explore.minutes=0.4", "--workers", "1"]
+
+
+def _arrays(path: Path) -> dict[str, np.ndarray]:
+    with np.load(path) as data:
+        return {key: data[key] for key in data.files}
+
+
+def test_a_killed_exploration_continues_to_the_same_trace_and_laws(capsys, tmp_path, monkeypatch):
+    killed, whole = tmp_path / "killed", tmp_path / "whole"
+    command = [sys.executable, "-m", "playpen", "explore", "--out", str(killed), *SHORT]
+    child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    kept = killed / "episodes" / "episode-0.npz"
+    deadline = time.monotonic() + 120
+    while not kept.exists() and child.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert kept.exists(), "the first episode was never kept"
+    os.kill(child.pid, signal.SIGKILL)  # harder than Ctrl-C: nothing gets to clean up
+    child.wait()
+    assert not (killed / "trace.npz").exists()
+    done = len(list(kept.parent.glob("episode-*.npz")))
+    ran = []
+    real = explore.run_episode
+
+    def counted(config, episode, progress=None):
+        ran.append(episode)
+        return real(config, episode, progress)
+
+    monkeypatch.setattr(explore, "run_episode", counted)
+    code, _, err = run_cli(capsys, "explore", "--out", str(killed), *SHORT)
+    assert code == 0, err
+    assert len(ran) == 3 - done  # the kept episodes were read back, not run again
+    assert 0 not in ran
+    assert not (killed / "episodes").exists()  # cleared once the trace holds them
+    monkeypatch.undo()
+    assert run_cli(capsys, "explore", "--out", str(whole), *SHORT)[0] == 0
+    a, b = _arrays(killed / "trace.npz"), _arrays(whole / "trace.npz")
+    assert sorted(a) == sorted(b)
+    for key in a:
+        np.testing.assert_array_equal(a[key], b[key], err_msg=key)
+    for folder in (killed, whole):
+        assert run_cli(capsys, "learn", str(folder))[0] == 0
+    assert (killed / "laws.json").read_text() == (whole / "laws.json").read_text()
