@@ -7,6 +7,7 @@ of its :class:`~playpen.errors.PlaypenError` (see ``playpen.errors``);
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import sys
@@ -359,8 +360,45 @@ def run_command(
 
     stage("push demos", demos, [EVALUATION], push_demos, needs_push=True)
     stage("report", [REPORT], [EVALUATION, *demos], lambda: report_command(out))
-    typer.echo("stage times: " + ", ".join(f"{k} {v:.0f} s" for k, v in times.items()))
-    typer.echo(f"report: {folder.file(REPORT)}")
+    _summary(folder, times)
+
+
+def _summary(folder: RunDir, times: dict[str, float]) -> None:
+    """The closing table of `playpen run`: laws, pushes, stage times, where things are."""
+    from rich.console import Console
+    from rich.table import Table
+
+    evaluation = read_evaluation(folder)
+    laws = Table(title="accepted laws", show_edge=False)
+    for column in ("law", "F", "applicability"):
+        laws.add_column(column)
+    for law_id, figures in evaluation.items():
+        if figures.accepted:
+            refined = " (refined)" if figures.refined is not None else ""
+            laws.add_row(
+                law_id + refined, f"{figures.f_measure:.2f}", f"{figures.applicability:.2f}"
+            )
+    pushes = Table(title="push demos", show_edge=False)
+    for column in ("object", "reached", "error m", "sim s", "replans", "demo"):
+        pushes.add_column(column)
+    for path in sorted(folder.path.glob("demo-*.json")):
+        data = json.loads(path.read_text())
+        pushes.add_row(
+            data["object"],
+            "yes" if data["success"] else "no",
+            f"{data['final_error']:.3f}",
+            f"{data['sim_seconds']:.0f}",
+            str(data["replans"]),
+            str(path.with_suffix(".gif")),
+        )
+    console = Console(highlight=False, soft_wrap=True)
+    console.print(laws)
+    console.print(pushes)
+    console.print(
+        "stage times: " + ", ".join(f"{k} {v:.0f} s" for k, v in times.items()) + "; "
+        f"total {sum(times.values()):.0f} s"
+    )
+    console.print(f"report: {folder.file(REPORT)}")
 
 
 def main(argv: list[str] | None = None) -> None:

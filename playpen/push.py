@@ -643,7 +643,8 @@ _GIF_EVERY = 5  # frames between the animation's pictures (0.5 s at 10 Hz)
 
 
 def write_gif(path: Path, result: PushResult, config: Config) -> Path:
-    """The push as an animated GIF (pybullet's top view), the goal drawn in as a ring."""
+    """The push as an animated GIF (pybullet's top view): the goal drawn in as a red
+    ring of the tolerance's radius, the playpen as a grey circle."""
     from PIL import Image, ImageDraw
 
     if not result.frames:
@@ -656,10 +657,13 @@ def write_gif(path: Path, result: PushResult, config: Config) -> Path:
 
     gx, gy = pixel(*result.goal)
     radius = config.plan.tolerance / span * width
+    pen = config.world.playpen_radius / span * width
+    cx, cy = pixel(0.0, 0.0)
     pictures = []
     for frame in result.frames:
         picture = Image.fromarray(frame)
         draw = ImageDraw.Draw(picture)
+        draw.ellipse((cx - pen, cy - pen, cx + pen, cy + pen), outline=(90, 90, 90), width=1)
         draw.ellipse(
             (gx - radius, gy - radius, gx + radius, gy + radius), outline=(220, 30, 30), width=2
         )
