@@ -366,6 +366,7 @@ def run_command(
 def _summary(folder: RunDir, times: dict[str, float]) -> None:
     """The closing table of `playpen run`: laws, pushes, stage times, where things are."""
     from rich.console import Console
+    from rich.markup import escape
     from rich.table import Table
 
     evaluation = read_evaluation(folder)
@@ -376,7 +377,7 @@ def _summary(folder: RunDir, times: dict[str, float]) -> None:
         if figures.accepted:
             refined = " (refined)" if figures.refined is not None else ""
             laws.add_row(
-                law_id + refined, f"{figures.f_measure:.2f}", f"{figures.applicability:.2f}"
+                escape(law_id + refined), f"{figures.f_measure:.2f}", f"{figures.applicability:.2f}"
             )
     pushes = Table(title="push demos", show_edge=False)
     for column in ("object", "reached", "error m", "sim s", "replans", "demo"):
@@ -389,7 +390,7 @@ def _summary(folder: RunDir, times: dict[str, float]) -> None:
             f"{data['final_error']:.3f}",
             f"{data['sim_seconds']:.0f}",
             str(data["replans"]),
-            str(path.with_suffix(".gif")),
+            escape(str(path.with_suffix(".gif"))),
         )
     console = Console(highlight=False, soft_wrap=True)
     console.print(laws)
@@ -398,7 +399,7 @@ def _summary(folder: RunDir, times: dict[str, float]) -> None:
         "stage times: " + ", ".join(f"{k} {v:.0f} s" for k, v in times.items()) + "; "
         f"total {sum(times.values()):.0f} s"
     )
-    console.print(f"report: {folder.file(REPORT)}")
+    console.print(f"report: {escape(str(folder.file(REPORT)))}")
 
 
 def main(argv: list[str] | None = None) -> None:
