@@ -1,4 +1,4 @@
-"""Compiling learned laws into a planning domain (the law domain; issue 6, in progress).
+"""Compiling learned laws into the law domain: regions between thresholds, a law an action.
 
 The law domain abstracts each scalar feature into regions. Its landmarks
 are the thresholds of the laws' context atoms on it, sorted; region ``i``
