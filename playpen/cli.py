@@ -19,6 +19,7 @@ from typing import Annotated
 import typer
 
 from playpen.config import Config, apply_overrides, config_diff, load_config, replace, to_toml
+from playpen.demos import run_demo
 from playpen.errors import BadInput, PlaypenError
 from playpen.evaluate import EVALUATION, evaluate_run, final_laws, read_evaluation
 from playpen.explore import run_exploration
@@ -26,7 +27,7 @@ from playpen.export import DEFAULT_GOAL, EXPORTS, export_run
 from playpen.learn import LAWS, learn_run, read_laws
 from playpen.perceive import ground_exploration, grounding_arrays
 from playpen.progress import progress_bar
-from playpen.push import parse_point, push_run, run_demo
+from playpen.push import parse_point, push_run
 from playpen.report import GRAPH_FILES, REPORT, write_graph, write_report
 from playpen.rundir import RunDir
 

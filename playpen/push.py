@@ -59,6 +59,7 @@ from planner.pose import (
     pose_domain,
 )
 from planner.solve import PlanResult, PlanStep, Status, solve
+from playpen.animation import GIF_EVERY, write_gif
 from playpen.config import Config
 from playpen.errors import BadInput, PlanningFailed
 from playpen.evaluate import accepted_laws
@@ -67,22 +68,18 @@ from sim.types import Command, Pose2D
 from sim.world import World
 
 __all__ = [
-    "DEMO_STREAM",
     "PUSH_STREAM",
     "Goal",
     "PushResult",
     "StepOutcome",
     "check_request",
     "contact_distance",
-    "demo_task",
     "parse_point",
     "pose_geometry",
     "push_episode",
     "push_in_run",
     "push_run",
-    "run_demo",
     "run_pose_domain",
-    "write_gif",
 ]
 
 PUSH_STREAM = 3
@@ -624,7 +621,7 @@ def push_run(
         goal,
         index,
         start=start,
-        record_every=_GIF_EVERY if gif is not None else None,
+        record_every=GIF_EVERY if gif is not None else None,
     )
     path = run.write_text(name, json.dumps(result.as_json(), indent=2) + "\n")
     if gif is not None:
@@ -637,82 +634,3 @@ def push_run(
             + f"; the record is in {path}"
         )
     return result, path
-
-
-_GIF_EVERY = 5  # frames between the animation's pictures (0.5 s at 10 Hz)
-
-
-def write_gif(path: Path, result: PushResult, config: Config) -> Path:
-    """The push as an animated GIF (pybullet's top view): the goal drawn in as a red
-    ring of the tolerance's radius, the playpen as a grey circle."""
-    from PIL import Image, ImageDraw
-
-    if not result.frames:
-        raise BadInput(f"{path}: the push recorded no pictures to animate")
-    height, width = result.frames[0].shape[:2]
-    span = config.world.playpen_radius * 2.5  # render_top's field of view
-
-    def pixel(x: float, y: float) -> tuple[float, float]:
-        return ((x / span + 0.5) * width, (0.5 - y / span) * height)
-
-    gx, gy = pixel(*result.goal)
-    radius = config.plan.tolerance / span * width
-    pen = config.world.playpen_radius / span * width
-    cx, cy = pixel(0.0, 0.0)
-    pictures = []
-    for frame in result.frames:
-        picture = Image.fromarray(frame)
-        draw = ImageDraw.Draw(picture)
-        draw.ellipse((cx - pen, cy - pen, cx + pen, cy + pen), outline=(90, 90, 90), width=1)
-        draw.ellipse(
-            (gx - radius, gy - radius, gx + radius, gy + radius), outline=(220, 30, 30), width=2
-        )
-        draw.line((gx - 4, gy, gx + 4, gy), fill=(220, 30, 30))
-        draw.line((gx, gy - 4, gx, gy + 4), fill=(220, 30, 30))
-        pictures.append(picture.convert("P", palette=Image.Palette.ADAPTIVE))
-    path.parent.mkdir(parents=True, exist_ok=True)
-    temp = path.with_name(path.name + ".part")
-    pictures[0].save(
-        temp,
-        format="GIF",
-        save_all=True,
-        append_images=pictures[1:],
-        duration=round(1000 * _GIF_EVERY / config.rate_hz / 4),  # 4x real time
-        loop=0,
-    )
-    temp.replace(path)
-    return path
-
-
-DEMO_STREAM = 5
-_DEMO_TRAVEL = 0.3
-
-
-def demo_task(config: Config, object_index: int) -> tuple[tuple[float, float], Goal]:
-    """The seeded (start, goal) of ``playpen run``'s push demo for object ``object_index``:
-    both in the playpen, within its placing margin, at least 0.3 m apart."""
-    rng = np.random.default_rng(
-        np.random.SeedSequence(config.seed, spawn_key=(DEMO_STREAM, object_index))
-    )
-    radius = config.world.playpen_radius - config.experimenter.place_margin
-    while True:
-        points = []
-        for _ in range(2):
-            r, theta = radius * math.sqrt(rng.random()), rng.uniform(-math.pi, math.pi)
-            points.append((r * math.cos(theta), r * math.sin(theta)))
-        if math.dist(*points) >= _DEMO_TRAVEL:
-            return points[0], Goal(*points[1])
-
-
-def run_demo(run: RunDir, config: Config, object_name: str) -> tuple[PushResult, Path, Path]:
-    """``playpen run``'s push demo of ``object_name``: ``demo-<object>.json`` and ``.gif``."""
-    index = config.objects.names.index(object_name)
-    start, goal = demo_task(config, index)
-    result = push_in_run(
-        run, config, object_name, goal, DEMO_STREAM * 1000 + index, start, record_every=_GIF_EVERY
-    )
-    record = run.write_text(
-        f"demo-{object_name}.json", json.dumps(result.as_json(), indent=2) + "\n"
-    )
-    gif = write_gif(run.file(f"demo-{object_name}.gif"), result, config)
-    return result, record, gif

@@ -1,0 +1,56 @@
+"""The push demos of ``playpen run``: one per object, to a goal drawn from the run's seed.
+
+Demo ``i`` (the object's index) draws its start and goal from
+``SeedSequence(seed, spawn_key=(5, i))``, both in the playpen within its
+placing margin and at least 0.3 m apart, and pushes as ``playpen push`` does
+(push stream index ``5000 + i``), writing ``demo-<object>.json`` and
+``demo-<object>.gif``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from playpen.animation import GIF_EVERY, write_gif
+from playpen.config import Config
+from playpen.push import Goal, PushResult, push_in_run
+from playpen.rundir import RunDir
+
+__all__ = ["DEMO_STREAM", "demo_task", "run_demo"]
+
+DEMO_STREAM = 5
+_DEMO_TRAVEL = 0.3
+
+
+def demo_task(config: Config, object_index: int) -> tuple[tuple[float, float], Goal]:
+    """The seeded (start, goal) of ``playpen run``'s push demo for object ``object_index``:
+    both in the playpen, within its placing margin, at least 0.3 m apart."""
+    rng = np.random.default_rng(
+        np.random.SeedSequence(config.seed, spawn_key=(DEMO_STREAM, object_index))
+    )
+    radius = config.world.playpen_radius - config.experimenter.place_margin
+    while True:
+        points = []
+        for _ in range(2):
+            r, theta = radius * math.sqrt(rng.random()), rng.uniform(-math.pi, math.pi)
+            points.append((r * math.cos(theta), r * math.sin(theta)))
+        if math.dist(*points) >= _DEMO_TRAVEL:
+            return points[0], Goal(*points[1])
+
+
+def run_demo(run: RunDir, config: Config, object_name: str) -> tuple[PushResult, Path, Path]:
+    """``playpen run``'s push demo of ``object_name``: ``demo-<object>.json`` and ``.gif``."""
+    index = config.objects.names.index(object_name)
+    start, goal = demo_task(config, index)
+    result = push_in_run(
+        run, config, object_name, goal, DEMO_STREAM * 1000 + index, start, record_every=GIF_EVERY
+    )
+    record = run.write_text(
+        f"demo-{object_name}.json", json.dumps(result.as_json(), indent=2) + "\n"
+    )
+    gif = write_gif(run.file(f"demo-{object_name}.gif"), result, config)
+    return result, record, gif
