@@ -24,17 +24,14 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
 
 from grounding.features import FEATURES
-from learner.deltas import examples
-from learner.thresholds import Threshold, change_threshold
+from learner.mine import change_thresholds
+from learner.thresholds import Threshold
 from playpen.config import Config
 from playpen.explore import run_exploration
+from playpen.figures import draw_thresholds
 from playpen.learn import learner_trace, perceived_features
 from playpen.perceive import ground_exploration, grounding_arrays
 from playpen.rundir import RunDir
@@ -55,41 +52,8 @@ def load_or_explore(run: Path | None) -> tuple[Config, dict[str, np.ndarray]]:
 
 
 def thresholds(config: Config, trace: dict, step_seconds: float) -> dict[str, Threshold]:
-    learn = config.learn
     feature_trace = learner_trace(config, trace, perceived_features(trace))
-    ex = examples(feature_trace, *replace(learn, step_seconds=step_seconds).frames(config.rate_hz))
-    found = {}
-    for name, delta in ex.deltas.items():
-        magnitude = np.linalg.norm(delta[np.isfinite(delta).all(axis=1)], axis=1)
-        found[name] = change_threshold(
-            magnitude,
-            bins=learn.bins,
-            sigma=learn.sigma,
-            depth=learn.depth,
-            min_mass=learn.min_mass,
-        )
-    return found
-
-
-def draw(found: dict[str, Threshold], step_seconds: float, path: Path) -> None:
-    names = [n for n in FEATURES if n in found]
-    fig, axes = plt.subplots(2, (len(names) + 1) // 2, figsize=(3.2 * ((len(names) + 1) // 2), 5.6))
-    for ax, name in zip(axes.flat, names, strict=False):
-        t = found[name]
-        h = t.histogram
-        ax.bar(h.centres, h.counts, width=np.diff(h.edges), color="0.8", label="changes")
-        ax.plot(h.centres, h.smoothed, color="C0", label="smoothed")
-        ax.axvline(t.value, color="C3" if t.natural else "C1", linestyle="--")
-        kind = "valley" if t.natural else "2 sigma"
-        ax.set_title(f"{name}\neps = {t.value:.3g} ({kind})", fontsize=9)
-        ax.set_yscale("symlog", linthresh=10)
-        ax.tick_params(labelsize=7)
-    for ax in list(axes.flat)[len(names) :]:
-        ax.axis("off")
-    fig.suptitle(f"|change| over {step_seconds} s steps", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    return change_thresholds(feature_trace, replace(config.learn, step_seconds=step_seconds))
 
 
 def main() -> None:
@@ -113,7 +77,8 @@ def main() -> None:
     figure = args.figure
     if figure is None:
         figure = Path(tempfile.gettempdir()) / "playpen-learn-step.png"
-    draw(thresholds(config, trace, default), default, figure)
+    with figure.open("wb") as handle:
+        draw_thresholds(thresholds(config, trace, default), default, handle)
     print(f"histograms at the default step: {figure}")
 
 

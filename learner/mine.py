@@ -25,10 +25,10 @@ from learner.deltas import Examples, examples
 from learner.labels import direction, direction_misalignment, down, up
 from learner.laws import ControlLaw, TrainFigures
 from learner.specs import LearnSpec
-from learner.thresholds import alignment_threshold, change_threshold
+from learner.thresholds import Threshold, alignment_threshold, change_threshold
 from learner.trace import FeatureTrace
 
-__all__ = ["mine_laws"]
+__all__ = ["change_thresholds", "mine_laws"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -102,6 +102,26 @@ def _law(
     )
 
 
+def _threshold(values: np.ndarray, spec: LearnSpec) -> Threshold:
+    return change_threshold(
+        values, bins=spec.bins, sigma=spec.sigma, depth=spec.depth, min_mass=spec.min_mass
+    )
+
+
+def change_thresholds(trace: FeatureTrace, spec: LearnSpec | None = None) -> dict[str, Threshold]:
+    """Each feature's threshold of significant change (with the histogram it was read
+    from) over the learner's step, as :func:`mine_laws` finds it; features with fewer
+    than two defined changes are left out."""
+    spec = spec or LearnSpec()
+    ex = examples(trace, *spec.frames(trace.rate_hz))
+    found = {}
+    for prop in sorted(trace.dims):
+        delta = ex.deltas[prop]
+        if np.isfinite(delta).all(axis=1).sum() >= 2:
+            found[prop] = _threshold(np.linalg.norm(delta, axis=1), spec)
+    return found
+
+
 def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[ControlLaw]:
     """The candidate control laws of ``trace``, mined as ``spec`` says."""
     spec = spec or LearnSpec()
@@ -109,11 +129,6 @@ def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[Contro
     overlap = step_frames / stride
     ex = examples(trace, step_frames, stride)
     search = _search(ex, overlap, spec)
-
-    def threshold(values: np.ndarray):
-        return change_threshold(
-            values, bins=spec.bins, sigma=spec.sigma, depth=spec.depth, min_mass=spec.min_mass
-        )
 
     laws: list[ControlLaw] = []
     dims = trace.dims
@@ -123,7 +138,7 @@ def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[Contro
         if valid.sum() < 2:
             continue
         magnitude = np.linalg.norm(delta, axis=1)
-        epsilon = threshold(magnitude).value
+        epsilon = _threshold(magnitude, spec).value
         if dims[prop] == 1:
             for description, label in (("up", up), ("down", down)):
                 law = _law(

@@ -7,7 +7,6 @@ of its :class:`~playpen.errors.PlaypenError` (see ``playpen.errors``);
 
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import sys
@@ -19,7 +18,7 @@ from typing import Annotated
 import typer
 
 from playpen.config import Config, apply_overrides, config_diff, load_config, replace, to_toml
-from playpen.demos import run_demo
+from playpen.demos import run_demos
 from playpen.errors import BadInput, PlaypenError
 from playpen.evaluate import EVALUATION, evaluate_run, final_laws, read_evaluation
 from playpen.explore import run_exploration
@@ -27,9 +26,10 @@ from playpen.export import DEFAULT_GOAL, EXPORTS, export_run
 from playpen.learn import LAWS, learn_run, read_laws
 from playpen.perceive import ground_exploration, grounding_arrays
 from playpen.progress import progress_bar
-from playpen.push import parse_point, push_run
-from playpen.report import GRAPH_FILES, REPORT, write_graph, write_report
+from playpen.push import parse_point, push_run, read_push
+from playpen.report import FIGURES, GRAPH_FILES, REPORT, REPORT_HTML, write_graph, write_report
 from playpen.rundir import RunDir
+from playpen.timings import record_timings
 
 __all__ = ["app", "main"]
 
@@ -93,8 +93,11 @@ def explore_command(
 ) -> None:
     """Babble the motors in the playpen, ground the scans; write RUN/config.toml, trace.npz
     and perception.npz (the background grid and shape models, for acting later)."""
-    cfg = effective_config(config, set_, seed)
-    processes = _workers(workers)
+    _explore(out, effective_config(config, set_, seed), _workers(workers), force)
+
+
+def _explore(out: Path, cfg: Config, processes: int, force: bool) -> dict[str, float]:
+    """Explore and ground into ``out`` unless it is up to date; the seconds each took."""
     run = RunDir(out)
     run.prepare()
     if run.has(RunDir.CONFIG):
@@ -109,7 +112,7 @@ def explore_command(
         if not changed and done and not force:
             run.read_trace()
             typer.echo(f"{run.file(RunDir.TRACE)} is up to date (use --force to redo it)")
-            return
+            return {}
         if changed or force:
             shutil.rmtree(run.file(EPISODES), ignore_errors=True)  # another experiment's
     run.write_config(cfg)
@@ -122,15 +125,19 @@ def explore_command(
             progress=lambda frames: advance(frames / cfg.rate_hz),
             keep=run.file(EPISODES),
         )
+    explored = time.perf_counter()
+    typer.echo(f"explored {seconds:.0f} simulated s in {explored - start:.1f} s; grounding")
     grounded = ground_exploration(cfg, trace, workers=processes)
     trace.update(grounding_arrays(grounded))
     path = run.write_trace(trace)
     run.write_perception(grounded.grid, grounded.models)
     shutil.rmtree(run.file(EPISODES), ignore_errors=True)  # the trace holds them now
+    done = time.perf_counter()
     typer.echo(
-        f"wrote {path}: {len(trace['t'])} frames, {seconds:.0f} simulated s "
-        f"in {time.perf_counter() - start:.1f} s"
+        f"wrote {path}: {len(trace['t'])} frames, {seconds:.0f} simulated s, grounded in "
+        f"{done - explored:.1f} s"
     )
+    return {"explore": explored - start, "ground": done - explored}
 
 
 @app.command("learn")
@@ -221,9 +228,12 @@ def graph_command(
 def report_command(
     run: Annotated[Path, typer.Argument(help="Run folder holding evaluation.json.")],
 ) -> None:
-    """Write RUN/report.md: the accepted laws, the paper's Figure 4 table, the graph."""
+    """Write RUN/report.md and RUN/report.html (self-contained): the config, the
+    thresholds, the laws (the paper's Figures 3 and 4), the graph, the exploration,
+    the push demos and the timings."""
     folder, config, laws, evaluation = _evaluated(run)
-    typer.echo(f"wrote {write_report(folder, config, laws, evaluation)}")
+    for path in write_report(folder, config, laws, evaluation):
+        typer.echo(f"wrote {path}")
 
 
 @app.command("export")
@@ -335,32 +345,36 @@ def run_command(
                 raise
             # a run whose push law failed its evaluation has nothing to push with
             typer.echo(f"{name}: skipped: {err}", err=True)
+            return
         times[name] = time.perf_counter() - began
 
-    began = time.perf_counter()
-    explore_command(out, config, set_, seed, workers, force)
-    times["explore"] = time.perf_counter() - began
+    processes = _workers(workers)
+    times.update(_explore(out, effective_config(config, set_, seed), processes, force))
     folder = RunDir(out)
     cfg = folder.read_config()
     explored = (RunDir.CONFIG, RunDir.TRACE, RunDir.PERCEPTION)
     stage("learn", [LAWS], explored, lambda: learn_command(out))
-    stage("evaluate", [EVALUATION], [LAWS], lambda: evaluate_command(out, workers))
+    stage("evaluate", [EVALUATION], [LAWS], lambda: evaluate_command(out, processes))
     stage("graph", GRAPH_FILES, [EVALUATION], lambda: graph_command(out))
     stage("export", EXPORTS, [EVALUATION], lambda: export_command(out), needs_push=True)
     demos = [f"demo-{name}.json" for name in cfg.objects.names]
 
     def push_demos() -> None:
-        for name in cfg.objects.names:
-            result, record, gif = run_demo(folder, cfg, name)
-            verdict = "reached" if result.success else "did not reach"
+        for demo in run_demos(folder, cfg, processes):
+            verdict = "reached" if demo.success else "did not reach"
             typer.echo(
-                f"demo: the {name} {verdict} its goal (error {result.final_error:.3f} m, "
-                f"{result.sim_seconds:.0f} simulated s, {result.replans} replans); "
-                f"wrote {record} and {gif}"
+                f"demo: the {demo.object} {verdict} its goal (error {demo.final_error:.3f} m, "
+                f"{demo.sim_seconds:.0f} simulated s, {demo.replans} replans); "
+                f"wrote {demo.record} and {demo.gif}"
             )
 
     stage("push demos", demos, [EVALUATION], push_demos, needs_push=True)
-    stage("report", [REPORT], [EVALUATION, *demos], lambda: report_command(out))
+    if times:
+        record_timings(folder, times)
+    reported = [REPORT, REPORT_HTML, *FIGURES]
+    stage("report", reported, [EVALUATION, *demos], lambda: report_command(out))
+    if "report" in times:
+        record_timings(folder, {"report": times["report"]})
     _summary(folder, times)
 
 
@@ -384,7 +398,7 @@ def _summary(folder: RunDir, times: dict[str, float]) -> None:
     for column in ("object", "reached", "error m", "sim s", "replans", "demo"):
         pushes.add_column(column)
     for path in sorted(folder.path.glob("demo-*.json")):
-        data = json.loads(path.read_text())
+        data = read_push(folder, path.name)
         pushes.add_row(
             data["object"],
             "yes" if data["success"] else "no",
@@ -397,10 +411,13 @@ def _summary(folder: RunDir, times: dict[str, float]) -> None:
     console.print(laws)
     console.print(pushes)
     console.print(
-        "stage times: " + ", ".join(f"{k} {v:.0f} s" for k, v in times.items()) + "; "
-        f"total {sum(times.values()):.0f} s"
+        "stage times: "
+        + (", ".join(f"{k} {v:.0f} s" for k, v in times.items()) or "every stage up to date")
+        + f"; total {sum(times.values()):.0f} s"
     )
-    console.print(f"report: {escape(str(folder.file(REPORT)))}")
+    console.print(
+        f"report: {escape(str(folder.file(REPORT_HTML)))} (and {escape(str(folder.file(REPORT)))})"
+    )
 
 
 def main(argv: list[str] | None = None) -> None:

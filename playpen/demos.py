@@ -4,13 +4,18 @@ Demo ``i`` (the object's index) draws its start and goal from
 ``SeedSequence(seed, spawn_key=(5, i))``, both in the playpen within its
 placing margin and at least 0.3 m apart, and pushes as ``playpen push`` does
 (push stream index ``5000 + i``), writing ``demo-<object>.json`` and
-``demo-<object>.gif``.
+``demo-<object>.gif``. :func:`run_demos` runs them side by side in a process
+pool; each demo depends only on the run and its object, so the files are the
+same however many workers there are.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +25,7 @@ from playpen.config import Config
 from playpen.push import Goal, PushResult, push_in_run
 from playpen.rundir import RunDir
 
-__all__ = ["DEMO_STREAM", "demo_task", "run_demo"]
+__all__ = ["DEMO_STREAM", "Demo", "demo_task", "run_demo", "run_demos"]
 
 DEMO_STREAM = 5
 _DEMO_TRAVEL = 0.3
@@ -54,3 +59,40 @@ def run_demo(run: RunDir, config: Config, object_name: str) -> tuple[PushResult,
     )
     gif = write_gif(run.file(f"demo-{object_name}.gif"), result, config)
     return result, record, gif
+
+
+@dataclass(frozen=True)
+class Demo:
+    """What a demo did, and where its files are."""
+
+    object: str
+    success: bool
+    final_error: float
+    sim_seconds: float
+    replans: int
+    record: Path
+    gif: Path
+
+
+def _demo(folder: Path, config: Config, object_name: str) -> Demo:
+    result, record, gif = run_demo(RunDir(folder), config, object_name)
+    return Demo(
+        object_name,
+        result.success,
+        result.final_error,
+        result.sim_seconds,
+        result.replans,
+        record,
+        gif,
+    )
+
+
+def run_demos(run: RunDir, config: Config, workers: int = 1) -> list[Demo]:
+    """Every object's demo, in ``workers`` processes; in the config's object order."""
+    names = list(config.objects.names)
+    if workers <= 1 or len(names) <= 1:
+        return [_demo(run.path, config, name) for name in names]
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=min(workers, len(names)), mp_context=context) as pool:
+        futures = [pool.submit(_demo, run.path, config, name) for name in names]
+        return [future.result() for future in futures]

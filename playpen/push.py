@@ -61,13 +61,14 @@ from planner.pose import (
 from planner.solve import PlanResult, PlanStep, Status, solve
 from playpen.animation import GIF_EVERY, write_gif
 from playpen.config import Config
-from playpen.errors import BadInput, PlanningFailed
+from playpen.errors import BadInput, DamagedRunFile, PlanningFailed
 from playpen.evaluate import accepted_laws
 from playpen.rundir import RunDir
 from sim.types import Command, Pose2D
 from sim.world import World
 
 __all__ = [
+    "PUSH_SCHEMA",
     "PUSH_STREAM",
     "Goal",
     "PushResult",
@@ -79,9 +80,12 @@ __all__ = [
     "push_episode",
     "push_in_run",
     "push_run",
+    "read_push",
     "run_pose_domain",
 ]
 
+PUSH_SCHEMA = 1
+"""The schema of push records (``push-<n>.json``, ``demo-<object>.json``)."""
 PUSH_STREAM = 3
 MOTORS = ("drive", "turn")
 _SETTLE_FRAMES = 5
@@ -172,11 +176,23 @@ class PushResult:
     frames: tuple[np.ndarray, ...] = field(default=(), repr=False, compare=False)
 
     def as_json(self) -> dict[str, Any]:
-        """The record as plain data (without the animation's frames)."""
-        data = asdict(self)
+        """The record as plain data (without the animation's frames), schema-stamped."""
+        data = {"schema": PUSH_SCHEMA, **asdict(self)}
         del data["frames"]
         data["steps"] = [asdict(s) for s in self.steps]
         return data
+
+
+def read_push(run: RunDir, name: str) -> dict[str, Any]:
+    """A push record of ``run`` (``push-<n>.json``, ``demo-<object>.json``) as plain data;
+    a damaged one, or one of another schema, raises DamagedRunFile naming it."""
+    data = run.read_json(name, "push record", PUSH_SCHEMA)
+    missing = [
+        key for key in ("object", "goal", "plan", "success", "final_error") if key not in data
+    ]
+    if missing:
+        raise DamagedRunFile(f"{run.file(name)}: a push record without {', '.join(missing)}")
+    return data
 
 
 class _Body:

@@ -1,42 +1,64 @@
-"""The run's report: its laws as the paper writes them, the Figure 4 table, the graph.
+"""The run's report: what it learned, how, and what it did with it.
 
-Each section is a function returning Markdown, so a later report (HTML, say)
-can reuse them: :func:`laws_section` writes the accepted laws the way the
-paper's Figure 3 writes CL1-CL4 (property, description, context, result);
-:func:`table_section` is Figure 4 (property, dim, description, eps (eps'),
-applicability, F-measure) for every candidate; :func:`graph_section` embeds
-the dependency graph of the accepted laws. :func:`write_graph` writes that
-graph as ``dependency.dot``, ``.svg`` and ``.png``; :func:`write_report`
-writes ``report.md``.
+``report.md`` and its self-contained twin ``report.html`` (every picture
+inlined, readable in a browser with nothing beside it) are written from the
+same Markdown sections, each a function so a later report can reuse it:
+:func:`config_section` (the experiment's config), :func:`thresholds_section`
+(each feature's smoothed |change| histogram with the chosen eps marked),
+:func:`laws_section` (the accepted laws as the paper's Figure 3 writes
+CL1-CL4), :func:`table_section` (the paper's Figure 4 for every candidate),
+:func:`graph_section` (the dependency graph), :func:`exploration_section`
+(the robot's and the objects' paths), :func:`demos_section` (the push demos
+with their plans and animations) and :func:`timings_section`.
+:func:`write_graph` writes the graph as ``dependency.dot``, ``.svg`` and
+``.png``; :func:`write_figures` the plots; :func:`write_report` all of it.
 """
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
+import numpy as np
+
 from grounding.features import FEATURES
 from learner.laws import ControlLaw
+from learner.mine import change_thresholds
+from learner.thresholds import Threshold
 from planner.dependency import atom_text, dependency_graph, draw, to_dot
-from playpen.config import Config
+from playpen.config import Config, to_toml
 from playpen.evaluate import LawEvaluation
+from playpen.figures import draw_exploration, draw_thresholds
 from playpen.findings import paper_findings
+from playpen.learn import learner_trace, perceived_features
+from playpen.push import read_push
 from playpen.rundir import RunDir
+from playpen.timings import read_timings
+from playpen.webpage import markdown_page
 
 __all__ = [
+    "FIGURES",
     "GRAPH_FILES",
     "REPORT",
+    "REPORT_HTML",
+    "config_section",
+    "demos_section",
+    "exploration_section",
     "findings_section",
     "graph_section",
     "laws_section",
     "table_section",
+    "thresholds_section",
+    "timings_section",
+    "write_figures",
     "write_graph",
     "write_report",
 ]
 
 REPORT = "report.md"
+REPORT_HTML = "report.html"
 GRAPH_FILES = ("dependency.dot", "dependency.svg", "dependency.png")
+FIGURES = ("thresholds.png", "exploration.png")
 
 
 def _accepted(
@@ -145,14 +167,119 @@ def write_graph(
     return paths
 
 
+def config_section(config: Config) -> str:
+    """The experiment's config, as ``playpen config`` prints it."""
+    return "\n".join(
+        [
+            "## The experiment's config",
+            "",
+            "Every key, defaults included; `playpen run --config` with this file repeats the "
+            "experiment.",
+            "",
+            '<details markdown="1"><summary>config.toml</summary>',
+            "",
+            "```toml",
+            to_toml(config).rstrip(),
+            "```",
+            "",
+            "</details>",
+            "",
+        ]
+    )
+
+
+def thresholds_section(found: Mapping[str, Threshold], config: Config) -> str:
+    """Each feature's threshold of significant change and where it was read."""
+    lines = [
+        "## Thresholds of significant change",
+        "",
+        f"For each feature, the histogram of its change magnitudes |Δ| over "
+        f"{config.learn.step_seconds:g} s steps, smoothed; the threshold ε is the first "
+        'significant valley of the smoothed curve (the natural division between "not '
+        'changing" and "changing"), or, with no such valley, the mean plus two '
+        "standard deviations. Changes above ε are labelled up, down or in a direction. "
+        "A refined law read its ε afresh from the exploration and its own evaluation "
+        "episode, so its ε in the table of candidates can differ from this one.",
+        "",
+        "![|change| histograms with the thresholds marked](thresholds.png)",
+        "",
+        "| feature | dim | ε | read at | changes measured |",
+        "| --- | --- | --- | --- | --- |",
+    ]
+    for name in FEATURES:
+        if name not in found:
+            continue
+        threshold = found[name]
+        where = "a valley" if threshold.natural else "mean + 2 sd (no valley)"
+        count = int(threshold.histogram.counts.sum())
+        lines.append(f"| `{name}` | {FEATURES[name]} | {threshold.value:.4g} | {where} | {count} |")
+    return "\n".join([*lines, ""])
+
+
+def exploration_section(trace: Mapping[str, np.ndarray], config: Config) -> str:
+    """The exploration, from above, episode by episode."""
+    moved = np.asarray(trace["hand_moved"], dtype=bool)
+    placements = int(np.count_nonzero(moved[1:] & ~moved[:-1]) + moved[0])
+    return "\n".join(
+        [
+            "## The exploration",
+            "",
+            f"{config.explore.episodes} episodes of {config.explore.minutes:g} simulated "
+            f"minutes, {len(trace['t'])} frames at {config.rate_hz:g} Hz; the robot babbles "
+            f"a command from its motor set every {config.explore.hold_seconds:g} s, and the "
+            f"experimenter's hand moved an object {placements} times (frames it did are left "
+            "out of learning). Paths are the simulator's truth; the dots are where the robot "
+            "perceived the object, which is all it knew.",
+            "",
+            "![the exploration from above, episode by episode](exploration.png)",
+            "",
+        ]
+    )
+
+
+def timings_section(run: RunDir) -> str:
+    """How long each stage of ``playpen run`` took (when it was run that way)."""
+    times = read_timings(run)
+    if not times:
+        return ""
+    lines = ["## Timings", "", "| stage | wall s |", "| --- | --- |"]
+    lines += [f"| {name} | {seconds:.1f} |" for name, seconds in times.items()]
+    lines += [f"| total | {sum(times.values()):.1f} |", ""]
+    return "\n".join(lines)
+
+
+def feature_thresholds(run: RunDir, config: Config, trace: Mapping[str, np.ndarray]):
+    """The thresholds the learner read from the run's trace (as ``playpen learn`` did)."""
+    return change_thresholds(
+        learner_trace(config, dict(trace), perceived_features(dict(trace))), config.learn
+    )
+
+
+def write_figures(
+    run: RunDir, config: Config, trace: Mapping[str, np.ndarray]
+) -> tuple[list[Path], dict[str, Threshold]]:
+    """Write ``thresholds.png`` and ``exploration.png``; return them and the thresholds."""
+    found = feature_thresholds(run, config, trace)
+    thresholds, exploration = FIGURES
+    paths = [
+        run.write_atomic(
+            thresholds, lambda h: draw_thresholds(found, config.learn.step_seconds, h)
+        ),
+        run.write_atomic(exploration, lambda h: draw_exploration(trace, config, h)),
+    ]
+    return paths, found
+
+
 def write_report(
     run: RunDir,
     config: Config,
     laws: Sequence[ControlLaw],
     evaluation: Mapping[str, LawEvaluation],
-) -> Path:
-    """Write ``report.md`` (and the graph files it shows)."""
+) -> tuple[Path, Path]:
+    """Write ``report.md`` and ``report.html`` (and the graph files and plots they show)."""
     write_graph(run, laws, evaluation)
+    trace = run.read_trace()
+    _, found = write_figures(run, config, trace)
     accepted = len(_accepted(laws, evaluation))
     header = "\n".join(
         [
@@ -163,7 +290,8 @@ def write_report(
             f"{config.learn.step_seconds:g} s steps; each run for one "
             f"{config.evaluate.minutes:g}-minute evaluation episode; {accepted} accepted "
             f"(F ≥ {config.evaluate.min_f_measure:g}, applicability ≥ "
-            f"{config.evaluate.min_applicability:g}).",
+            f"{config.evaluate.min_applicability:g}). After J. Modayil and B. Kuipers, "
+            "*Where do Actions Come From?* (AAAI 2007).",
             "",
         ]
     )
@@ -173,32 +301,85 @@ def write_report(
         laws_section(laws, evaluation),
         table_section(laws, evaluation),
         graph_section(),
+        thresholds_section(found, config),
+        exploration_section(trace, config),
         demos_section(run),
+        timings_section(run),
+        config_section(config),
     ]
-    return run.write_text(REPORT, "\n".join(section for section in sections if section))
+    text = "\n".join(section for section in sections if section)
+    markdown = run.write_text(REPORT, text)
+    html = run.write_text(
+        REPORT_HTML, markdown_page(text, run.path, title=f"Playpen run: seed {config.seed}")
+    )
+    return markdown, html
+
+
+def _action(step: str) -> str:
+    return step.split("(")[0].strip()
+
+
+def _plan_summary(plan: Sequence[str]) -> str:
+    """A plan as runs of one action: ``turn-down x2 → move x3 → push x4``."""
+    runs: list[list] = []
+    for step in plan:
+        if runs and runs[-1][0] == _action(step):
+            runs[-1][1] += 1
+        else:
+            runs.append([_action(step), 1])
+    return " → ".join(f"{name} x{count}" if count > 1 else name for name, count in runs)
+
+
+def _plan_lines(data: Mapping) -> list[str]:
+    """The first plan of a push record, step by step, with the law each step ran."""
+    laws: dict[str, str] = {}
+    for step in data.get("steps", []):
+        laws.setdefault(step["action"], step["law"])
+    lines = []
+    for number, step in enumerate(data["plan"], start=1):
+        law = laws.get(_action(step))
+        lines.append(f"{number}. `{step}`" + (f" (law `{law}`)" if law else ""))
+    return lines
 
 
 def demos_section(run: RunDir) -> str:
     """The run's push demos (``demo-<object>.json`` and ``.gif``), when it has any."""
-    records = sorted(run.path.glob("demo-*.json"))
+    records = sorted(path.name for path in run.path.glob("demo-*.json"))
     if not records:
         return ""
     lines = [
         "## Push demos",
         "",
+        "Each object placed at a seeded start and pushed to a seeded goal (the red ring: the "
+        "success tolerance): the planner sequences the pose domain's actions, the laws carry "
+        "each step out through the executive, and a deviation means a new plan from what the "
+        "robot sees.",
+        "",
         "| object | goal | reached | final error | simulated s | plan steps | replans |",
         "| --- | --- | --- | --- | --- | --- | --- |",
     ]
-    pictures = []
-    for path in records:
-        data = json.loads(path.read_text())
+    details = []
+    for name in records:
+        data = read_push(run, name)
         goal = ", ".join(f"{v:.2f}" for v in data["goal"])
         lines.append(
             f"| {data['object']} | ({goal}) | {'yes' if data['success'] else 'no'} | "
             f"{data['final_error']:.3f} m | {data['sim_seconds']:.0f} | {len(data['plan'])} | "
             f"{data['replans']} |"
         )
-        gif = path.with_suffix(".gif")
+        details += [f"### The {data['object']}", ""]
+        gif = run.file(name).with_suffix(".gif")
         if gif.exists():
-            pictures += [f"![push demo: the {data['object']}]({gif.name})", ""]
-    return "\n".join([*lines, "", *pictures])
+            details += [f"![push demo: the {data['object']}]({gif.name})", ""]
+        details += [
+            f"The first plan, {len(data['plan'])} steps: {_plan_summary(data['plan'])}. "
+            f"The robot replanned {data['replans']} times from what it saw on the way.",
+            "",
+            '<details markdown="1"><summary>every step of the first plan, with its law</summary>',
+            "",
+            *_plan_lines(data),
+            "",
+            "</details>",
+            "",
+        ]
+    return "\n".join([*lines, "", *details])

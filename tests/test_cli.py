@@ -280,7 +280,15 @@ def test_evaluate_then_report_writes_every_file(capsys, tmp_path, short_run):
     laws = json.loads((run / "laws.json").read_text())["laws"]
     assert list(figures) == [law["id"] for law in laws]
     assert run_cli(capsys, "report", str(run))[0] == 0
-    for name in ("report.md", "dependency.dot", "dependency.svg", "dependency.png"):
+    for name in (
+        "report.md",
+        "report.html",
+        "thresholds.png",
+        "exploration.png",
+        "dependency.dot",
+        "dependency.svg",
+        "dependency.png",
+    ):
         assert (run / name).stat().st_size > 0
     (run / "evaluation.json").write_text('{"schema": 9, "laws": {}}')
     code, _, err = run_cli(capsys, "report", str(run))

@@ -60,10 +60,12 @@ def test_the_push_law_was_refined_by_running_it(evaluated):
 
 def test_the_report_and_graph_are_written(evaluated):
     run, config, laws, results = evaluated
-    path = write_report(run, config, laws, {r.law: r for r in results})
+    path, page = write_report(run, config, laws, {r.law: r for r in results})
     text = path.read_text()
     assert "## Candidate laws and their evaluation" in text
-    assert text.count("\n| `") == len(laws)  # one table row per candidate
+    table = text.split("## Candidate laws and their evaluation")[1].split("\n## ")[0]
+    assert table.count("\n| `") == len(laws)  # one table row per candidate
+    assert "<table>" in page.read_text()
     for name in GRAPH_FILES:
         assert run.file(name).stat().st_size > 0
     assert "law0 -> law" in run.file("dependency.dot").read_text()

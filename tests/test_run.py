@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 from playpen.rundir import RunDir
 from tests.test_cli import run_cli
 
@@ -22,8 +24,20 @@ def test_run_does_every_stage_then_continues_from_what_is_there(capsys, tmp_path
     code, text, err = run_cli(capsys, "run", "--out", str(out), *SHORT)
     assert code == 0, err
     run = RunDir(out)
-    for name in ("config.toml", "trace.npz", "laws.json", "evaluation.json", "report.md"):
+    for name in (
+        "config.toml",
+        "trace.npz",
+        "laws.json",
+        "evaluation.json",
+        "report.md",
+        "report.html",
+        "timings.json",
+    ):
         assert run.has(name), name
+    timings = json.loads(run.file("timings.json").read_text())
+    assert timings["schema"] == 1
+    assert {"explore", "ground", "learn", "evaluate", "report"} <= set(timings["stages"])
+    assert "## Timings" in run.file("report.md").read_text()
     assert "stage times: explore" in text
     stamps = {p.name: p.stat().st_mtime for p in out.iterdir()}
     code, text, err = run_cli(capsys, "run", "--out", str(out), *SHORT)
