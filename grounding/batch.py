@@ -6,17 +6,24 @@ its object images. :func:`ground_frames` then grounds frames one by one
 against them with a :class:`~grounding.grounder.Grounder`; a caller may
 ground a trace's sessions (episodes) separately and in parallel, since no
 track spans two. :func:`ground_trace` does both over the whole trace.
+
+The work of :func:`learn_perception` that does not depend on the rest
+(finding the images of each session, building each track's model) goes
+through a ``mapper`` (``map``'s signature) the caller may give, a process pool's, say; the
+result is the same with any, bit for bit. This package starts no processes.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from grounding.features import FEATURES
 from grounding.grounder import Grounder
-from grounding.library import build_library
+from grounding.library import build_library, track_model
 from grounding.occupancy import OccupancyGrid
 from grounding.scans import check_scans
 from grounding.shapes import ShapeModel
@@ -50,6 +57,30 @@ def _check_frames(ranges, angles, poses, t, session):
     return ranges, angles, poses, t, sessions
 
 
+Mapper = Callable[[Callable[[Any], Any], Iterable[Any]], Iterable[Any]]
+"""``map``'s signature: a function and its arguments, to results in their order."""
+
+
+def _session_images(args) -> tuple[int, list[tuple[int, np.ndarray, int]]]:
+    """One session's object images as (its own track id, points, rays), and its track count."""
+    grid, ranges, angles, poses, t, session, max_range, spec = args
+    finder = Grounder(grid, angles, max_range, spec, [], np.random.default_rng(0))
+    tracker = Tracker(spec.max_speed, spec.jump_tolerance, spec.max_gap)
+    found = []
+    for k in range(len(ranges)):
+        image = finder.perceive(ranges[k], poses[k])
+        centroid = None if image is None else image.points.mean(axis=0)
+        track = tracker.update(float(t[k]), session, centroid)
+        if image is not None:
+            found.append((track, image.points, image.rays))
+    return tracker.tracks, found
+
+
+def _track_model(args) -> ShapeModel | None:
+    frames, spec = args
+    return track_model(frames, spec)
+
+
 def learn_perception(
     ranges: np.ndarray,
     angles: np.ndarray,
@@ -58,26 +89,32 @@ def learn_perception(
     max_range: float,
     spec: GroundingSpec,
     session: np.ndarray | None = None,
+    mapper: Mapper = map,
 ) -> tuple[OccupancyGrid, list[ShapeModel]]:
     """What grounding learns from a recorded trace: the background grid and shape library.
 
     Builds the grid from the trace's scans, finds and tracks the object
-    images (no track spans two sessions), and learns the library from the
+    images (no track spans two sessions; tracks are numbered on across
+    sessions in the order they begin), and learns the library from the
     tracks. Draws no random numbers.
     """
     ranges, angles, poses, t, sessions = _check_frames(ranges, angles, poses, t, session)
     grid = OccupancyGrid.build(ranges, angles, poses, max_range, spec)
-    finder = Grounder(grid, angles, max_range, spec, [], np.random.default_rng(0))
-    tracker = Tracker(spec.max_speed, spec.jump_tolerance, spec.max_gap)
+    order = list(dict.fromkeys(int(s) for s in sessions))
+    masks = [sessions == s for s in order]
+    jobs = [
+        (grid, ranges[m], angles, poses[m], t[m], s, max_range, spec)
+        for s, m in zip(order, masks, strict=True)
+    ]
     by_track: dict[int, list[tuple[np.ndarray, int]]] = {}
-    for k in range(len(ranges)):
-        image = finder.perceive(ranges[k], poses[k])
-        centroid = None if image is None else image.points.mean(axis=0)
-        track = tracker.update(float(t[k]), int(sessions[k]), centroid)
-        if image is not None:
-            by_track.setdefault(track, []).append((image.points, image.rays))
-    models = build_library([by_track[key] for key in sorted(by_track)], spec)
-    return grid, models
+    offset = 0
+    for count, found in mapper(_session_images, jobs):
+        for track, points, rays in found:
+            by_track.setdefault(offset + track, []).append((points, rays))
+        offset += count
+    tracks = [by_track[key] for key in sorted(by_track)]
+    built = list(mapper(_track_model, [(frames, spec) for frames in tracks]))
+    return grid, build_library(built, spec)
 
 
 def ground_frames(

@@ -38,7 +38,7 @@ from grounding.icp import Fit, estimate_normals, register, transform
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
 
-__all__ = ["build_library", "constraint_of", "recognise", "to_model_frame"]
+__all__ = ["build_library", "constraint_of", "recognise", "to_model_frame", "track_model"]
 
 SEEDS = 12  # initial headings tried when matching without a prior pose
 _CONSENSUS_FROM = 3  # a class merged from this many track models keeps what two agree on
@@ -125,9 +125,7 @@ def recognise(
     return index, fit
 
 
-def _track_model(
-    frames: Sequence[tuple[np.ndarray, int]], spec: GroundingSpec
-) -> ShapeModel | None:
+def track_model(frames: Sequence[tuple[np.ndarray, int]], spec: GroundingSpec) -> ShapeModel | None:
     """The shape model of one track from its images ``(points, rays)`` in time order."""
     model: ShapeModel | None = None
     pose: tuple[float, float, float] | None = None
@@ -170,11 +168,9 @@ def _overlap(model: ShapeModel, known: ShapeModel, spec: GroundingSpec) -> tuple
     return max(fit.inliers, float((back < spec.max_pair).mean())), fit
 
 
-def build_library(
-    tracks: Sequence[Sequence[tuple[np.ndarray, int]]], spec: GroundingSpec
-) -> list[ShapeModel]:
-    """Shape models of the objects seen, one per class, from per-track image sequences."""
-    built = [_track_model(frames, spec) for frames in tracks]
+def build_library(built: Sequence[ShapeModel | None], spec: GroundingSpec) -> list[ShapeModel]:
+    """Shape models of the objects seen, one per class, from each track's model
+    (:func:`track_model`; None for a track that gave none), in track order."""
     models = [m for m in built if m is not None and m.views >= spec.model_min_views]
     models.sort(key=lambda m: -len(m.points))
     classes: list[ShapeModel] = []

@@ -48,6 +48,11 @@ class Tracker:
         self._last = (t, session, x, y)
         return self._current
 
+    @property
+    def tracks(self) -> int:
+        """How many tracks have been opened."""
+        return self._next
+
     def split(self) -> int:
         """End the current track at this sighting; the sighting opens a new one."""
         self._current = self._next

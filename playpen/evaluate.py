@@ -37,8 +37,10 @@ Law ``i`` (in ``laws.json`` order) draws from
 ``SeedSequence(seed, spawn_key=(2, i))`` (its ``r``-th refinement from
 ``(2, i, r)``); the experimenter's objects take
 equal shares of its episode in turn, as they took turns while exploring.
-Each episode is a pure function of the run and ``i``, so the episodes of a
-round run in a process pool, in any order.
+Each episode is a pure function of the run, ``i`` and the verdicts on the
+laws it may call, so the episodes run in a process pool: a law starts as
+soon as the laws of earlier rounds it may come to call are evaluated (not
+when the whole round is), those that others wait for first.
 """
 
 from __future__ import annotations
@@ -48,7 +50,7 @@ import json
 import math
 import multiprocessing
 from collections.abc import Callable, Mapping, Sequence
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import asdict, dataclass
 from typing import Any
 
@@ -367,10 +369,40 @@ def evaluation_order(laws: Sequence[ControlLaw]) -> list[list[tuple[int, tuple[i
     return [rounds[layer] for layer in sorted(rounds)]
 
 
+def _reach(
+    laws: Sequence[ControlLaw],
+    index: int,
+    mates: tuple[int, ...],
+    round_of: Mapping[int, int],
+    found: Mapping[int, LawEvaluation],
+) -> set[int]:
+    """The laws of earlier rounds (and the mates) that law ``index`` may come to call:
+    those it reaches in the dependency graph through laws not discarded, each taken
+    as refined when it was. Laws not yet evaluated are followed as they are."""
+    own = round_of[index]
+    members = []
+    for j, law in enumerate(laws):
+        result = found.get(j)
+        if j == index or j in mates:
+            members.append(law)
+        elif round_of[j] < own and (result is None or result.accepted):
+            refined = None if result is None else result.refined
+            members.append(law if refined is None else refined)
+    graph = dependency_graph(members)
+    index_of = {law.id: j for j, law in enumerate(laws)}
+    return {index_of[name] for name in nx.descendants(graph, laws[index].id)}
+
+
 def evaluate_run(
     run: RunDir, workers: int = 1, progress: Progress | None = None
 ) -> list[LawEvaluation]:
-    """Evaluate every candidate law of the run, round by round; write ``evaluation.json``."""
+    """Evaluate every candidate law of the run; write ``evaluation.json``.
+
+    A law's episode starts as soon as every law of an earlier round that it
+    may come to call (:func:`_reach`) has been evaluated: it may call those
+    accepted, as refined, and its mates. Laws that others wait for go first.
+    The episodes are the same in any order and with any number of workers.
+    """
     for name in (RunDir.CONFIG, RunDir.TRACE, "laws.json"):
         if not run.has(name):
             raise BadInput(
@@ -378,30 +410,48 @@ def evaluate_run(
             )
     laws = read_laws(run)
     run.read_perception()  # fail here, once, on a missing or damaged file
+    rounds = evaluation_order(laws)
+    round_of = {i: r for r, round_ in enumerate(rounds) for i, _ in round_}
+    mates_of = {i: mates for round_ in rounds for i, mates in round_}
+    graph = dependency_graph(laws)
+    waiting_on = {law.id: len(nx.ancestors(graph, law.id)) for law in laws}
     found: dict[int, LawEvaluation] = {}
+    pending = sorted(round_of, key=lambda i: (-waiting_on[laws[i].id], round_of[i], i))
+
+    def job(i: int):
+        reach = _reach(laws, i, mates_of[i], round_of, found)
+        if any(j not in found for j in reach if round_of[j] < round_of[i]):
+            return None  # a law it may call is not evaluated yet
+        accepted = {j for j in reach if j in found and found[j].accepted}
+        replaced = {j: found[j].refined.as_json() for j in accepted if found[j].refined}
+        return (str(run.path), i, tuple(sorted({*mates_of[i], *accepted})), replaced)
+
+    def done(i: int, result: LawEvaluation) -> None:
+        found[i] = result
+        if progress is not None:
+            progress(1)
+
     workers = max(1, workers)
-    context = multiprocessing.get_context("spawn")
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context) if workers > 1 else None
-    try:
-        for round_ in evaluation_order(laws):
-            accepted = tuple(i for i, result in found.items() if result.accepted)
-            replaced = {
-                i: result.refined.as_json()
-                for i, result in found.items()
-                if result.accepted and result.refined is not None
-            }
-            jobs = [
-                (str(run.path), i, tuple(sorted({*mates, *accepted})), replaced)
-                for i, mates in round_
-            ]
-            results = map(_evaluate_one, jobs) if pool is None else pool.map(_evaluate_one, jobs)
-            for (i, _), result in zip(round_, results, strict=True):
-                found[i] = result
-                if progress is not None:
-                    progress(1)
-    finally:
-        if pool is not None:
-            pool.shutdown()
+    if workers == 1:
+        while pending:
+            i = next(i for i in pending if job(i) is not None)
+            pending.remove(i)
+            done(i, _evaluate_one(job(i)))
+    else:
+        context = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+            running: dict = {}
+            while pending or running:
+                for i in list(pending):
+                    if len(running) >= workers:
+                        break
+                    args = job(i)
+                    if args is not None:
+                        pending.remove(i)
+                        running[pool.submit(_evaluate_one, args)] = i
+                finished, _ = wait(running, return_when=FIRST_COMPLETED)
+                for future in finished:
+                    done(running.pop(future), future.result())
     ordered = [found[i] for i in range(len(laws))]
     data = {
         "schema": EVALUATION_SCHEMA,

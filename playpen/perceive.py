@@ -48,33 +48,37 @@ def ground_exploration(
 ) -> TraceGrounding:
     """Ground every frame of an exploration trace; episodes in a pool of ``workers``.
 
-    The grid and library are learned from the whole trace, then each episode
-    is grounded on its own against them (the same with any number of
-    workers, bit for bit); track ids are numbered on across episodes.
+    The grid and library are learned from the whole trace (each episode's
+    images found, and each track's model built, in the pool), then each
+    episode is grounded on its own against them: the same with any number of
+    workers, bit for bit; track ids are numbered on across episodes.
     """
-    grid, models = learn_perception(
-        trace["ranges"],
-        trace["angles"],
-        trace["robot_pose"],
-        trace["t"],
-        config.laser.max_range,
-        config.grounding,
-        session=trace["episode"],
-    )
     episodes = list(dict.fromkeys(int(e) for e in trace["episode"]))
-    rows = [trace["episode"] == episode for episode in episodes]
-    jobs = []
-    for episode, mask in zip(episodes, rows, strict=True):
-        part = {key: trace[key][mask] for key in ("ranges", "robot_pose", "t", "episode")}
-        part["angles"] = trace["angles"]
-        jobs.append((config, grid, models, part, episode))
-    workers = max(1, min(workers, len(jobs)))
-    if workers == 1:
-        parts = [_ground_episode(job) for job in jobs]
-    else:
-        context = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-            parts = list(pool.map(_ground_episode, jobs))
+    workers = max(1, min(workers, len(episodes)))
+    context = multiprocessing.get_context("spawn")
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context) if workers > 1 else None
+    mapper = map if pool is None else pool.map
+    try:
+        grid, models = learn_perception(
+            trace["ranges"],
+            trace["angles"],
+            trace["robot_pose"],
+            trace["t"],
+            config.laser.max_range,
+            config.grounding,
+            session=trace["episode"],
+            mapper=mapper,
+        )
+        rows = [trace["episode"] == episode for episode in episodes]
+        jobs = []
+        for episode, mask in zip(episodes, rows, strict=True):
+            part = {key: trace[key][mask] for key in ("ranges", "robot_pose", "t", "episode")}
+            part["angles"] = trace["angles"]
+            jobs.append((config, grid, models, part, episode))
+        parts = list(mapper(_ground_episode, jobs))
+    finally:
+        if pool is not None:
+            pool.shutdown()
     n = len(trace["t"])
     features = {name: np.empty((n, dim)) for name, dim in FEATURES.items()}
     track = np.empty(n, dtype=np.int32)
