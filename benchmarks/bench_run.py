@@ -41,6 +41,8 @@ def simulated_seconds(run: RunDir, rate_hz: float) -> dict[str, float]:
     trace = run.read_trace()
     evaluation = json.loads(run.file("evaluation.json").read_text())["laws"]
     evaluated = sum(law["frames"] for law in evaluation.values())
+    # a refined law ran a first episode too, of the same length, before the one recorded
+    evaluated += sum(law["frames"] for law in evaluation.values() if law["refined"])
     demos = [json.loads(p.read_text()) for p in sorted(run.path.glob("demo-*.json"))]
     return {
         "explore": len(trace["t"]) / rate_hz,

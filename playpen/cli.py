@@ -25,7 +25,7 @@ from playpen.explore import run_exploration
 from playpen.export import DEFAULT_GOAL, EXPORTS, export_run
 from playpen.learn import LAWS, learn_run, read_laws
 from playpen.perceive import ground_exploration, grounding_arrays
-from playpen.progress import progress_bar
+from playpen.progress import progress_bar, working
 from playpen.push import parse_point, push_run, read_push
 from playpen.report import FIGURES, GRAPH_FILES, REPORT, REPORT_HTML, write_graph, write_report
 from playpen.rundir import RunDir
@@ -35,6 +35,8 @@ __all__ = ["app", "main"]
 
 EPISODES = "episodes"
 """Where ``playpen explore`` keeps each finished episode until the trace is written."""
+EVALUATIONS = "evaluations"
+"""Where ``playpen evaluate`` keeps each law's figures until ``evaluation.json`` is written."""
 
 app = typer.Typer(
     name="playpen",
@@ -127,7 +129,8 @@ def _explore(out: Path, cfg: Config, processes: int, force: bool) -> dict[str, f
         )
     explored = time.perf_counter()
     typer.echo(f"explored {seconds:.0f} simulated s in {explored - start:.1f} s; grounding")
-    grounded = ground_exploration(cfg, trace, workers=processes)
+    with working("ground"):
+        grounded = ground_exploration(cfg, trace, workers=processes)
     trace.update(grounding_arrays(grounded))
     path = run.write_trace(trace)
     run.write_perception(grounded.grid, grounded.models)
@@ -185,7 +188,9 @@ def evaluate_command(
         raise BadInput(f"{run}: expected a run folder with {RunDir.CONFIG}")
     count = len(read_laws(folder)) if folder.has(LAWS) else 0
     with progress_bar("evaluate", total=count, unit="laws") as advance:
-        results = evaluate_run(folder, workers=_workers(workers), progress=advance)
+        results = evaluate_run(
+            folder, workers=_workers(workers), progress=advance, keep=folder.file(EVALUATIONS)
+        )
     for result in results:
         verdict = "accepted" if result.accepted else "discarded"
         if result.refined is not None:
@@ -332,14 +337,23 @@ def run_command(
     times: dict[str, float] = {}
 
     def stage(
-        name: str, outputs: Sequence[str], inputs: Sequence[str], work, needs_push: bool = False
+        name: str,
+        outputs: Sequence[str],
+        inputs: Sequence[str],
+        work,
+        needs_push: bool = False,
+        bar: bool = False,
     ) -> None:
         if not force and not _stale(folder, outputs, inputs):
             typer.echo(f"{name}: up to date")
             return
         began = time.perf_counter()
         try:
-            work()
+            if bar:  # the stage draws its own progress bar
+                work()
+            else:
+                with working(name):
+                    work()
         except BadInput as err:
             if not needs_push:
                 raise
@@ -354,13 +368,21 @@ def run_command(
     cfg = folder.read_config()
     explored = (RunDir.CONFIG, RunDir.TRACE, RunDir.PERCEPTION)
     stage("learn", [LAWS], explored, lambda: learn_command(out))
-    stage("evaluate", [EVALUATION], [LAWS], lambda: evaluate_command(out, processes))
+    if force:
+        shutil.rmtree(folder.file(EVALUATIONS), ignore_errors=True)  # redo, do not resume
+    stage("evaluate", [EVALUATION], [LAWS], lambda: evaluate_command(out, processes), bar=True)
     stage("graph", GRAPH_FILES, [EVALUATION], lambda: graph_command(out))
     stage("export", EXPORTS, [EVALUATION], lambda: export_command(out), needs_push=True)
     demos = [f"demo-{name}.json" for name in cfg.objects.names]
 
     def push_demos() -> None:
-        for demo in run_demos(folder, cfg, processes):
+        # a demo finished before an interruption is kept (it depends only on the run)
+        todo = [
+            name
+            for name in cfg.objects.names
+            if force or _stale(folder, [f"demo-{name}.json", f"demo-{name}.gif"], [EVALUATION])
+        ]
+        for demo in run_demos(folder, cfg, processes, todo):
             verdict = "reached" if demo.success else "did not reach"
             typer.echo(
                 f"demo: the {demo.object} {verdict} its goal (error {demo.final_error:.3f} m, "

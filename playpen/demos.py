@@ -14,6 +14,7 @@ from __future__ import annotations
 import json
 import math
 import multiprocessing
+from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
@@ -87,9 +88,11 @@ def _demo(folder: Path, config: Config, object_name: str) -> Demo:
     )
 
 
-def run_demos(run: RunDir, config: Config, workers: int = 1) -> list[Demo]:
-    """Every object's demo, in ``workers`` processes; in the config's object order."""
-    names = list(config.objects.names)
+def run_demos(
+    run: RunDir, config: Config, workers: int = 1, names: Sequence[str] | None = None
+) -> list[Demo]:
+    """The demos of ``names`` (default every object), in ``workers`` processes, in order."""
+    names = list(config.objects.names if names is None else names)
     if workers <= 1 or len(names) <= 1:
         return [_demo(run.path, config, name) for name in names]
     context = multiprocessing.get_context("spawn")

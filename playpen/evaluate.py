@@ -46,12 +46,15 @@ when the whole round is), those that others wait for first.
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
 import math
 import multiprocessing
+import shutil
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import Any
 
 import networkx as nx
@@ -69,6 +72,7 @@ from planner.dependency import dependency_graph, layers
 from planner.executive import Executive
 from playpen.config import Config
 from playpen.errors import BadInput, DamagedRunFile
+from playpen.learn import LAWS as LAWS_FILE
 from playpen.learn import learner_trace, perceived_features, read_laws
 from playpen.rundir import RunDir
 from sim.experimenter import Experimenter
@@ -94,6 +98,10 @@ __all__ = [
 EVALUATION = "evaluation.json"
 EVALUATION_SCHEMA = 2
 EVALUATION_STREAM = 2
+_POSE_FEATURES = frozenset({"object-position", "object-heading"})
+"""The features read off the fitted shape model (the others need only the image)."""
+KEPT_SCHEMA = 1
+"""The schema of the figures ``evaluate_run`` keeps while it works (``keep``)."""
 MOTORS = ("drive", "turn")
 
 Progress = Callable[[int], None]
@@ -159,6 +167,8 @@ def evaluation_episode(
     chosen = set(range(len(laws)) if available is None else available) | {index}
     usable = [law for i, law in enumerate(laws) if i in chosen]
     executive = Executive(usable, config.explore.motor_commands, MOTORS, choice_rng)
+    if not _reads_object_pose(usable):
+        models = []  # nothing in play reads the object's pose: do not fit shape models
     features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
     motor = np.empty((n, 2))
     robot_pose = np.empty((n, 3))
@@ -226,6 +236,23 @@ def evaluation_episode(
         "decided": decided,
         "ran": ran,
     }
+
+
+def _reads_object_pose(laws: Sequence[ControlLaw]) -> bool:
+    """Whether any of ``laws`` reads the object's pose: as its property, as the
+    reference of its direction, or in its context.
+
+    An episode whose laws read none has no use for the pose features, the
+    only ones that need the shape models (point-to-line ICP, most of
+    grounding's time); without models the grounder still finds the object's
+    image, and its ``mean-index`` and ``min-distance`` are the same.
+    """
+    for law in laws:
+        read = {law.property, law.description.removeprefix("direction[").removesuffix("]")}
+        read |= {atom.variable for atom in law.context}
+        if read & _POSE_FEATURES:
+            return True
+    return False
 
 
 def _labels(law: ControlLaw, ex) -> np.ndarray:
@@ -394,7 +421,10 @@ def _reach(
 
 
 def evaluate_run(
-    run: RunDir, workers: int = 1, progress: Progress | None = None
+    run: RunDir,
+    workers: int = 1,
+    progress: Progress | None = None,
+    keep: Path | None = None,
 ) -> list[LawEvaluation]:
     """Evaluate every candidate law of the run; write ``evaluation.json``.
 
@@ -402,6 +432,12 @@ def evaluate_run(
     may come to call (:func:`_reach`) has been evaluated: it may call those
     accepted, as refined, and its mates. Laws that others wait for go first.
     The episodes are the same in any order and with any number of workers.
+
+    With ``keep`` (a folder), each law's figures are kept there as soon as
+    they are known, and a later call on the same run (the same config and
+    candidate laws) takes them from there instead of running the law again:
+    an interruption loses only the episodes in progress. The folder is
+    removed once ``evaluation.json`` is written.
     """
     for name in (RunDir.CONFIG, RunDir.TRACE, "laws.json"):
         if not run.has(name):
@@ -416,7 +452,17 @@ def evaluate_run(
     graph = dependency_graph(laws)
     waiting_on = {law.id: len(nx.ancestors(graph, law.id)) for law in laws}
     found: dict[int, LawEvaluation] = {}
-    pending = sorted(round_of, key=lambda i: (-waiting_on[laws[i].id], round_of[i], i))
+    stamp = _stamp(run)
+    if keep is not None:
+        keep.mkdir(parents=True, exist_ok=True)
+        for i, law in enumerate(laws):
+            kept = _read_kept(keep, i, stamp, law.id)
+            if kept is not None:
+                found[i] = kept
+    pending = sorted(
+        (i for i in round_of if i not in found),
+        key=lambda i: (-waiting_on[laws[i].id], round_of[i], i),
+    )
 
     def job(i: int):
         reach = _reach(laws, i, mates_of[i], round_of, found)
@@ -428,8 +474,14 @@ def evaluate_run(
 
     def done(i: int, result: LawEvaluation) -> None:
         found[i] = result
+        if keep is not None:
+            kept = {"schema": KEPT_SCHEMA, "stamp": stamp, "figures": result.as_json()}
+            RunDir(keep).write_text(f"law-{i}.json", json.dumps(kept) + "\n")
         if progress is not None:
             progress(1)
+
+    if progress is not None and found:
+        progress(len(found))
 
     workers = max(1, workers)
     if workers == 1:
@@ -458,6 +510,8 @@ def evaluate_run(
         "laws": {result.law: result.as_json() for result in ordered},
     }
     run.write_text(EVALUATION, json.dumps(data, indent=2) + "\n")
+    if keep is not None:
+        shutil.rmtree(keep, ignore_errors=True)  # evaluation.json holds them now
     return ordered
 
 
@@ -483,16 +537,34 @@ def read_evaluation(run: RunDir) -> dict[str, LawEvaluation]:
     """The figures of ``evaluation.json`` by law id; damaged or another schema: an error."""
     data = run.read_json(EVALUATION, "evaluation", EVALUATION_SCHEMA)
     try:
-        found = {}
-        for law, figures in data["laws"].items():
-            refined = figures.get("refined")
-            figures = {
-                **figures,
-                "refined": None if refined is None else ControlLaw.from_json(refined),
-            }
-            found[law] = LawEvaluation(law=law, **figures)
-        return found
+        return {law: _from_json(law, figures) for law, figures in data["laws"].items()}
     except (KeyError, TypeError, AttributeError, ValueError) as err:
         raise DamagedRunFile(
             f"{run.file(EVALUATION)}: an evaluation is malformed ({err!r})"
         ) from err
+
+
+def _from_json(law: str, figures: Mapping[str, Any]) -> LawEvaluation:
+    """A law's figures as :meth:`LawEvaluation.as_json` wrote them."""
+    refined = figures.get("refined")
+    data = {**figures, "refined": None if refined is None else ControlLaw.from_json(refined)}
+    return LawEvaluation(law=law, **data)
+
+
+def _stamp(run: RunDir) -> str:
+    """What a kept evaluation was made from: the run's config and candidate laws."""
+    digest = hashlib.sha256(run.file(RunDir.CONFIG).read_bytes())
+    digest.update(run.file(LAWS_FILE).read_bytes())
+    return digest.hexdigest()
+
+
+def _read_kept(keep: Path, index: int, stamp: str, law: str) -> LawEvaluation | None:
+    """A kept evaluation of law ``index``, if there is one made from this run's files."""
+    path = keep / f"law-{index}.json"
+    try:
+        data = json.loads(path.read_text())
+        if data.get("schema") != KEPT_SCHEMA or data.get("stamp") != stamp:
+            return None
+        return _from_json(law, data["figures"])
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+        return None  # absent, half-written by a crash, or another run's: evaluate it again

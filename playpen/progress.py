@@ -1,4 +1,11 @@
-"""Progress display: a rich bar on a terminal, nothing but the final line otherwise."""
+"""Progress display: rich on a terminal, the commands' plain log lines otherwise.
+
+:func:`progress_bar` draws a bar for a stage whose amount of work is known
+(simulated seconds to explore, laws to evaluate); :func:`working` shows a
+spinner with the stage's name for one that has no such measure (grounding,
+the push demos, the report). Both draw on stderr, and only when it is a
+terminal: piped or logged, a run prints its log lines and nothing else.
+"""
 
 from __future__ import annotations
 
@@ -9,7 +16,7 @@ from contextlib import contextmanager
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-__all__ = ["progress_bar"]
+__all__ = ["progress_bar", "working"]
 
 
 @contextmanager
@@ -28,3 +35,13 @@ def progress_bar(label: str, total: float, unit: str) -> Iterator[Callable[[floa
     with Progress(*columns, console=Console(stderr=True)) as progress:
         task = progress.add_task(label, total=total)
         yield lambda amount: progress.advance(task, amount)
+
+
+@contextmanager
+def working(label: str) -> Iterator[None]:
+    """A spinner naming the stage on stderr while it works, when stderr is a terminal."""
+    if not sys.stderr.isatty():
+        yield
+        return
+    with Console(stderr=True).status(f"[bold]{label}[/bold] …"):
+        yield

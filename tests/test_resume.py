@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -57,3 +58,43 @@ def test_a_killed_exploration_continues_to_the_same_trace_and_laws(capsys, tmp_p
     for folder in (killed, whole):
         assert run_cli(capsys, "learn", str(folder))[0] == 0
     assert (killed / "laws.json").read_text() == (whole / "laws.json").read_text()
+
+
+def test_an_interrupted_evaluation_continues_to_the_same_figures(capsys, tmp_path, monkeypatch):
+    from playpen import evaluate
+
+    broken, whole = tmp_path / "broken", tmp_path / "whole"
+    short = [*SHORT, "--set", "evaluate.minutes=0.2"]
+    assert run_cli(capsys, "explore", "--out", str(broken), *short)[0] == 0
+    assert run_cli(capsys, "learn", str(broken))[0] == 0
+    whole.mkdir()
+    for name in ("config.toml", "trace.npz", "perception.npz", "laws.json"):
+        (whole / name).write_bytes((broken / name).read_bytes())
+    laws = len(json.loads((broken / "laws.json").read_text())["laws"])
+    assert laws >= 4
+    real = evaluate._evaluate_one
+    ran = []
+
+    def interrupted(args):
+        if len(ran) == 3:
+            raise KeyboardInterrupt  # Ctrl-C during the fourth law's episode
+        ran.append(args[1])
+        return real(args)
+
+    monkeypatch.setattr(evaluate, "_evaluate_one", interrupted)
+    code, _, _ = run_cli(capsys, "evaluate", str(broken), "--workers", "1")
+    assert code == 130
+    kept = sorted((broken / "evaluations").glob("law-*.json"))
+    assert len(kept) == 3
+    assert not (broken / "evaluation.json").exists()
+    kept[0].write_text('{"schema": 1, "stamp": "trunc')  # as a crash mid-write might leave it
+
+    ran.clear()
+    monkeypatch.setattr(evaluate, "_evaluate_one", lambda args: ran.append(args[1]) or real(args))
+    code, _, err = run_cli(capsys, "evaluate", str(broken), "--workers", "1")
+    assert code == 0, err
+    assert len(ran) == laws - 2  # the two sound kept figures were taken, not run again
+    assert not (broken / "evaluations").exists()
+    monkeypatch.undo()
+    assert run_cli(capsys, "evaluate", str(whole), "--workers", "1")[0] == 0
+    assert (broken / "evaluation.json").read_text() == (whole / "evaluation.json").read_text()
