@@ -431,7 +431,10 @@ def _summary(folder: RunDir, times: dict[str, float]) -> None:
         )
     console = Console(highlight=False, soft_wrap=True)
     console.print(laws)
-    console.print(pushes)
+    if pushes.row_count:
+        console.print(pushes)
+    else:
+        console.print("push demos: none (see the note above)")
     console.print(
         "stage times: "
         + (", ".join(f"{k} {v:.0f} s" for k, v in times.items()) or "every stage up to date")
