@@ -1,12 +1,22 @@
 """Two-dimensional scan registration: point-to-line ICP against a shape model.
 
-The model is a point set with unit normals, held in a scipy ``cKDTree``. Each
-iteration pairs every scan point with its nearest model point, drops pairs
-farther apart than a pairing distance, and solves the linearised
-point-to-line least squares problem for a small rotation and translation (damped, so a direction
-the scan does not constrain, such as sliding along a single flat face, stays
-where the initial guess put it). Poses are ``(theta, tx, ty)`` taking model
-coordinates to map coordinates: ``p_map = R(theta) p_model + t``.
+The model is a point set with unit normals. Each iteration pairs every scan
+point with its nearest model point, drops pairs farther apart than a pairing
+distance, and solves the linearised point-to-line least squares problem for
+a small rotation and translation (damped, so a direction the scan does not
+constrain, such as sliding along a single flat face, stays where the initial
+guess put it). Poses are ``(theta, tx, ty)`` taking model coordinates to map
+coordinates: ``p_map = R(theta) p_model + t``.
+
+The iterations run in one function compiled by numba (:func:`_iterate`):
+registration is most of grounding's time, and with ~50 scan points and a
+few hundred model points the cost of numpy's calls on small arrays, not the
+arithmetic, was most of it. The nearest model point is found by a plain
+scan over the model (exact, as the k-d tree was; a few hundred points),
+and the normal equations are accumulated point by point. Four times faster
+than the numpy version; the poses agree with it to rounding (the sums are
+taken in another order), which is not bit for bit (see
+``docs/architecture.md``, "Where the time of a run goes").
 """
 
 from __future__ import annotations
@@ -15,6 +25,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from scipy.spatial import cKDTree
 
 __all__ = ["Fit", "estimate_normals", "register", "transform"]
@@ -82,7 +93,6 @@ def register(
     scan: np.ndarray,
     model: np.ndarray,
     normals: np.ndarray,
-    tree: cKDTree,
     init: tuple[float, float, float],
     iterations: int,
     max_pair: float,
@@ -94,57 +104,119 @@ def register(
     off the initial guess may be; the fit is judged within ``max_pair``.
     """
     reach = max_pair if reach is None else reach
+    points = np.ascontiguousarray(scan, dtype=float)
+    if len(points) == 0:
+        raise ValueError("scan: expected at least one point to register")
     # work with the map-to-model transform g, then report its inverse
     g = inverse(init)
-    for _ in range(iterations):
-        moved = transform(scan, g)
-        dist, idx = tree.query(moved, distance_upper_bound=reach)
-        keep = dist < math.inf
-        if np.count_nonzero(keep) < 3:
-            break
-        p = moved[keep]
-        sel = idx[keep]
-        n = normals[sel]
-        n0, n1 = n[:, 0], n[:, 1]
-        residual = (p[:, 0] - model[sel, 0]) * n0 + (p[:, 1] - model[sel, 1]) * n1
-        turn = n1 * p[:, 0] - n0 * p[:, 1]
-        step = _solve3(
-            float(turn @ turn),
-            float(turn @ n0),
-            float(turn @ n1),
-            float(n0 @ n0),
-            float(n0 @ n1),
-            float(n1 @ n1),
-            -float(turn @ residual),
-            -float(n0 @ residual),
-            -float(n1 @ residual),
-            _DAMPING * len(p),
-        )
-        g = _compose(step, g)
-        if abs(step[0]) < 1e-4 and math.hypot(step[1], step[2]) < 1e-4:
-            break
-    moved = transform(scan, g)
-    dist, idx = tree.query(moved)
-    near = dist < max_pair
-    if near.any():
-        rms = float(np.sqrt(np.mean(dist[near] ** 2)))
-        n = normals[idx[near]]
-        eig = np.linalg.eigvalsh(n.T @ n)
-        constraint = float(eig[0] / eig[1]) if eig[1] > 0 else 0.0
+    out = _iterate(
+        points,
+        np.ascontiguousarray(model, dtype=float),
+        np.ascontiguousarray(normals, dtype=float),
+        g[0],
+        g[1],
+        g[2],
+        int(iterations),
+        float(max_pair),
+        float(reach),
+        _DAMPING,
+    )
+    g0, g1, g2, score, near, squares, e00, e01, e11 = out
+    if near > 0:
+        rms = math.sqrt(squares / near)
+        # eigenvalues of the inliers' normal scatter [[e00, e01], [e01, e11]]
+        mean, spread = (e00 + e11) / 2, math.hypot((e00 - e11) / 2, e01)
+        low, high = mean - spread, mean + spread
+        constraint = max(low, 0.0) / high if high > 0 else 0.0
     else:
         rms, constraint = math.inf, 0.0
-    theta, tx, ty = inverse(g)
+    theta, tx, ty = inverse((g0, g1, g2))
     return Fit(
         theta=math.remainder(theta, 2 * math.pi),
         tx=tx,
         ty=ty,
-        score=float(np.minimum(dist, max_pair).mean()),
-        inliers=float(near.mean()),
+        score=score,
+        inliers=near / len(points),
         rms=rms,
         constraint=constraint,
     )
 
 
+@njit(cache=True)
+def _nearest(x: float, y: float, model: np.ndarray, bound: float) -> tuple[int, float]:
+    """The model point nearest (x, y) with squared distance below ``bound``: (index, d2);
+    (-1, bound) when there is none."""
+    best = bound
+    found = -1
+    for j in range(model.shape[0]):
+        dx = x - model[j, 0]
+        dy = y - model[j, 1]
+        d2 = dx * dx + dy * dy
+        if d2 < best:
+            best = d2
+            found = j
+    return found, best
+
+
+@njit(cache=True)
+def _iterate(scan, model, normals, g0, g1, g2, iterations, max_pair, reach, damping):
+    """The ICP iterations from the map-to-model transform (g0, g1, g2), then the fit's
+    figures: (g0, g1, g2, score, inliers, sum of inliers' squared distances, and the
+    inliers' normal scatter e00, e01, e11)."""
+    n = scan.shape[0]
+    reach2 = reach * reach
+    for _ in range(iterations):
+        c, s = math.cos(g0), math.sin(g0)
+        a00 = a01 = a02 = a11 = a12 = a22 = 0.0
+        b0 = b1 = b2 = 0.0
+        k = 0
+        for i in range(n):
+            x = scan[i, 0] * c - scan[i, 1] * s + g1
+            y = scan[i, 0] * s + scan[i, 1] * c + g2
+            j, _ = _nearest(x, y, model, reach2)
+            if j < 0:
+                continue
+            k += 1
+            n0, n1 = normals[j, 0], normals[j, 1]
+            residual = (x - model[j, 0]) * n0 + (y - model[j, 1]) * n1
+            turn = n1 * x - n0 * y
+            a00 += turn * turn
+            a01 += turn * n0
+            a02 += turn * n1
+            a11 += n0 * n0
+            a12 += n0 * n1
+            a22 += n1 * n1
+            b0 -= turn * residual
+            b1 -= n0 * residual
+            b2 -= n1 * residual
+        if k < 3:
+            break
+        s0, s1, s2 = _solve3(a00, a01, a02, a11, a12, a22, b0, b1, b2, damping * k)
+        g0, g1, g2 = _compose((s0, s1, s2), (g0, g1, g2))
+        if abs(s0) < 1e-4 and math.hypot(s1, s2) < 1e-4:
+            break
+    c, s = math.cos(g0), math.sin(g0)
+    score = 0.0
+    near = 0
+    squares = 0.0
+    e00 = e01 = e11 = 0.0
+    for i in range(n):
+        x = scan[i, 0] * c - scan[i, 1] * s + g1
+        y = scan[i, 0] * s + scan[i, 1] * c + g2
+        j, d2 = _nearest(x, y, model, np.inf)
+        d = math.sqrt(d2)
+        score += min(d, max_pair)
+        if d < max_pair:
+            near += 1
+            squares += d2
+            n0, n1 = normals[j, 0], normals[j, 1]
+            e00 += n0 * n0
+            e01 += n0 * n1
+            e11 += n1 * n1
+    return g0, g1, g2, score / n, near, squares, e00, e01, e11
+
+
+@njit(cache=True)
 def _solve3(
     a00: float,
     a01: float,
@@ -157,7 +229,7 @@ def _solve3(
     b2: float,
     damping: float,
 ) -> tuple[float, float, float]:
-    """Solve the damped symmetric 3 x 3 system by Cramer's rule (no numpy overhead)."""
+    """Solve the damped symmetric 3 x 3 system by Cramer's rule."""
     a00 += damping
     a11 += damping
     a22 += damping
@@ -177,6 +249,7 @@ def _solve3(
     )
 
 
+@njit(cache=True)
 def _compose(
     a: tuple[float, float, float], b: tuple[float, float, float]
 ) -> tuple[float, float, float]:

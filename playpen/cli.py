@@ -12,6 +12,7 @@ import shutil
 import sys
 import time
 from collections.abc import Sequence
+from concurrent.futures import Executor
 from pathlib import Path
 from typing import Annotated
 
@@ -25,6 +26,7 @@ from playpen.explore import run_exploration
 from playpen.export import DEFAULT_GOAL, EXPORTS, export_run
 from playpen.learn import LAWS, learn_run, read_laws
 from playpen.perceive import ground_exploration, grounding_arrays
+from playpen.pool import worker_pool
 from playpen.progress import progress_bar, working
 from playpen.push import parse_point, push_run, read_push
 from playpen.report import FIGURES, GRAPH_FILES, REPORT, REPORT_HTML, write_graph, write_report
@@ -98,7 +100,9 @@ def explore_command(
     _explore(out, effective_config(config, set_, seed), _workers(workers), force)
 
 
-def _explore(out: Path, cfg: Config, processes: int, force: bool) -> dict[str, float]:
+def _explore(
+    out: Path, cfg: Config, processes: int, force: bool, pool: Executor | None = None
+) -> dict[str, float]:
     """Explore and ground into ``out`` unless it is up to date; the seconds each took."""
     run = RunDir(out)
     run.prepare()
@@ -126,11 +130,12 @@ def _explore(out: Path, cfg: Config, processes: int, force: bool) -> dict[str, f
             workers=processes,
             progress=lambda frames: advance(frames / cfg.rate_hz),
             keep=run.file(EPISODES),
+            pool=pool,
         )
     explored = time.perf_counter()
     typer.echo(f"explored {seconds:.0f} simulated s in {explored - start:.1f} s; grounding")
     with working("ground"):
-        grounded = ground_exploration(cfg, trace, workers=processes)
+        grounded = ground_exploration(cfg, trace, workers=processes, pool=pool)
     trace.update(grounding_arrays(grounded))
     path = run.write_trace(trace)
     run.write_perception(grounded.grid, grounded.models)
@@ -183,13 +188,17 @@ def evaluate_command(
     workers: WorkersOption = 0,
 ) -> None:
     """Run every candidate law for one episode; write RUN/evaluation.json."""
+    _evaluate(run, _workers(workers))
+
+
+def _evaluate(run: Path, processes: int, pool: Executor | None = None) -> None:
     folder = RunDir(run)
     if not folder.has(RunDir.CONFIG):
         raise BadInput(f"{run}: expected a run folder with {RunDir.CONFIG}")
     count = len(read_laws(folder)) if folder.has(LAWS) else 0
     with progress_bar("evaluate", total=count, unit="laws") as advance:
         results = evaluate_run(
-            folder, workers=_workers(workers), progress=advance, keep=folder.file(EVALUATIONS)
+            folder, processes, progress=advance, keep=folder.file(EVALUATIONS), pool=pool
         )
     for result in results:
         verdict = "accepted" if result.accepted else "discarded"
@@ -363,36 +372,38 @@ def run_command(
         times[name] = time.perf_counter() - began
 
     processes = _workers(workers)
-    times.update(_explore(out, effective_config(config, set_, seed), processes, force))
-    folder = RunDir(out)
-    cfg = folder.read_config()
-    explored = (RunDir.CONFIG, RunDir.TRACE, RunDir.PERCEPTION)
-    stage("learn", [LAWS], explored, lambda: learn_command(out))
-    if force:
-        shutil.rmtree(folder.file(EVALUATIONS), ignore_errors=True)  # redo, do not resume
-    stage("evaluate", [EVALUATION], [LAWS], lambda: evaluate_command(out, processes), bar=True)
-    stage("graph", GRAPH_FILES, [EVALUATION], lambda: graph_command(out))
-    stage("export", EXPORTS, [EVALUATION], lambda: export_command(out), needs_push=True)
-    demos = [f"demo-{name}.json" for name in cfg.objects.names]
+    # one pool for every stage: its workers import what the stages need once
+    with worker_pool(processes, warm=True) as pool:
+        times.update(_explore(out, effective_config(config, set_, seed), processes, force, pool))
+        folder = RunDir(out)
+        cfg = folder.read_config()
+        explored = (RunDir.CONFIG, RunDir.TRACE, RunDir.PERCEPTION)
+        stage("learn", [LAWS], explored, lambda: learn_command(out))
+        if force:
+            shutil.rmtree(folder.file(EVALUATIONS), ignore_errors=True)  # redo, do not resume
+        stage("evaluate", [EVALUATION], [LAWS], lambda: _evaluate(out, processes, pool), bar=True)
+        stage("graph", GRAPH_FILES, [EVALUATION], lambda: graph_command(out))
+        stage("export", EXPORTS, [EVALUATION], lambda: export_command(out), needs_push=True)
+        demos = [f"demo-{name}.json" for name in cfg.objects.names]
 
-    def push_demos() -> None:
-        # a demo finished before an interruption is kept (it depends only on the run)
-        todo = [
-            name
-            for name in cfg.objects.names
-            if force or _stale(folder, [f"demo-{name}.json", f"demo-{name}.gif"], [EVALUATION])
-        ]
-        for demo in run_demos(folder, cfg, processes, todo):
-            verdict = "reached" if demo.success else "did not reach"
-            typer.echo(
-                f"demo: the {demo.object} {verdict} its goal (error {demo.final_error:.3f} m, "
-                f"{demo.sim_seconds:.0f} simulated s, {demo.replans} replans); "
-                f"wrote {demo.record} and {demo.gif}"
-            )
+        def push_demos() -> None:
+            # a demo finished before an interruption is kept (it depends only on the run)
+            todo = [
+                name
+                for name in cfg.objects.names
+                if force or _stale(folder, [f"demo-{name}.json", f"demo-{name}.gif"], [EVALUATION])
+            ]
+            for demo in run_demos(folder, cfg, processes, todo, pool):
+                verdict = "reached" if demo.success else "did not reach"
+                typer.echo(
+                    f"demo: the {demo.object} {verdict} its goal (error {demo.final_error:.3f} m, "
+                    f"{demo.sim_seconds:.0f} simulated s, {demo.replans} replans); "
+                    f"wrote {demo.record} and {demo.gif}"
+                )
 
-    stage("push demos", demos, [EVALUATION], push_demos, needs_push=True)
-    if times:
-        record_timings(folder, times)
+        stage("push demos", demos, [EVALUATION], push_demos, needs_push=True)
+        if times:
+            record_timings(folder, times)
     reported = [REPORT, REPORT_HTML, *FIGURES]
     stage("report", reported, [EVALUATION, *demos], lambda: report_command(out))
     if "report" in times:

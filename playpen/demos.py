@@ -13,9 +13,8 @@ from __future__ import annotations
 
 import json
 import math
-import multiprocessing
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -23,6 +22,7 @@ import numpy as np
 
 from playpen.animation import GIF_EVERY, write_gif
 from playpen.config import Config
+from playpen.pool import worker_pool
 from playpen.push import Goal, PushResult, push_in_run
 from playpen.rundir import RunDir
 
@@ -89,13 +89,19 @@ def _demo(folder: Path, config: Config, object_name: str) -> Demo:
 
 
 def run_demos(
-    run: RunDir, config: Config, workers: int = 1, names: Sequence[str] | None = None
+    run: RunDir,
+    config: Config,
+    workers: int = 1,
+    names: Sequence[str] | None = None,
+    pool: Executor | None = None,
 ) -> list[Demo]:
-    """The demos of ``names`` (default every object), in ``workers`` processes, in order."""
+    """The demos of ``names`` (default every object), in ``workers`` processes (or
+    ``pool``), in order."""
     names = list(config.objects.names if names is None else names)
-    if workers <= 1 or len(names) <= 1:
+    if len(names) <= 1:
         return [_demo(run.path, config, name) for name in names]
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=min(workers, len(names)), mp_context=context) as pool:
-        futures = [pool.submit(_demo, run.path, config, name) for name in names]
+    with worker_pool(min(workers, len(names)), pool) as executor:
+        if executor is None:
+            return [_demo(run.path, config, name) for name in names]
+        futures = [executor.submit(_demo, run.path, config, name) for name in names]
         return [future.result() for future in futures]

@@ -49,10 +49,9 @@ import dataclasses
 import hashlib
 import json
 import math
-import multiprocessing
 import shutil
 from collections.abc import Callable, Mapping, Sequence
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, Executor, wait
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -74,6 +73,7 @@ from playpen.config import Config
 from playpen.errors import BadInput, DamagedRunFile
 from playpen.learn import LAWS as LAWS_FILE
 from playpen.learn import learner_trace, perceived_features, read_laws
+from playpen.pool import worker_pool
 from playpen.rundir import RunDir
 from sim.experimenter import Experimenter
 from sim.policies import ExplorationPolicy
@@ -425,6 +425,7 @@ def evaluate_run(
     workers: int = 1,
     progress: Progress | None = None,
     keep: Path | None = None,
+    pool: Executor | None = None,
 ) -> list[LawEvaluation]:
     """Evaluate every candidate law of the run; write ``evaluation.json``.
 
@@ -437,7 +438,8 @@ def evaluate_run(
     they are known, and a later call on the same run (the same config and
     candidate laws) takes them from there instead of running the law again:
     an interruption loses only the episodes in progress. The folder is
-    removed once ``evaluation.json`` is written.
+    removed once ``evaluation.json`` is written. ``pool``: a process pool to use
+    instead of opening one.
     """
     for name in (RunDir.CONFIG, RunDir.TRACE, "laws.json"):
         if not run.has(name):
@@ -484,26 +486,23 @@ def evaluate_run(
         progress(len(found))
 
     workers = max(1, workers)
-    if workers == 1:
-        while pending:
+    with worker_pool(workers, pool) as executor:
+        running: dict = {}
+        while executor is None and pending:
             i = next(i for i in pending if job(i) is not None)
             pending.remove(i)
             done(i, _evaluate_one(job(i)))
-    else:
-        context = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-            running: dict = {}
-            while pending or running:
-                for i in list(pending):
-                    if len(running) >= workers:
-                        break
-                    args = job(i)
-                    if args is not None:
-                        pending.remove(i)
-                        running[pool.submit(_evaluate_one, args)] = i
-                finished, _ = wait(running, return_when=FIRST_COMPLETED)
-                for future in finished:
-                    done(running.pop(future), future.result())
+        while pending or running:
+            for i in list(pending):
+                if len(running) >= workers:
+                    break
+                args = job(i)
+                if args is not None:
+                    pending.remove(i)
+                    running[executor.submit(_evaluate_one, args)] = i
+            finished, _ = wait(running, return_when=FIRST_COMPLETED)
+            for future in finished:
+                done(running.pop(future), future.result())
     ordered = [found[i] for i in range(len(laws))]
     data = {
         "schema": EVALUATION_SCHEMA,

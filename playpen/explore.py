@@ -12,14 +12,14 @@ episode's first frame, when it put the object down).
 
 from __future__ import annotations
 
-import multiprocessing
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import Executor, as_completed
 from pathlib import Path
 
 import numpy as np
 
 from playpen.config import Config
+from playpen.pool import worker_pool
 from playpen.rundir import TRACE_SCHEMA, RunDir
 from sim.experimenter import Experimenter
 from sim.policies import ExplorationPolicy
@@ -136,6 +136,7 @@ def run_exploration(
     workers: int = 1,
     progress: Progress | None = None,
     keep: Path | None = None,
+    pool: Executor | None = None,
 ) -> dict[str, np.ndarray]:
     """All exploration episodes, concatenated in episode order, as trace arrays.
 
@@ -146,6 +147,7 @@ def run_exploration(
     exploration loses only the episodes that were in progress, and the
     result is the same as an uninterrupted one's (episodes are pure functions
     of config and index). The caller clears ``keep`` when the config changes.
+    ``pool``: a process pool to use instead of opening one.
     """
     episodes = range(config.explore.episodes)
     parts: dict[int, dict[str, np.ndarray]] = {}
@@ -165,13 +167,12 @@ def run_exploration(
 
     todo = [e for e in episodes if e not in parts]
     workers = max(1, min(workers, len(todo)))
-    if workers == 1:
-        for e in todo:
-            finished(e, run_episode(config, e, progress))
-    else:
-        context = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-            futures = {pool.submit(_episode_job, (config, e)): e for e in todo}
+    with worker_pool(workers, pool) as executor:
+        if executor is None:
+            for e in todo:
+                finished(e, run_episode(config, e, progress))
+        else:
+            futures = {executor.submit(_episode_job, (config, e)): e for e in todo}
             for future in as_completed(futures):
                 finished(futures[future], future.result())
                 if progress is not None:

@@ -11,8 +11,7 @@ parallel once the grid and library are learned.
 
 from __future__ import annotations
 
-import multiprocessing
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Executor
 
 import numpy as np
 
@@ -20,6 +19,7 @@ from grounding.batch import TraceGrounding, ground_frames, learn_perception
 from grounding.features import FEATURES
 from playpen.config import Config
 from playpen.explore import GROUNDING_STREAM
+from playpen.pool import worker_pool
 
 __all__ = ["ground_exploration", "grounding_arrays"]
 
@@ -44,7 +44,10 @@ def _ground_episode(args) -> TraceGrounding:
 
 
 def ground_exploration(
-    config: Config, trace: dict[str, np.ndarray], workers: int = 1
+    config: Config,
+    trace: dict[str, np.ndarray],
+    workers: int = 1,
+    pool: Executor | None = None,
 ) -> TraceGrounding:
     """Ground every frame of an exploration trace; episodes in a pool of ``workers``.
 
@@ -52,13 +55,12 @@ def ground_exploration(
     images found, and each track's model built, in the pool), then each
     episode is grounded on its own against them: the same with any number of
     workers, bit for bit; track ids are numbered on across episodes.
+    ``pool``: a process pool to use instead of opening one.
     """
     episodes = list(dict.fromkeys(int(e) for e in trace["episode"]))
     workers = max(1, min(workers, len(episodes)))
-    context = multiprocessing.get_context("spawn")
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context) if workers > 1 else None
-    mapper = map if pool is None else pool.map
-    try:
+    with worker_pool(workers, pool) as executor:
+        mapper = map if executor is None else executor.map
         grid, models = learn_perception(
             trace["ranges"],
             trace["angles"],
@@ -76,9 +78,6 @@ def ground_exploration(
             part["angles"] = trace["angles"]
             jobs.append((config, grid, models, part, episode))
         parts = list(mapper(_ground_episode, jobs))
-    finally:
-        if pool is not None:
-            pool.shutdown()
     n = len(trace["t"])
     features = {name: np.empty((n, dim)) for name, dim in FEATURES.items()}
     track = np.empty(n, dtype=np.int32)

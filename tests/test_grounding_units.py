@@ -153,7 +153,7 @@ def test_icp_recovers_a_known_pose_from_a_partial_noisy_view():
     seen = model[(model[:, 1] < -0.13) | (model[:, 0] > 0.17)]  # two faces
     truth = (0.4, 1.0, -0.5)
     scan = transform(seen, truth) + np.random.default_rng(1).normal(0, 0.004, seen.shape)
-    fit = register(scan, model, normals, tree, (0.3, 0.96, -0.46), 30, 0.02, reach=0.1)
+    fit = register(scan, model, normals, (0.3, 0.96, -0.46), 30, 0.02, reach=0.1)
     assert fit.theta == pytest.approx(truth[0], abs=0.01)
     assert (fit.tx, fit.ty) == pytest.approx(truth[1:], abs=0.005)
     assert fit.inliers > 0.95
@@ -164,7 +164,7 @@ def test_a_single_face_does_not_constrain_the_position():
     model = _rectangle(0.36, 0.28)
     tree = cKDTree(model)
     face = model[model[:, 1] < -0.13]
-    fit = register(face, model, estimate_normals(model, tree), tree, (0, 0, 0), 5, 0.02)
+    fit = register(face, model, estimate_normals(model, tree), (0, 0, 0), 5, 0.02)
     assert fit.constraint < 0.05
 
 
