@@ -219,6 +219,7 @@ def _evaluated(run: Path) -> tuple[RunDir, Config, list, dict]:
     folder = RunDir(run)
     for name, stage in (
         (RunDir.CONFIG, "explore --out"),
+        (RunDir.TRACE, "explore --out"),
         (LAWS, "learn"),
         (EVALUATION, "evaluate"),
     ):
