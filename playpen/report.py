@@ -44,6 +44,7 @@ __all__ = [
     "config_section",
     "demos_section",
     "exploration_section",
+    "feature_thresholds",
     "findings_section",
     "graph_section",
     "laws_section",
@@ -248,7 +249,7 @@ def timings_section(run: RunDir) -> str:
     return "\n".join(lines)
 
 
-def feature_thresholds(run: RunDir, config: Config, trace: Mapping[str, np.ndarray]):
+def feature_thresholds(config: Config, trace: Mapping[str, np.ndarray]) -> dict[str, Threshold]:
     """The thresholds the learner read from the run's trace (as ``playpen learn`` did)."""
     return change_thresholds(
         learner_trace(config, dict(trace), perceived_features(dict(trace))), config.learn
@@ -259,7 +260,7 @@ def write_figures(
     run: RunDir, config: Config, trace: Mapping[str, np.ndarray]
 ) -> tuple[list[Path], dict[str, Threshold]]:
     """Write ``thresholds.png`` and ``exploration.png``; return them and the thresholds."""
-    found = feature_thresholds(run, config, trace)
+    found = feature_thresholds(config, trace)
     thresholds, exploration = FIGURES
     paths = [
         run.write_atomic(

@@ -137,7 +137,7 @@ def test_chromium_shows_the_tables_and_pictures(reported, chromium, tmp_path):
     assert figure4["rows"] == len(laws)
     assert figure4["visible"]
     thresholds = tables[("feature", "dim")]
-    assert thresholds["rows"] == len(feature_thresholds(run, config, run.read_trace()))
+    assert thresholds["rows"] == len(feature_thresholds(config, run.read_trace()))
     assert tables[("object", "goal")]["rows"] == 1  # the bin's demo
     images = {image["alt"]: image for image in seen["images"]}
     for alt in (
@@ -163,7 +163,7 @@ def test_chromium_draws_a_page_that_is_not_blank(reported, chromium, tmp_path):
 
 def test_the_thresholds_shown_are_the_ones_the_laws_use(reported):
     run, config, _, _, _ = reported
-    found = feature_thresholds(run, config, run.read_trace())
+    found = feature_thresholds(config, run.read_trace())
     for law in read_laws(run):  # as mined from the exploration (refined laws read theirs anew)
         assert found[law.property].value == pytest.approx(law.epsilon), law.id
     text = run.file("report.md").read_text()
