@@ -9,7 +9,7 @@ from grounding.features import FEATURES
 from learner.conjunction import Atom, Figures
 from learner.laws import ControlLaw
 from playpen.config import Config
-from playpen.evaluate import evaluation_order, measure
+from playpen.evaluate import _reads_object_pose, evaluation_order, measure
 
 
 def _law(prop, desc, context=(), epsilon=0.1, epsilon_prime=None) -> ControlLaw:
@@ -81,3 +81,18 @@ def test_laws_that_call_none_are_evaluated_first_and_cycles_together():
     assert ids == [["m:up", "m:down"], ["d:up"], ["d:down"], ["o:direction[h]"]]
     # the turning laws meet each other's bounds: each may call the other
     assert dict(rounds[0]) == {3: (3, 4), 4: (3, 4)}
+
+
+@pytest.mark.parametrize(
+    ("laws", "reads"),
+    [
+        ([_law("mean-index", "up", (Atom("mean-index", "<=", 1.0),))], False),
+        ([_law("min-distance", "down", (Atom("mean-index", ">=", -0.7),))], False),
+        ([_law("robot-position", "direction[robot-heading]", epsilon_prime=0.1)], False),
+        ([_law("object-position", "direction[robot-heading]", epsilon_prime=0.5)], True),
+        ([_law("robot-position", "direction[object-position]", epsilon_prime=0.3)], True),
+        ([_law("mean-index", "up"), _law("object-heading", "up")], True),
+    ],
+)
+def test_an_episode_fits_shape_models_only_when_a_law_in_play_reads_the_pose(laws, reads):
+    assert _reads_object_pose(laws) is reads

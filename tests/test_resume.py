@@ -98,3 +98,18 @@ def test_an_interrupted_evaluation_continues_to_the_same_figures(capsys, tmp_pat
     monkeypatch.undo()
     assert run_cli(capsys, "evaluate", str(whole), "--workers", "1")[0] == 0
     assert (broken / "evaluation.json").read_text() == (whole / "evaluation.json").read_text()
+
+
+def test_the_evaluation_schedule_gives_the_same_figures_with_any_number_of_workers(
+    capsys, tmp_path
+):
+    one, two = tmp_path / "one", tmp_path / "two"
+    short = [*SHORT, "--set", "evaluate.minutes=0.2"]
+    assert run_cli(capsys, "explore", "--out", str(one), *short)[0] == 0
+    assert run_cli(capsys, "learn", str(one))[0] == 0
+    two.mkdir()
+    for name in ("config.toml", "trace.npz", "perception.npz", "laws.json"):
+        (two / name).write_bytes((one / name).read_bytes())
+    assert run_cli(capsys, "evaluate", str(one), "--workers", "1")[0] == 0
+    assert run_cli(capsys, "evaluate", str(two), "--workers", "2")[0] == 0
+    assert (one / "evaluation.json").read_text() == (two / "evaluation.json").read_text()
