@@ -9,8 +9,9 @@ track spans two. :func:`ground_trace` does both over the whole trace.
 
 The work of :func:`learn_perception` that does not depend on the rest
 (finding the images of each session, building each track's model) goes
-through a ``mapper`` (``map``'s signature) the caller may give, a process pool's, say; the
-result is the same with any, bit for bit. This package starts no processes.
+through a ``mapper`` (``map``'s signature) the caller may give, a process
+pool's, say; the result is the same with any, bit for bit. This package
+starts no processes.
 """
 
 from __future__ import annotations

@@ -98,8 +98,6 @@ def run_demos(
     """The demos of ``names`` (default every object), in ``workers`` processes (or
     ``pool``), in order."""
     names = list(config.objects.names if names is None else names)
-    if len(names) <= 1:
-        return [_demo(run.path, config, name) for name in names]
     with worker_pool(min(workers, len(names)), pool) as executor:
         if executor is None:
             return [_demo(run.path, config, name) for name in names]

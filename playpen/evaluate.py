@@ -248,11 +248,17 @@ def _reads_object_pose(laws: Sequence[ControlLaw]) -> bool:
     image, and its ``mean-index`` and ``min-distance`` are the same.
     """
     for law in laws:
-        read = {law.property, law.description.removeprefix("direction[").removesuffix("]")}
-        read |= {atom.variable for atom in law.context}
+        read = {law.property, _reference(law)} | {atom.variable for atom in law.context}
         if read & _POSE_FEATURES:
             return True
     return False
+
+
+def _reference(law: ControlLaw) -> str | None:
+    """The feature a direction law's change follows (``direction[p]``: p), else None."""
+    if not law.description.startswith("direction["):
+        return None
+    return law.description.removeprefix("direction[").removesuffix("]")
 
 
 def _labels(law: ControlLaw, ex) -> np.ndarray:
@@ -261,7 +267,7 @@ def _labels(law: ControlLaw, ex) -> np.ndarray:
         return up(delta, law.epsilon)
     if law.description == "down":
         return down(delta, law.epsilon)
-    reference = law.description.removeprefix("direction[").removesuffix("]")
+    reference = _reference(law)
     if law.epsilon_prime is None:
         raise ValueError(f"law {law.id!r}: a direction law needs eps'")
     if reference not in ex.features:  # never perceived in this episode: never labelled
@@ -488,21 +494,22 @@ def evaluate_run(
     workers = max(1, workers)
     with worker_pool(workers, pool) as executor:
         running: dict = {}
-        while executor is None and pending:
-            i = next(i for i in pending if job(i) is not None)
-            pending.remove(i)
-            done(i, _evaluate_one(job(i)))
         while pending or running:
             for i in list(pending):
                 if len(running) >= workers:
                     break
                 args = job(i)
-                if args is not None:
-                    pending.remove(i)
-                    running[executor.submit(_evaluate_one, args)] = i
-            finished, _ = wait(running, return_when=FIRST_COMPLETED)
-            for future in finished:
-                done(running.pop(future), future.result())
+                if args is None:
+                    continue
+                pending.remove(i)
+                if executor is None:
+                    done(i, _evaluate_one(args))
+                    break  # a verdict changes who is ready: look again from the first
+                running[executor.submit(_evaluate_one, args)] = i
+            if running:
+                finished, _ = wait(running, return_when=FIRST_COMPLETED)
+                for future in finished:
+                    done(running.pop(future), future.result())
     ordered = [found[i] for i in range(len(laws))]
     data = {
         "schema": EVALUATION_SCHEMA,

@@ -60,16 +60,21 @@ def test_a_killed_exploration_continues_to_the_same_trace_and_laws(capsys, tmp_p
     assert (killed / "laws.json").read_text() == (whole / "laws.json").read_text()
 
 
+def _learned_twice(capsys, first: Path, second: Path) -> None:
+    """A short run explored and learned into ``first``, copied into ``second``."""
+    short = [*SHORT, "--set", "evaluate.minutes=0.2"]
+    assert run_cli(capsys, "explore", "--out", str(first), *short)[0] == 0
+    assert run_cli(capsys, "learn", str(first))[0] == 0
+    second.mkdir()
+    for name in ("config.toml", "trace.npz", "perception.npz", "laws.json"):
+        (second / name).write_bytes((first / name).read_bytes())
+
+
 def test_an_interrupted_evaluation_continues_to_the_same_figures(capsys, tmp_path, monkeypatch):
     from playpen import evaluate
 
     broken, whole = tmp_path / "broken", tmp_path / "whole"
-    short = [*SHORT, "--set", "evaluate.minutes=0.2"]
-    assert run_cli(capsys, "explore", "--out", str(broken), *short)[0] == 0
-    assert run_cli(capsys, "learn", str(broken))[0] == 0
-    whole.mkdir()
-    for name in ("config.toml", "trace.npz", "perception.npz", "laws.json"):
-        (whole / name).write_bytes((broken / name).read_bytes())
+    _learned_twice(capsys, broken, whole)
     laws = len(json.loads((broken / "laws.json").read_text())["laws"])
     assert laws >= 4
     real = evaluate._evaluate_one
@@ -104,12 +109,7 @@ def test_the_evaluation_schedule_gives_the_same_figures_with_any_number_of_worke
     capsys, tmp_path
 ):
     one, two = tmp_path / "one", tmp_path / "two"
-    short = [*SHORT, "--set", "evaluate.minutes=0.2"]
-    assert run_cli(capsys, "explore", "--out", str(one), *short)[0] == 0
-    assert run_cli(capsys, "learn", str(one))[0] == 0
-    two.mkdir()
-    for name in ("config.toml", "trace.npz", "perception.npz", "laws.json"):
-        (two / name).write_bytes((one / name).read_bytes())
+    _learned_twice(capsys, one, two)
     assert run_cli(capsys, "evaluate", str(one), "--workers", "1")[0] == 0
     assert run_cli(capsys, "evaluate", str(two), "--workers", "2")[0] == 0
     assert (one / "evaluation.json").read_text() == (two / "evaluation.json").read_text()
