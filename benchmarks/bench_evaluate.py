@@ -1,18 +1,35 @@
 """The whole chain over seeds: explore, learn, evaluate; which of the paper's findings hold.
 
-For each seed: explore the default config (all cores), ground it, mine the
-candidate laws, run every candidate for one evaluation episode, then check
-the paper's findings (``playpen.findings``) against the accepted laws and
-their dependency graph. Prints one line per seed with the findings that
-failed, the rate of seeds where all held, per finding the rate, and the wall
-time of each stage. The baseline, from the same runs, is the exploration
-stage: evaluation runs one episode per law, so its time is reported as a
+For each seed of each set: explore the default config (all cores), ground
+it, mine the candidate laws, evaluate every candidate, then check the
+paper's findings (``playpen.findings``) against the accepted laws and their
+dependency graph. Three sets by default, side by side:
+
+- ``dev``: seeds 0-9, on which the method was developed;
+- ``fresh``: seeds 100-109, first tried as a new user would, and the seeds
+  the diagnosis of issue 12 was made on;
+- ``paper``: seeds 100-109 with the paper's budget and protocol (4 x 5
+  simulated minutes of babbling, one 5-minute evaluation episode per law,
+  judged by its point estimates, no refinement).
+
+More sets: ``--set-seeds NAME=FIRST-LAST``, e.g. ``unseen=200-209``. Prints
+one line per seed (findings that failed, undecided and marginal laws, stage
+times), then per set the rate of seeds where all findings held and the push
+law was accepted, and per finding the rate in each set. The baseline, from
+the same runs, is the exploration stage: evaluation's time is reported as a
 multiple of exploring.
 
-    .venv/bin/python benchmarks/bench_evaluate.py                    # seeds 0-9 (~45 min)
-    .venv/bin/python benchmarks/bench_evaluate.py --seeds 0 1 --out runs/bench
+With ``--out DIR`` the runs are kept, and a later call reuses a seed's
+exploration when its folder holds one made with the same exploration config
+(learning and evaluation are always redone): the traces are a pure function
+of (config, seed), so this changes no figure.
 
-Aim (issue 5): all findings in at least 9 of 10 seeds.
+    .venv/bin/python benchmarks/bench_evaluate.py                      # ~40 min
+    .venv/bin/python benchmarks/bench_evaluate.py --sets fresh --out runs/bench
+    .venv/bin/python benchmarks/bench_evaluate.py --sets dev --set-seeds unseen=200-209
+
+Aims (issue 12): default config, all findings and the push law in at least 9
+of 10 fresh seeds; the paper's protocol reported (aim 7 of 10).
 """
 
 from __future__ import annotations
@@ -21,81 +38,152 @@ import argparse
 import os
 import tempfile
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
+from learner.evidence import Verdict
 from playpen.config import Config, apply_overrides, replace
+from playpen.errors import PlaypenError
 from playpen.evaluate import evaluate_run, final_laws
 from playpen.explore import run_exploration
-from playpen.findings import FINDINGS, paper_findings
+from playpen.findings import FINDINGS, PUSH, paper_findings
 from playpen.learn import learn_run
 from playpen.perceive import ground_exploration, grounding_arrays
 from playpen.rundir import RunDir
 
+PAPER = ("explore.episodes=4", "evaluate.protocol=paper")
+SETS = {
+    "dev": (range(10), ()),
+    "fresh": (range(100, 110), ()),
+    "paper": (range(100, 110), PAPER),
+}
 
-def run_seed(config: Config, out: Path, workers: int) -> tuple[dict[str, bool], dict[str, float]]:
+
+@dataclass(frozen=True)
+class Outcome:
+    """One seed's findings, its push law's verdict, and its open verdicts."""
+
+    found: dict[str, bool]
+    push: str
+    open: list[str]
+    times: dict[str, float]
+
+
+def _explored_with(run: RunDir, config: Config) -> bool:
+    """Whether ``run`` holds an exploration made with ``config``'s exploration settings."""
+    if not all(run.has(name) for name in (RunDir.CONFIG, RunDir.TRACE, RunDir.PERCEPTION)):
+        return False
+    try:
+        old = run.read_config()
+    except PlaypenError:  # unreadable or of another schema: explore again
+        return False
+    same = replace(old, learn=config.learn, evaluate=config.evaluate, plan=config.plan)
+    return same == config
+
+
+def run_seed(config: Config, out: Path, workers: int) -> Outcome:
     run = RunDir(out)
-    run.prepare()
+    times = {"explore": 0.0, "ground": 0.0}
+    if not _explored_with(run, config):
+        run.prepare()
+        start = time.perf_counter()
+        trace = run_exploration(config, workers=workers)
+        times["explore"] = time.perf_counter() - start
+        start = time.perf_counter()
+        grounded = ground_exploration(config, trace, workers=workers)
+        trace.update(grounding_arrays(grounded))
+        run.write_trace(trace)
+        run.write_perception(grounded.grid, grounded.models)
+        times["ground"] = time.perf_counter() - start
     run.write_config(config)
-    times = {}
-    start = time.perf_counter()
-    trace = run_exploration(config, workers=workers)
-    times["explore"] = time.perf_counter() - start
-    start = time.perf_counter()
-    grounded = ground_exploration(config, trace, workers=workers)
-    trace.update(grounding_arrays(grounded))
-    run.write_trace(trace)
-    run.write_perception(grounded.grid, grounded.models)
-    times["ground"] = time.perf_counter() - start
     start = time.perf_counter()
     learned = learn_run(run)
     times["learn"] = time.perf_counter() - start
     start = time.perf_counter()
     results = evaluate_run(run, workers=workers)
     times["evaluate"] = time.perf_counter() - start
-    accepted = {r.law: r.accepted for r in results}
-    laws = final_laws(learned.laws, {r.law: r for r in results})
-    return paper_findings(laws, accepted), times
+    by_id = {r.law: r for r in results}
+    laws = final_laws(learned.laws, by_id)
+    found = paper_findings(laws, {r.law: r.accepted for r in results})
+    push = by_id[PUSH].verdict.value if PUSH in by_id else "not learned"
+    opened = [
+        f"{r.law} {'marginal' if r.marginal else r.verdict.value}"
+        for r in results
+        if r.marginal or r.verdict is Verdict.UNDECIDED
+    ]
+    return Outcome(found, push, opened, times)
+
+
+def _seeds(text: str) -> range:
+    first, _, last = text.partition("-")
+    return range(int(first), int(last or first) + 1)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, nargs="+", default=list(range(10)))
+    parser.add_argument("--sets", nargs="+", default=list(SETS), choices=list(SETS))
+    parser.add_argument(
+        "--set-seeds",
+        action="append",
+        default=[],
+        metavar="NAME=FIRST-LAST",
+        help="another set of seeds with the default config",
+    )
     parser.add_argument("--out", type=Path, help="keep the runs here (default: a temp folder)")
     parser.add_argument(
         "--set",
         dest="overrides",
         action="append",
         default=[],
-        help="config override, e.g. evaluate.minutes=2",
+        help="config override for every set, e.g. evaluate.max_minutes=10",
     )
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     args = parser.parse_args()
-    base = apply_overrides(Config(), args.overrides)
+    sets = {name: SETS[name] for name in args.sets}
+    for item in args.set_seeds:
+        name, _, seeds = item.partition("=")
+        sets[name] = (_seeds(seeds), ())
     root = args.out or Path(tempfile.mkdtemp(prefix="playpen-bench-"))
-    held_all = 0
-    per_finding = dict.fromkeys(FINDINGS, 0)
+    summary: dict[str, dict[str, int]] = {}
     totals: dict[str, float] = {}
-    for seed in args.seeds:
-        found, times = run_seed(replace(base, seed=seed), root / f"seed-{seed}", args.workers)
-        failed = [name for name, ok in found.items() if not ok]
-        held_all += not failed
-        for name, ok in found.items():
-            per_finding[name] += ok
-        for stage, seconds in times.items():
-            totals[stage] = totals.get(stage, 0.0) + seconds
-        stages = ", ".join(f"{k} {v:.0f} s" for k, v in times.items())
-        verdict = "all findings hold" if not failed else "failed: " + "; ".join(failed)
-        print(f"seed {seed}: {verdict}  ({stages})", flush=True)
-    n = len(args.seeds)
-    print(f"all findings held in {held_all} of {n} seeds  (aim: at least 9 of 10)")
-    for name, count in per_finding.items():
-        print(f"  {count:>2} / {n}  {name}")
-    ratio = totals["evaluate"] / totals["explore"]
-    print(
-        f"mean wall time per seed: explore {totals['explore'] / n:.0f} s, ground "
-        f"{totals['ground'] / n:.0f} s, learn {totals['learn'] / n:.1f} s, evaluate "
-        f"{totals['evaluate'] / n:.0f} s ({ratio:.2f} x exploring)"
-    )
+    for name, (seeds, extra) in sets.items():
+        base = apply_overrides(Config(), [*args.overrides, *extra])
+        counts = {"seeds": 0, "all": 0, "push": 0, **dict.fromkeys(FINDINGS, 0)}
+        for seed in seeds:
+            outcome = run_seed(replace(base, seed=seed), root / name / f"seed-{seed}", args.workers)
+            failed = [f for f, ok in outcome.found.items() if not ok]
+            counts["seeds"] += 1
+            counts["all"] += not failed
+            counts["push"] += outcome.push == "accepted"
+            for finding, ok in outcome.found.items():
+                counts[finding] += ok
+            for stage, seconds in outcome.times.items():
+                totals[stage] = totals.get(stage, 0.0) + seconds
+            stages = ", ".join(f"{k} {v:.0f} s" for k, v in outcome.times.items())
+            verdict = "all findings hold" if not failed else "failed: " + "; ".join(failed)
+            extra_text = f"; open: {', '.join(outcome.open)}" if outcome.open else ""
+            print(
+                f"{name} seed {seed}: {verdict}; push law {outcome.push}{extra_text}  ({stages})",
+                flush=True,
+            )
+        summary[name] = counts
+    names = list(summary)
+    print()
+    print(f"{'':52s}" + "".join(f"{n:>12s}" for n in names))
+    rows = [("all findings held", "all"), ("push law accepted", "push")]
+    rows += [(finding, finding) for finding in FINDINGS]
+    for label, key in rows:
+        cells = "".join(f"{summary[n][key]:>6d} / {summary[n]['seeds']:<3d}" for n in names)
+        print(f"{label:52s}{cells}")
+    if totals.get("explore"):
+        ratio = totals["evaluate"] / totals["explore"]
+        print(
+            f"wall time: explore {totals['explore']:.0f} s, ground {totals['ground']:.0f} s, "
+            f"learn {totals['learn']:.1f} s, evaluate {totals['evaluate']:.0f} s "
+            f"({ratio:.2f} x exploring)"
+        )
+    else:
+        print(f"wall time: learn {totals['learn']:.1f} s, evaluate {totals['evaluate']:.0f} s")
     print(f"runs in {root}")
 
 

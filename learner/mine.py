@@ -22,13 +22,14 @@ import numpy as np
 
 from learner.conjunction import grow_conjunction, sort_orders
 from learner.deltas import Examples, examples
+from learner.edges import tighten_edges
 from learner.labels import direction, direction_misalignment, down, up
 from learner.laws import ControlLaw, TrainFigures
 from learner.specs import LearnSpec
 from learner.thresholds import Threshold, alignment_threshold, change_threshold
 from learner.trace import FeatureTrace
 
-__all__ = ["change_thresholds", "mine_laws"]
+__all__ = ["change_thresholds", "mine_laws", "relearn_law"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -40,12 +41,30 @@ class _Search:
     orders: dict[str, np.ndarray]
     overlap: float
     spec: LearnSpec
+    widths: dict[str, float]
 
 
 def _search(ex: Examples, overlap: float, spec: LearnSpec) -> _Search:
     scalars = {n: v[:, 0] for n, v in ex.features.items() if v.shape[1] == 1}
     motors = dict(ex.motors)
-    return _Search(scalars, motors, sort_orders({**scalars, **motors}), overlap, spec)
+    widths = {}  # each scalar feature's threshold of significant change: its edge band
+    for name in scalars:
+        delta = ex.deltas[name]
+        if np.isfinite(delta).all(axis=1).sum() >= 2:
+            widths[name] = _threshold(np.abs(delta[:, 0]), spec).value
+    return _Search(scalars, motors, sort_orders({**scalars, **motors}), overlap, spec, widths)
+
+
+def _figures(positive: np.ndarray, inside: np.ndarray) -> TrainFigures:
+    """Training precision, recall and support of the context and result as they stand."""
+    hits = int((positive & inside).sum())
+    support = int(inside.sum())
+    total = int(positive.sum())
+    return TrainFigures(
+        precision=hits / support if support else 0.0,
+        recall=hits / total if total else 0.0,
+        support=support,
+    )
 
 
 def _most_common_command(commands: np.ndarray) -> tuple[float, ...]:
@@ -82,8 +101,24 @@ def _law(
     )
     if not found.atoms:
         return None
+    atoms = found.atoms
+    if spec.edge_precision > 0:
+        widths = {
+            atom.variable: search.widths[atom.variable]
+            for atom in atoms
+            if atom.variable in search.widths
+        }
+        atoms = tighten_edges(
+            atoms,
+            {**scalars, **motors},
+            positive,
+            valid,
+            widths,
+            spec.edge_precision,
+            spec.min_positives * search.overlap,
+        )
     inside = valid.copy()
-    for atom in found.atoms:
+    for atom in atoms:
         source = motors if atom.variable in motors else scalars
         inside &= atom.holds(source[atom.variable])
     chosen = positive & inside
@@ -95,10 +130,10 @@ def _law(
         description=description,
         epsilon=float(epsilon),
         epsilon_prime=None if epsilon_prime is None else float(epsilon_prime),
-        context=tuple(a for a in found.atoms if a.variable not in motors),
-        result=tuple(a for a in found.atoms if a.variable in motors),
+        context=tuple(a for a in atoms if a.variable not in motors),
+        result=tuple(a for a in atoms if a.variable in motors),
         command=tuple(zip(names, command, strict=True)),
-        train=TrainFigures(precision=found.precision, recall=found.recall, support=found.support),
+        train=_figures(positive, inside),
     )
 
 
@@ -134,9 +169,11 @@ def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[Contro
     dims = trace.dims
     for prop in sorted(dims):
         delta = ex.deltas[prop]
-        valid = np.isfinite(delta).all(axis=1)
-        if valid.sum() < 2:
+        measured = np.isfinite(delta).all(axis=1)
+        if measured.sum() < 2:
             continue
+        # an example of the property's change: measured, or (by default) lost over the step
+        valid = measured | ex.lost[prop] if spec.lost_is_failure else measured
         magnitude = np.linalg.norm(delta, axis=1)
         epsilon = _threshold(magnitude, spec).value
         if dims[prop] == 1:
@@ -158,7 +195,7 @@ def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[Contro
                 continue
             reference = ex.features[other]
             usable = valid & np.isfinite(reference).all(axis=1)
-            moved = usable & (magnitude > epsilon)
+            moved = usable & measured & (magnitude > epsilon)
             if moved.sum() < 2:
                 continue
             prime = alignment_threshold(
@@ -185,3 +222,40 @@ def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[Contro
             if law is not None:
                 laws.append(law)
     return laws
+
+
+def relearn_law(
+    ex: Examples, law: ControlLaw, overlap: float, spec: LearnSpec | None = None
+) -> ControlLaw | None:
+    """``law``'s change learned again from the examples ``ex`` (``overlap`` of them to
+    a whole step, as :func:`learner.deltas.join_examples` weighs them): its
+    context, result and command, for the same label (its property,
+    description, eps and eps'), or None when ``ex`` holds too few of its
+    changes for a law.
+
+    What a law claims (which change, measured how) stays fixed; only where and
+    by which command it happens is learned anew. Mining the whole trace again
+    would read eps and eps' from the new experience too, and judge the law by
+    another label (an evaluation episode full of pushes moves both).
+    """
+    spec = spec or LearnSpec()
+    if law.property not in ex.deltas:
+        return None
+    search = _search(ex, overlap, spec)
+    delta = ex.deltas[law.property]
+    valid = np.isfinite(delta).all(axis=1)
+    if spec.lost_is_failure:
+        valid |= ex.lost[law.property]
+    reference = law.description.removeprefix("direction[").removesuffix("]")
+    if law.description == "up":
+        positive = up(delta, law.epsilon)
+    elif law.description == "down":
+        positive = down(delta, law.epsilon)
+    elif reference in ex.features and law.epsilon_prime is not None:
+        valid &= np.isfinite(ex.features[reference]).all(axis=1)
+        positive = direction(delta, ex.features[reference], law.epsilon, law.epsilon_prime)
+    else:
+        return None
+    return _law(
+        search, law.property, law.description, positive, valid, law.epsilon, law.epsilon_prime
+    )

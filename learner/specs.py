@@ -8,6 +8,19 @@ per example (``overlap``). ``min_positives`` is the fewest labelled changes a
 candidate needs, counted in whole steps. The histogram (``bins``, ``sigma``, ``depth``,
 ``min_mass``) and the conjunction (``min_gain``, ``z``, ``max_atoms``) are as
 ``learner.thresholds`` and ``learner.conjunction`` describe.
+
+``lost_is_failure``: a step in which the law's property was perceived at the
+start and then lost (the object slid out of view) is an example without the
+change, a negative, rather than no example at all. Evaluation counts such a
+run as a miss; learning the same way lets the context steer clear of where
+the property is lost (docs/architecture.md, "Lost features"). False: such
+steps give no example, as before.
+
+``edge_precision``: each context bound is moved inward until the examples
+within one significant change of it show the change at least this often
+(``learner.edges``): back-chaining starts a law at the edge of its context,
+so the edge must work. 0.8 is evaluation's bar; 0 keeps the conjunction's
+bounds as they are.
 """
 
 from __future__ import annotations
@@ -34,6 +47,8 @@ class LearnSpec:
     min_gain: float = 0.01
     z: float = 3.29
     max_atoms: int = 6
+    lost_is_failure: bool = True
+    edge_precision: float = 0.8
 
     def frames(self, rate_hz: float) -> tuple[int, int]:
         """(step, stride) in frames at ``rate_hz``: each at least one, the stride at most a step."""
@@ -45,10 +60,14 @@ class LearnSpec:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise BadParameter(name, f"expected a positive number, got {value!r}")
-        for name in ("depth", "min_mass", "min_gain"):
+        for name in ("depth", "min_mass", "min_gain", "edge_precision"):
             value = getattr(self, name)
             if not (math.isfinite(value) and 0 <= value < 1):
                 raise BadParameter(name, f"expected a number in [0, 1), got {value!r}")
+        if not isinstance(self.lost_is_failure, bool):
+            raise BadParameter(
+                "lost_is_failure", f"expected true or false, got {self.lost_is_failure!r}"
+            )
         for name in ("min_positives", "bins", "max_atoms"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 1:

@@ -143,8 +143,15 @@ def alignment_threshold(
     min_mass: float = 0.05,
     z: float = 3.29,
     overlap: float = 1.0,
+    null: np.ndarray | None = None,
 ) -> Threshold:
     """The threshold eps' on 1 - cos(dp_j, p_k), which lies in [0, 2].
+
+    ``null``: a sample of misalignments to use as the null in place of
+    :func:`null_misalignment`'s uniform directions (for example the same
+    changes against the reference at another time, which keeps whatever
+    preferred directions each has on its own and breaks only their pairing;
+    ``benchmarks/bench_direction_threshold.py`` compares the two).
 
     A valley in the histogram of 1 - cos cannot be the division here, as it
     is for :func:`change_threshold`: changes whose direction has nothing to
@@ -173,7 +180,14 @@ def alignment_threshold(
     histogram = Histogram(edges=edges, counts=counts, smoothed=smoothed)
     candidates = edges[1 : bins // 2 + 1]
     share = np.searchsorted(values, candidates, side="right") / values.size
-    null = null_misalignment(candidates, dim)
+    if null is None:
+        null = null_misalignment(candidates, dim)
+    else:
+        drawn = np.sort(np.asarray(null, dtype=float)[np.isfinite(null)])
+        if drawn.size == 0:
+            raise BadTrace("null: expected at least one defined misalignment, got none")
+        null = np.searchsorted(drawn, candidates, side="right") / drawn.size
+        null = np.clip(null, 0.5 / drawn.size, 1.0 - 0.5 / drawn.size)
     excess = share - null
     best = int(np.argmax(excess))
     score = excess[best] / math.sqrt(null[best] * (1 - null[best]) * overlap / values.size)

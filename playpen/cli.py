@@ -23,7 +23,8 @@ from playpen.demos import run_demos
 from playpen.errors import BadInput, PlaypenError
 from playpen.evaluate import EVALUATION, evaluate_run, final_laws, read_evaluation
 from playpen.explore import run_exploration
-from playpen.export import DEFAULT_GOAL, EXPORTS, export_run
+from playpen.export import DEFAULT_GOAL, LAW_EXPORTS, export_run, no_pose_reason
+from playpen.judgement import evaluation_line
 from playpen.learn import LAWS, learn_run, read_laws
 from playpen.perceive import ground_exploration, grounding_arrays
 from playpen.pool import worker_pool
@@ -201,16 +202,7 @@ def _evaluate(run: Path, processes: int, pool: Executor | None = None) -> None:
             folder, processes, progress=advance, keep=folder.file(EVALUATIONS), pool=pool
         )
     for result in results:
-        verdict = "accepted" if result.accepted else "discarded"
-        if result.refined is not None:
-            context = " and ".join(
-                f"{a.variable} {a.op} {a.threshold:.3g}" for a in result.refined.context
-            )
-            verdict += f" (as refined by its run: when {context or 'anywhere'})"
-        typer.echo(
-            f"{result.law}: F {result.f_measure:.2f} (precision {result.precision:.2f}, "
-            f"recall {result.recall:.2f}), applicability {result.applicability:.2f}: {verdict}"
-        )
+        typer.echo(evaluation_line(result))
     accepted = sum(r.accepted for r in results)
     typer.echo(f"wrote {folder.file(EVALUATION)}: {accepted} of {len(results)} laws accepted")
 
@@ -264,11 +256,15 @@ def export_command(
         bool, typer.Option("--examples", help="Also write the example problems of domains/.")
     ] = False,
 ) -> None:
-    """Write the accepted laws as PDDL: RUN/domain-laws.pddl, domain-pose.pddl and problems."""
+    """Write the accepted laws as PDDL: RUN/domain-laws.pddl, domain-pose.pddl and problems
+    (the pose domain only when the push law was accepted)."""
     folder, _, _, _ = _evaluated(run)
     target = parse_point(goal, "--goal", allow_yaw=True)
     for path in export_run(folder, target, out, examples):
         typer.echo(f"wrote {path}")
+    reason = no_pose_reason(folder)
+    if reason:
+        typer.echo(f"no pose domain: {reason}", err=True)
 
 
 @app.command("push")
@@ -384,10 +380,13 @@ def run_command(
             shutil.rmtree(folder.file(EVALUATIONS), ignore_errors=True)  # redo, do not resume
         stage("evaluate", [EVALUATION], [LAWS], lambda: _evaluate(out, processes, pool), bar=True)
         stage("graph", GRAPH_FILES, [EVALUATION], lambda: graph_command(out))
-        stage("export", EXPORTS, [EVALUATION], lambda: export_command(out), needs_push=True)
+        stage("export", LAW_EXPORTS, [EVALUATION], lambda: export_command(out), needs_push=True)
         demos = [f"demo-{name}.json" for name in cfg.objects.names]
 
         def push_demos() -> None:
+            reason = no_pose_reason(folder)
+            if reason:
+                raise BadInput(reason)
             # a demo finished before an interruption is kept (it depends only on the run)
             todo = [
                 name
@@ -446,7 +445,10 @@ def _summary(folder: RunDir, times: dict[str, float]) -> None:
     if pushes.row_count:
         console.print(pushes)
     else:
-        console.print("push demos: none (see the note above)")
+        reason = no_pose_reason(folder)
+        console.print(
+            "push demos: none" + (f": {escape(reason)}" if reason else " (see the note above)")
+        )
     console.print(
         "stage times: "
         + (", ".join(f"{k} {v:.0f} s" for k, v in times.items()) or "every stage up to date")

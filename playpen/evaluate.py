@@ -1,46 +1,54 @@
 """Evaluating candidate laws by running them (paper, "Evaluation").
 
-Each candidate law gets one evaluation episode, set up as exploration is:
-the experimenter tends the playpen, and outside it the robot homes. Inside,
-where it would babble, it runs the law through the back-chaining
+Each candidate law gets an evaluation episode, set up as exploration is:
+the experimenter tends the playpen (the objects take turns of
+``evaluate.turn_seconds``), and outside it the robot homes. Inside, where it
+would babble, it runs the law through the back-chaining
 :class:`~planner.executive.Executive` over all the candidates, choosing a
 command every learner step (``learn.step_seconds``) and holding it for that
 step. It perceives online: every scan is grounded against the background
 grid and shape library learned while exploring (``perception.npz``).
 
+How long an episode runs is the protocol's (``evaluate.protocol``). The
+default, ``sequential``, runs it until the evidence decides
+(:func:`learner.evidence.judge`: at least ``evaluate.min_runs`` runs and the
+95 % interval of F clear of ``evaluate.min_f_measure``), or to
+``evaluate.max_minutes``; so a law that always works is settled in a couple
+of minutes and a doubtful one gets the time it needs. ``paper`` is one
+episode of ``evaluate.minutes``, judged by its point estimates.
+
 Laws are evaluated in rounds, those that call no other law first
-(:func:`evaluation_order`): a law may back-chain through the laws it is on a
-cycle with and through those already accepted, never through a candidate
-that failed. Without that, the approach law (whose context says
-``min-distance >= 0.29``: from nearer, one step cannot close a full eps)
-handed the push law's robot to the weak ``min-distance up`` candidate, which
-turned it away from every object it was about to touch.
+(:func:`evaluation_order`): a law may back-chain only through laws already
+accepted, never through a candidate that failed or is not yet judged.
+Without that, the approach law (whose context says ``min-distance >= 0.29``:
+from nearer, one step cannot close a full eps) handed the push law's robot
+to the weak ``min-distance up`` candidate, which turned it away from every
+object it was about to touch.
 
-From the episode, at each decision whose step has a measurable change (the
-same rules as for learning: no hand move, no episode end, a feature that
-failed leaves its change undefined): the law *ran* when its own context held
-and its command was sent; the change *happened* when the law's label (up,
-down or direction, with the law's own eps and eps') holds over the step.
-precision = P(happened | ran), recall = P(ran | happened), F-measure =
-sqrt(precision * recall), applicability = P(context held) over those
-decisions. A law is accepted when F >= ``evaluate.min_f_measure`` and
-applicability >= ``evaluate.min_applicability``.
+The figures (:mod:`playpen.judgement`): at each decision whose step has an
+example (the learner's rules: no hand move, no episode end, one command), the
+law *ran* when its own context held, its command was sent and its property
+was perceived at the step's start; the change *happened* when the law's
+label (up, down or direction, with the law's own eps and eps') holds over the
+step; a run whose property stopped being perceived during the step is *lost*,
+a miss. precision = P(happened | ran), recall = P(ran | happened), F-measure =
+sqrt(precision * recall), applicability = P(context held) over the
+decisions, each with a 95 % interval.
 
-A law that fails is refined (:func:`refine`, ``evaluate.refine_rounds``
-times at most): learned again from the exploration plus its own evaluation
-episodes; when that gives a different law (another context, result or
-command), the new law is run in a fresh episode, and its figures, with the
-law itself under ``refined``, are the ones kept. Later rounds chain
-through the refined versions of accepted laws (:func:`final_laws`).
+A law that is discarded is refined (:func:`refine`, ``evaluate.refine_rounds``
+times at most; never under the paper's protocol): learned again from the
+exploration plus its own evaluation episodes; when that gives a new law
+(:func:`is_new_law`), the new law is run in a fresh episode, which decides;
+its result keeps the law itself under ``refined`` and the first evaluation
+under ``first``. Later rounds chain through the refined versions of
+accepted laws (:func:`final_laws`).
 
 Law ``i`` (in ``laws.json`` order) draws from
 ``SeedSequence(seed, spawn_key=(2, i))`` (its ``r``-th refinement from
-``(2, i, r)``); the experimenter's objects take
-equal shares of its episode in turn, as they took turns while exploring.
-Each episode is a pure function of the run, ``i`` and the verdicts on the
-laws it may call, so the episodes run in a process pool: a law starts as
-soon as the laws of earlier rounds it may come to call are evaluated (not
-when the whole round is), those that others wait for first.
+``(2, i, r)``). Each episode is a pure function of the run, ``i`` and the
+verdicts on the laws it may call, so the episodes run in a process pool: a
+law starts as soon as the laws of earlier rounds it may come to call are
+evaluated (not when the whole round is), those that others wait for first.
 """
 
 from __future__ import annotations
@@ -52,9 +60,7 @@ import math
 import shutil
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import FIRST_COMPLETED, Executor, wait
-from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
 
 import networkx as nx
 import numpy as np
@@ -63,14 +69,21 @@ from grounding.features import FEATURES
 from grounding.grounder import Grounder
 from grounding.occupancy import OccupancyGrid
 from grounding.shapes import ShapeModel
-from learner.deltas import examples
-from learner.labels import direction, down, up
+from learner.deltas import examples, join_examples, select
+from learner.evidence import Judgement, Verdict, judge
 from learner.laws import ControlLaw
-from learner.mine import mine_laws
+from learner.mine import change_thresholds, relearn_law
 from planner.dependency import dependency_graph, layers
 from planner.executive import Executive
 from playpen.config import Config
 from playpen.errors import BadInput, DamagedRunFile
+from playpen.judgement import (
+    EVALUATION_SCHEMA,
+    LawEvaluation,
+    count,
+    direction_reference,
+    from_json,
+)
 from playpen.learn import LAWS as LAWS_FILE
 from playpen.learn import learner_trace, perceived_features, read_laws
 from playpen.pool import worker_pool
@@ -90,47 +103,21 @@ __all__ = [
     "evaluation_episode",
     "evaluation_order",
     "final_laws",
-    "measure",
+    "is_new_law",
     "read_evaluation",
     "refine",
 ]
 
 EVALUATION = "evaluation.json"
-EVALUATION_SCHEMA = 2
 EVALUATION_STREAM = 2
 _POSE_FEATURES = frozenset({"object-position", "object-heading"})
 """The features read off the fitted shape model (the others need only the image)."""
-KEPT_SCHEMA = 1
+KEPT_SCHEMA = 2
 """The schema of the figures ``evaluate_run`` keeps while it works (``keep``)."""
 MOTORS = ("drive", "turn")
 
 Progress = Callable[[int], None]
 """Called with a number of laws just evaluated."""
-
-
-@dataclass(frozen=True)
-class LawEvaluation:
-    """How one law did when run: the figures of ``evaluation.json``."""
-
-    law: str
-    precision: float
-    recall: float
-    f_measure: float
-    applicability: float
-    accepted: bool
-    frames: int
-    decisions: int
-    ran: int
-    changed: int
-    refined: ControlLaw | None = None
-
-    def as_json(self) -> dict[str, Any]:
-        """The figures as plain data (without the law's id, which keys them); a refined
-        law is written out in full (``laws.json`` layout)."""
-        data = asdict(self)
-        del data["law"]
-        data["refined"] = None if self.refined is None else self.refined.as_json()
-        return data
 
 
 def _episode_rngs(seed: int, index: int, attempt: int = 0) -> tuple[np.random.Generator, ...]:
@@ -149,19 +136,24 @@ def evaluation_episode(
     models: list[ShapeModel],
     available: Sequence[int] | None = None,
     attempt: int = 0,
-) -> dict[str, np.ndarray]:
-    """Run law ``laws[index]`` for one evaluation episode; its per-frame arrays.
+) -> tuple[dict[str, np.ndarray], LawEvaluation]:
+    """Run law ``laws[index]`` for one evaluation episode: its per-frame arrays and figures.
 
     The executive back-chains over the laws ``available`` (indices into
-    ``laws``, default all; the target is always among them).
+    ``laws``, default all; the target is always among them). Under the
+    sequential protocol the episode ends as soon as the evidence decides
+    (:func:`learner.evidence.judge`, looked at every ``_CHECK_EVERY``
+    decisions once every object has had a turn), else at the cap.
 
-    Besides the features (by name), ``motor``, ``hand_moved``, ``episode``
-    and ``robot_pose``: ``decided`` (a command was chosen at this frame) and
-    ``ran`` (the law's own context held, so its command was chosen: the
-    executive runs the target whenever it can), meaningful where ``decided``.
+    Besides the features (by name), ``motor``, ``hand_moved``, ``episode``,
+    ``robot_pose`` and ``truth_object_pose`` (the simulator's, for records
+    only): ``decided`` (a command was chosen at this frame) and ``ran`` (the
+    law's own context held, so its command was chosen: the executive runs
+    the target whenever it can), meaningful where ``decided``.
     """
+    spec = config.evaluate
     target = laws[index]
-    n = round(config.evaluate.minutes * 60.0 * config.rate_hz)
+    n = round(spec.episode_minutes * 60.0 * config.rate_hz)
     decide_every, _ = config.learn.frames(config.rate_hz)
     noise_rng, hand_rng, choice_rng, grounding_rng = _episode_rngs(config.seed, index, attempt)
     chosen = set(range(len(laws)) if available is None else available) | {index}
@@ -169,12 +161,17 @@ def evaluation_episode(
     executive = Executive(usable, config.explore.motor_commands, MOTORS, choice_rng)
     if not _reads_object_pose(usable):
         models = []  # nothing in play reads the object's pose: do not fit shape models
-    features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
-    motor = np.empty((n, 2))
-    robot_pose = np.empty((n, 3))
-    hand_moved = np.zeros(n, dtype=bool)
-    decided = np.zeros(n, dtype=bool)
-    ran = np.zeros(n, dtype=bool)
+    names = config.experimenter.objects
+    # the objects take turns; the paper's single episode gives each an equal share
+    turn = round(spec.turn_seconds * config.rate_hz) if spec.sequential else n // len(names)
+    turn = max(turn, 1)
+    earliest = turn * len(names)  # no verdict before every object has had its turn
+    # a robot that left the playpen homes until one learner step of driving inside it
+    drive = max(c.drive for c in config.explore.commands)
+    reentry = config.world.playpen_radius - max(drive, 0.0) * decide_every / config.rate_hz
+    arrays = _EpisodeArrays(n)
+    judgement = None
+    stop = n
     with World(config.world, config.robot, config.laser, config.objects, noise_rng) as world:
         steps = world.steps_per_frame(config.rate_hz)
         grounder = Grounder(
@@ -182,10 +179,6 @@ def evaluation_episode(
         )
         hand = Experimenter(world, config.experimenter, hand_rng)
         hand.set_robot_down()
-        names = config.experimenter.objects
-        # each object an equal share of the episode, in turn
-        starts = np.linspace(0, n, len(names) + 1).astype(int)[:-1]
-        turns = {int(k): name for k, name in zip(starts, names, strict=True)}
         # the policy only homes here (inside, the executive chooses): it draws nothing
         policy = ExplorationPolicy(
             config.explore.commands,
@@ -198,44 +191,98 @@ def evaluation_episode(
         held: Command | None = None
         left = 0
         last = None
+        made = looked = 0  # decisions so far, and when the evidence was last looked at
+        homing = False
         for k in range(n):
-            if k in turns:
-                hand.start(turns[k])
+            if k % turn == 0 and (k == 0 or len(names) > 1):
+                hand.start(names[(k // turn) % len(names)])
                 moved, held = True, None
+            if spec.sequential and k >= earliest and made >= looked + _CHECK_EVERY and held is None:
+                looked = made
+                judgement = _judge(config, target, arrays.upto(k), at_cap=False)
+                if judgement is not None:
+                    stop = k
+                    break
             pose = world.robot_pose()
-            robot_pose[k] = pose
+            arrays.robot_pose[k] = pose
+            oid = hand.object_id
+            if oid >= 0:
+                arrays.truth[k] = world.object_pose(world.object_names[oid])
             scan = world.scan(pose)
-            frame = grounder.step(scan, np.asarray(robot_pose[k]), k / config.rate_hz)
+            frame = grounder.step(scan, np.asarray(arrays.robot_pose[k]), k / config.rate_hz)
             for name, value in frame.features.items():
-                features[name][k] = value
-            hand_moved[k] = moved
-            if policy.inside(pose):
+                arrays.features[name][k] = value
+            arrays.hand_moved[k] = moved
+            if not policy.inside(pose):
+                homing = True
+            elif homing and math.hypot(pose.x, pose.y) <= reentry:
+                homing = False
+            if not homing:
                 if held is None or left == 0:
                     decision = executive.decide(target.id, frame.features)
                     held = Command(*decision.command)
                     left = decide_every
-                    decided[k] = True
-                    ran[k] = decision.law == target.id
+                    arrays.decided[k] = True
+                    arrays.ran[k] = decision.law == target.id
+                    made += 1
                 left -= 1
                 command = held
+                if left == 0:
+                    held = None
             else:
                 held = None
                 command = policy.homing(pose)
-            motor[k] = command
+            arrays.motor[k] = command
             if command != last:
                 world.command(command)
                 last = command
             world.step(steps)
             moved = hand.tend()
-    return {
-        **features,
-        "motor": motor,
-        "robot_pose": robot_pose,
-        "hand_moved": hand_moved,
-        "episode": np.zeros(n, dtype=np.int32),
-        "decided": decided,
-        "ran": ran,
-    }
+    episode = arrays.upto(stop)
+    if judgement is None:
+        judgement = _judge(config, target, episode, at_cap=True)
+    counts = count(config, target, episode)
+    return episode, LawEvaluation.of(target.id, counts, judgement, stop, spec.protocol)
+
+
+_CHECK_EVERY = 5
+"""Decisions between two looks at the evidence (3.5 simulated seconds at the default step)."""
+
+
+def _judge(
+    config: Config, law: ControlLaw, episode: dict[str, np.ndarray], at_cap: bool
+) -> Judgement | None:
+    spec = config.evaluate
+    min_runs = spec.min_runs if spec.sequential else 0
+    return judge(
+        count(config, law, episode), spec.min_f_measure, spec.min_applicability, min_runs, at_cap
+    )
+
+
+class _EpisodeArrays:
+    """The per-frame arrays of an evaluation episode of at most ``n`` frames."""
+
+    def __init__(self, n: int) -> None:
+        self.features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
+        self.motor = np.zeros((n, 2))
+        self.robot_pose = np.zeros((n, 3))
+        self.truth = np.full((n, 3), np.nan)
+        self.hand_moved = np.zeros(n, dtype=bool)
+        self.decided = np.zeros(n, dtype=bool)
+        self.ran = np.zeros(n, dtype=bool)
+
+    def upto(self, k: int) -> dict[str, np.ndarray]:
+        """Frames ``0 .. k - 1``, by name (views, not copies)."""
+        return {
+            **{name: values[:k] for name, values in self.features.items()},
+            "motor": self.motor[:k],
+            "robot_pose": self.robot_pose[:k],
+            "truth_object_pose": self.truth[:k],
+            "hand_moved": self.hand_moved[:k],
+            "episode": np.zeros(k, dtype=np.int32),
+            "decided": self.decided[:k],
+            "ran": self.ran[:k],
+        }
 
 
 def _reads_object_pose(laws: Sequence[ControlLaw]) -> bool:
@@ -248,79 +295,10 @@ def _reads_object_pose(laws: Sequence[ControlLaw]) -> bool:
     image, and its ``mean-index`` and ``min-distance`` are the same.
     """
     for law in laws:
-        read = {law.property, _reference(law)} | {atom.variable for atom in law.context}
+        read = {law.property, direction_reference(law)} | {atom.variable for atom in law.context}
         if read & _POSE_FEATURES:
             return True
     return False
-
-
-def _reference(law: ControlLaw) -> str | None:
-    """The feature a direction law's change follows (``direction[p]``: p), else None."""
-    if not law.description.startswith("direction["):
-        return None
-    return law.description.removeprefix("direction[").removesuffix("]")
-
-
-def _labels(law: ControlLaw, ex) -> np.ndarray:
-    delta = ex.deltas[law.property]
-    if law.description == "up":
-        return up(delta, law.epsilon)
-    if law.description == "down":
-        return down(delta, law.epsilon)
-    reference = _reference(law)
-    if law.epsilon_prime is None:
-        raise ValueError(f"law {law.id!r}: a direction law needs eps'")
-    if reference not in ex.features:  # never perceived in this episode: never labelled
-        return np.zeros(ex.count, dtype=bool)
-    return direction(delta, ex.features[reference], law.epsilon, law.epsilon_prime)
-
-
-def measure(config: Config, law: ControlLaw, episode: dict[str, np.ndarray]) -> LawEvaluation:
-    """The law's figures from its evaluation episode (see the module docstring)."""
-    n = len(episode["motor"])
-    nothing = np.zeros(0, dtype=bool)
-    present = [name for name in FEATURES if not np.isnan(episode[name]).all()]
-    step, _ = config.learn.frames(config.rate_hz)
-    if law.property not in present or n <= step:
-        return _figures(config, law, n, nothing, nothing, nothing)
-    trace = learner_trace(config, episode, tuple(present))
-    ex = examples(trace, step, stride=1)
-    at = episode["decided"][ex.start]
-    defined = np.isfinite(ex.deltas[law.property][at]).all(axis=1)
-    happened = _labels(law, ex)[at] & defined
-    in_context = episode["ran"][ex.start][at]
-    return _figures(config, law, n, in_context & defined, happened, in_context)
-
-
-def _figures(
-    config: Config,
-    law: ControlLaw,
-    frames: int,
-    ran: np.ndarray,
-    happened: np.ndarray,
-    in_context: np.ndarray,
-) -> LawEvaluation:
-    hits = int((ran & happened).sum())
-    precision = hits / int(ran.sum()) if ran.any() else 0.0
-    recall = hits / int(happened.sum()) if happened.any() else 0.0
-    f_measure = math.sqrt(precision * recall)
-    applicability = float(in_context.mean()) if in_context.size else 0.0
-    accepted = (
-        f_measure >= config.evaluate.min_f_measure
-        and applicability >= config.evaluate.min_applicability
-    )
-    return LawEvaluation(
-        law=law.id,
-        precision=precision,
-        recall=recall,
-        f_measure=f_measure,
-        applicability=applicability,
-        accepted=bool(accepted),
-        frames=frames,
-        decisions=int(in_context.size),
-        ran=int(ran.sum()),
-        changed=int(happened.sum()),
-    )
 
 
 def refine(
@@ -330,25 +308,50 @@ def refine(
     law: ControlLaw,
 ) -> ControlLaw | None:
     """``law`` learned again from the exploration and ``episodes`` (its own evaluation
-    episodes), or None when that yields no law of its id or the same law."""
-    keys = (*FEATURES, "motor", "hand_moved", "episode")
-    parts = [{k: exploration[k] for k in keys}]
-    session = int(np.max(exploration["episode"])) + 1
+    episodes), for the same change measured the same way (its eps and eps':
+    :func:`learner.mine.relearn_law`), or None when that yields no law or no new law
+    (:func:`is_new_law`: the same atoms, each threshold moved by at most its
+    feature's eps, the same command).
+
+    The exploration's steps start every frame, so ``step / stride`` of its
+    examples make one step; an episode's examples are its decisions, each a
+    whole step, and each is weighed as ``step / stride`` examples: without
+    that, a hundred runs of the law would count as fourteen exploration steps.
+    """
+    step, stride = config.learn.frames(config.rate_hz)
+    trace = learner_trace(config, exploration, perceived_features(exploration))
+    parts = [(examples(trace, step, stride), 1)]
     for episode in episodes:
-        part = {k: episode[k] for k in keys}
-        part["episode"] = np.full(len(part["motor"]), session, dtype=np.int32)
-        parts.append(part)
-        session += 1
-    joined = {k: np.concatenate([np.asarray(p[k]) for p in parts]) for k in keys}
-    again = mine_laws(learner_trace(config, joined, perceived_features(joined)), config.learn)
-    found = next((candidate for candidate in again if candidate.id == law.id), None)
-    if found is None or (found.context, found.result, found.command) == (
-        law.context,
-        law.result,
-        law.command,
-    ):
+        seen = perceived_features(episode)
+        if law.property not in seen:
+            continue
+        ex = examples(learner_trace(config, episode, seen), step, stride=1)
+        parts.append((select(ex, episode["decided"][ex.start]), step // stride))
+    found = relearn_law(join_examples(parts), law, step / stride, config.learn)
+    if found is None:
         return None
-    return found
+    scale = {name: t.value for name, t in change_thresholds(trace, config.learn).items()}
+    return found if is_new_law(law, found, scale) else None
+
+
+def is_new_law(old: ControlLaw, new: ControlLaw, epsilon: Mapping[str, float]) -> bool:
+    """Whether ``new`` is another law than ``old``, not the same one measured again.
+
+    It is when it adds or drops an atom (a variable or a side), moves a
+    context threshold by more than that feature's ``epsilon`` (its threshold
+    of significant change: a smaller move is within what one step of the
+    robot can change anyway), or sends another command.
+    """
+    if old.command != new.command:
+        return True
+    for mine, theirs in ((old.context, new.context), (old.result, new.result)):
+        if sorted((a.variable, a.op) for a in mine) != sorted((a.variable, a.op) for a in theirs):
+            return True
+    for atom in old.context:
+        match = next(a for a in new.context if (a.variable, a.op) == (atom.variable, atom.op))
+        if abs(match.threshold - atom.threshold) > epsilon.get(atom.variable, 0.0):
+            return True
+    return False
 
 
 def _evaluate_one(args: tuple[str, int, tuple[int, ...], dict[int, dict]]) -> LawEvaluation:
@@ -359,12 +362,12 @@ def _evaluate_one(args: tuple[str, int, tuple[int, ...], dict[int, dict]]) -> La
     for i, data in replaced.items():
         laws[i] = ControlLaw.from_json(data)
     grid, models = run.read_perception()
-    episode = evaluation_episode(config, laws, index, grid, models, available)
-    result = measure(config, laws[index], episode)
+    episode, result = evaluation_episode(config, laws, index, grid, models, available)
+    first = result
     episodes = [episode]
     exploration: dict[str, np.ndarray] | None = None
-    for attempt in range(1, config.evaluate.refine_rounds + 1):
-        if result.accepted or result.decisions == 0:
+    for attempt in range(1, config.evaluate.rounds + 1):
+        if result.verdict is not Verdict.DISCARDED or result.counts.runs == 0:
             break
         if exploration is None:
             exploration = run.read_trace()
@@ -372,51 +375,48 @@ def _evaluate_one(args: tuple[str, int, tuple[int, ...], dict[int, dict]]) -> La
         if better is None:
             break
         laws[index] = better
-        episode = evaluation_episode(config, laws, index, grid, models, available, attempt)
+        episode, again = evaluation_episode(config, laws, index, grid, models, available, attempt)
         episodes.append(episode)
-        result = dataclasses.replace(measure(config, better, episode), refined=better)
+        result = dataclasses.replace(again, refined=better, first=first)
     return result
 
 
-def evaluation_order(laws: Sequence[ControlLaw]) -> list[list[tuple[int, tuple[int, ...]]]]:
-    """Rounds of (law index, laws it may call besides the accepted ones of earlier rounds).
+def evaluation_order(laws: Sequence[ControlLaw]) -> list[list[int]]:
+    """Rounds of law indices: the layers of the dependency graph of all candidates
+    (laws that call no other first; laws on a cycle share a layer).
 
-    A round is a layer of the dependency graph of all candidates (laws that
-    call no other first). Within a round a law may call the laws it is on a
-    cycle with (``mean-index`` up and down meet each other's bounds); below
-    it, only the laws accepted in earlier rounds: a law that failed its own
-    evaluation is discarded, and no other law may lean on it.
+    A law may call only laws already accepted, from earlier rounds: a law that
+    failed its own evaluation is discarded and no other law may lean on it,
+    and neither may one not yet judged, not even a law on a cycle with it.
+    Measured: when the approach law (``min-distance >= 0.26`` in its context)
+    could call its cycle mate ``min-distance up`` (whose context, counting
+    lost steps as failures, holds ``min-distance <= 0.35``), it spent its
+    episode chasing that weak law's context and its applicability fell from
+    0.18 to 0.05 (seed 103); the turning laws, which meet each other's bounds,
+    do as well with a random command there.
     """
     graph = dependency_graph(laws)
     layer_of = layers(graph)
-    cycles = {
-        node: component
-        for component in nx.strongly_connected_components(graph)
-        for node in component
-    }
-    index_of = {law.id: i for i, law in enumerate(laws)}
-    rounds: dict[int, list[tuple[int, tuple[int, ...]]]] = {}
+    rounds: dict[int, list[int]] = {}
     for i, law in enumerate(laws):
-        mates = tuple(sorted(index_of[m] for m in cycles[law.id]))
-        rounds.setdefault(layer_of[law.id], []).append((i, mates))
+        rounds.setdefault(layer_of[law.id], []).append(i)
     return [rounds[layer] for layer in sorted(rounds)]
 
 
 def _reach(
     laws: Sequence[ControlLaw],
     index: int,
-    mates: tuple[int, ...],
     round_of: Mapping[int, int],
     found: Mapping[int, LawEvaluation],
 ) -> set[int]:
-    """The laws of earlier rounds (and the mates) that law ``index`` may come to call:
-    those it reaches in the dependency graph through laws not discarded, each taken
-    as refined when it was. Laws not yet evaluated are followed as they are."""
+    """The laws of earlier rounds that law ``index`` may come to call: those it
+    reaches in the dependency graph through laws not discarded, each taken as
+    refined when it was. Laws not yet evaluated are followed as they are."""
     own = round_of[index]
     members = []
     for j, law in enumerate(laws):
         result = found.get(j)
-        if j == index or j in mates:
+        if j == index:
             members.append(law)
         elif round_of[j] < own and (result is None or result.accepted):
             refined = None if result is None else result.refined
@@ -437,7 +437,7 @@ def evaluate_run(
 
     A law's episode starts as soon as every law of an earlier round that it
     may come to call (:func:`_reach`) has been evaluated: it may call those
-    accepted, as refined, and its mates. Laws that others wait for go first.
+    accepted, as refined. Laws that others wait for go first.
     The episodes are the same in any order and with any number of workers.
 
     With ``keep`` (a folder), each law's figures are kept there as soon as
@@ -455,8 +455,7 @@ def evaluate_run(
     laws = read_laws(run)
     run.read_perception()  # fail here, once, on a missing or damaged file
     rounds = evaluation_order(laws)
-    round_of = {i: r for r, round_ in enumerate(rounds) for i, _ in round_}
-    mates_of = {i: mates for round_ in rounds for i, mates in round_}
+    round_of = {i: r for r, round_ in enumerate(rounds) for i in round_}
     graph = dependency_graph(laws)
     waiting_on = {law.id: len(nx.ancestors(graph, law.id)) for law in laws}
     found: dict[int, LawEvaluation] = {}
@@ -473,12 +472,12 @@ def evaluate_run(
     )
 
     def job(i: int):
-        reach = _reach(laws, i, mates_of[i], round_of, found)
-        if any(j not in found for j in reach if round_of[j] < round_of[i]):
+        reach = _reach(laws, i, round_of, found)
+        if any(j not in found for j in reach):
             return None  # a law it may call is not evaluated yet
-        accepted = {j for j in reach if j in found and found[j].accepted}
+        accepted = {j for j in reach if found[j].accepted}
         replaced = {j: found[j].refined.as_json() for j in accepted if found[j].refined}
-        return (str(run.path), i, tuple(sorted({*mates_of[i], *accepted})), replaced)
+        return (str(run.path), i, tuple(sorted(accepted)), replaced)
 
     def done(i: int, result: LawEvaluation) -> None:
         found[i] = result
@@ -543,18 +542,11 @@ def read_evaluation(run: RunDir) -> dict[str, LawEvaluation]:
     """The figures of ``evaluation.json`` by law id; damaged or another schema: an error."""
     data = run.read_json(EVALUATION, "evaluation", EVALUATION_SCHEMA)
     try:
-        return {law: _from_json(law, figures) for law, figures in data["laws"].items()}
+        return {law: from_json(law, figures) for law, figures in data["laws"].items()}
     except (KeyError, TypeError, AttributeError, ValueError) as err:
         raise DamagedRunFile(
             f"{run.file(EVALUATION)}: an evaluation is malformed ({err!r})"
         ) from err
-
-
-def _from_json(law: str, figures: Mapping[str, Any]) -> LawEvaluation:
-    """A law's figures as :meth:`LawEvaluation.as_json` wrote them."""
-    refined = figures.get("refined")
-    data = {**figures, "refined": None if refined is None else ControlLaw.from_json(refined)}
-    return LawEvaluation(law=law, **data)
 
 
 def _stamp(run: RunDir) -> str:
@@ -571,6 +563,6 @@ def _read_kept(keep: Path, index: int, stamp: str, law: str) -> LawEvaluation | 
         data = json.loads(path.read_text())
         if data.get("schema") != KEPT_SCHEMA or data.get("stamp") != stamp:
             return None
-        return _from_json(law, data["figures"])
+        return from_json(law, data["figures"])
     except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None  # absent, half-written by a crash, or another run's: evaluate it again

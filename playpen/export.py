@@ -4,13 +4,16 @@
 
 - ``domain-laws.pddl`` and ``problem-laws.pddl``: the law domain of the
   accepted laws on the object's features (:func:`planner.compile.law_domain`),
-  with the problem of bringing about the push law's context, and running it,
-  from the object far away and to the side: ``min-distance`` above, and
+  with the problem of bringing about the context of the law at the top of
+  their dependency graph (the push law, when it was accepted), and running
+  it, from the object far away and to the side: ``min-distance`` above, and
   ``mean-index`` beyond, every threshold the laws use.
 - ``domain-pose.pddl`` and ``problem-pose.pddl``: the pose domain
   (:func:`planner.pose.pose_domain`) with the problem of pushing the object
   from ``start`` to ``goal`` (defaults :data:`DEFAULT_START`,
-  :data:`DEFAULT_ROBOT`, :data:`DEFAULT_GOAL`).
+  :data:`DEFAULT_ROBOT`, :data:`DEFAULT_GOAL`). Only when the push law was
+  accepted: without it no action moves the object, and :func:`no_pose_reason`
+  says so for the summary and the report.
 
 The text is deterministic: the same run gives the same bytes, in any
 process. Each file starts with a comment naming the run's seed and, for
@@ -24,14 +27,16 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+import networkx as nx
 from unified_planning.io import PDDLWriter
 
 from learner.laws import ControlLaw
 from planner.compile import LawDomain, law_domain
+from planner.dependency import dependency_graph
 from planner.errors import PlannerError
 from planner.pose import PUSH_LAW
 from playpen.errors import BadInput
-from playpen.evaluate import EVALUATION, accepted_laws
+from playpen.evaluate import EVALUATION, accepted_laws, read_evaluation
 from playpen.push import Goal, run_pose_domain
 from playpen.rundir import RunDir
 
@@ -41,15 +46,20 @@ __all__ = [
     "DEFAULT_START",
     "EXAMPLES",
     "EXPORTS",
+    "LAW_EXPORTS",
+    "POSE_EXPORTS",
     "PddlFiles",
     "example_files",
     "export_run",
     "law_problem_start",
+    "no_pose_reason",
     "object_laws",
     "pddl_files",
 ]
 
-EXPORTS = ("domain-laws.pddl", "problem-laws.pddl", "domain-pose.pddl", "problem-pose.pddl")
+LAW_EXPORTS = ("domain-laws.pddl", "problem-laws.pddl")
+POSE_EXPORTS = ("domain-pose.pddl", "problem-pose.pddl")
+EXPORTS = (*LAW_EXPORTS, *POSE_EXPORTS)
 DEFAULT_START = (-0.2, 0.1)
 """The exported pose problem's object start (m)."""
 DEFAULT_ROBOT = (-0.7, -0.3, 0.0)
@@ -106,6 +116,37 @@ def law_problem_start(domain: LawDomain) -> dict[str, float]:
     return start
 
 
+def _top_law(laws: Sequence[ControlLaw]) -> ControlLaw:
+    """The push law if it is among ``laws``, else the law that calls the most others
+    (the top of their dependency graph; the first such in ``laws`` on a tie)."""
+    graph = dependency_graph(laws)
+    push = [law for law in laws if law.id == PUSH_LAW]
+    if push:
+        return push[0]
+    return max(laws, key=lambda law: len(nx.descendants(graph, law.id)))
+
+
+def no_pose_reason(run: RunDir) -> str | None:
+    """Why the run has no pose domain and no push demo, or None when it can have them."""
+    if not run.has(EVALUATION):
+        return None
+    evaluation = read_evaluation(run)
+    figures = evaluation.get(PUSH_LAW)
+    if figures is None:
+        return (
+            f"the learner found no law {PUSH_LAW!r} in the exploration, so no action of a pose "
+            "domain could move the object"
+        )
+    if figures.accepted:
+        return None
+    f = figures.counts.f_measure
+    return (
+        f"the push law {PUSH_LAW!r} was {figures.verdict.value} by its evaluation (F "
+        f"{f.estimate:.2f} [{f.low:.2f}, {f.high:.2f}] over {figures.counts.runs} runs), so no "
+        "action of a pose domain could move the object"
+    )
+
+
 def _header(seed: int, law_of: dict[str, str]) -> str:
     lines = [f"; exported by playpen from a run with seed {seed}"]
     lines += [f"; action {action}: law {law}" for action, law in sorted(law_of.items())]
@@ -118,22 +159,25 @@ def pddl_files(
     start: tuple[float, float] = DEFAULT_START,
     robot: tuple[float, float, float] = DEFAULT_ROBOT,
 ) -> PddlFiles:
-    """The four PDDL texts of the run's accepted laws (nothing is written)."""
+    """The PDDL texts of the run's accepted laws (nothing is written): the law domain's
+    two, and the pose domain's two when the push law was accepted."""
     if not run.has(EVALUATION):
         raise BadInput(f"{run.path}: expected {EVALUATION}; run `playpen evaluate` first")
     config = run.read_config()
     laws = accepted_laws(run)
     texts: dict[str, str] = {}
     on_object = object_laws(laws)
-    push = next((law for law in on_object if law.id == PUSH_LAW), None)
-    if push is None:
-        raise BadInput(f"{run.path}: no accepted law {PUSH_LAW!r} to export a push for")
+    if not on_object:
+        raise BadInput(f"{run.path}: no accepted law on the object's features to export")
     domain = law_domain(on_object, name="playpen-laws")
-    problem = domain.problem(law_problem_start(domain), (), [push.id], name="playpen-laws")
+    top = _top_law(on_object)
+    problem = domain.problem(law_problem_start(domain), (), [top.id], name="playpen-laws")
     writer = PDDLWriter(problem)
     header = _header(config.seed, domain.law_of)
     texts["domain-laws.pddl"] = header + writer.get_domain()
     texts["problem-laws.pddl"] = header + writer.get_problem()
+    if not any(law.id == PUSH_LAW for law in laws):
+        return PddlFiles(texts)
     pose = run_pose_domain(run, config, laws)
     if goal.yaw is not None:
         raise BadInput("--goal: a yaw was given, but no accepted law controls object-heading")
@@ -165,6 +209,8 @@ across the playpen, and one where the robot starts on the wrong side of the obje
 def example_files(run: RunDir) -> dict[str, str]:
     """The exported files and the :data:`EXAMPLES` problems, by file name."""
     texts = dict(pddl_files(run).texts)
+    if POSE_EXPORTS[0] not in texts:
+        return dict(sorted(texts.items()))
     for name, start, robot, goal in EXAMPLES:
         texts[name] = pddl_files(run, goal, start, robot).texts["problem-pose.pddl"]
     return dict(sorted(texts.items()))

@@ -28,6 +28,7 @@ from learner.thresholds import Threshold
 from planner.dependency import atom_text, dependency_graph, draw, to_dot
 from playpen.config import Config, to_toml
 from playpen.evaluate import LawEvaluation
+from playpen.export import no_pose_reason
 from playpen.figures import draw_exploration, draw_thresholds
 from playpen.findings import paper_findings
 from playpen.learn import learner_trace, perceived_features
@@ -89,44 +90,132 @@ def laws_section(laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluat
     return "\n".join(lines)
 
 
-def table_section(laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation]) -> str:
-    """The paper's Figure 4 for every candidate, with its verdict."""
+def _interval(value: float, low: float, high: float) -> str:
+    return f"{value:.2f} [{low:.2f}, {high:.2f}]"
+
+
+def _verdict_cells(figures: LawEvaluation, rate_hz: float) -> list[str]:
+    intervals = figures.intervals()
+    c = figures.counts
+    verdict = figures.verdict.value + (" (marginal)" if figures.marginal else "")
+    a, f = intervals["applicability"], intervals["f_measure"]
+    return [
+        _interval(a.estimate, a.low, a.high),
+        _interval(f.estimate, f.low, f.high),
+        f"{figures.precision:.2f}",
+        f"{figures.recall:.2f}",
+        f"{c.runs} ({c.hits} / {c.lost})",
+        f"{figures.frames / rate_hz / 60:.1f}",
+        verdict,
+    ]
+
+
+def table_section(
+    laws: Sequence[ControlLaw],
+    evaluation: Mapping[str, LawEvaluation],
+    config: Config | None = None,
+) -> str:
+    """The paper's Figure 4 for every candidate, with its verdict and the evidence behind it."""
     lines = [
         "## Candidate laws and their evaluation",
         "",
         "| property | dim | description | eps (eps') | applicability | F-measure | precision "
-        "| recall | verdict |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| recall | runs (changed / lost) | minutes | verdict |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
+    config = config or Config()
+    rate_hz = config.rate_hz
+    protocols = set()
     for law in laws:
         eps = f"{law.epsilon:.3g}"
         if law.epsilon_prime is not None:
             eps += f" ({law.epsilon_prime:.2g})"
         figures = evaluation.get(law.id)
-        if figures is None:
-            cells = ["-", "-", "-", "-", "not evaluated"]
-        else:
-            cells = [
-                f"{figures.applicability:.2f}",
-                f"{figures.f_measure:.2f}",
-                f"{figures.precision:.2f}",
-                f"{figures.recall:.2f}",
-                ("accepted" if figures.accepted else "discarded")
-                + (" (refined)" if figures.refined is not None else ""),
-            ]
         dim = FEATURES.get(law.property, "?")
-        lines.append(
-            f"| `{law.property}` | {dim} | {law.description} | {eps} | " + " | ".join(cells) + " |"
-        )
+        head = f"| `{law.property}` | {dim} | {law.description} | {eps} | "
+        if figures is None:
+            lines.append(head + " | ".join(["-"] * 6 + ["not evaluated"]) + " |")
+            continue
+        protocols.add(figures.protocol)
+        cells = _verdict_cells(figures, rate_hz)
+        if figures.first is not None:
+            first = _verdict_cells(figures.first, rate_hz)
+            lines.append(head + " | ".join([*first[:-1], f"first: {first[-1]}"]) + " |")
+            cells[-1] = f"refined: {cells[-1]}"
+        lines.append(head + " | ".join(cells) + " |")
     lines += [
         "",
         "Applicability is the share of the law's evaluation decisions in which its context held; "
-        "precision, recall and F-measure (their geometric mean) are measured from its evaluation "
-        "episode, not from training. A refined law failed its first episode, was learned "
-        "again with that episode's experience, and these are the figures of its fresh episode.",
+        "precision, recall and F-measure (their geometric mean) are measured by running the law, "
+        "not from training, with 95 % intervals in brackets (Wilson's for applicability, the "
+        "delta method for F). A run whose property stopped being perceived during the step is "
+        "*lost* and counts as a miss. A law that was discarded and learned again from its own "
+        "episode has two rows: its first evaluation, and the refined law's in a fresh episode.",
+        "",
+        _protocol_text(protocols),
         "",
     ]
+    undecided = _undecided_text(laws, evaluation, config)
+    if undecided:
+        lines += [undecided, ""]
     return "\n".join(lines)
+
+
+def _protocol_text(protocols: set[str]) -> str:
+    if protocols == {"paper"}:
+        return (
+            "Protocol: the paper's, one evaluation episode of fixed length per law, judged by its "
+            'point estimates, no refinement (`evaluate.protocol = "paper"`).'
+        )
+    return (
+        'Protocol: sequential (`evaluate.protocol = "sequential"`): each law ran until the '
+        "interval of its F-measure lay wholly above or below the bar after at least "
+        "`evaluate.min_runs` runs, or until `evaluate.max_minutes`; *marginal* marks a law "
+        "judged at that cap by its point estimates, *undecided* one run too few times."
+    )
+
+
+def _undecided_text(
+    laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation], config: Config
+) -> str:
+    """What more experience would decide the undecided and marginal laws."""
+    rate_hz, bar, min_runs = config.rate_hz, config.evaluate.min_f_measure, config.evaluate.min_runs
+    notes = []
+    for law in laws:
+        figures = evaluation.get(law.id)
+        if figures is None or not (figures.marginal or figures.verdict.value == "undecided"):
+            continue
+        minutes = figures.frames / rate_hz / 60
+        runs = figures.counts.runs
+        per_minute = runs / minutes if minutes else 0.0
+        if figures.verdict.value == "undecided":
+            if per_minute == 0:
+                notes.append(
+                    f"- `{law.id}` was never run in {minutes:.0f} minutes: its context was not "
+                    "brought about, so no length of episode would decide it."
+                )
+                continue
+            need = max(min_runs - runs, 0)
+            notes.append(
+                f"- `{law.id}` ran {runs} times in {minutes:.0f} minutes ({per_minute:.1f} a "
+                f"minute): about {need / per_minute:.0f} more minutes would give it the runs a "
+                "verdict needs (raise `evaluate.max_minutes`)."
+            )
+            continue
+        f = figures.counts.f_measure
+        gap = abs(f.estimate - bar)
+        half = (f.high - f.low) / 2
+        if gap == 0 or per_minute == 0:
+            continue
+        total = runs * (half / gap) ** 2
+        notes.append(
+            f"- `{law.id}` is marginal: F {f.estimate:.2f} [{f.low:.2f}, {f.high:.2f}] after "
+            f"{runs} runs; an interval clear of {bar} needs about {total:.0f} runs, some "
+            f"{max(total - runs, 0) / per_minute:.0f} more minutes of its episode."
+        )
+    if not notes:
+        return ""
+    return "\n".join(["What more experience would decide:", "", *notes])
 
 
 def findings_section(laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation]) -> str:
@@ -271,6 +360,16 @@ def write_figures(
     return paths, found
 
 
+def _episodes_text(config: Config) -> str:
+    spec = config.evaluate
+    if not spec.sequential:
+        return f"for one {spec.minutes:g}-minute evaluation episode (the paper's protocol)"
+    return (
+        f"until the evidence decided (at least {spec.min_runs} runs, at most "
+        f"{spec.max_minutes:g} simulated minutes)"
+    )
+
+
 def write_report(
     run: RunDir,
     config: Config,
@@ -288,8 +387,8 @@ def write_report(
             "",
             f"{config.explore.episodes} exploration episodes of {config.explore.minutes:g} "
             f"simulated minutes; {len(laws)} candidate laws mined over "
-            f"{config.learn.step_seconds:g} s steps; each run for one "
-            f"{config.evaluate.minutes:g}-minute evaluation episode; {accepted} accepted "
+            f"{config.learn.step_seconds:g} s steps; each run {_episodes_text(config)}; "
+            f"{accepted} accepted "
             f"(F ≥ {config.evaluate.min_f_measure:g}, applicability ≥ "
             f"{config.evaluate.min_applicability:g}). After J. Modayil and B. Kuipers, "
             "*Where do Actions Come From?* (AAAI 2007).",
@@ -300,7 +399,7 @@ def write_report(
         header,
         findings_section(laws, evaluation),
         laws_section(laws, evaluation),
-        table_section(laws, evaluation),
+        table_section(laws, evaluation, config),
         graph_section(),
         thresholds_section(found, config),
         exploration_section(trace, config),
@@ -347,7 +446,18 @@ def demos_section(run: RunDir) -> str:
     """The run's push demos (``demo-<object>.json`` and ``.gif``), when it has any."""
     records = sorted(path.name for path in run.path.glob("demo-*.json"))
     if not records:
-        return ""
+        reason = no_pose_reason(run)
+        if reason is None:
+            return ""
+        return "\n".join(
+            [
+                "## Push demos",
+                "",
+                f"None, and no pose domain: {reason}. The law domain of the laws that were "
+                "accepted is exported all the same (`domain-laws.pddl`).",
+                "",
+            ]
+        )
     lines = [
         "## Push demos",
         "",

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from sim.errors import BadSpec
 from sim.types import Command
 
-__all__ = ["PLANNERS", "EvaluateConfig", "ExploreConfig", "PlanConfig"]
+__all__ = ["PLANNERS", "PROTOCOLS", "EvaluateConfig", "ExploreConfig", "PlanConfig"]
 
 
 @dataclass(frozen=True)
@@ -51,45 +51,84 @@ class ExploreConfig:
         return tuple(Command(*pair) for pair in self.motor_commands)
 
 
+PROTOCOLS = ("sequential", "paper")
+
+
 @dataclass(frozen=True)
 class EvaluateConfig:
     """Evaluating a candidate law by running it (paper, "Evaluation").
 
-    Each law gets one episode of ``minutes`` in which the robot, wherever it
-    would babble, runs the law through the back-chaining executive, choosing
-    a command every learner step. A law is accepted when the F-measure of
-    its runs is at least ``min_f_measure`` (the paper's 0.8) and its context
-    held in at least ``min_applicability`` of the decisions. The paper's
-    figure for the latter is lost from its text; 0.05 (one decision in 20)
-    keeps a law whose context back-chaining can bring about now and then and
-    drops one whose context the robot can hardly ever meet, which would be
-    of no use to a plan.
+    In a law's evaluation episode the robot, wherever it would babble, runs
+    the law through the back-chaining executive, choosing a command every
+    learner step; the experimenter's objects take turns of ``turn_seconds``.
+    A law is accepted when the F-measure of its runs is at least
+    ``min_f_measure`` (the paper's 0.8) and its context held in at least
+    ``min_applicability`` of the decisions. The paper's figure for the latter
+    is lost from its text; 0.05 (one decision in 20) keeps a law whose
+    context back-chaining can bring about now and then and drops one whose
+    context the robot can hardly ever meet, which would be of no use to a
+    plan.
 
-    ``refine_rounds``: a law that fails is learned again from the
+    ``protocol``: ``"sequential"`` (the default) runs each episode until the
+    evidence decides (``learner.evidence.judge``): the law run at least
+    ``min_runs`` times and the 95 % interval of its F wholly above or below
+    ``min_f_measure``, or at most ``max_minutes`` of simulated time, after
+    which a law run ``min_runs`` times is judged by its point estimates
+    (marked marginal) and one run fewer times is undecided. ``"paper"`` is the
+    paper's protocol: one episode of ``minutes``, judged by its point
+    estimates, and no refinement. ``min_runs`` = 30: at 30 runs of a law that
+    always works the interval of F is about [0.95, 1], clear of 0.8, so a
+    good law is decided in half a minute; a law at F 0.9 needs about 100
+    (docs/architecture.md, "Sequential evaluation").
+
+    ``refine_rounds``: a law that is discarded is learned again from the
     exploration plus its own evaluation episodes (the experience of running
     it, which holds the failures the exploration had too few of); when that
-    changes the law, the changed law is evaluated in a fresh episode and
-    that episode's figures decide. 0 is the paper's protocol (no second
-    chance). One round is the default: it is what gives the push law the
-    bearing bounds it needs (docs/architecture.md, "Refinement").
+    changes the law (an atom added or dropped, or a threshold moved by more
+    than its feature's eps), the changed law is evaluated in a fresh episode
+    and that episode decides. 0: no second chance.
     """
 
+    protocol: str = "sequential"
     minutes: float = 5.0
+    min_runs: int = 30
+    max_minutes: float = 15.0
+    turn_seconds: float = 60.0
     min_f_measure: float = 0.8
     min_applicability: float = 0.05
     refine_rounds: int = 1
 
     def __post_init__(self) -> None:
-        if not (math.isfinite(self.minutes) and self.minutes > 0):
-            raise BadSpec("minutes", f"expected a positive number, got {self.minutes}")
-        if self.refine_rounds < 0:
+        if self.protocol not in PROTOCOLS:
             raise BadSpec(
-                "refine_rounds", f"expected a whole number >= 0, got {self.refine_rounds}"
+                "protocol", f"expected one of {', '.join(PROTOCOLS)}, got {self.protocol!r}"
             )
+        for name in ("minutes", "max_minutes", "turn_seconds"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise BadSpec(name, f"expected a positive number, got {value}")
+        for name in ("refine_rounds", "min_runs"):
+            if getattr(self, name) < 0:
+                raise BadSpec(name, f"expected a whole number >= 0, got {getattr(self, name)}")
         for name in ("min_f_measure", "min_applicability"):
             value = getattr(self, name)
             if not (math.isfinite(value) and 0 <= value <= 1):
                 raise BadSpec(name, f"expected a number in [0, 1], got {value}")
+
+    @property
+    def sequential(self) -> bool:
+        """Whether episodes run until the evidence decides (not the paper's fixed length)."""
+        return self.protocol == "sequential"
+
+    @property
+    def episode_minutes(self) -> float:
+        """The longest an evaluation episode runs, in simulated minutes."""
+        return self.max_minutes if self.sequential else self.minutes
+
+    @property
+    def rounds(self) -> int:
+        """Refinement rounds the protocol allows."""
+        return self.refine_rounds if self.sequential else 0
 
 
 PLANNERS = ("fast-downward", "pyperplan")

@@ -293,4 +293,4 @@ def test_evaluate_then_report_writes_every_file(capsys, tmp_path, short_run):
     (run / "evaluation.json").write_text('{"schema": 9, "laws": {}}')
     code, _, err = run_cli(capsys, "report", str(run))
     assert code == 4
-    assert "expected evaluation schema 2, got 9" in err
+    assert "expected evaluation schema 3, got 9" in err

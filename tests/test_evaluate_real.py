@@ -1,9 +1,10 @@
 """The default run, end to end: its laws learned, run, judged, drawn and reported.
 
-The run is the default experiment with the default evaluation (5-minute
+The run is the default experiment with the default evaluation (sequential
 episodes, one refinement round), made once per session (``default_evaluated``
-in conftest). The findings checked are the paper's, all of which the 10-seed
-benchmark shows to hold on 9 seeds of 10, seed 0 among them.
+in conftest). The findings checked are the paper's, which the benchmark
+(``benchmarks/bench_evaluate.py``) shows to hold on most seeds, seed 0 among
+them; the other checks are ones that must hold on any seed.
 """
 
 from __future__ import annotations
@@ -12,8 +13,10 @@ import json
 
 import pytest
 
-from playpen.evaluate import read_evaluation
+from learner.evidence import Verdict
+from playpen.evaluate import is_new_law, read_evaluation
 from playpen.findings import FINDINGS, paper_findings
+from playpen.learn import read_laws
 from playpen.report import GRAPH_FILES, write_report
 
 
@@ -26,12 +29,37 @@ def test_every_candidate_is_run_and_judged(evaluated):
     run, _, laws, results = evaluated
     assert [r.law for r in results] == [law.id for law in laws]
     data = json.loads(run.file("evaluation.json").read_text())
-    assert data["schema"] == 2
+    assert data["schema"] == 3
+    config = run.read_config()
+    cap = round(config.evaluate.max_minutes * 60 * config.rate_hz)
     for law in laws:
         figures = data["laws"][law.id]
-        assert set(figures) >= {"precision", "recall", "f_measure", "applicability", "accepted"}
-        assert figures["frames"] == 3000
+        assert set(figures) >= {"precision", "recall", "f_measure", "applicability", "verdict"}
+        assert 0 < figures["frames"] <= cap
+        assert figures["protocol"] == "sequential"
     assert read_evaluation(run) == {r.law: r for r in results}
+
+
+def test_every_verdict_is_backed_by_its_runs_or_left_undecided(evaluated):
+    run, _, _, results = evaluated
+    spec = run.read_config().evaluate
+    for result in results:
+        f, a, counts = result.counts.f_measure, result.counts.applicability, result.counts
+        if result.verdict is Verdict.UNDECIDED:
+            assert counts.runs < spec.min_runs
+            continue
+        if result.decided and result.accepted:  # the evidence, not the clock, decided
+            assert counts.runs >= spec.min_runs
+            assert f.low >= spec.min_f_measure
+            assert a.low >= spec.min_applicability
+        elif result.decided:
+            assert f.high < spec.min_f_measure or a.high < spec.min_applicability
+        else:  # judged at the cap by its point estimates
+            assert result.marginal
+            assert counts.runs >= spec.min_runs
+            assert result.frames == round(spec.max_minutes * 60 * run.read_config().rate_hz)
+        if result.accepted:
+            assert f.estimate >= spec.min_f_measure
 
 
 def test_the_paper_s_findings_hold(evaluated):
@@ -46,16 +74,28 @@ def test_the_paper_s_findings_hold(evaluated):
     assert by_id["robot-position:direction[robot-heading]"].f_measure > 0.95
 
 
-def test_the_push_law_was_refined_by_running_it(evaluated):
-    _, _, laws, results = evaluated
-    push = {r.law: r for r in results}["object-position:direction[robot-heading]"]
-    # its first run failed where the object sat far to the side; learned again
-    # with that experience it bounds the bearing, and a fresh episode accepts it
-    assert push.refined is not None
-    variables = {atom.variable for atom in push.refined.context}
-    assert variables == {"min-distance", "mean-index"}
-    assert push.accepted
-    assert push.refined in laws
+def test_a_refined_law_is_a_new_law_and_keeps_its_first_evaluation(evaluated):
+    run, _, laws, results = evaluated
+    first_laws = {law.id: law for law in read_laws(run)}
+    for result in results:
+        if result.refined is None:
+            assert result.first is None
+            continue
+        assert result.first is not None
+        assert result.first.verdict is Verdict.DISCARDED
+        assert result.refined in laws
+        old = first_laws[result.law]
+        assert is_new_law(old, result.refined, {})  # (refine itself weighs moves by eps)
+
+
+def test_the_push_law_is_bounded_to_contact_and_a_centred_bearing(evaluated):
+    _, _, laws, _ = evaluated
+    push = next(law for law in laws if law.id == "object-position:direction[robot-heading]")
+    bounds = {(atom.variable, atom.op): atom.threshold for atom in push.context}
+    # contact: the laser's nearest object ray within about the robot's radius
+    assert bounds[("min-distance", "<=")] < 0.3
+    # the object ahead: a bearing bound on each side, inside the field of view
+    assert -1.2 < bounds[("mean-index", ">=")] < 0 < bounds[("mean-index", "<=")] < 1.2
 
 
 def test_the_report_and_graph_are_written(evaluated):

@@ -9,7 +9,8 @@ from grounding.features import FEATURES
 from learner.conjunction import Atom, Figures
 from learner.laws import ControlLaw
 from playpen.config import Config
-from playpen.evaluate import _reads_object_pose, evaluation_order, measure
+from playpen.evaluate import _reads_object_pose, evaluation_order, is_new_law
+from playpen.judgement import count
 
 
 def _law(prop, desc, context=(), epsilon=0.1, epsilon_prime=None) -> ControlLaw:
@@ -53,12 +54,33 @@ def test_precision_is_the_share_of_runs_that_changed_the_feature(works):
     config = Config()
     step = round(config.learn.step_seconds * config.rate_hz)
     episode = _episode(7000, step, 2, works, np.random.default_rng(1))
-    figures = measure(config, _law("mean-index", "up"), episode)
-    assert figures.precision == pytest.approx(works, abs=0.06)
-    assert figures.recall == pytest.approx(1.0)  # nothing else makes it rise
-    assert figures.applicability == pytest.approx(0.5, abs=0.01)
-    assert figures.f_measure == pytest.approx(np.sqrt(figures.precision * figures.recall))
-    assert figures.accepted == (works == 1.0)
+    counts = count(config, _law("mean-index", "up"), episode)
+    assert counts.precision.estimate == pytest.approx(works, abs=0.06)
+    assert counts.recall.estimate == pytest.approx(1.0)  # nothing else makes it rise
+    assert counts.applicability.estimate == pytest.approx(0.5, abs=0.01)
+    f = counts.f_measure.estimate
+    assert f == pytest.approx(np.sqrt(counts.precision.estimate * counts.recall.estimate))
+    assert counts.lost == 0
+
+
+def test_a_run_whose_feature_is_lost_is_a_miss_not_a_blank():
+    config = Config()
+    step = round(config.learn.step_seconds * config.rate_hz)
+    episode = _episode(7000, step, 2, 1.0, np.random.default_rng(1))
+    law = _law("mean-index", "up")
+    before = count(config, law, episode)
+    runs = np.flatnonzero(episode["ran"])
+    for start in runs[::4]:  # the object slides out of view in every fourth run
+        episode["mean-index"][start + 3] = np.nan
+    after = count(config, law, episode)
+    assert after.runs == before.runs  # still runs of the law
+    assert after.lost == pytest.approx(before.runs / 4, abs=2)
+    assert after.hits == before.hits - after.lost
+    assert after.precision.estimate == pytest.approx(0.75, abs=0.02)
+    # a run that starts without the feature tells nothing: it is no run
+    for start in runs[1::4]:
+        episode["mean-index"][start] = np.nan
+    assert count(config, law, episode).runs < after.runs
 
 
 def test_a_law_whose_feature_was_never_perceived_scores_nothing():
@@ -66,8 +88,25 @@ def test_a_law_whose_feature_was_never_perceived_scores_nothing():
     step = round(config.learn.step_seconds * config.rate_hz)
     episode = _episode(700, step, 2, 1.0, np.random.default_rng(1))
     episode["min-distance"][:] = np.nan
-    figures = measure(config, _law("min-distance", "down"), episode)
-    assert (figures.f_measure, figures.applicability, figures.accepted) == (0.0, 0.0, False)
+    counts = count(config, _law("min-distance", "down"), episode)
+    assert (counts.runs, counts.hits, counts.f_measure.estimate) == (0, 0, 0.0)
+    assert counts.in_context > 0  # the law's context held: it was tried, but nothing was seen
+
+
+def test_a_refinement_is_a_new_law_only_when_it_changes_more_than_noise():
+    eps = {"min-distance": 0.08, "mean-index": 0.175}
+    old = _law("o", "direction[h]", [Atom("min-distance", "<=", 0.195)], epsilon_prime=0.3)
+    nudged = _law("o", "direction[h]", [Atom("min-distance", "<=", 0.20)], epsilon_prime=0.3)
+    moved = _law("o", "direction[h]", [Atom("min-distance", "<=", 0.30)], epsilon_prime=0.3)
+    bound = _law(
+        "o",
+        "direction[h]",
+        [Atom("min-distance", "<=", 0.20), Atom("mean-index", "<=", 0.8)],
+        epsilon_prime=0.3,
+    )
+    assert not is_new_law(old, nudged, eps)
+    assert is_new_law(old, moved, eps)
+    assert is_new_law(old, bound, eps)
 
 
 def test_laws_that_call_none_are_evaluated_first_and_cycles_together():
@@ -77,10 +116,22 @@ def test_laws_that_call_none_are_evaluated_first_and_cycles_together():
     left, right = _law("m", "up", [Atom("m", "<=", 1.1)]), _law("m", "down", [Atom("m", ">=", -1)])
     laws = [push, approach, away, left, right]
     rounds = evaluation_order(laws)
-    ids = [[laws[i].id for i, _ in r] for r in rounds]
+    ids = [[laws[i].id for i in r] for r in rounds]
+    # the turning laws meet each other's bounds: they share a round (and call neither)
     assert ids == [["m:up", "m:down"], ["d:up"], ["d:down"], ["o:direction[h]"]]
-    # the turning laws meet each other's bounds: each may call the other
-    assert dict(rounds[0]) == {3: (3, 4), 4: (3, 4)}
+
+
+def test_a_law_calls_only_laws_already_accepted():
+    from playpen.evaluate import _reach
+
+    approach = _law("d", "down", [Atom("m", "<=", 0.7), Atom("d", ">=", 0.3)])
+    away = _law("d", "up", [Atom("d", "<=", 0.35)])  # on a cycle with the approach
+    left = _law("m", "down", [Atom("m", ">=", -1)])
+    laws = [approach, away, left]
+    rounds = evaluation_order(laws)
+    round_of = {i: r for r, members in enumerate(rounds) for i in members}
+    assert round_of[0] == round_of[1]  # the cycle shares a round ...
+    assert _reach(laws, 0, round_of, {}) == {2}  # ... but neither calls the other
 
 
 @pytest.mark.parametrize(

@@ -116,3 +116,36 @@ def test_the_run_folder_gets_the_four_files(default_evaluated, capsys):
     for name in EXPORTS:
         assert run.file(name).stat().st_size > 0
         assert name in written
+
+
+def test_without_the_push_law_the_law_domain_is_exported_and_the_reason_given(
+    default_evaluated, tmp_path, capsys
+):
+    import json
+    import shutil
+
+    from playpen.export import LAW_EXPORTS, POSE_EXPORTS, no_pose_reason
+    from playpen.report import demos_section
+    from playpen.rundir import RunDir
+
+    source = default_evaluated[0]
+    run = RunDir(tmp_path / "run")
+    run.path.mkdir()
+    for name in ("config.toml", "trace.npz", "perception.npz", "laws.json", "evaluation.json"):
+        shutil.copy(source.file(name), run.file(name))
+    data = json.loads(run.file("evaluation.json").read_text())
+    push = data["laws"]["object-position:direction[robot-heading]"]
+    push.update(verdict="discarded", accepted=False)  # as a seed whose push law failed
+    run.file("evaluation.json").write_text(json.dumps(data))
+    capsys.readouterr()
+    assert _exit_code(["export", str(run.path)]) == 0
+    err = capsys.readouterr().err
+    for name in LAW_EXPORTS:
+        assert run.has(name), name
+    for name in POSE_EXPORTS:
+        assert not run.has(name), name
+    assert "no pose domain: the push law" in err
+    assert "discarded" in no_pose_reason(run)
+    assert "None, and no pose domain" in demos_section(run)
+    # the law domain's goal is the top of what was accepted: the approach law
+    assert "min-distance" in run.file("problem-laws.pddl").read_text()

@@ -103,6 +103,12 @@ def reported(default_evaluated, tmp_path_factory):
     return run, config, laws, result, page
 
 
+def _evaluation(run):
+    from playpen.evaluate import read_evaluation
+
+    return read_evaluation(run)
+
+
 def test_the_page_needs_nothing_beside_it(reported):
     page = reported[-1].read_text()
     sources = re.findall(r'src="([^"]*)"', page)
@@ -134,7 +140,8 @@ def test_chromium_shows_the_tables_and_pictures(reported, chromium, tmp_path):
         assert heading in seen["headings"], heading
     tables = {tuple(t["head"][:2]): t for t in seen["tables"]}
     figure4 = tables[("property", "dim")]
-    assert figure4["rows"] == len(laws)
+    refined = sum(evaluation.first is not None for evaluation in _evaluation(run).values())
+    assert figure4["rows"] == len(laws) + refined  # a refined law shows its first run too
     assert figure4["visible"]
     thresholds = tables[("feature", "dim")]
     assert thresholds["rows"] == len(feature_thresholds(config, run.read_trace()))

@@ -1,0 +1,241 @@
+"""A law's figures from its evaluation episode, its verdict, and their JSON form.
+
+:func:`count` turns an episode's arrays into :class:`learner.evidence.Counts`,
+by the rules the learner uses for its examples (a step that crosses a hand
+move or a change of command is no example; the change is the law's label
+with the law's own eps and eps'), with one rule of its own: a run in which
+the law's property stopped being perceived (the object slid out of view, its
+image was cut to too few rays) is *lost* and counts as a miss, not as a step
+without a measurement. The robot ran the law and did not see the change it
+was run for; dropping such runs would judge a law only where it works.
+
+:class:`LawEvaluation` is one law's line of ``evaluation.json`` (schema 3):
+the verdict (``accepted``, ``discarded`` or ``undecided``), the counts, the
+point estimates with their 95 % intervals, the episode's length, the protocol
+that judged it, and for a refined law the refined law and its first
+evaluation beside it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from grounding.features import FEATURES
+from learner.deltas import Examples, examples
+from learner.evidence import Counts, Interval, Judgement, Verdict
+from learner.labels import direction, down, up
+from learner.laws import ControlLaw
+from playpen.config import Config
+from playpen.learn import learner_trace
+
+__all__ = [
+    "EVALUATION_SCHEMA",
+    "LawEvaluation",
+    "count",
+    "direction_reference",
+    "evaluation_line",
+    "from_json",
+]
+
+EVALUATION_SCHEMA = 3
+
+
+def direction_reference(law: ControlLaw) -> str | None:
+    """The feature a direction law's change follows (``direction[p]``: p), else None."""
+    if not law.description.startswith("direction["):
+        return None
+    return law.description.removeprefix("direction[").removesuffix("]")
+
+
+def _labels(law: ControlLaw, ex: Examples) -> np.ndarray:
+    delta = ex.deltas[law.property]
+    if law.description == "up":
+        return up(delta, law.epsilon)
+    if law.description == "down":
+        return down(delta, law.epsilon)
+    reference = direction_reference(law)
+    if law.epsilon_prime is None:
+        raise ValueError(f"law {law.id!r}: a direction law needs eps'")
+    if reference not in ex.features:  # never perceived in this episode: never labelled
+        return np.zeros(ex.count, dtype=bool)
+    return direction(delta, ex.features[reference], law.epsilon, law.epsilon_prime)
+
+
+def count(config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]) -> Counts:
+    """The law's counts over the decisions of ``episode`` (see the module docstring).
+
+    ``episode`` holds each feature by name, ``motor``, ``hand_moved``,
+    ``episode``, ``decided`` (a command was chosen at this frame) and ``ran``
+    (the law's context held and its command was sent).
+    """
+    n = len(episode["motor"])
+    step, _ = config.learn.frames(config.rate_hz)
+    names = [law.property, direction_reference(law)]
+    present = tuple(
+        name for name in FEATURES if name in names and not np.isnan(episode[name]).all()
+    )
+    if law.property not in present or n <= step:
+        decisions = int(episode["decided"][: max(n - step, 0)].sum())
+        in_context = int((episode["decided"] & episode["ran"])[: max(n - step, 0)].sum())
+        return Counts(decisions, in_context, 0, 0, 0, 0)
+    ex = examples(learner_trace(config, dict(episode), present), step, stride=1)
+    at = episode["decided"][ex.start]
+    delta = ex.deltas[law.property][at]
+    defined = np.isfinite(delta).all(axis=1)
+    lost = ex.lost[law.property][at]
+    happened = _labels(law, ex)[at] & defined
+    in_context = episode["ran"][ex.start][at]
+    runs = in_context & (defined | lost)
+    return Counts(
+        decisions=int(at.sum()),
+        in_context=int(in_context.sum()),
+        runs=int(runs.sum()),
+        lost=int((runs & lost).sum()),
+        hits=int((runs & happened).sum()),
+        changes=int(happened.sum()),
+    )
+
+
+@dataclass(frozen=True)
+class LawEvaluation:
+    """How one law did when run: its verdict, the counts behind it, and intervals.
+
+    ``decided``: the evidence settled the verdict before the episode's cap;
+    ``marginal``: judged at the cap by the point estimates, an interval
+    straddling its bar. ``frames``: the episode's length. ``first``: for a
+    refined law, the evaluation of the law as first learned.
+    """
+
+    law: str
+    verdict: Verdict
+    counts: Counts
+    decided: bool
+    marginal: bool
+    frames: int
+    protocol: str
+    refined: ControlLaw | None = None
+    first: LawEvaluation | None = None
+
+    @classmethod
+    def of(
+        cls, law: str, counts: Counts, judgement: Judgement, frames: int, protocol: str
+    ) -> LawEvaluation:
+        """The evaluation of ``law`` from its counts and their judgement."""
+        return cls(
+            law, judgement.verdict, counts, judgement.decided, judgement.marginal, frames, protocol
+        )
+
+    @property
+    def accepted(self) -> bool:
+        """Whether the law is kept."""
+        return self.verdict is Verdict.ACCEPTED
+
+    @property
+    def decisions(self) -> int:
+        """Decisions of the episode that give an example."""
+        return self.counts.decisions
+
+    @property
+    def precision(self) -> float:
+        """P(change | ran)."""
+        return self.counts.precision.estimate
+
+    @property
+    def recall(self) -> float:
+        """P(ran | change)."""
+        return self.counts.recall.estimate
+
+    @property
+    def f_measure(self) -> float:
+        """sqrt(precision * recall)."""
+        return self.counts.f_measure.estimate
+
+    @property
+    def applicability(self) -> float:
+        """P(context held)."""
+        return self.counts.applicability.estimate
+
+    def intervals(self) -> dict[str, Interval]:
+        """The 95 % intervals of the four figures, by name."""
+        c = self.counts
+        return {
+            "precision": c.precision,
+            "recall": c.recall,
+            "f_measure": c.f_measure,
+            "applicability": c.applicability,
+        }
+
+    def as_json(self) -> dict[str, Any]:
+        """The figures as plain data (without the law's id, which keys them)."""
+        data: dict[str, Any] = {
+            "verdict": self.verdict.value,
+            "accepted": self.accepted,
+            "decided": self.decided,
+            "marginal": self.marginal,
+            "protocol": self.protocol,
+            "frames": self.frames,
+        }
+        for name, interval in self.intervals().items():
+            data[name] = interval.estimate
+            data[f"{name}_interval"] = interval.as_list()
+        data["counts"] = {
+            "decisions": self.counts.decisions,
+            "in_context": self.counts.in_context,
+            "runs": self.counts.runs,
+            "lost": self.counts.lost,
+            "hits": self.counts.hits,
+            "changes": self.counts.changes,
+        }
+        data["refined"] = None if self.refined is None else self.refined.as_json()
+        data["first"] = None if self.first is None else self.first.as_json()
+        return data
+
+
+def from_json(law: str, data: Mapping[str, Any]) -> LawEvaluation:
+    """A law's figures as :meth:`LawEvaluation.as_json` wrote them (KeyError, TypeError or
+    ValueError when malformed)."""
+    refined = data["refined"]
+    first = data["first"]
+    counts = Counts(**{key: int(data["counts"][key]) for key in Counts.__dataclass_fields__})
+    for name in ("decided", "marginal", "accepted"):
+        if not isinstance(data[name], bool):
+            raise TypeError(f"{name}: expected true or false, got {data[name]!r}")
+    result = LawEvaluation(
+        law=law,
+        verdict=Verdict(data["verdict"]),
+        counts=counts,
+        decided=data["decided"],
+        marginal=data["marginal"],
+        frames=int(data["frames"]),
+        protocol=str(data["protocol"]),
+        refined=None if refined is None else ControlLaw.from_json(refined),
+        first=None if first is None else from_json(law, first),
+    )
+    if result.accepted != data["accepted"]:
+        raise ValueError(f"accepted: {data['accepted']} disagrees with {result.verdict.value}")
+    return result
+
+
+def _atoms(law: ControlLaw) -> str:
+    return " and ".join(f"{a.variable} {a.op} {a.threshold:.3g}" for a in law.context) or "anywhere"
+
+
+def evaluation_line(result: LawEvaluation) -> str:
+    """One line for a terminal: the verdict, its figures with intervals, and the counts."""
+    c = result.counts
+    f = c.f_measure
+    verdict = result.verdict.value
+    if result.marginal:
+        verdict += " (marginal: judged at the cap by the point estimate)"
+    if result.refined is not None:
+        verdict += f" (as refined by its run: when {_atoms(result.refined)})"
+    return (
+        f"{result.law}: {verdict}; F {f.estimate:.2f} [{f.low:.2f}, {f.high:.2f}] "
+        f"(precision {result.precision:.2f}, recall {result.recall:.2f}), applicability "
+        f"{result.applicability:.2f}; {c.runs} runs ({c.hits} changed, {c.lost} lost) "
+        f"in {c.decisions} decisions, {result.frames} frames"
+    )
