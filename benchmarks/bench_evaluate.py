@@ -10,7 +10,10 @@ dependency graph. Three sets by default, side by side:
   the diagnosis of issue 12 was made on;
 - ``paper``: seeds 100-109 with the paper's budget and protocol (4 x 5
   simulated minutes of babbling, one 5-minute evaluation episode per law,
-  judged by its point estimates, no refinement).
+  judged by its point estimates, no refinement);
+- ``protocol`` (not run unless named): seeds 100-109 with the default
+  exploration and the paper's protocol, which tells the budget's share from
+  the protocol's.
 
 More sets: ``--set-seeds NAME=FIRST-LAST``, e.g. ``unseen=200-209``. Prints
 one line per seed (findings that failed, undecided and marginal laws, stage
@@ -56,7 +59,9 @@ SETS = {
     "dev": (range(10), ()),
     "fresh": (range(100, 110), ()),
     "paper": (range(100, 110), PAPER),
+    "protocol": (range(100, 110), ("evaluate.protocol=paper",)),
 }
+DEFAULT_SETS = ("dev", "fresh", "paper")
 
 
 @dataclass(frozen=True)
@@ -121,7 +126,7 @@ def _seeds(text: str) -> range:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--sets", nargs="+", default=list(SETS), choices=list(SETS))
+    parser.add_argument("--sets", nargs="+", default=list(DEFAULT_SETS), choices=list(SETS))
     parser.add_argument(
         "--set-seeds",
         action="append",

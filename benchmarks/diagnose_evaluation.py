@@ -8,7 +8,7 @@ Re-runs the evaluation episode of each ``--law`` (one at a time), takes its runs
 (of the object's centre), else ``bearing moved, image short``. Per category: counts of ``rev``
 (previous decision the opposite turn), ``edge`` (outline past the outermost ray in the step),
 ``bin``, and medians (``COLUMNS``); for the push law, hits and misses by |mean-index| at start.
-Episodes chain through what evaluation let the law call (mates and accepted laws of earlier
+Episodes chain through what evaluation let the law call (the accepted laws of earlier
 rounds, as refined: the recorded episode, given the same code); ``--all``: every candidate
 (``available=None``, which differs). ``--set``: overrides (``evaluate.protocol="paper"`` for
 older runs). ``--draw DIR``: a hit and a few failures from above.
@@ -32,8 +32,7 @@ from learner.labels import direction_misalignment
 from learner.laws import ControlLaw
 from playpen.config import apply_overrides
 from playpen.evaluate import EVALUATION, evaluation_episode, evaluation_order
-from playpen.judgement import _labels as law_labels
-from playpen.judgement import count, direction_reference
+from playpen.judgement import count, direction_reference, law_labels
 from playpen.learn import learner_trace, read_laws
 from playpen.rundir import RunDir
 

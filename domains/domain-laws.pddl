@@ -36,11 +36,11 @@
  )
  (:action mean-index-up
   :parameters ( ?src - mean-index-region ?dst - mean-index-region)
-  :precondition (and (mean-index-in ?src) (mean-index-up-to ?src ?dst) (mean-index-from-0 ?src) (mean-index-below-6 ?src))
+  :precondition (and (mean-index-in ?src) (mean-index-up-to ?src ?dst) (mean-index-below-6 ?src) (mean-index-from-0 ?src))
   :effect (and (not (mean-index-in ?src)) (mean-index-in ?dst)))
  (:action mean-index-down
   :parameters ( ?src - mean-index-region ?dst - mean-index-region)
-  :precondition (and (mean-index-in ?src) (mean-index-down-to ?src ?dst) (mean-index-below-7 ?src) (mean-index-from-1 ?src))
+  :precondition (and (mean-index-in ?src) (mean-index-down-to ?src ?dst) (mean-index-from-1 ?src) (mean-index-below-7 ?src))
   :effect (and (not (mean-index-in ?src)) (mean-index-in ?dst)))
  (:action min-distance-down
   :parameters ( ?src_0 - min-distance-region ?dst_0 - min-distance-region ?in-mean-index - mean-index-region)

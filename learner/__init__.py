@@ -2,9 +2,12 @@
 
 Imports nothing else of Playpen's, so it could mine any such trace:
 ``trace`` (the input type), ``deltas`` (changes over the learner's time
-step), ``thresholds`` (significant change from the smoothed histogram's
-valley or the two-sigma fallback; eps' against the law of unrelated
-directions), ``labels`` (up, down, direction), ``conjunction`` (the greedy,
-vectorised search for the context and result atoms), ``laws`` (the law type
-and its JSON form), ``mine`` (candidate laws from a trace).
+step, and which features were lost over it), ``thresholds`` (significant
+change from the smoothed histogram's valley or the two-sigma fallback; eps'
+against the law of unrelated directions), ``labels`` (up, down, direction),
+``conjunction`` (the greedy, vectorised search for the context and result
+atoms), ``edges`` (context bounds moved inward until they hold at their
+edge), ``laws`` (the law type and its JSON form), ``mine`` (candidate laws
+from a trace; one law learned again), ``evidence`` (intervals of a law's
+figures when run, and the sequential stopping rule).
 """

@@ -13,7 +13,7 @@ candidate needs, counted in whole steps. The histogram (``bins``, ``sigma``, ``d
 start and then lost (the object slid out of view) is an example without the
 change, a negative, rather than no example at all. Evaluation counts such a
 run as a miss; learning the same way lets the context steer clear of where
-the property is lost (docs/architecture.md, "Lost features"). False: such
+the property is lost (docs/architecture.md, "Evaluation with evidence"). False: such
 steps give no example, as before.
 
 ``edge_precision``: each context bound is moved inward until the examples

@@ -419,13 +419,18 @@ def _summary(folder: RunDir, times: dict[str, float]) -> None:
 
     evaluation = read_evaluation(folder)
     laws = Table(title="accepted laws", show_edge=False)
-    for column in ("law", "F", "applicability"):
+    for column in ("law", "F [95 %]", "applicability", "runs"):
         laws.add_column(column)
     for law_id, figures in evaluation.items():
         if figures.accepted:
-            refined = " (refined)" if figures.refined is not None else ""
+            marks = " (refined)" if figures.refined is not None else ""
+            marks += " (marginal)" if figures.marginal else ""
+            f = figures.counts.f_measure
             laws.add_row(
-                escape(law_id + refined), f"{figures.f_measure:.2f}", f"{figures.applicability:.2f}"
+                escape(law_id + marks),
+                f"{f.estimate:.2f} [{f.low:.2f}, {f.high:.2f}]",
+                f"{figures.applicability:.2f}",
+                str(figures.counts.runs),
             )
     pushes = Table(title="push demos", show_edge=False)
     for column in ("object", "reached", "error m", "sim s", "replans", "demo"):

@@ -30,6 +30,7 @@ from pathlib import Path
 import networkx as nx
 from unified_planning.io import PDDLWriter
 
+from learner.conjunction import Atom
 from learner.laws import ControlLaw
 from planner.compile import LawDomain, law_domain
 from planner.dependency import dependency_graph
@@ -126,6 +127,19 @@ def _top_law(laws: Sequence[ControlLaw]) -> ControlLaw:
     return max(laws, key=lambda law: len(nx.descendants(graph, law.id)))
 
 
+def _law_goal(domain: LawDomain, law: ControlLaw) -> tuple[tuple[Atom, ...], tuple[str, ...]]:
+    """The law problem's goal for ``law``: that it ran (a law that moves no feature
+    between regions, as the push law), else that its change is done (its feature in
+    the last region it moves towards), else that its context holds."""
+    if law.description not in ("up", "down"):
+        return (), (law.id,)
+    marks = domain.landmarks.get(law.property, ())
+    if marks:
+        low = law.description == "down"
+        return (Atom(law.property, "<=" if low else ">=", marks[0] if low else marks[-1]),), ()
+    return tuple(law.context), ()
+
+
 def no_pose_reason(run: RunDir) -> str | None:
     """Why the run has no pose domain and no push demo, or None when it can have them."""
     if not run.has(EVALUATION):
@@ -170,8 +184,8 @@ def pddl_files(
     if not on_object:
         raise BadInput(f"{run.path}: no accepted law on the object's features to export")
     domain = law_domain(on_object, name="playpen-laws")
-    top = _top_law(on_object)
-    problem = domain.problem(law_problem_start(domain), (), [top.id], name="playpen-laws")
+    context, ran = _law_goal(domain, _top_law(on_object))
+    problem = domain.problem(law_problem_start(domain), context, ran, name="playpen-laws")
     writer = PDDLWriter(problem)
     header = _header(config.seed, domain.law_of)
     texts["domain-laws.pddl"] = header + writer.get_domain()

@@ -39,6 +39,7 @@ __all__ = [
     "direction_reference",
     "evaluation_line",
     "from_json",
+    "law_labels",
 ]
 
 EVALUATION_SCHEMA = 3
@@ -51,7 +52,8 @@ def direction_reference(law: ControlLaw) -> str | None:
     return law.description.removeprefix("direction[").removesuffix("]")
 
 
-def _labels(law: ControlLaw, ex: Examples) -> np.ndarray:
+def law_labels(law: ControlLaw, ex: Examples) -> np.ndarray:
+    """Where the law's change (its label, with its own eps and eps') happened in ``ex``."""
     delta = ex.deltas[law.property]
     if law.description == "up":
         return up(delta, law.epsilon)
@@ -87,7 +89,7 @@ def count(config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]) ->
     delta = ex.deltas[law.property][at]
     defined = np.isfinite(delta).all(axis=1)
     lost = ex.lost[law.property][at]
-    happened = _labels(law, ex)[at] & defined
+    happened = law_labels(law, ex)[at] & defined
     in_context = episode["ran"][ex.start][at]
     runs = in_context & (defined | lost)
     return Counts(

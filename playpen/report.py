@@ -94,10 +94,13 @@ def _interval(value: float, low: float, high: float) -> str:
     return f"{value:.2f} [{low:.2f}, {high:.2f}]"
 
 
-def _verdict_cells(figures: LawEvaluation, rate_hz: float) -> list[str]:
+def _verdict_cells(figures: LawEvaluation, config: Config) -> list[str]:
+    rate_hz = config.rate_hz
     intervals = figures.intervals()
     c = figures.counts
     verdict = figures.verdict.value + (" (marginal)" if figures.marginal else "")
+    if figures.decided and intervals["applicability"].below(config.evaluate.min_applicability):
+        verdict += " (context rarely met)"
     a, f = intervals["applicability"], intervals["f_measure"]
     return [
         _interval(a.estimate, a.low, a.high),
@@ -124,7 +127,6 @@ def table_section(
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     config = config or Config()
-    rate_hz = config.rate_hz
     protocols = set()
     for law in laws:
         eps = f"{law.epsilon:.3g}"
@@ -137,9 +139,9 @@ def table_section(
             lines.append(head + " | ".join(["-"] * 6 + ["not evaluated"]) + " |")
             continue
         protocols.add(figures.protocol)
-        cells = _verdict_cells(figures, rate_hz)
+        cells = _verdict_cells(figures, config)
         if figures.first is not None:
-            first = _verdict_cells(figures.first, rate_hz)
+            first = _verdict_cells(figures.first, config)
             lines.append(head + " | ".join([*first[:-1], f"first: {first[-1]}"]) + " |")
             cells[-1] = f"refined: {cells[-1]}"
         lines.append(head + " | ".join(cells) + " |")

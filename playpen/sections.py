@@ -78,7 +78,8 @@ class EvaluateConfig:
     paper's protocol: one episode of ``minutes``, judged by its point
     estimates, and no refinement. ``min_runs`` = 30: at 30 runs of a law that
     always works the interval of F is about [0.95, 1], clear of 0.8, so a
-    good law is decided in half a minute; a law at F 0.9 needs about 100
+    good law is decided as soon as it may; at F 0.9 (precision 0.81, recall
+    1) the interval clears 0.8 after 30-60 runs, later when recall is below 1
     (docs/architecture.md, "Sequential evaluation").
 
     ``refine_rounds``: a law that is discarded is learned again from the

@@ -43,7 +43,7 @@ def default_run():
 @pytest.fixture(scope="session")
 def default_evaluated(default_run, tmp_path_factory):
     """The default run's folder, learned and evaluated as `playpen evaluate` does it
-    (5-minute episodes, one refinement round): (run, config, laws as evaluated, results).
+    (sequential episodes, one refinement round): (run, config, laws as evaluated, results).
 
     Made once per session (about two minutes on two cores); tests that write into
     it must only add files of their own.

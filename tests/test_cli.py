@@ -183,6 +183,10 @@ def short_run(tmp_path_factory):
         "explore.episodes=2",
         "--set",
         "explore.minutes=1",
+        "--set",  # evaluation episodes of at most half a minute, the objects 10 s each
+        "evaluate.max_minutes=0.5",
+        "--set",
+        "evaluate.turn_seconds=10",
     ]
     main_exit = subprocess.run(
         [sys.executable, "-m", "playpen", *args], capture_output=True, text=True, check=False

@@ -147,5 +147,12 @@ def test_without_the_push_law_the_law_domain_is_exported_and_the_reason_given(
     assert "no pose domain: the push law" in err
     assert "discarded" in no_pose_reason(run)
     assert "None, and no pose domain" in demos_section(run)
-    # the law domain's goal is the top of what was accepted: the approach law
-    assert "min-distance" in run.file("problem-laws.pddl").read_text()
+    # the law domain's goal is the top of what was accepted: the approach law's change
+    problem = PDDLReader().parse_problem(
+        str(run.file("domain-laws.pddl")), str(run.file("problem-laws.pddl"))
+    )
+    result = solve(problem, timeout=60)
+    assert result.status is Status.SOLVED
+    actions = [step.action for step in result.steps]
+    assert actions[-1] == "min-distance-down"
+    assert set(actions[:-1]) <= {"mean-index-up", "mean-index-down"}

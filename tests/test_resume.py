@@ -62,7 +62,7 @@ def test_a_killed_exploration_continues_to_the_same_trace_and_laws(capsys, tmp_p
 
 def _learned_twice(capsys, first: Path, second: Path) -> None:
     """A short run explored and learned into ``first``, copied into ``second``."""
-    short = [*SHORT, "--set", "evaluate.minutes=0.2"]
+    short = [*SHORT, "--set", "evaluate.max_minutes=0.2", "--set", "evaluate.turn_seconds=6"]
     assert run_cli(capsys, "explore", "--out", str(first), *short)[0] == 0
     assert run_cli(capsys, "learn", str(first))[0] == 0
     second.mkdir()

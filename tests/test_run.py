@@ -13,7 +13,9 @@ SHORT = [
     "--set",
     "explore.minutes=0.5",
     "--set",
-    "evaluate.minutes=0.3",
+    "evaluate.max_minutes=0.3",
+    "--set",
+    "evaluate.turn_seconds=9",
     "--workers",
     "2",
 ]
