@@ -56,7 +56,6 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
-import math
 import shutil
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import FIRST_COMPLETED, Executor, wait
@@ -167,8 +166,8 @@ def evaluation_episode(
     turn = max(turn, 1)
     earliest = turn * len(names)  # no verdict before every object has had its turn
     # a robot that left the playpen homes until one learner step of driving inside it
-    drive = max(c.drive for c in config.explore.commands)
-    reentry = config.world.playpen_radius - max(drive, 0.0) * decide_every / config.rate_hz
+    drive = max(max(c.drive for c in config.explore.commands), 0.0)
+    reentry = min(drive * decide_every / config.rate_hz, config.world.playpen_radius / 2)
     arrays = _EpisodeArrays(n)
     judgement = None
     stop = n
@@ -186,13 +185,13 @@ def evaluation_episode(
             config.world.playpen_radius,
             config.rate_hz,
             choice_rng,
+            reentry,
         )
         moved = True
         held: Command | None = None
         left = 0
         last = None
         made = looked = 0  # decisions so far, and when the evidence was last looked at
-        homing = False
         for k in range(n):
             if k % turn == 0 and (k == 0 or len(names) > 1):
                 hand.start(names[(k // turn) % len(names)])
@@ -213,11 +212,7 @@ def evaluation_episode(
             for name, value in frame.features.items():
                 arrays.features[name][k] = value
             arrays.hand_moved[k] = moved
-            if not policy.inside(pose):
-                homing = True
-            elif homing and math.hypot(pose.x, pose.y) <= reentry:
-                homing = False
-            if not homing:
+            if not policy.returning(pose):
                 if held is None or left == 0:
                     decision = executive.decide(target.id, frame.features)
                     held = Command(*decision.command)

@@ -5,6 +5,12 @@ holds it for ``hold_frames`` frames. Outside, it turns towards the playpen's
 centre and drives in, using the motor set's own commands: the strongest turn
 of the needed sign (or of either sign, if the set has only one), then the
 strongest forward drive once it faces the centre within one frame's turn.
+
+With ``reentry`` > 0 (m), a robot that has left the playpen goes on homing
+until it is that far inside the edge again (:meth:`ExplorationPolicy.returning`):
+a robot turning in place on the edge, whose centre jitters across it, would
+otherwise be outside every few frames and have every decision cut short.
+Exploration holds its commands for seconds and uses none.
 """
 
 from __future__ import annotations
@@ -30,6 +36,7 @@ class ExplorationPolicy:
         playpen_radius: float,
         rate_hz: float,
         rng: np.random.Generator,
+        reentry: float = 0.0,
     ) -> None:
         if not motor_commands:
             raise BadSpec("motor_commands", "expected at least one command, got none")
@@ -46,10 +53,26 @@ class ExplorationPolicy:
         self._forward = max(self.commands, key=lambda c: c.drive)
         self._held: Command | None = None
         self._left_frames = 0
+        if not (math.isfinite(reentry) and 0.0 <= reentry < playpen_radius):
+            raise BadSpec(
+                "reentry", f"expected a distance in [0, {playpen_radius}) m, got {reentry}"
+            )
+        self._reentry = reentry
+        self._out = False
 
     def inside(self, pose: Pose2D) -> bool:
         """Whether the robot is inside the playpen, where it babbles."""
         return math.hypot(pose.x, pose.y) <= self._radius
+
+    def returning(self, pose: Pose2D) -> bool:
+        """Whether the robot should home now: it is outside the playpen, or left it and is
+        not yet ``reentry`` inside the edge again (the state is kept between calls)."""
+        distance = math.hypot(pose.x, pose.y)
+        if distance > self._radius:
+            self._out = True
+        elif self._out and distance <= self._radius - self._reentry:
+            self._out = False
+        return self._out
 
     def homing(self, pose: Pose2D) -> Command:
         """The command that brings the robot back into the playpen."""

@@ -10,6 +10,7 @@ import pytest
 from playpen.config import apply_overrides, replace
 from playpen.explore import run_episode, run_exploration
 from playpen.rundir import EXPLORATION_KEYS
+from sim.errors import BadSpec
 from sim.policies import ExplorationPolicy
 from sim.types import Command, Pose2D
 
@@ -142,6 +143,18 @@ def test_outside_the_policy_turns_towards_the_centre_then_drives(yaw):
 def test_a_policy_with_turns_of_one_sign_still_gets_home():
     policy = _policy([Command(0.15, 0.0), Command(0.0, -0.3)])
     assert policy.act(Pose2D(0.8, 0.0, 2.0)) == Command(0.0, -0.3)
+
+
+def test_a_robot_that_left_homes_until_it_is_back_inside_by_the_reentry_margin():
+    policy = ExplorationPolicy(
+        PAPER_MOTOR_SET, 20, 0.6, 10.0, np.random.default_rng(0), reentry=0.1
+    )
+    assert not policy.returning(Pose2D(0.59, 0.0, 0.0))  # never left: it decides
+    assert policy.returning(Pose2D(0.61, 0.0, 0.0))  # out
+    assert policy.returning(Pose2D(0.59, 0.0, 0.0))  # jittered back over the edge: still out
+    assert not policy.returning(Pose2D(0.49, 0.0, 0.0))  # a margin inside: it decides again
+    with pytest.raises(BadSpec, match="reentry"):
+        ExplorationPolicy(PAPER_MOTOR_SET, 20, 0.6, 10.0, np.random.default_rng(0), reentry=0.6)
 
 
 def test_the_robot_stays_near_the_playpen(trace):
