@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from grounding.features import FEATURES
+from learner.evidence import Verdict
 from learner.laws import ControlLaw
 from learner.mine import change_thresholds
 from learner.thresholds import Threshold
@@ -185,12 +186,12 @@ def _undecided_text(
     notes = []
     for law in laws:
         figures = evaluation.get(law.id)
-        if figures is None or not (figures.marginal or figures.verdict.value == "undecided"):
+        if figures is None or not (figures.marginal or figures.verdict is Verdict.UNDECIDED):
             continue
         minutes = figures.frames / rate_hz / 60
         runs = figures.counts.runs
         per_minute = runs / minutes if minutes else 0.0
-        if figures.verdict.value == "undecided":
+        if figures.verdict is Verdict.UNDECIDED:
             if per_minute == 0:
                 notes.append(
                     f"- `{law.id}` was never run in {minutes:.0f} minutes: its context was not "
