@@ -187,12 +187,39 @@ def read_push(run: RunDir, name: str) -> dict[str, Any]:
     """A push record of ``run`` (``push-<n>.json``, ``demo-<object>.json``) as plain data;
     a damaged one, or one of another schema, raises DamagedRunFile naming it."""
     data = run.read_json(name, "push record", PUSH_SCHEMA)
-    missing = [
-        key for key in ("object", "goal", "plan", "success", "final_error") if key not in data
-    ]
+    missing = [key for key in _RECORD_FIELDS if key not in data]
     if missing:
         raise DamagedRunFile(f"{run.file(name)}: a push record without {', '.join(missing)}")
+    wrong = [key for key, ok in _RECORD_FIELDS.items() if not ok(data[key])]
+    steps = data["steps"]
+    if isinstance(steps, list) and not all(
+        isinstance(step, dict)
+        and isinstance(step.get("action"), str)
+        and isinstance(step.get("law"), str | None)
+        for step in steps
+    ):
+        wrong.append("steps")
+    if wrong:
+        raise DamagedRunFile(f"{run.file(name)}: a push record with malformed {', '.join(wrong)}")
     return data
+
+
+def _number(value: object) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+_RECORD_FIELDS = {
+    "object": lambda v: isinstance(v, str),
+    "goal": lambda v: isinstance(v, list) and all(_number(x) for x in v),
+    "plan": lambda v: isinstance(v, list) and all(isinstance(x, str) for x in v),
+    "steps": lambda v: isinstance(v, list),
+    "success": lambda v: isinstance(v, bool),
+    "final_error": _number,
+    "sim_seconds": _number,
+    "replans": lambda v: isinstance(v, int) and not isinstance(v, bool),
+}
+"""The fields of a push record that its readers (the report, the summary) use, each
+with the check of its type."""
 
 
 class _Body:

@@ -14,6 +14,8 @@ import json
 import os
 import secrets
 import tomllib
+import zipfile
+import zlib
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import IO
@@ -120,6 +122,8 @@ class RunDir:
         path = self.file(self.CONFIG)
         try:
             data = tomllib.loads(path.read_text(encoding="utf-8"))
+            if "schema" not in data:  # a run's config is written whole, schema first
+                raise ConfigError("expected the run's whole config, with its schema; got none")
             return from_mapping(data)
         except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError, ConfigError) as err:
             raise DamagedRunFile(f"{path}: cannot be read as a playpen config ({err})") from err
@@ -175,12 +179,17 @@ class RunDir:
         return arrays
 
 
+_NPZ_ERRORS = (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile, zlib.error)
+"""What reading a cut, flipped or foreign ``.npz`` can raise: numpy reads it as a zip
+archive of ``.npy`` files, and checks each member's CRC only as it reads it."""
+
+
 def _read_arrays(path: Path, what: str, schema: int) -> dict[str, np.ndarray]:
     """The arrays of an ``.npz`` run file of schema ``schema``; else DamagedRunFile."""
     try:
         with np.load(path, allow_pickle=False) as data:
             arrays = {key: data[key] for key in data.files}
-    except (OSError, ValueError, EOFError) as err:
+    except _NPZ_ERRORS as err:
         raise DamagedRunFile(f"{path}: cannot be read as a playpen {what} ({err})") from err
     found = arrays.get("schema")
     if found is None or found.shape != () or int(found) != schema:

@@ -1,0 +1,127 @@
+"""Every run file a command reads fails safe: a damaged one is named, exit 4, left as it was.
+
+Each file of the default run is cut in half, has bytes flipped, is emptied,
+or claims another schema; then a command that reads it runs on a copy of
+the run (the other files hard-linked: commands write atomically, by rename,
+so the originals are never touched).
+"""
+
+from __future__ import annotations
+
+import io
+import os
+import re
+
+import numpy as np
+import pytest
+
+from tests.test_cli import run_cli
+
+READERS = {
+    "config.toml": ("learn",),
+    "trace.npz": ("learn",),
+    "perception.npz": ("evaluate", "--workers", "1"),
+    "laws.json": ("evaluate", "--workers", "1"),
+    "evaluation.json": ("report",),
+}
+FILES = ("config.toml", "trace.npz", "perception.npz", "laws.json", "evaluation.json")
+
+
+def _another_schema(name: str, data: bytes) -> bytes:
+    if name.endswith(".npz"):
+        with np.load(io.BytesIO(data)) as arrays:
+            changed = {key: arrays[key] for key in arrays.files}
+        changed["schema"] = np.array(99)
+        out = io.BytesIO()
+        np.savez(out, **changed)
+        return out.getvalue()
+    text = data.decode("utf-8")
+    pattern = r"^schema = \d+" if name.endswith(".toml") else r'"schema": \d+'
+    replacement = "schema = 99" if name.endswith(".toml") else '"schema": 99'
+    changed_text, count = re.subn(pattern, replacement, text, count=1, flags=re.M)
+    assert count == 1, name
+    return changed_text.encode("utf-8")
+
+
+def _flipped(data: bytes) -> bytes:
+    damaged = bytearray(data)
+    for i in range(len(damaged) // 3, len(damaged) // 3 + 8):
+        damaged[i] ^= 0xFF
+    return bytes(damaged)
+
+
+DAMAGES = {
+    "truncated": lambda name, data: data[: len(data) // 2],
+    "flipped": lambda name, data: _flipped(data),
+    "emptied": lambda name, data: b"",
+    "another schema": _another_schema,
+}
+
+
+@pytest.mark.parametrize("damage", list(DAMAGES))
+@pytest.mark.parametrize("name", FILES)
+def test_a_damaged_run_file_is_named_and_left_as_it_was(
+    default_evaluated, tmp_path, capsys, name, damage
+):
+    source = default_evaluated[0]
+    run = tmp_path / "run"
+    run.mkdir()
+    for other in FILES:
+        if other != name:
+            os.link(source.file(other), run / other)
+    damaged = DAMAGES[damage](name, source.file(name).read_bytes())
+    (run / name).write_bytes(damaged)
+    command, *options = READERS[name]
+    code, _, err = run_cli(capsys, command, str(run), *options)
+    assert code == 4, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert str(run / name) in lines[0]
+    assert (run / name).read_bytes() == damaged
+
+
+RECORD = {
+    "schema": 1,
+    "object": "bin",
+    "goal": [0.3, -0.1],
+    "plan": ["(move c1 c2)", "(push c2 c3)"],
+    "steps": [{"action": "move", "law": "robot-position:direction[robot-heading]"}],
+    "success": True,
+    "final_error": 0.03,
+    "sim_seconds": 60.0,
+    "replans": 2,
+}
+
+
+@pytest.mark.parametrize(
+    ("field", "value"),
+    [
+        ("object", None),
+        ("goal", "0.3,-0.1"),
+        ("plan", [1, 2]),
+        ("steps", [{"law": "x"}]),
+        ("success", "yes"),
+        ("final_error", True),
+        ("sim_seconds", "60"),
+        ("replans", 2.5),
+        ("replans", ...),  # missing
+    ],
+)
+def test_a_push_record_is_checked_for_every_field_its_readers_use(tmp_path, field, value):
+    import json
+
+    from playpen.errors import DamagedRunFile
+    from playpen.push import read_push
+    from playpen.rundir import RunDir
+
+    record = dict(RECORD)
+    if value is ...:
+        del record[field]
+    else:
+        record[field] = value
+    run = RunDir(tmp_path)
+    run.write_text("demo-bin.json", json.dumps(record))
+    with pytest.raises(DamagedRunFile, match=rf"demo-bin\.json: .*{field}"):
+        read_push(run, "demo-bin.json")
+    run.write_text("demo-bin.json", json.dumps(RECORD))
+    assert read_push(run, "demo-bin.json")["object"] == "bin"
