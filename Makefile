@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 RUN ?= runs/default
 
-.PHONY: install run test lint format bench domains clean
+.PHONY: install run test test-fast lint format bench domains clean
 
 install: $(STAMP)
 
@@ -21,6 +21,10 @@ run: install
 
 test: install lint
 	$(BIN)/python -m pytest
+
+# everything but the tests that explore the full default run (marked slow)
+test-fast: install lint
+	$(BIN)/python -m pytest -m "not slow"
 
 lint: install
 	$(BIN)/ruff check .

@@ -1,4 +1,9 @@
-"""Shared fixtures: small worlds and short configs, so the suite stays fast."""
+"""Shared fixtures: small worlds and short configs, so the suite stays fast.
+
+A test that uses the default run (``default_run``, or ``default_evaluated``
+built on it: a full default exploration, about two minutes) is marked
+``slow`` here, so ``pytest -m "not slow"`` (``make test-fast``) leaves it out.
+"""
 
 from __future__ import annotations
 
@@ -8,6 +13,15 @@ import pytest
 from playpen.config import Config, apply_overrides
 from sim.specs import LaserSpec, ObjectsSpec, RobotSpec, WorldSpec
 from sim.world import World
+
+SLOW_FIXTURES = frozenset({"default_run", "default_evaluated"})
+
+
+def pytest_collection_modifyitems(items):
+    """Mark every test that needs the full default run as ``slow``."""
+    for item in items:
+        if SLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.slow)
 
 
 @pytest.fixture

@@ -10,21 +10,11 @@ import tomllib
 import numpy as np
 import pytest
 
-from playpen.cli import main
 from playpen.config import Config, from_mapping
 from playpen.rundir import TRACE_KEYS, TRACE_SCHEMA, RunDir
+from tests.support import run_cli
 
 SHORT = ["--set", "explore.episodes=1", "--set", "explore.minutes=0.1"]
-
-
-def run_cli(capsys, *args: str) -> tuple[int, str, str]:
-    try:
-        main(list(args))
-        code = 0
-    except SystemExit as exit_:
-        code = exit_.code if isinstance(exit_.code, int) else (0 if exit_.code is None else 1)
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def test_config_prints_the_effective_config(capsys, tmp_path):

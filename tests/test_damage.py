@@ -15,7 +15,7 @@ import re
 import numpy as np
 import pytest
 
-from tests.test_cli import run_cli
+from tests.support import run_cli
 
 READERS = {
     "config.toml": ("learn",),

@@ -6,25 +6,16 @@ import numpy as np
 import pytest
 
 from grounding.features import FEATURES
-from learner.conjunction import Atom, Figures
+from learner.conjunction import Atom
 from learner.laws import ControlLaw
 from playpen.config import Config
 from playpen.evaluate import _reads_object_pose, evaluation_order, is_new_law
 from playpen.judgement import count
+from tests.support import hand_law
 
 
 def _law(prop, desc, context=(), epsilon=0.1, epsilon_prime=None) -> ControlLaw:
-    return ControlLaw(
-        id=f"{prop}:{desc}",
-        property=prop,
-        description=desc,
-        epsilon=epsilon,
-        epsilon_prime=epsilon_prime,
-        context=tuple(context),
-        result=(),
-        command=(("drive", 0.0), ("turn", -0.3)),
-        train=Figures(1.0, 1.0, 1),
-    )
+    return hand_law(prop, desc, context, turn=-0.3, epsilon=epsilon, epsilon_prime=epsilon_prime)
 
 
 def _episode(n: int, step: int, ran_every: int, works: float, rng) -> dict[str, np.ndarray]:

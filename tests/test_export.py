@@ -12,8 +12,8 @@ from pddl.parser.problem import ProblemParser
 from unified_planning.io import PDDLReader, PDDLWriter
 
 from planner.solve import Status, solve
-from playpen.cli import main
 from playpen.export import EXPORTS, example_files
+from tests.support import exit_code
 
 DOMAINS = Path(__file__).resolve().parent.parent / "domains"
 
@@ -22,16 +22,8 @@ DOMAINS = Path(__file__).resolve().parent.parent / "domains"
 def exported(default_evaluated, tmp_path_factory):
     run = default_evaluated[0]
     out = tmp_path_factory.mktemp("export")
-    assert _exit_code(["export", str(run.path), "--out", str(out), "--examples"]) == 0
+    assert exit_code(["export", str(run.path), "--out", str(out), "--examples"]) == 0
     return run, out
-
-
-def _exit_code(argv) -> int:
-    try:
-        main(argv)
-    except SystemExit as stop:
-        return stop.code if isinstance(stop.code, int) else (0 if stop.code is None else 1)
-    return 0
 
 
 def _body(text: str) -> list[str]:
@@ -111,7 +103,7 @@ def example_files_names(out: Path) -> list[str]:
 
 def test_the_run_folder_gets_the_four_files(default_evaluated, capsys):
     run = default_evaluated[0]
-    assert _exit_code(["export", str(run.path)]) == 0
+    assert exit_code(["export", str(run.path)]) == 0
     written = capsys.readouterr().out
     for name in EXPORTS:
         assert run.file(name).stat().st_size > 0
@@ -138,7 +130,7 @@ def test_without_the_push_law_the_law_domain_is_exported_and_the_reason_given(
     push.update(verdict="discarded", accepted=False)  # as a seed whose push law failed
     run.file("evaluation.json").write_text(json.dumps(data))
     capsys.readouterr()
-    assert _exit_code(["export", str(run.path)]) == 0
+    assert exit_code(["export", str(run.path)]) == 0
     err = capsys.readouterr().err
     for name in LAW_EXPORTS:
         assert run.has(name), name

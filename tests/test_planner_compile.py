@@ -5,34 +5,15 @@ from __future__ import annotations
 import pytest
 from unified_planning.io import PDDLWriter
 
-from learner.conjunction import Atom, Figures
-from learner.laws import ControlLaw
+from learner.conjunction import Atom
 from planner.compile import law_domain
 from planner.errors import PlannerError
 from planner.solve import Status, solve
+from tests.support import APPROACH, CHAIN, DOWN, PUSH, UP, hand_law
 
+law = hand_law
 
-def law(prop, desc, context=(), drive=0.0, turn=0.0) -> ControlLaw:
-    return ControlLaw(
-        id=f"{prop}:{desc}",
-        property=prop,
-        description=desc,
-        epsilon=0.1,
-        epsilon_prime=0.3 if desc.startswith("direction") else None,
-        context=tuple(context),
-        result=(),
-        command=(("drive", drive), ("turn", turn)),
-        train=Figures(1.0, 1.0, 10),
-    )
-
-
-PUSH = law("object-position", "direction[robot-heading]", [Atom("min-distance", "<=", 0.2)], 0.15)
-APPROACH = law(
-    "min-distance", "down", [Atom("mean-index", "<=", 0.7), Atom("mean-index", ">=", -0.7)], 0.15
-)
-UP = law("mean-index", "up", [Atom("mean-index", "<=", 1.1)], turn=-0.3)
-DOWN = law("mean-index", "down", [Atom("mean-index", ">=", -1.1)], turn=0.3)
-LAWS = [PUSH, APPROACH, UP, DOWN]
+LAWS = CHAIN
 
 
 def test_landmarks_and_regions_come_from_the_context_thresholds():

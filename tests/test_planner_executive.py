@@ -7,27 +7,16 @@ import numpy as np
 import pydot
 import pytest
 
-from learner.conjunction import Atom, Figures
-from learner.laws import ControlLaw
+from learner.conjunction import Atom
 from planner.dependency import dependency_graph, draw, layers, to_dot
 from planner.errors import UnknownLaw
 from planner.executive import Executive
+from tests.support import hand_law
 
 MOTOR_SET = [(0.15, 0.0), (0.0, 0.3), (0.0, -0.3)]
 
 
-def law(prop: str, desc: str, context=(), drive=0.0, turn=0.0) -> ControlLaw:
-    return ControlLaw(
-        id=f"{prop}:{desc}",
-        property=prop,
-        description=desc,
-        epsilon=0.1,
-        epsilon_prime=None,
-        context=tuple(context),
-        result=(),
-        command=(("drive", drive), ("turn", turn)),
-        train=Figures(precision=1.0, recall=1.0, support=10),
-    )
+law = hand_law
 
 
 PUSH = law("object-position", "direction[robot-heading]", [Atom("min-distance", "<=", 0.2)], 0.15)

@@ -12,16 +12,10 @@ from unified_planning.io import PDDLReader, PDDLWriter
 
 from planner.compile import law_domain
 from planner.solve import Status, solve
-from tests.test_planner_compile import LAWS, PUSH
+from tests.support import CHAIN as LAWS
+from tests.support import chain_pddl
 
-
-def _texts() -> tuple[str, str]:
-    domain = law_domain(LAWS)
-    problem = domain.problem(
-        {"mean-index": 1.0, "min-distance": 0.8}, goal_context=PUSH.context, goal_ran=[PUSH.id]
-    )
-    writer = PDDLWriter(problem)
-    return writer.get_domain(), writer.get_problem()
+_texts = chain_pddl
 
 
 def _body(text: str) -> list[str]:
@@ -32,7 +26,7 @@ def _body(text: str) -> list[str]:
 def test_the_pddl_is_the_same_text_every_time():
     assert _texts() == _texts()
     # and in another process, whose string hashes (set orders) differ
-    script = "from tests.test_planner_pddl import _texts; print(repr(_texts()))"
+    script = "from tests.support import chain_pddl; print(repr(chain_pddl()))"
     other = subprocess.run(
         [sys.executable, "-c", script],
         capture_output=True,

@@ -13,7 +13,7 @@ from learner.conjunction import Atom
 from planner.errors import PlannerError
 from planner.pose import MOVE_LAW, PUSH_LAW, PoseGeometry, PoseState, pose_domain, sector_of
 from planner.solve import Status, solve
-from tests.test_planner_compile import law
+from tests.support import hand_law as law
 
 PUSH = law(
     "object-position",

@@ -8,19 +8,11 @@ import shutil
 import pytest
 from PIL import Image
 
-from playpen.cli import main
 from playpen.config import apply_overrides
 from playpen.errors import BadInput
 from playpen.push import parse_point
 from playpen.rundir import RunDir
-
-
-def _exit_code(argv) -> int:
-    try:
-        main(argv)
-    except SystemExit as stop:
-        return stop.code if isinstance(stop.code, int) else (0 if stop.code is None else 1)
-    return 0
+from tests.support import exit_code
 
 
 @pytest.mark.parametrize(
@@ -37,7 +29,7 @@ def test_goals_that_cannot_be_met_are_refused_before_simulating(
 ):
     run = default_evaluated[0]
     before = sorted(run.path.glob("push-*.json"))
-    code = _exit_code(["push", str(run.path), "--object", "can", "--goal", goal])
+    code = exit_code(["push", str(run.path), "--object", "can", "--goal", goal])
     err = capsys.readouterr().err.strip()
     assert code == 2
     assert words in err
@@ -47,7 +39,7 @@ def test_goals_that_cannot_be_met_are_refused_before_simulating(
 
 def test_an_unknown_object_is_refused(default_evaluated, capsys):
     run = default_evaluated[0]
-    assert _exit_code(["push", str(run.path), "--object", "ball", "--goal", "0,0"]) == 2
+    assert exit_code(["push", str(run.path), "--object", "ball", "--goal", "0,0"]) == 2
     assert "expected one of bin, can" in capsys.readouterr().err
 
 
@@ -58,7 +50,7 @@ def test_a_plan_that_cannot_be_found_in_time_exits_3(default_evaluated, tmp_path
     config = apply_overrides(source.read_config(), ["plan.timeout=0.001"])
     copy.write_config(config)
     argv = ["push", str(copy.path), "--object", "can", "--start", "-0.3,0", "--goal", "0.3,0.2"]
-    assert _exit_code(argv) == 3
+    assert exit_code(argv) == 3
     err = capsys.readouterr().err
     assert "timeout" in err
     record = json.loads(copy.file("push-1.json").read_text())
@@ -71,7 +63,7 @@ def test_a_short_push_reaches_its_goal_and_is_recorded(default_evaluated, tmp_pa
     gif = tmp_path / "push.gif"
     argv = ["push", str(run.path), "--object", "can", "--start", "-0.15,0.05", "--goal"]
     argv += ["0.1,0.05", "--gif", str(gif)]
-    assert _exit_code(argv) == 0
+    assert exit_code(argv) == 0
     out = capsys.readouterr().out
     assert "reached" in out
     records = sorted(run.path.glob("push-*.json"))

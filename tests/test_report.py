@@ -22,7 +22,7 @@ from playpen.demos import run_demo
 from playpen.learn import read_laws
 from playpen.report import REPORT_HTML, feature_thresholds, write_report
 from playpen.rundir import RunDir
-from tests.test_cli import run_cli
+from tests.support import run_cli
 
 _FLAGS = (
     "--headless",

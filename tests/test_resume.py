@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from playpen import explore
-from tests.test_cli import run_cli
+from tests.support import run_cli
 
 SHORT = ["--set", "explore.episodes=3", "--set", "explore.minutes=0.4", "--workers", "1"]
 

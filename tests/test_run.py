@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 from playpen.rundir import RunDir
-from tests.test_cli import run_cli
+from tests.support import run_cli
 
 SHORT = [
     "--set",
