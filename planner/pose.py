@@ -54,6 +54,7 @@ from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
 from unified_planning.shortcuts import And, BoolType, UserType
 
 from learner.laws import ControlLaw
+from planner.dependency import atom_text
 from planner.errors import PlannerError
 
 __all__ = [
@@ -320,7 +321,7 @@ def _check_push_context(law: ControlLaw) -> None:
             continue
         raise PlannerError(
             f"law {law.id!r}: cannot translate the context atom "
-            f"{atom.variable} {atom.op} {atom.threshold:.3g} into cell relations"
+            f"{atom_text(atom)} into cell relations"
         )
     if not any(a.variable == "min-distance" and a.op == "<=" for a in law.context):
         raise PlannerError(
@@ -333,7 +334,7 @@ def _check_free_context(law: ControlLaw) -> None:
         atom = law.context[0]
         raise PlannerError(
             f"law {law.id!r}: cannot translate the context atom "
-            f"{atom.variable} {atom.op} {atom.threshold:.3g} into cell relations"
+            f"{atom_text(atom)} into cell relations"
         )
 
 

@@ -18,6 +18,7 @@ from typing import Annotated
 
 import typer
 
+from planner.dependency import atom_text
 from playpen.config import Config, apply_overrides, config_diff, load_config, replace, to_toml
 from playpen.demos import run_demos
 from playpen.errors import BadInput, PlaypenError
@@ -85,15 +86,18 @@ def config_command(
     typer.echo(to_toml(effective_config(config, set_, seed)), nl=False)
 
 
+WorkersOption = Annotated[
+    int, typer.Option("--workers", help="Processes for the episodes (default: cores).")
+]
+
+
 @app.command("explore")
 def explore_command(
     out: Annotated[Path, typer.Option("--out", help="Run folder to write.")],
     config: ConfigOption = None,
     set_: SetOption = None,
     seed: SeedOption = None,
-    workers: Annotated[
-        int, typer.Option("--workers", help="Processes for the episodes (default: cores).")
-    ] = 0,
+    workers: WorkersOption = 0,
     force: Annotated[bool, typer.Option("--force", help="Redo it even if up to date.")] = False,
 ) -> None:
     """Babble the motors in the playpen, ground the scans; write RUN/config.toml, trace.npz
@@ -163,18 +167,13 @@ def learn_command(
         typer.echo(f"{name}: never perceived in this run; no laws for it", err=True)
     laws = learned.laws
     for law in laws:
-        context = " and ".join(f"{a.variable} {a.op} {a.threshold:.3g}" for a in law.context)
-        result = " and ".join(f"{a.variable} {a.op} {a.threshold:.3g}" for a in law.result)
+        context = " and ".join(atom_text(a) for a in law.context)
+        result = " and ".join(atom_text(a) for a in law.result)
         typer.echo(
             f"{law.id}: when {context or 'anywhere'}, by {result or 'any command'} "
             f"(train F {law.train.f_measure:.2f})"
         )
     typer.echo(f"wrote {folder.file('laws.json')}: {len(laws)} candidate laws")
-
-
-WorkersOption = Annotated[
-    int, typer.Option("--workers", help="Processes for the episodes (default: cores).")
-]
 
 
 def _workers(workers: int) -> int:

@@ -29,6 +29,7 @@ from learner.deltas import Examples, examples
 from learner.evidence import Counts, Interval, Judgement, Verdict
 from learner.labels import direction, down, up
 from learner.laws import ControlLaw
+from planner.dependency import atom_text
 from playpen.config import Config
 from playpen.learn import learner_trace
 
@@ -223,7 +224,7 @@ def from_json(law: str, data: Mapping[str, Any]) -> LawEvaluation:
 
 
 def _atoms(law: ControlLaw) -> str:
-    return " and ".join(f"{a.variable} {a.op} {a.threshold:.3g}" for a in law.context) or "anywhere"
+    return " and ".join(atom_text(a) for a in law.context) or "anywhere"
 
 
 def evaluation_line(result: LawEvaluation) -> str:

@@ -64,7 +64,7 @@ from playpen.config import Config
 from playpen.errors import BadInput, DamagedRunFile, PlanningFailed
 from playpen.evaluate import accepted_laws
 from playpen.rundir import RunDir
-from sim.types import Command, Pose2D
+from sim.types import Command, Pose2D, wrap_angle
 from sim.world import World
 
 __all__ = [
@@ -94,8 +94,6 @@ _SLACK = 0.75  # cells (or sectors) off the plan's state before a step counts as
 _CENTRED = 0.3  # a turn ends this near (in sectors) its sector's centre
 _PLACE_TRIES = 200
 
-Frame = Callable[[World], None]
-
 
 @dataclass(frozen=True)
 class Goal:
@@ -122,7 +120,7 @@ def parse_point(text: str, what: str, allow_yaw: bool = False) -> Goal:
     return Goal(values[0], values[1], yaw)
 
 
-def contact_distance(config: Config, trace: dict[str, np.ndarray], law: ControlLaw) -> float:
+def contact_distance(trace: dict[str, np.ndarray], law: ControlLaw) -> float:
     """Median robot-to-object centre distance in the trace's frames where ``law``'s context held."""
     held = np.ones(len(trace["robot-position"]), dtype=bool)
     for atom in law.context:
@@ -480,7 +478,7 @@ class _View:
         """Whether the heading is within :data:`_CENTRED` of ``sector``'s centre."""
         _, heading = self.body.robot()
         width = 2 * math.pi / SECTORS
-        turn = (heading - sector * width + math.pi) % (2 * math.pi) - math.pi
+        turn = wrap_angle(heading - sector * width)
         return abs(turn) <= _CENTRED * width
 
     def near(self, expected: PoseState) -> bool:
@@ -490,7 +488,7 @@ class _View:
             return True
         offset, cell, heading = self._continuous()
         sector = 2 * math.pi / SECTORS
-        turn = (heading - expected.sector * sector + math.pi) % (2 * math.pi) - math.pi
+        turn = wrap_angle(heading - expected.sector * sector)
         if abs(turn) > _SLACK * sector or _gap(cell, expected.cell) > _SLACK:
             return False
         contact = self.domain.geometry.contact_offset(expected.sector)
@@ -579,7 +577,7 @@ def run_pose_domain(run: RunDir, config: Config, laws: Sequence[ControlLaw]) -> 
             "(see the run's evaluation.json)"
         )
     arrays = run.read_trace()
-    contact = contact_distance(config, arrays, push)
+    contact = contact_distance(arrays, push)
     try:
         return pose_domain(laws, pose_geometry(config, contact))
     except PlannerError as err:
@@ -614,8 +612,8 @@ def push_in_run(
     greedy: bool = False,
     record_every: int | None = None,
 ) -> PushResult:
-    """:func:`push_episode` with the run's accepted laws, geometry and perception."""
-    check_request(config, object_name, goal, config.world.playpen_radius)
+    """:func:`push_episode` with the run's accepted laws, geometry and perception (the
+    request is checked there, once)."""
     laws = accepted_laws(run)
     domain = run_pose_domain(run, config, laws)
     grid, models = run.read_perception()
