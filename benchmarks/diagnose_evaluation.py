@@ -32,7 +32,7 @@ from learner.labels import direction_misalignment
 from learner.laws import ControlLaw
 from playpen.config import apply_overrides
 from playpen.evaluate import EVALUATION, evaluation_episode, evaluation_order
-from playpen.judgement import count, direction_reference, law_labels
+from playpen.judgement import count, law_labels
 from playpen.learn import learner_trace, read_laws
 from playpen.rundir import RunDir
 
@@ -106,7 +106,7 @@ def recorded_chain(laws: list[ControlLaw], used: list, raw: dict, index: int) ->
 def diagnose(config, law: ControlLaw, ep: dict) -> list[dict]:
     """One record per run of ``law`` in episode ``ep``, with its category."""
     k = config.learn.frames(config.rate_hz)[0]
-    wanted = {law.property, direction_reference(law)}
+    wanted = {law.property, law.reference}
     present = tuple(f for f in FEATURES if f in wanted and not np.isnan(ep[f]).all())
     if law.property not in present:
         return []

@@ -34,6 +34,13 @@ class ControlLaw:
     command: tuple[tuple[str, float], ...]
     train: TrainFigures
 
+    @property
+    def reference(self) -> str | None:
+        """The feature a direction law's change follows (``direction[p]``: p), else None."""
+        if not self.description.startswith("direction["):
+            return None
+        return self.description.removeprefix("direction[").removesuffix("]")
+
     def as_json(self) -> dict[str, Any]:
         """The law as plain data, in the laws.json layout."""
         return {

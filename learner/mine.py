@@ -246,7 +246,7 @@ def relearn_law(
     valid = np.isfinite(delta).all(axis=1)
     if spec.lost_is_failure:
         valid |= ex.lost[law.property]
-    reference = law.description.removeprefix("direction[").removesuffix("]")
+    reference = law.reference
     if law.description == "up":
         positive = up(delta, law.epsilon)
     elif law.description == "down":

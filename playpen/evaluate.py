@@ -80,7 +80,6 @@ from playpen.judgement import (
     EVALUATION_SCHEMA,
     LawEvaluation,
     count,
-    direction_reference,
     from_json,
 )
 from playpen.learn import LAWS as LAWS_FILE
@@ -290,7 +289,7 @@ def _reads_object_pose(laws: Sequence[ControlLaw]) -> bool:
     image, and its ``mean-index`` and ``min-distance`` are the same.
     """
     for law in laws:
-        read = {law.property, direction_reference(law)} | {atom.variable for atom in law.context}
+        read = {law.property, law.reference} | {atom.variable for atom in law.context}
         if read & _POSE_FEATURES:
             return True
     return False

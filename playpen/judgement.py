@@ -37,20 +37,12 @@ __all__ = [
     "EVALUATION_SCHEMA",
     "LawEvaluation",
     "count",
-    "direction_reference",
     "evaluation_line",
     "from_json",
     "law_labels",
 ]
 
 EVALUATION_SCHEMA = 3
-
-
-def direction_reference(law: ControlLaw) -> str | None:
-    """The feature a direction law's change follows (``direction[p]``: p), else None."""
-    if not law.description.startswith("direction["):
-        return None
-    return law.description.removeprefix("direction[").removesuffix("]")
 
 
 def law_labels(law: ControlLaw, ex: Examples) -> np.ndarray:
@@ -60,7 +52,7 @@ def law_labels(law: ControlLaw, ex: Examples) -> np.ndarray:
         return up(delta, law.epsilon)
     if law.description == "down":
         return down(delta, law.epsilon)
-    reference = direction_reference(law)
+    reference = law.reference
     if law.epsilon_prime is None:
         raise ValueError(f"law {law.id!r}: a direction law needs eps'")
     if reference not in ex.features:  # never perceived in this episode: never labelled
@@ -77,7 +69,7 @@ def count(config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]) ->
     """
     n = len(episode["motor"])
     step, _ = config.learn.frames(config.rate_hz)
-    names = [law.property, direction_reference(law)]
+    names = [law.property, law.reference]
     present = tuple(
         name for name in FEATURES if name in names and not np.isnan(episode[name]).all()
     )
