@@ -69,7 +69,7 @@ from grounding.grounder import Grounder
 from grounding.occupancy import OccupancyGrid
 from grounding.shapes import ShapeModel
 from learner.deltas import examples, join_examples, select
-from learner.evidence import Judgement, Verdict, judge
+from learner.evidence import Counts, Judgement, Verdict, judge
 from learner.laws import ControlLaw
 from learner.mine import change_thresholds, relearn_law
 from planner.dependency import dependency_graph, layers
@@ -197,7 +197,7 @@ def evaluation_episode(
                 moved, held = True, None
             if spec.sequential and k >= earliest and made >= looked + _CHECK_EVERY and held is None:
                 looked = made
-                judgement = _judge(config, target, arrays.upto(k), at_cap=False)
+                counts, judgement = _judge(config, target, arrays.upto(k), at_cap=False)
                 if judgement is not None:
                     stop = k
                     break
@@ -234,8 +234,7 @@ def evaluation_episode(
             moved = hand.tend()
     episode = arrays.upto(stop)
     if judgement is None:
-        judgement = _judge(config, target, episode, at_cap=True)
-    counts = count(config, target, episode)
+        counts, judgement = _judge(config, target, episode, at_cap=True)
     return episode, LawEvaluation.of(target.id, counts, judgement, stop, spec.protocol)
 
 
@@ -245,12 +244,12 @@ _CHECK_EVERY = 5
 
 def _judge(
     config: Config, law: ControlLaw, episode: dict[str, np.ndarray], at_cap: bool
-) -> Judgement | None:
+) -> tuple[Counts, Judgement | None]:
+    """The law's counts over ``episode`` and what they decide (None: go on)."""
     spec = config.evaluate
     min_runs = spec.min_runs if spec.sequential else 0
-    return judge(
-        count(config, law, episode), spec.min_f_measure, spec.min_applicability, min_runs, at_cap
-    )
+    counts = count(config, law, episode)
+    return counts, judge(counts, spec.min_f_measure, spec.min_applicability, min_runs, at_cap)
 
 
 class _EpisodeArrays:

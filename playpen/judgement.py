@@ -130,11 +130,6 @@ class LawEvaluation:
         return self.verdict is Verdict.ACCEPTED
 
     @property
-    def decisions(self) -> int:
-        """Decisions of the episode that give an example."""
-        return self.counts.decisions
-
-    @property
     def precision(self) -> float:
         """P(change | ran)."""
         return self.counts.precision.estimate
