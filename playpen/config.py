@@ -26,12 +26,12 @@ from dataclasses import dataclass, field, fields, is_dataclass
 from pathlib import Path
 from typing import Any
 
+from agent.specs import EvaluateSpec, ExploreSpec, PlanSpec
 from grounding.errors import BadParameter
 from grounding.specs import GroundingSpec
 from learner.errors import BadParameter as BadLearnParameter
 from learner.specs import LearnSpec
 from playpen.errors import ConfigError
-from playpen.sections import EvaluateConfig, ExploreConfig, PlanConfig
 from sim.errors import BadSpec
 from sim.specs import (
     ExperimenterSpec,
@@ -45,9 +45,6 @@ from sim.specs import (
 __all__ = [
     "CONFIG_SCHEMA",
     "Config",
-    "EvaluateConfig",
-    "ExploreConfig",
-    "PlanConfig",
     "apply_overrides",
     "config_diff",
     "config_keys",
@@ -72,11 +69,11 @@ class Config:
     laser: LaserSpec = field(default_factory=LaserSpec)
     objects: ObjectsSpec = field(default_factory=ObjectsSpec)
     experimenter: ExperimenterSpec = field(default_factory=ExperimenterSpec)
-    explore: ExploreConfig = field(default_factory=ExploreConfig)
+    explore: ExploreSpec = field(default_factory=ExploreSpec)
     grounding: GroundingSpec = field(default_factory=GroundingSpec)
     learn: LearnSpec = field(default_factory=LearnSpec)
-    evaluate: EvaluateConfig = field(default_factory=EvaluateConfig)
-    plan: PlanConfig = field(default_factory=PlanConfig)
+    evaluate: EvaluateSpec = field(default_factory=EvaluateSpec)
+    plan: PlanSpec = field(default_factory=PlanSpec)
 
     def __post_init__(self) -> None:
         if self.schema != CONFIG_SCHEMA:

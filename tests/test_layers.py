@@ -14,13 +14,14 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-OURS = ("sim", "grounding", "learner", "planner", "playpen")
+OURS = ("sim", "grounding", "learner", "planner", "agent", "playpen")
 MAY_IMPORT = {
     "sim": set(),
     "grounding": set(),
     "learner": set(),
     "planner": {"learner"},
-    "playpen": {"sim", "grounding", "learner", "planner"},
+    "agent": {"sim", "grounding", "learner", "planner"},
+    "playpen": {"sim", "grounding", "learner", "planner", "agent"},
 }
 
 

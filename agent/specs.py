@@ -1,7 +1,7 @@
-"""The config sections the application owns: exploring, evaluating, planning pushes.
+"""The config sections of the robot's own conduct: exploring, evaluating, planning pushes.
 
 The other sections belong to their layers (``sim.specs``, ``grounding.specs``,
-``learner.specs``); :class:`playpen.config.Config` gathers them all.
+``learner.specs``); the application's config gathers them all.
 """
 
 from __future__ import annotations
@@ -9,14 +9,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from planner.solve import PLANNERS
 from sim.errors import BadSpec
 from sim.types import Command
 
-__all__ = ["PLANNERS", "PROTOCOLS", "EvaluateConfig", "ExploreConfig", "PlanConfig"]
+__all__ = ["PROTOCOLS", "EvaluateSpec", "ExploreSpec", "PlanSpec"]
 
 
 @dataclass(frozen=True)
-class ExploreConfig:
+class ExploreSpec:
     """Motor babbling: ``episodes`` of ``minutes`` each, a new command every ``hold_seconds``.
 
     ``motor_commands`` is the motor set M as (drive m/s, turn rad/s) pairs; the
@@ -55,7 +56,7 @@ PROTOCOLS = ("sequential", "paper")
 
 
 @dataclass(frozen=True)
-class EvaluateConfig:
+class EvaluateSpec:
     """Evaluating a candidate law by running it (paper, "Evaluation").
 
     In a law's evaluation episode the robot, wherever it would babble, runs
@@ -132,11 +133,8 @@ class EvaluateConfig:
         return self.refine_rounds if self.sequential else 0
 
 
-PLANNERS = ("fast-downward", "pyperplan")
-
-
 @dataclass(frozen=True)
-class PlanConfig:
+class PlanSpec:
     """Planning in the pose domain and carrying plans out (``playpen push``).
 
     ``cell`` is the side of the floor's cells (m): at 0.1 the goal cell's

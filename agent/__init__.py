@@ -1,0 +1,18 @@
+"""The robot as it lives in the world: one body, one law runner, the policies over them.
+
+A :class:`~agent.body.Body` is a simulated world, the robot's online
+perception (the background grid and shape library it learned) and, when
+there is one, the experimenter who tends the playpen: one call senses a
+frame (what the robot perceives, and apart from it the truth kept for
+records), one acts (a command held for one frame, the physics stepped, the
+experimenter tending). The :class:`~agent.runner.LawRunner` decides a command
+every learner step through the back-chaining executive and holds it.
+Exploration (:mod:`agent.explore`), evaluation episodes
+(:mod:`agent.evaluation`) and pushes (:mod:`agent.push`) are short policies
+over these, and the Gymnasium environment (:mod:`agent.env`) runs on the
+same body.
+
+Layer rule: ``agent`` may import ``sim``, ``grounding``, ``learner`` and
+``planner``; nothing below imports it, and it imports nothing of the
+application (``playpen``).
+"""
