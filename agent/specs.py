@@ -9,11 +9,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from planner.solve import PLANNERS
+from planner.engines import PLANNERS
 from sim.errors import BadSpec
+from sim.specs import ExperimenterSpec, LaserSpec, ObjectsSpec, RobotSpec, WorldSpec
 from sim.types import Command
 
-__all__ = ["PROTOCOLS", "EvaluateSpec", "ExploreSpec", "PlanSpec"]
+__all__ = ["MOTORS", "PROTOCOLS", "BodySpec", "EvaluateSpec", "ExploreSpec", "PlanSpec"]
+
+MOTORS = ("drive", "turn")
+"""The robot's motors, in the order of a :class:`~sim.types.Command`'s values."""
 
 
 @dataclass(frozen=True)
@@ -166,3 +170,15 @@ class PlanSpec:
             raise BadSpec("step_budget", f"expected at least 1, got {self.step_budget}")
         if self.max_replans < 0:
             raise BadSpec("max_replans", f"expected a whole number >= 0, got {self.max_replans}")
+
+
+@dataclass(frozen=True)
+class BodySpec:
+    """The world the robot lives in, and the rate at which it senses and acts (Hz)."""
+
+    world: WorldSpec
+    robot: RobotSpec
+    laser: LaserSpec
+    objects: ObjectsSpec
+    experimenter: ExperimenterSpec
+    rate_hz: float

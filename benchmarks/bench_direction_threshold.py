@@ -32,8 +32,8 @@ from learner.deltas import examples
 from learner.labels import direction_misalignment
 from learner.mine import change_thresholds
 from learner.thresholds import alignment_threshold, change_threshold, null_misalignment
-from playpen.learn import learner_trace, perceived_features
 from playpen.rundir import RunDir
+from playpen.stages.learn import learner_trace, perceived_features
 
 SHIFTS = 5
 

@@ -40,18 +40,15 @@ from __future__ import annotations
 import argparse
 import os
 import tempfile
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
 from learner.evidence import Verdict
 from playpen.config import Config, apply_overrides, replace
 from playpen.errors import PlaypenError
-from playpen.evaluate import evaluate_run, final_laws
-from playpen.explore import run_exploration
-from playpen.findings import FINDINGS, PUSH, paper_findings
-from playpen.learn import learn_run
-from playpen.perceive import ground_exploration, grounding_arrays
+from playpen.pipeline import run_pipeline
+from playpen.records import final_laws, read_evaluation, read_laws
+from playpen.report.findings import FINDINGS, PUSH, paper_findings
 from playpen.rundir import RunDir
 
 PAPER = ("explore.episodes=4", "evaluate.protocol=paper")
@@ -87,28 +84,20 @@ def _explored_with(run: RunDir, config: Config) -> bool:
 
 
 def run_seed(config: Config, out: Path, workers: int) -> Outcome:
+    """Explore (unless ``out`` holds this exploration already), learn and evaluate with
+    the pipeline of ``playpen run``; the seed's outcome."""
     run = RunDir(out)
     times = {"explore": 0.0, "ground": 0.0}
-    if not _explored_with(run, config):
-        run.prepare()
-        start = time.perf_counter()
-        trace = run_exploration(config, workers=workers)
-        times["explore"] = time.perf_counter() - start
-        start = time.perf_counter()
-        grounded = ground_exploration(config, trace, workers=workers)
-        trace.update(grounding_arrays(grounded))
-        run.write_trace(trace)
-        run.write_perception(grounded.grid, grounded.models)
-        times["ground"] = time.perf_counter() - start
-    run.write_config(config)
-    start = time.perf_counter()
-    learned = learn_run(run)
-    times["learn"] = time.perf_counter() - start
-    start = time.perf_counter()
-    results = evaluate_run(run, workers=workers)
-    times["evaluate"] = time.perf_counter() - start
+    reuse = _explored_with(run, config)
+    if reuse:
+        run.write_config(config)  # the same exploration: learn and evaluate again
+    stages = ("explore", "learn", "evaluate")
+    times.update(run_pipeline(out, config, workers, force=not reuse, stages=stages))
+    evaluation = read_evaluation(run)
+    results = list(evaluation.values())
+    learned = read_laws(run)
     by_id = {r.law: r for r in results}
-    laws = final_laws(learned.laws, by_id)
+    laws = final_laws(learned, by_id)
     found = paper_findings(laws, {r.law: r.accepted for r in results})
     push = by_id[PUSH].verdict.value if PUSH in by_id else "not learned"
     opened = [

@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from playpen.config import Config, apply_overrides
-from playpen.explore import run_exploration
+from playpen.stages.explore import run_exploration
 from sim.pybullet_quiet import pb
 from sim.types import Pose2D
 from sim.world import World

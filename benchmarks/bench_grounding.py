@@ -20,25 +20,28 @@ object-position median <= 3 cm, bin heading median <= 10 deg, recognition
 from __future__ import annotations
 
 import argparse
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
 from grounding.grounder import Grounder
-from playpen.accuracy import grounding_accuracy
 from playpen.config import Config, apply_overrides
-from playpen.explore import run_exploration
-from playpen.perceive import ground_exploration, grounding_arrays
+from playpen.measure.accuracy import grounding_accuracy
+from playpen.pipeline import run_pipeline
+from playpen.rundir import RunDir
 
 
-def online_step_times(config: Config, trace: dict, grounded) -> np.ndarray:
+def online_step_times(config: Config, trace: dict, run: RunDir) -> np.ndarray:
     """Seconds per frame of Grounder.step against the run's grid and library."""
+    grid, models = run.read_perception()
     grounder = Grounder(
-        grounded.grid,
+        grid,
         trace["angles"],
         config.laser.max_range,
         config.grounding,
-        grounded.models,
+        models,
         np.random.default_rng(0),
     )
     ranges = trace["ranges"].astype(float)
@@ -63,15 +66,14 @@ def main() -> None:
         if args.minutes is not None:
             overrides.append(f"explore.minutes={args.minutes}")
         config = apply_overrides(Config(), overrides)
-        start = time.perf_counter()
-        trace = run_exploration(config, workers=1)
-        sim = (time.perf_counter() - start) / len(trace["t"])
-        start = time.perf_counter()
-        grounded = ground_exploration(config, trace)
-        batch = (time.perf_counter() - start) / len(trace["t"])
-        trace.update(grounding_arrays(grounded))
-        acc = grounding_accuracy(config, trace)
-        online = online_step_times(config, trace, grounded)
+        with tempfile.TemporaryDirectory(prefix="bench-grounding-") as scratch:
+            run = RunDir(Path(scratch) / "run")
+            times = run_pipeline(run.path, config, workers=1, stages=("explore",))
+            trace = run.read_trace()
+            sim = times["explore"] / len(trace["t"])
+            batch = times["ground"] / len(trace["t"])
+            acc = grounding_accuracy(config, trace)
+            online = online_step_times(config, trace, run)
         rows.append((seed, acc, sim, batch, online))
         print(
             f"seed {seed}: {acc.frames} frames, object in view (>= 5 rays) on {acc.frames_in_view}"

@@ -30,11 +30,10 @@ from grounding.features import FEATURES
 from learner.mine import change_thresholds
 from learner.thresholds import Threshold
 from playpen.config import Config
-from playpen.explore import run_exploration
-from playpen.figures import draw_thresholds
-from playpen.learn import learner_trace, perceived_features
-from playpen.perceive import ground_exploration, grounding_arrays
+from playpen.pipeline import run_pipeline
+from playpen.report.figures import draw_thresholds
 from playpen.rundir import RunDir
+from playpen.stages.learn import learner_trace, perceived_features
 
 STEPS = (0.1, 0.2, 0.3, 0.5, 0.7, 1.0)
 
@@ -45,8 +44,10 @@ def load_or_explore(run: Path | None) -> tuple[Config, dict[str, np.ndarray]]:
         return folder.read_config(), folder.read_trace()
     config = Config()
     start = time.perf_counter()
-    trace = run_exploration(config, workers=2)
-    trace.update(grounding_arrays(ground_exploration(config, trace, workers=2)))
+    with tempfile.TemporaryDirectory(prefix="bench-learn-step-") as scratch:
+        folder = RunDir(Path(scratch) / "run")
+        run_pipeline(folder.path, config, workers=2, stages=("explore",))
+        trace = folder.read_trace()
     print(f"explored and grounded the default config in {time.perf_counter() - start:.0f} s")
     return config, trace
 

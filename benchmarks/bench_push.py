@@ -31,31 +31,22 @@ from pathlib import Path
 
 import numpy as np
 
+from agent.push import Goal
 from playpen.config import Config
-from playpen.evaluate import evaluate_run
-from playpen.explore import run_exploration
-from playpen.learn import learn_run
-from playpen.perceive import ground_exploration, grounding_arrays
-from playpen.push import Goal, push_in_run
+from playpen.pipeline import run_pipeline
+from playpen.records import push_record
 from playpen.rundir import RunDir
+from playpen.stages.push import push_in_run
+from sim.placements import point_in_disc
 
 BENCH_STREAM = 4
 MIN_TRAVEL = 0.25
 
 
 def make_default_run(path: Path, workers: int) -> RunDir:
-    run = RunDir(path)
-    run.prepare()
-    config = Config()
-    run.write_config(config)
-    trace = run_exploration(config, workers=workers)
-    grounded = ground_exploration(config, trace, workers=workers)
-    trace.update(grounding_arrays(grounded))
-    run.write_trace(trace)
-    run.write_perception(grounded.grid, grounded.models)
-    learn_run(run)
-    evaluate_run(run, workers=workers)
-    return run
+    """The default run, explored, learned and evaluated by the pipeline of ``playpen run``."""
+    run_pipeline(path, Config(), workers, stages=("explore", "learn", "evaluate"))
+    return RunDir(path)
 
 
 def tasks(config: Config, objects: list[str], count: int) -> list[tuple[str, int, tuple, tuple]]:
@@ -67,10 +58,7 @@ def tasks(config: Config, objects: list[str], count: int) -> list[tuple[str, int
             np.random.SeedSequence(config.seed, spawn_key=(BENCH_STREAM, o))
         )
         while len([t for t in found if t[0] == name]) < count:
-            points = []
-            for _ in range(2):
-                r, theta = radius * math.sqrt(rng.random()), rng.uniform(-math.pi, math.pi)
-                points.append((r * math.cos(theta), r * math.sin(theta)))
+            points = [point_in_disc(rng, radius) for _ in range(2)]
             if math.dist(*points) >= MIN_TRAVEL:
                 index = 1000 * (o + 1) + len([t for t in found if t[0] == name])
                 found.append((name, index, points[0], points[1]))
@@ -83,7 +71,7 @@ def one(args: tuple[str, str, int, tuple, tuple, bool]) -> dict:
     config = run.read_config()
     began = time.perf_counter()
     result = push_in_run(run, config, name, Goal(*goal), index, start=start, greedy=greedy)
-    record = result.as_json()
+    record = push_record(result)
     record["wall_seconds"] = time.perf_counter() - began
     record["greedy"] = greedy
     return record

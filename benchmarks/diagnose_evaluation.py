@@ -31,10 +31,12 @@ from learner.deltas import examples
 from learner.labels import direction_misalignment
 from learner.laws import ControlLaw
 from playpen.config import apply_overrides
-from playpen.evaluate import EVALUATION, evaluation_episode, evaluation_order
-from playpen.judgement import count, law_labels
-from playpen.learn import learner_trace, read_laws
+from playpen.records import read_laws
 from playpen.rundir import RunDir
+from playpen.stages.episode import law_episode
+from playpen.stages.evaluate import evaluation_order
+from playpen.stages.judgement import count, law_labels
+from playpen.stages.learn import learner_trace
 
 WEDGED = 0.01  # m: a robot that moved less over its step was wedged
 BIN = 0.2  # rad: bins of |mean-index| for the push law
@@ -82,7 +84,7 @@ def cut(config, name: str, robot, obj) -> float:
 
 
 def object_names(config, n: int) -> list[str]:
-    """The object in the playpen at each frame (the turns of ``evaluation_episode``)."""
+    """The object in the playpen at each frame (the turns of ``law_episode``)."""
     spec, names = config.evaluate, config.experimenter.objects
     cap = round(spec.episode_minutes * 60.0 * config.rate_hz) // len(names)
     turn = max(round(spec.turn_seconds * config.rate_hz) if spec.sequential else cap, 1)
@@ -231,9 +233,9 @@ def main() -> None:
     config, laws = apply_overrides(run.read_config(), args.set), read_laws(run)
     grid, models = run.read_perception()
     # read as plain JSON: read_evaluation refuses folders whose "schema" is not the current one
-    raw = (
-        json.loads(run.file(EVALUATION).read_text()).get("laws", {}) if run.has(EVALUATION) else {}
-    )
+    raw = {}
+    if run.has(RunDir.EVALUATION):
+        raw = json.loads(run.file(RunDir.EVALUATION).read_text()).get("laws", {})
     chain = "every candidate (available=None)" if args.all or not raw else "what evaluation let it"
     print(f"{args.run}: attempt {args.attempt}, {config.evaluate.protocol}, chaining via {chain}")
     cases = []
@@ -246,7 +248,7 @@ def main() -> None:
             used[index] = ControlLaw.from_json(raw[law_id]["refined"])
         law = used[index]
         available = None if args.all or not raw else recorded_chain(laws, used, raw, index)
-        ep, result = evaluation_episode(config, used, index, grid, models, available, args.attempt)
+        ep, result = law_episode(config, used, index, grid, models, available, args.attempt)
         c, records = count(config, law, ep), diagnose(config, law, ep)
         atoms = [(a.variable, a.op, round(a.threshold, 3)) for a in law.context]
         print(f"\n{law_id}: eps {law.epsilon:.3f}, eps' {law.epsilon_prime}, context {atoms}")

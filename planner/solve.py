@@ -39,11 +39,11 @@ from unified_planning.io import PDDLReader, PDDLWriter
 from unified_planning.model import Problem
 from unified_planning.shortcuts import OneshotPlanner, PlanValidator, get_environment
 
+from planner.engines import PLANNERS
 from planner.errors import PlannerError
 
-__all__ = ["PLANNERS", "PlanResult", "PlanStep", "Status", "solve"]
+__all__ = ["PlanResult", "PlanStep", "Status", "solve"]
 
-PLANNERS = ("fast-downward", "pyperplan")
 """The planners :func:`solve` can run."""
 
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field, fields, is_dataclass
 from pathlib import Path
 from typing import Any
 
-from agent.specs import EvaluateSpec, ExploreSpec, PlanSpec
+from agent.specs import BodySpec, EvaluateSpec, ExploreSpec, PlanSpec
 from grounding.errors import BadParameter
 from grounding.specs import GroundingSpec
 from learner.errors import BadParameter as BadLearnParameter
@@ -97,6 +97,13 @@ class Config:
                     f"expected |drive| <= robot.max_drive ({self.robot.max_drive}) and "
                     f"|turn| <= robot.max_turn ({self.robot.max_turn}), got {[drive, turn]}",
                 )
+
+    @property
+    def body(self) -> BodySpec:
+        """The world the robot lives in, and its rate: what the agent's body is made of."""
+        return BodySpec(
+            self.world, self.robot, self.laser, self.objects, self.experimenter, self.rate_hz
+        )
 
     @property
     def frames_per_episode(self) -> int:

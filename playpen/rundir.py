@@ -53,11 +53,44 @@ TRACE_KEYS = (*EXPLORATION_KEYS, *FEATURES, "object_track", "object_class")
 
 
 class RunDir:
-    """A run folder at ``path``. :meth:`prepare` checks it before anything is written."""
+    """A run folder at ``path``. :meth:`prepare` checks it before anything is written.
+
+    The names of the run's files are the class's, one home for them all.
+    """
 
     CONFIG = "config.toml"
     TRACE = "trace.npz"
     PERCEPTION = "perception.npz"
+    LAWS = "laws.json"
+    EVALUATION = "evaluation.json"
+    TIMINGS = "timings.json"
+    GRAPH = ("dependency.dot", "dependency.svg", "dependency.png")
+    LAW_EXPORTS = ("domain-laws.pddl", "problem-laws.pddl")
+    POSE_EXPORTS = ("domain-pose.pddl", "problem-pose.pddl")
+    FIGURES = ("thresholds.png", "exploration.png")
+    REPORT = "report.md"
+    REPORT_HTML = "report.html"
+    EPISODES = "episodes"
+    """Where exploration keeps each finished episode until the trace is written."""
+    EVALUATIONS = "evaluations"
+    """Where evaluation keeps each law's figures until ``evaluation.json`` is written."""
+
+    @staticmethod
+    def demo(object_name: str, suffix: str = ".json") -> str:
+        """The name of the push demo's record (``.json``) or animation (``.gif``)."""
+        return f"demo-{object_name}{suffix}"
+
+    @staticmethod
+    def push(n: int) -> str:
+        """The name of the run's ``n``-th push record."""
+        return f"push-{n}.json"
+
+    def next_push(self) -> int:
+        """The number of the next push record: one more than the last written."""
+        n = 1
+        while self.has(self.push(n)):
+            n += 1
+        return n
 
     def __init__(self, path: Path | str) -> None:
         self.path = Path(path)

@@ -13,9 +13,9 @@ from collections.abc import Mapping
 from playpen.errors import DamagedRunFile
 from playpen.rundir import RunDir
 
-__all__ = ["TIMINGS", "TIMINGS_SCHEMA", "read_timings", "record_timings"]
+__all__ = ["TIMINGS_SCHEMA", "read_timings", "record_timings"]
 
-TIMINGS = "timings.json"
+TIMINGS = RunDir.TIMINGS
 TIMINGS_SCHEMA = 1
 
 

@@ -1,9 +1,9 @@
 """The simulated playpen: a pybullet room, a differential-drive robot with a
 laser rangefinder, two pushable objects, the experimenter who tends them and
-the exploration policy. It imports nothing else of Playpen's.
+the exploration policy. It imports nothing else of Playpen's; the robot that lives in
+it (its body, its law runner, the Gymnasium environment) is the `agent` layer above.
 """
 
-from sim.env import PlaypenEnv
 from sim.errors import BadSpec, SimError
 from sim.experimenter import Experimenter
 from sim.policies import ExplorationPolicy
@@ -30,7 +30,6 @@ __all__ = [
     "ExplorationPolicy",
     "LaserSpec",
     "ObjectsSpec",
-    "PlaypenEnv",
     "Pose2D",
     "RobotSpec",
     "SimError",

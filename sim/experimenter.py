@@ -14,6 +14,7 @@ import math
 
 import numpy as np
 
+from sim.placements import point_in_disc
 from sim.specs import ExperimenterSpec
 from sim.types import Pose2D
 from sim.world import World
@@ -43,9 +44,8 @@ class Experimenter:
         """Put the robot at rest at a random place and heading inside the playpen."""
         rng = self._rng
         reach = max(self._radius - self._world.robot_spec.radius, 0.0)
-        r = reach * math.sqrt(rng.random())
-        theta = rng.uniform(-math.pi, math.pi)
-        pose = Pose2D(r * math.cos(theta), r * math.sin(theta), rng.uniform(-math.pi, math.pi))
+        x, y = point_in_disc(rng, reach)
+        pose = Pose2D(x, y, rng.uniform(-math.pi, math.pi))
         self._world.reset_robot(pose)
         return pose
 
@@ -82,9 +82,7 @@ class Experimenter:
         reach = self._radius - self._spec.place_margin
         rng = self._rng
         for _ in range(self._spec.place_tries):
-            r = reach * math.sqrt(rng.random())
-            theta = rng.uniform(-math.pi, math.pi)
-            x, y = r * math.cos(theta), r * math.sin(theta)
+            x, y = point_in_disc(rng, reach)
             if math.hypot(x - robot.x, y - robot.y) >= keep_off:
                 self._world.place_object(self.current, Pose2D(x, y, rng.uniform(-math.pi, math.pi)))
                 self.in_playpen = True

@@ -38,40 +38,37 @@ def short_config() -> Config:
 
 
 @pytest.fixture(scope="session")
-def default_run():
-    """The default experiment's exploration (8 x 5 simulated minutes, seed 0), grounded.
+def default_run(tmp_path_factory):
+    """The default experiment's exploration (8 x 5 simulated minutes, seed 0), grounded,
+    made by the pipeline's explore stage: (config, trace arrays, run folder).
 
-    Explored and grounded once per test session (about 45 s); tests must not
-    change its arrays.
+    Explored and grounded once per test session (about 35 s on two cores); tests
+    must not change its arrays, and tests that write into its folder must only
+    add files of their own.
     """
-    from playpen.explore import run_exploration
-    from playpen.perceive import ground_exploration, grounding_arrays
+    from playpen.pipeline import run_pipeline
+    from playpen.rundir import RunDir
 
     config = Config()
-    trace = run_exploration(config, workers=2)
-    result = ground_exploration(config, trace, workers=2)
-    trace.update(grounding_arrays(result))
-    return config, trace, result
+    out = tmp_path_factory.mktemp("default") / "run"
+    run_pipeline(out, config, workers=2, stages=("explore",))
+    run = RunDir(out)
+    return config, run.read_trace(), run
 
 
 @pytest.fixture(scope="session")
-def default_evaluated(default_run, tmp_path_factory):
-    """The default run's folder, learned and evaluated as `playpen evaluate` does it
-    (sequential episodes, one refinement round): (run, config, laws as evaluated, results).
+def default_evaluated(default_run):
+    """The default run's folder, learned and evaluated by the pipeline as `playpen run`
+    does it (sequential episodes, one refinement round): (run, config, laws as
+    evaluated, results in the order of the candidates).
 
-    Made once per session (about two minutes on two cores); tests that write into
-    it must only add files of their own.
+    Made once per session (about 20 s more on two cores).
     """
-    from playpen.evaluate import evaluate_run, final_laws
-    from playpen.learn import learn_run
-    from playpen.rundir import RunDir
+    from playpen.pipeline import run_pipeline
+    from playpen.records import final_laws, read_evaluation, read_laws
 
-    config, trace, grounded = default_run
-    run = RunDir(tmp_path_factory.mktemp("default") / "run")
-    run.prepare()
-    run.write_config(config)
-    run.write_trace(trace)
-    run.write_perception(grounded.grid, grounded.models)
-    laws = learn_run(run).laws
-    results = evaluate_run(run, workers=2)
-    return run, config, final_laws(laws, {r.law: r for r in results}), results
+    config, _, run = default_run
+    run_pipeline(run.path, config, workers=2, stages=("learn", "evaluate"))
+    evaluation = read_evaluation(run)
+    results = list(evaluation.values())
+    return run, config, final_laws(read_laws(run), evaluation), results

@@ -130,7 +130,7 @@ def test_the_installed_command_runs_without_a_traceback(tmp_path):
 
 
 def test_learn_writes_laws_that_load_back_equal(capsys, tmp_path):
-    from playpen.learn import read_laws
+    from playpen.records import read_laws
 
     out = tmp_path / "run"
     short = ["--set", "explore.episodes=2", "--set", "explore.minutes=1"]
@@ -154,7 +154,7 @@ def test_learn_without_a_trace_is_exit_2(capsys, tmp_path):
 
 def test_damaged_laws_are_named_with_exit_4(tmp_path):
     from playpen.errors import DamagedRunFile
-    from playpen.learn import read_laws
+    from playpen.records import read_laws
 
     (tmp_path / "laws.json").write_text('{"schema": 7, "laws": []}')
     with pytest.raises(DamagedRunFile, match=r"laws\.json: expected laws schema 1, got 7"):

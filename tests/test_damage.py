@@ -111,7 +111,7 @@ def test_a_push_record_is_checked_for_every_field_its_readers_use(tmp_path, fiel
     import json
 
     from playpen.errors import DamagedRunFile
-    from playpen.push import read_push
+    from playpen.records import read_push
     from playpen.rundir import RunDir
 
     record = dict(RECORD)

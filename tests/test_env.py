@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from gymnasium.utils.env_checker import check_env
 
-from sim.env import PlaypenEnv
+from agent.env import PlaypenEnv
 
 
 def test_passes_the_gymnasium_env_checker():

@@ -15,10 +15,10 @@ import math
 import pytest
 
 from learner.evidence import Verdict
-from playpen.evaluate import is_new_law, read_evaluation
-from playpen.findings import FINDINGS, paper_findings
-from playpen.learn import read_laws
-from playpen.report import GRAPH_FILES, write_report
+from playpen.records import read_evaluation, read_laws
+from playpen.report.findings import FINDINGS, paper_findings
+from playpen.report.write import write_report
+from playpen.stages.episode import is_new_law
 
 
 @pytest.fixture(scope="module")
@@ -109,6 +109,6 @@ def test_the_report_and_graph_are_written(evaluated):
     table = text.split("## Candidate laws and their evaluation")[1].split("\n## ")[0]
     assert table.count("\n| `") == len(laws)  # one table row per candidate
     assert "<table>" in page.read_text()
-    for name in GRAPH_FILES:
+    for name in RunDir.GRAPH:
         assert run.file(name).stat().st_size > 0
     assert "law0 -> law" in run.file("dependency.dot").read_text()

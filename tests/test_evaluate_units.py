@@ -9,8 +9,9 @@ from grounding.features import FEATURES
 from learner.conjunction import Atom
 from learner.laws import ControlLaw
 from playpen.config import Config
-from playpen.evaluate import _reads_object_pose, evaluation_order, is_new_law
-from playpen.judgement import count
+from playpen.stages.episode import _reads_object_pose, is_new_law
+from playpen.stages.evaluate import evaluation_order
+from playpen.stages.judgement import count
 from tests.support import hand_law
 
 
@@ -113,7 +114,7 @@ def test_laws_that_call_none_are_evaluated_first_and_cycles_together():
 
 
 def test_a_law_calls_only_laws_already_accepted():
-    from playpen.evaluate import _reach
+    from playpen.stages.evaluate import _reach
 
     approach = _law("d", "down", [Atom("m", "<=", 0.7), Atom("d", ">=", 0.3)])
     away = _law("d", "up", [Atom("d", "<=", 0.35)])  # on a cycle with the approach

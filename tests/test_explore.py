@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from playpen.config import apply_overrides, replace
-from playpen.explore import run_episode, run_exploration
 from playpen.rundir import EXPLORATION_KEYS
+from playpen.stages.explore import run_episode, run_exploration
 from sim.errors import BadSpec
 from sim.policies import ExplorationPolicy
 from sim.types import Command, Pose2D

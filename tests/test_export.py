@@ -12,7 +12,7 @@ from pddl.parser.problem import ProblemParser
 from unified_planning.io import PDDLReader, PDDLWriter
 
 from planner.solve import Status, solve
-from playpen.export import EXPORTS, example_files
+from playpen.stages.export import EXPORTS, example_files
 from tests.support import exit_code
 
 DOMAINS = Path(__file__).resolve().parent.parent / "domains"
@@ -46,7 +46,8 @@ def test_domains_are_regenerated_unchanged_from_the_default_seed(exported):
 def test_the_export_is_the_same_text_in_another_process(exported):
     run, out = exported
     script = (
-        "import sys; from playpen.rundir import RunDir; from playpen.export import pddl_files;"
+        "import sys; from playpen.rundir import RunDir; "
+        "from playpen.stages.export import pddl_files;"
         "sys.stdout.write(pddl_files(RunDir(sys.argv[1])).texts['problem-laws.pddl'])"
     )
     other = subprocess.run(
@@ -116,8 +117,8 @@ def test_without_the_push_law_the_law_domain_is_exported_and_the_reason_given(
     import json
     import shutil
 
-    from playpen.export import LAW_EXPORTS, POSE_EXPORTS, no_pose_reason
-    from playpen.report import demos_section
+    from playpen.records import no_pose_reason
+    from playpen.report.sections import demos_section
     from playpen.rundir import RunDir
 
     source = default_evaluated[0]
@@ -132,9 +133,9 @@ def test_without_the_push_law_the_law_domain_is_exported_and_the_reason_given(
     capsys.readouterr()
     assert exit_code(["export", str(run.path)]) == 0
     err = capsys.readouterr().err
-    for name in LAW_EXPORTS:
+    for name in RunDir.LAW_EXPORTS:
         assert run.has(name), name
-    for name in POSE_EXPORTS:
+    for name in RunDir.POSE_EXPORTS:
         assert not run.has(name), name
     assert "no pose domain: the push law" in err
     assert "discarded" in no_pose_reason(run)

@@ -10,13 +10,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from playpen.accuracy import grounding_accuracy
+from playpen.measure.accuracy import grounding_accuracy
 
 
 @pytest.fixture(scope="module")
 def grounded(default_run):
-    config, trace, result = default_run
-    return config, trace, result, grounding_accuracy(config, trace)
+    config, trace, run = default_run
+    _, models = run.read_perception()
+    return config, trace, models, grounding_accuracy(config, trace)
 
 
 def test_mean_index_is_within_2_degrees_of_the_visible_parts_centre(grounded):
@@ -44,10 +45,10 @@ def test_the_bins_heading_is_within_10_degrees(grounded):
 
 
 def test_the_can_is_learned_as_round_and_so_has_no_heading(grounded):
-    _, trace, result, _ = grounded
+    _, trace, models, _ = grounded
     oid, cls = trace["object_id"], trace["object_class"]
-    round_classes = [i for i, m in enumerate(result.models) if m.symmetric]
-    boxy_classes = [i for i, m in enumerate(result.models) if not m.symmetric]
+    round_classes = [i for i, m in enumerate(models) if m.symmetric]
+    boxy_classes = [i for i, m in enumerate(models) if not m.symmetric]
     assert round_classes
     assert boxy_classes
     can = list(trace["object_names"]).index("can")
@@ -92,18 +93,11 @@ def test_robot_features_follow_the_pose(grounded):
     assert np.allclose(np.arctan2(heading[:, 1], heading[:, 0]), trace["robot_pose"][:, 2])
 
 
-def test_the_stored_grid_and_library_ground_online_as_the_batch_did(default_run, tmp_path):
+def test_the_stored_grid_and_library_ground_online_as_the_batch_did(default_run):
     from grounding.grounder import Grounder
-    from playpen.rundir import RunDir
 
-    config, trace, result = default_run
-    run = RunDir(tmp_path)
-    run.write_perception(result.grid, result.models)
-    grid, models = run.read_perception()
-    assert np.array_equal(grid.vacant_cells, result.grid.vacant_cells)
-    for a, b in zip(models, result.models, strict=True):
-        assert np.array_equal(a.points, b.points)
-        assert a.symmetric == b.symmetric
+    config, trace, run = default_run
+    grid, models = run.read_perception()  # as the explore stage stored them
     rng = np.random.default_rng(np.random.SeedSequence(config.seed, spawn_key=(1,)))
     grounder = Grounder(
         grid, trace["angles"], config.laser.max_range, config.grounding, models, rng

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from learner.mine import mine_laws
-from playpen.learn import learner_trace
+from playpen.stages.learn import learner_trace
 
 
 @pytest.fixture(scope="module")
@@ -68,8 +68,8 @@ def test_another_motor_set_gives_laws_in_its_own_commands():
     # nothing of the default motor set is written into the learner: change it, and the
     # self-model's thresholds and commands follow the new set
     from playpen.config import Config, apply_overrides
-    from playpen.explore import run_exploration
-    from playpen.perceive import ground_exploration, grounding_arrays
+    from playpen.stages.explore import run_exploration
+    from playpen.stages.ground import ground_exploration, grounding_arrays
 
     config = apply_overrides(
         Config(),

@@ -10,8 +10,8 @@ from PIL import Image
 
 from playpen.config import apply_overrides
 from playpen.errors import BadInput
-from playpen.push import parse_point
 from playpen.rundir import RunDir
+from playpen.stages.push import parse_point
 from tests.support import exit_code
 
 

@@ -18,10 +18,10 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from playpen.demos import run_demo
-from playpen.learn import read_laws
-from playpen.report import REPORT_HTML, feature_thresholds, write_report
+from playpen.records import read_laws
+from playpen.report.write import feature_thresholds, write_report
 from playpen.rundir import RunDir
+from playpen.stages.demos import run_demo
 from tests.support import run_cli
 
 _FLAGS = (
@@ -104,7 +104,7 @@ def reported(default_evaluated, tmp_path_factory):
 
 
 def _evaluation(run):
-    from playpen.evaluate import read_evaluation
+    from playpen.records import read_evaluation
 
     return read_evaluation(run)
 
@@ -181,10 +181,10 @@ def test_the_thresholds_shown_are_the_ones_the_laws_use(reported):
 
 def test_report_rebuilds_the_page_from_the_run_files(reported, capsys):
     run = reported[0]
-    run.file(REPORT_HTML).unlink()
+    run.file(RunDir.REPORT_HTML).unlink()
     code, out, err = run_cli(capsys, "report", str(run.path))
     assert code == 0, err
-    assert run.has(REPORT_HTML)
+    assert run.has(RunDir.REPORT_HTML)
     assert "report.html" in out
 
 

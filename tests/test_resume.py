@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from playpen import explore
+from playpen.stages import explore
 from tests.support import run_cli
 
 SHORT = ["--set", "explore.episodes=3", "--set", "explore.minutes=0.4", "--workers", "1"]
@@ -71,7 +71,7 @@ def _learned_twice(capsys, first: Path, second: Path) -> None:
 
 
 def test_an_interrupted_evaluation_continues_to_the_same_figures(capsys, tmp_path, monkeypatch):
-    from playpen import evaluate
+    from playpen.stages import evaluate
 
     broken, whole = tmp_path / "broken", tmp_path / "whole"
     _learned_twice(capsys, broken, whole)

@@ -1,4 +1,4 @@
-"""A :class:`gymnasium.Env` over the playpen world.
+"""A :class:`gymnasium.Env` over the robot's body (:class:`~agent.body.Body`).
 
 Observation: ``{"ranges": (rays,) float32, "pose": (x, y, yaw) float32}``;
 action: ``[drive, turn]`` within the robot's limits. There is no task, so the
@@ -6,6 +6,11 @@ reward is always 0 and an episode ends only by truncation after
 ``max_seconds``. ``info`` carries what an experimenter or a test may need:
 ``hand_moved``, ``object_id`` and the true ``object_pose`` (NaN when none).
 The experimenter cycles through its objects, one per reset.
+
+The env runs on the same body as exploration, evaluation and pushes: a
+step is :meth:`Body.act` then :meth:`Body.sense`, so the Gymnasium checker
+checks the code that runs the experiments. Each reset spawns the body's
+laser-noise and experimenter generators from the env's ``np_random``.
 """
 
 from __future__ import annotations
@@ -15,7 +20,8 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 
-from sim.experimenter import Experimenter
+from agent.body import Body, Sensed
+from agent.specs import BodySpec
 from sim.specs import (
     ExperimenterSpec,
     LaserSpec,
@@ -25,7 +31,6 @@ from sim.specs import (
     check_scene,
 )
 from sim.types import Command
-from sim.world import World
 
 __all__ = ["PlaypenEnv"]
 
@@ -73,9 +78,8 @@ class PlaypenEnv(gym.Env):
         )
         limits = np.array([robot_spec.max_drive, robot_spec.max_turn], dtype=np.float32)
         self.action_space = gym.spaces.Box(-limits, limits, dtype=np.float32)
-        self._world: World | None = None
-        self._experimenter: Experimenter | None = None
-        self._steps = 1
+        self._body: Body | None = None
+        self._sensed: Sensed | None = None
         self._frame = 0
         self._resets = 0
 
@@ -86,54 +90,44 @@ class PlaypenEnv(gym.Env):
         if seed is not None:
             self._resets = 0
         self.close()
-        world_spec, robot_spec, laser_spec, objects_spec, exp_spec = self._specs
         noise_rng, hand_rng = self.np_random.spawn(2)
-        self._world = World(world_spec, robot_spec, laser_spec, objects_spec, noise_rng)
-        self._steps = self._world.steps_per_frame(self._rate_hz)
-        self._experimenter = Experimenter(self._world, exp_spec, hand_rng)
-        self._experimenter.set_robot_down()
-        self._experimenter.start(exp_spec.objects[self._resets % len(exp_spec.objects)])
+        self._body = Body(BodySpec(*self._specs, rate_hz=self._rate_hz), noise_rng, hand_rng)
+        objects = self._specs[-1].objects
+        self._body.present(objects[self._resets % len(objects)])
         self._resets += 1
         self._frame = 0
-        return self._observe(), self._info(hand_moved=True)
+        return self._sense()
 
     def step(
         self, action: np.ndarray
     ) -> tuple[dict[str, np.ndarray], float, bool, bool, dict[str, Any]]:
-        if self._world is None or self._experimenter is None:
+        if self._body is None:
             raise RuntimeError("call reset() before step()")
         drive, turn = np.clip(action, self.action_space.low, self.action_space.high)
-        self._world.command(Command(float(drive), float(turn)))
-        self._world.step(self._steps)
-        moved = self._experimenter.tend()
+        self._body.act(Command(float(drive), float(turn)))
         self._frame += 1
         truncated = self._frame >= self._max_frames
-        return self._observe(), 0.0, False, truncated, self._info(hand_moved=moved)
+        observation, info = self._sense()
+        return observation, 0.0, False, truncated, info
 
     def render(self) -> np.ndarray | None:
-        if self.render_mode != "rgb_array" or self._world is None:
+        if self.render_mode != "rgb_array" or self._body is None:
             return None
-        return self._world.render_top()
+        return self._body.world.render_top()
 
     def close(self) -> None:
-        if self._world is not None:
-            self._world.close()
-            self._world = None
+        if self._body is not None:
+            self._body.close()
+            self._body = None
 
-    def _observe(self) -> dict[str, np.ndarray]:
-        assert self._world is not None
-        return {
-            "ranges": self._world.scan().astype(np.float32),
-            "pose": np.asarray(self._world.robot_pose(), dtype=np.float32),
+    def _sense(self) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+        assert self._body is not None
+        sensed = self._body.sense()
+        truth = sensed.truth
+        observation = {
+            "ranges": sensed.percept.ranges.astype(np.float32),
+            "pose": np.asarray(sensed.percept.pose, dtype=np.float32),
         }
-
-    def _info(self, hand_moved: bool) -> dict[str, Any]:
-        assert self._world is not None
-        assert self._experimenter is not None
-        object_id = self._experimenter.object_id
-        pose = (
-            np.asarray(self._world.object_pose(self._world.object_names[object_id]))
-            if object_id >= 0
-            else np.full(3, np.nan)
-        )
-        return {"hand_moved": hand_moved, "object_id": object_id, "object_pose": pose}
+        pose = np.full(3, np.nan) if truth.object_pose is None else np.asarray(truth.object_pose)
+        info = {"hand_moved": truth.hand_moved, "object_id": truth.object_id, "object_pose": pose}
+        return observation, info

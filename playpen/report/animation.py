@@ -14,7 +14,7 @@ from playpen.config import Config
 from playpen.errors import BadInput
 
 if TYPE_CHECKING:
-    from playpen.push import PushResult
+    from agent.push import PushResult
 
 __all__ = ["GIF_EVERY", "write_gif"]
 

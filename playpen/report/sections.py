@@ -1,8 +1,4 @@
-"""The run's report: what it learned, how, and what it did with it.
-
-``report.md`` and its self-contained twin ``report.html`` (every picture
-inlined, readable in a browser with nothing beside it) are written from the
-same Markdown sections, each a function so a later report can reuse it:
+"""The report's Markdown sections, each a function so a later report can reuse it:
 :func:`config_section` (the experiment's config), :func:`thresholds_section`
 (each feature's smoothed |change| histogram with the chosen eps marked),
 :func:`laws_section` (the accepted laws as the paper's Figure 3 writes
@@ -10,61 +6,42 @@ CL1-CL4), :func:`table_section` (the paper's Figure 4 for every candidate),
 :func:`graph_section` (the dependency graph), :func:`exploration_section`
 (the robot's and the objects' paths), :func:`demos_section` (the push demos
 with their plans and animations) and :func:`timings_section`.
-:func:`write_graph` writes the graph as ``dependency.dot``, ``.svg`` and
-``.png``; :func:`write_figures` the plots; :func:`write_report` all of it.
+:mod:`playpen.report.write` writes them out.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from pathlib import Path
 
 import numpy as np
 
 from grounding.features import FEATURES
 from learner.evidence import Verdict
 from learner.laws import ControlLaw
-from learner.mine import change_thresholds
 from learner.thresholds import Threshold
-from planner.dependency import atom_text, dependency_graph, draw, to_dot
+from planner.dependency import atom_text
 from playpen.config import Config, to_toml
-from playpen.evaluate import LawEvaluation
-from playpen.export import no_pose_reason
-from playpen.figures import draw_exploration, draw_thresholds
-from playpen.findings import paper_findings
-from playpen.learn import learner_trace, perceived_features
-from playpen.push import read_push
+from playpen.records import no_pose_reason, read_push
+from playpen.report.findings import paper_findings
 from playpen.rundir import RunDir
 from playpen.timings import read_timings
-from playpen.webpage import markdown_page
+from playpen.verdicts import LawEvaluation
 
 __all__ = [
-    "FIGURES",
-    "GRAPH_FILES",
-    "REPORT",
-    "REPORT_HTML",
+    "accepted",
     "config_section",
     "demos_section",
     "exploration_section",
-    "feature_thresholds",
     "findings_section",
     "graph_section",
     "laws_section",
     "table_section",
     "thresholds_section",
     "timings_section",
-    "write_figures",
-    "write_graph",
-    "write_report",
 ]
 
-REPORT = "report.md"
-REPORT_HTML = "report.html"
-GRAPH_FILES = ("dependency.dot", "dependency.svg", "dependency.png")
-FIGURES = ("thresholds.png", "exploration.png")
 
-
-def _accepted(
+def accepted(
     laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation]
 ) -> list[ControlLaw]:
     return [law for law in laws if law.id in evaluation and evaluation[law.id].accepted]
@@ -72,7 +49,7 @@ def _accepted(
 
 def laws_section(laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation]) -> str:
     """The accepted laws, written as the paper's Figure 3 writes them."""
-    kept = _accepted(laws, evaluation)
+    kept = accepted(laws, evaluation)
     lines = ["## Accepted control laws", ""]
     if not kept:
         return "\n".join([*lines, "No law passed its evaluation.", ""])
@@ -247,19 +224,6 @@ def graph_section(image: str = "dependency.svg") -> str:
     )
 
 
-def write_graph(
-    run: RunDir, laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation]
-) -> list[Path]:
-    """Write the accepted laws' dependency graph as DOT, SVG and PNG."""
-    graph = dependency_graph(_accepted(laws, evaluation))
-    dot, svg, png = GRAPH_FILES
-    paths = [run.write_text(dot, to_dot(graph))]
-    for name in (svg, png):
-        fmt = Path(name).suffix.lstrip(".")
-        paths.append(run.write_atomic(name, lambda handle, fmt=fmt: draw(graph, handle, fmt)))
-    return paths
-
-
 def config_section(config: Config) -> str:
     """The experiment's config, as ``playpen config`` prints it."""
     return "\n".join(
@@ -339,83 +303,6 @@ def timings_section(run: RunDir) -> str:
     lines += [f"| {name} | {seconds:.1f} |" for name, seconds in times.items()]
     lines += [f"| total | {sum(times.values()):.1f} |", ""]
     return "\n".join(lines)
-
-
-def feature_thresholds(config: Config, trace: Mapping[str, np.ndarray]) -> dict[str, Threshold]:
-    """The thresholds the learner read from the run's trace (as ``playpen learn`` did)."""
-    return change_thresholds(
-        learner_trace(config, dict(trace), perceived_features(dict(trace))), config.learn
-    )
-
-
-def write_figures(
-    run: RunDir, config: Config, trace: Mapping[str, np.ndarray]
-) -> tuple[list[Path], dict[str, Threshold]]:
-    """Write ``thresholds.png`` and ``exploration.png``; return them and the thresholds."""
-    found = feature_thresholds(config, trace)
-    thresholds, exploration = FIGURES
-    paths = [
-        run.write_atomic(
-            thresholds, lambda h: draw_thresholds(found, config.learn.step_seconds, h)
-        ),
-        run.write_atomic(exploration, lambda h: draw_exploration(trace, config, h)),
-    ]
-    return paths, found
-
-
-def _episodes_text(config: Config) -> str:
-    spec = config.evaluate
-    if not spec.sequential:
-        return f"for one {spec.minutes:g}-minute evaluation episode (the paper's protocol)"
-    return (
-        f"until the evidence decided (at least {spec.min_runs} runs, at most "
-        f"{spec.max_minutes:g} simulated minutes)"
-    )
-
-
-def write_report(
-    run: RunDir,
-    config: Config,
-    laws: Sequence[ControlLaw],
-    evaluation: Mapping[str, LawEvaluation],
-) -> tuple[Path, Path]:
-    """Write ``report.md`` and ``report.html`` (and the graph files and plots they show)."""
-    write_graph(run, laws, evaluation)
-    trace = run.read_trace()
-    _, found = write_figures(run, config, trace)
-    accepted = len(_accepted(laws, evaluation))
-    header = "\n".join(
-        [
-            f"# Playpen run: seed {config.seed}",
-            "",
-            f"{config.explore.episodes} exploration episodes of {config.explore.minutes:g} "
-            f"simulated minutes; {len(laws)} candidate laws mined over "
-            f"{config.learn.step_seconds:g} s steps; each run {_episodes_text(config)}; "
-            f"{accepted} accepted "
-            f"(F ≥ {config.evaluate.min_f_measure:g}, applicability ≥ "
-            f"{config.evaluate.min_applicability:g}). After J. Modayil and B. Kuipers, "
-            "*Where do Actions Come From?* (AAAI 2007).",
-            "",
-        ]
-    )
-    sections = [
-        header,
-        findings_section(laws, evaluation),
-        laws_section(laws, evaluation),
-        table_section(laws, evaluation, config),
-        graph_section(),
-        thresholds_section(found, config),
-        exploration_section(trace, config),
-        demos_section(run),
-        timings_section(run),
-        config_section(config),
-    ]
-    text = "\n".join(section for section in sections if section)
-    markdown = run.write_text(REPORT, text)
-    html = run.write_text(
-        REPORT_HTML, markdown_page(text, run.path, title=f"Playpen run: seed {config.seed}")
-    )
-    return markdown, html
 
 
 def _action(step: str) -> str:

@@ -7,17 +7,16 @@ experimenter moved the object into are skipped, episodes are sessions, and
 heading of a symmetric object, say, when only the can was placed) is left out
 and named in :attr:`Learned.absent`, since the learner refuses a feature that
 is NaN in every frame; a trace whose arrays do not hold together is a damaged
-run file. ``laws.json`` holds
-``{"schema": 1, "laws": [...]}`` in the layout of ``ControlLaw.as_json``.
+run file. The laws are written to ``laws.json`` (:mod:`playpen.records`).
 """
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 
 import numpy as np
 
+from agent.specs import MOTORS
 from grounding.features import ANGULAR, FEATURES
 from learner.errors import LearnerError
 from learner.laws import ControlLaw
@@ -25,20 +24,10 @@ from learner.mine import mine_laws
 from learner.trace import FeatureTrace
 from playpen.config import Config
 from playpen.errors import BadInput, DamagedRunFile
+from playpen.records import write_laws
 from playpen.rundir import RunDir
 
-__all__ = [
-    "LAWS",
-    "LAWS_SCHEMA",
-    "Learned",
-    "learn_run",
-    "learner_trace",
-    "perceived_features",
-    "read_laws",
-]
-
-LAWS_SCHEMA = 1
-LAWS = "laws.json"
+__all__ = ["Learned", "learn_run", "learner_trace", "perceived_features"]
 
 
 @dataclass(frozen=True)
@@ -66,7 +55,7 @@ def learner_trace(
     names = tuple(FEATURES) if features is None else features
     return FeatureTrace(
         features={name: trace[name] for name in names},
-        motors={"drive": trace["motor"][:, 0], "turn": trace["motor"][:, 1]},
+        motors={name: trace["motor"][:, i] for i, name in enumerate(MOTORS)},
         rate_hz=config.rate_hz,
         skip=trace["hand_moved"],
         session=trace["episode"],
@@ -88,15 +77,5 @@ def learn_run(run: RunDir) -> Learned:
         laws = mine_laws(trace, config.learn)
     except LearnerError as err:
         raise BadInput(f"{run.file(run.TRACE)}: cannot learn from it as configured: {err}") from err
-    text = json.dumps({"schema": LAWS_SCHEMA, "laws": [law.as_json() for law in laws]}, indent=2)
-    run.write_text(LAWS, text + "\n")
+    write_laws(run, laws)
     return Learned(laws=tuple(laws), absent=absent)
-
-
-def read_laws(run: RunDir) -> list[ControlLaw]:
-    """The laws of ``laws.json``; a damaged file or another schema raises DamagedRunFile."""
-    data = run.read_json(LAWS, "laws", LAWS_SCHEMA)
-    try:
-        return [ControlLaw.from_json(item) for item in data["laws"]]
-    except (KeyError, TypeError, ValueError) as err:
-        raise DamagedRunFile(f"{run.file(LAWS)}: a law is malformed ({err!r})") from err

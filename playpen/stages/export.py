@@ -12,7 +12,8 @@
   (:func:`planner.pose.pose_domain`) with the problem of pushing the object
   from ``start`` to ``goal`` (defaults :data:`DEFAULT_START`,
   :data:`DEFAULT_ROBOT`, :data:`DEFAULT_GOAL`). Only when the push law was
-  accepted: without it no action moves the object, and :func:`no_pose_reason`
+  accepted: without it no action moves the object, and
+  :func:`playpen.records.no_pose_reason`
   says so for the summary and the report.
 
 The text is deterministic: the same run gives the same bytes, in any
@@ -30,6 +31,7 @@ from pathlib import Path
 import networkx as nx
 from unified_planning.io import PDDLWriter
 
+from agent.push import Goal
 from learner.conjunction import Atom
 from learner.laws import ControlLaw
 from planner.compile import LawDomain, law_domain
@@ -37,9 +39,9 @@ from planner.dependency import dependency_graph
 from planner.errors import PlannerError
 from planner.pose import PUSH_LAW
 from playpen.errors import BadInput
-from playpen.evaluate import EVALUATION, accepted_laws, read_evaluation
-from playpen.push import Goal, run_pose_domain
+from playpen.records import accepted_laws
 from playpen.rundir import RunDir
+from playpen.stages.push import run_pose_domain
 
 __all__ = [
     "DEFAULT_GOAL",
@@ -47,20 +49,15 @@ __all__ = [
     "DEFAULT_START",
     "EXAMPLES",
     "EXPORTS",
-    "LAW_EXPORTS",
-    "POSE_EXPORTS",
     "PddlFiles",
     "example_files",
     "export_run",
     "law_problem_start",
-    "no_pose_reason",
     "object_laws",
     "pddl_files",
 ]
 
-LAW_EXPORTS = ("domain-laws.pddl", "problem-laws.pddl")
-POSE_EXPORTS = ("domain-pose.pddl", "problem-pose.pddl")
-EXPORTS = (*LAW_EXPORTS, *POSE_EXPORTS)
+EXPORTS = (*RunDir.LAW_EXPORTS, *RunDir.POSE_EXPORTS)
 DEFAULT_START = (-0.2, 0.1)
 """The exported pose problem's object start (m)."""
 DEFAULT_ROBOT = (-0.7, -0.3, 0.0)
@@ -140,27 +137,6 @@ def _law_goal(domain: LawDomain, law: ControlLaw) -> tuple[tuple[Atom, ...], tup
     return tuple(law.context), ()
 
 
-def no_pose_reason(run: RunDir) -> str | None:
-    """Why the run has no pose domain and no push demo, or None when it can have them."""
-    if not run.has(EVALUATION):
-        return None
-    evaluation = read_evaluation(run)
-    figures = evaluation.get(PUSH_LAW)
-    if figures is None:
-        return (
-            f"the learner found no law {PUSH_LAW!r} in the exploration, so no action of a pose "
-            "domain could move the object"
-        )
-    if figures.accepted:
-        return None
-    f = figures.counts.f_measure
-    return (
-        f"the push law {PUSH_LAW!r} was {figures.verdict.value} by its evaluation (F "
-        f"{f.estimate:.2f} [{f.low:.2f}, {f.high:.2f}] over {figures.counts.runs} runs), so no "
-        "action of a pose domain could move the object"
-    )
-
-
 def _header(seed: int, law_of: dict[str, str]) -> str:
     lines = [f"; exported by playpen from a run with seed {seed}"]
     lines += [f"; action {action}: law {law}" for action, law in sorted(law_of.items())]
@@ -175,8 +151,8 @@ def pddl_files(
 ) -> PddlFiles:
     """The PDDL texts of the run's accepted laws (nothing is written): the law domain's
     two, and the pose domain's two when the push law was accepted."""
-    if not run.has(EVALUATION):
-        raise BadInput(f"{run.path}: expected {EVALUATION}; run `playpen evaluate` first")
+    if not run.has(RunDir.EVALUATION):
+        raise BadInput(f"{run.path}: expected {RunDir.EVALUATION}; run `playpen evaluate` first")
     config = run.read_config()
     laws = accepted_laws(run)
     texts: dict[str, str] = {}
@@ -223,7 +199,7 @@ across the playpen, and one where the robot starts on the wrong side of the obje
 def example_files(run: RunDir) -> dict[str, str]:
     """The exported files and the :data:`EXAMPLES` problems, by file name."""
     texts = dict(pddl_files(run).texts)
-    if POSE_EXPORTS[0] not in texts:
+    if RunDir.POSE_EXPORTS[0] not in texts:
         return dict(sorted(texts.items()))
     for name, start, robot, goal in EXAMPLES:
         texts[name] = pddl_files(run, goal, start, robot).texts["problem-pose.pddl"]

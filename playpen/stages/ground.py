@@ -15,10 +15,10 @@ from concurrent.futures import Executor
 
 import numpy as np
 
+from agent.streams import Stream, generator
 from grounding.batch import TraceGrounding, ground_frames, learn_perception
 from grounding.features import FEATURES
 from playpen.config import Config
-from playpen.explore import GROUNDING_STREAM
 from playpen.pool import worker_pool
 
 __all__ = ["ground_exploration", "grounding_arrays"]
@@ -26,9 +26,7 @@ __all__ = ["ground_exploration", "grounding_arrays"]
 
 def _ground_episode(args) -> TraceGrounding:
     config, grid, models, part, episode = args
-    rng = np.random.default_rng(
-        np.random.SeedSequence(config.seed, spawn_key=(GROUNDING_STREAM, episode))
-    )
+    rng = generator(config.seed, Stream.GROUND, episode)
     return ground_frames(
         grid,
         models,

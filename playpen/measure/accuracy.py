@@ -18,7 +18,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from playpen.config import Config
-from playpen.truth import object_truth
+from playpen.measure.truth import object_truth
 from sim.specs import BoxSpec
 
 __all__ = ["GroundingAccuracy", "grounding_accuracy"]

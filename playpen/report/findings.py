@@ -16,10 +16,11 @@ from collections.abc import Mapping, Sequence
 
 from learner.laws import ControlLaw
 from planner.dependency import dependency_graph
+from planner.pose import PUSH_LAW
 
 __all__ = ["FINDINGS", "paper_findings"]
 
-PUSH = "object-position:direction[robot-heading]"
+PUSH = PUSH_LAW
 APPROACH = "min-distance:down"
 TURN_UP, TURN_DOWN = "mean-index:up", "mean-index:down"
 

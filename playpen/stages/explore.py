@@ -1,13 +1,14 @@
 """Exploration: the episode loop that records the robot's motor babbling.
 
-An episode is a pure function of (config, episode index): its random streams
-come from ``SeedSequence(config.seed, spawn_key=(0, episode))``, split into the
-laser's noise, the experimenter's hand and the policy's choices, so episodes
-are independent and can run in any order or process. Each frame records what
-was sensed and the command then sent; the physics then advances one frame and
-the experimenter looks at the playpen. ``hand_moved[k]`` is True when the
-experimenter moved the object between frames ``k - 1`` and ``k`` (and at every
-episode's first frame, when it put the object down).
+The robot's loop is :func:`agent.explore.explore_episode`; this stage runs
+the config's episodes and keeps them. An episode is a pure function of
+(config, episode index): its random streams come from the exploration stream
+(:class:`agent.streams.Stream`), ``SeedSequence(config.seed, spawn_key=(0,
+episode))``, split into the laser's noise, the experimenter's hand and the
+policy's choices, so episodes are independent and can run in any order or
+process. ``hand_moved[k]`` is True when the experimenter moved the object
+between frames ``k - 1`` and ``k`` (and at every episode's first frame, when
+it put the object down).
 """
 
 from __future__ import annotations
@@ -18,29 +19,21 @@ from pathlib import Path
 
 import numpy as np
 
+from agent.explore import explore_episode
+from agent.streams import Stream, generators
 from playpen.config import Config
 from playpen.pool import worker_pool
 from playpen.rundir import TRACE_SCHEMA, RunDir
-from sim.experimenter import Experimenter
-from sim.policies import ExplorationPolicy
-from sim.world import World
 
 __all__ = ["episode_rngs", "run_episode", "run_exploration"]
 
 Progress = Callable[[int], None]
 """Called with a number of frames just finished."""
 
-_REPORT_EVERY = 100  # frames between progress reports within an episode
-
-
-EPISODE_STREAM = 0
-GROUNDING_STREAM = 1
-
 
 def episode_rngs(seed: int, episode: int) -> tuple[np.random.Generator, ...]:
     """The (laser noise, experimenter, policy) generators of one episode."""
-    root = np.random.SeedSequence(seed, spawn_key=(EPISODE_STREAM, episode))
-    return tuple(np.random.default_rng(s) for s in root.spawn(3))
+    return generators(seed, Stream.EXPLORE, episode, count=3)
 
 
 def run_episode(
@@ -48,62 +41,20 @@ def run_episode(
 ) -> dict[str, np.ndarray]:
     """Run exploration episode ``episode`` and return its per-frame arrays."""
     n = config.frames_per_episode
-    rays = config.laser.rays
-    noise_rng, hand_rng, policy_rng = episode_rngs(config.seed, episode)
-    ranges = np.empty((n, rays), dtype=np.float32)
-    robot_pose = np.empty((n, 3))
-    motor = np.empty((n, 2))
-    hand_moved = np.zeros(n, dtype=bool)
-    object_id = np.empty(n, dtype=np.int8)
-    truth = np.full((n, 3), np.nan)
-    with World(config.world, config.robot, config.laser, config.objects, noise_rng) as world:
-        steps = world.steps_per_frame(config.rate_hz)
-        hand = Experimenter(world, config.experimenter, hand_rng)
-        hand.set_robot_down()
-        names = config.experimenter.objects
-        hand.start(names[episode % len(names)])
-        policy = ExplorationPolicy(
-            config.explore.commands,
-            config.hold_frames,
-            config.world.playpen_radius,
-            config.rate_hz,
-            policy_rng,
-        )
-        moved = True
-        last = None
-        for k in range(n):
-            pose = world.robot_pose()
-            robot_pose[k] = pose
-            ranges[k] = world.scan(pose)
-            hand_moved[k] = moved
-            oid = hand.object_id
-            object_id[k] = oid
-            if oid >= 0:
-                truth[k] = world.object_pose(world.object_names[oid])
-            command = policy.act(pose)
-            motor[k] = command
-            if command != last:
-                world.command(command)
-                last = command
-            world.step(steps)
-            moved = hand.tend()
-            if progress is not None and (k + 1) % _REPORT_EVERY == 0:
-                progress(_REPORT_EVERY)
-        angles = world.angles.copy()
-        object_names = np.array(world.object_names)
-    if progress is not None:
-        progress(n % _REPORT_EVERY)
+    names = config.experimenter.objects
+    arrays = explore_episode(
+        config.body,
+        config.explore.motor_commands,
+        config.hold_frames,
+        n,
+        names[episode % len(names)],
+        episode_rngs(config.seed, episode),
+        progress,
+    )
     return {
         "t": np.arange(n) / config.rate_hz,
         "episode": np.full(n, episode, dtype=np.int32),
-        "ranges": ranges,
-        "angles": angles,
-        "robot_pose": robot_pose,
-        "motor": motor,
-        "hand_moved": hand_moved,
-        "object_id": object_id,
-        "object_names": object_names,
-        "truth_object_pose": truth,
+        **arrays,
     }
 
 

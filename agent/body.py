@@ -1,0 +1,202 @@
+"""The robot's body: a world to act in, its own senses, and the experimenter.
+
+A :class:`Body` owns one simulated :class:`~sim.world.World` and, when it is
+given the robot's learned perception (:class:`Perception`: the background
+grid and shape library grounding learned while exploring), grounds every
+scan online. With a generator for the experimenter's hand it also has an
+:class:`~sim.experimenter.Experimenter`, who set the robot down and tends
+the playpen.
+
+Two calls make the robot's loop. :meth:`Body.sense` returns a
+:class:`Sensed` frame: the :class:`Percept` (what the robot perceives: its
+pose, the scan, the grounded features), which is all a policy may decide
+from, and the :class:`Truth` (the simulator's poses and the experimenter's
+hand), which is kept for records and for judging. :meth:`Body.act` holds a
+command for one frame: it is sent when it differs from the last, the
+physics steps one frame, and the experimenter looks at the playpen.
+
+The robot's pose in the percept is the simulator's today (the pose noise of
+grounding's features is the only error on it).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Self
+
+import numpy as np
+
+from agent.specs import BodySpec
+from grounding.grounder import Grounder
+from grounding.occupancy import OccupancyGrid
+from grounding.shapes import ShapeModel
+from grounding.specs import GroundingSpec
+from sim.experimenter import Experimenter
+from sim.types import Command, Pose2D
+from sim.world import World
+
+__all__ = ["Body", "Percept", "Perception", "Sensed", "Truth"]
+
+
+@dataclass(frozen=True)
+class Perception:
+    """What the robot perceives with online: the background grid and shape library it
+    learned, and how grounding is set up. Without models the object's image is
+    still found (its bearing and distance), but not its pose."""
+
+    grid: OccupancyGrid
+    models: tuple[ShapeModel, ...]
+    spec: GroundingSpec
+
+
+@dataclass(frozen=True)
+class Percept:
+    """One frame as the robot perceives it: the time (s), its pose, the laser's ranges
+    and the grounded features by name (empty without :class:`Perception`)."""
+
+    time: float
+    pose: Pose2D
+    ranges: np.ndarray
+    features: Mapping[str, tuple[float, ...]]
+
+
+@dataclass(frozen=True)
+class Truth:
+    """The simulator's view of one frame, for records and judging only: the robot's
+    pose, the object on the floor (its index among the world's objects, -1 when
+    none) and its pose, and whether the experimenter's hand moved it since the
+    last frame (or put it down at this one)."""
+
+    robot: Pose2D
+    object_id: int
+    object_pose: Pose2D | None
+    hand_moved: bool
+
+
+@dataclass(frozen=True)
+class Sensed:
+    """A frame: what the robot perceives, and apart from it what was true."""
+
+    percept: Percept
+    truth: Truth
+
+
+class Body:
+    """The robot in its world (see the module docstring). Use as a context manager.
+
+    ``noise_rng`` draws the laser's noise; ``hand_rng``, when given, the
+    experimenter's placements (the robot is set down at once);
+    ``grounding_rng`` the noise of grounding's pose features. ``film_every``:
+    keep a picture from above every that many frames (:attr:`film`).
+    """
+
+    def __init__(
+        self,
+        spec: BodySpec,
+        noise_rng: np.random.Generator,
+        hand_rng: np.random.Generator | None = None,
+        perception: Perception | None = None,
+        grounding_rng: np.random.Generator | None = None,
+        film_every: int | None = None,
+    ) -> None:
+        self.spec = spec
+        self.world = World(spec.world, spec.robot, spec.laser, spec.objects, noise_rng)
+        self._steps = self.world.steps_per_frame(spec.rate_hz)
+        self.grounder = None
+        if perception is not None:
+            if grounding_rng is None:
+                raise ValueError("grounding_rng: expected a generator when perceiving online")
+            self.grounder = Grounder(
+                perception.grid,
+                self.world.angles,
+                spec.laser.max_range,
+                perception.spec,
+                list(perception.models),
+                grounding_rng,
+            )
+        self.experimenter = None
+        if hand_rng is not None:
+            self.experimenter = Experimenter(self.world, spec.experimenter, hand_rng)
+            self.experimenter.set_robot_down()
+        self.frame = 0
+        self.percept: Percept | None = None
+        self.film: list[np.ndarray] = []
+        self._film_every = film_every
+        self._placed: str | None = None
+        self._moved = True
+        self._last: Command | None = None
+        self._watchers: list[Callable[[Sensed], None]] = []
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """Close the world's simulator."""
+        self.world.close()
+
+    @property
+    def seconds(self) -> float:
+        """Simulated time since the body was made (s)."""
+        return self.frame / self.spec.rate_hz
+
+    # --- setting the scene ------------------------------------------------
+
+    def present(self, name: str) -> None:
+        """The experimenter begins a turn with object ``name`` (the others are taken away)."""
+        if self.experimenter is None:
+            raise ValueError("present: this body has no experimenter (no hand_rng)")
+        self.experimenter.start(name)
+        self._moved = True
+
+    def stage(self, name: str, pose: Pose2D, robot: Pose2D) -> None:
+        """Set a scene by hand: object ``name`` alone on the floor at ``pose``, the robot at
+        rest at ``robot`` (a push's start)."""
+        for other in self.world.object_names:
+            self.world.park_object(other)
+        self.world.place_object(name, pose)
+        self.world.reset_robot(robot)
+        self._placed = name
+
+    def watch(self, watcher: Callable[[Sensed], None]) -> None:
+        """Call ``watcher`` with every frame sensed from now on (a belief kept over time)."""
+        self._watchers.append(watcher)
+
+    # --- the loop ---------------------------------------------------------
+
+    def sense(self) -> Sensed:
+        """Sense the present frame: scan, ground (with perception), and note the truth."""
+        world = self.world
+        pose = world.robot_pose()
+        object_id = self._object_id()
+        object_pose = world.object_pose(world.object_names[object_id]) if object_id >= 0 else None
+        ranges = world.scan(pose)
+        features: Mapping[str, tuple[float, ...]] = {}
+        if self.grounder is not None:
+            features = self.grounder.step(ranges, np.asarray(pose), self.seconds).features
+        if self._film_every and self.frame % self._film_every == 0:
+            self.film.append(world.render_top())
+        self.percept = Percept(self.seconds, pose, ranges, features)
+        sensed = Sensed(self.percept, Truth(pose, object_id, object_pose, self._moved))
+        for watcher in self._watchers:
+            watcher(sensed)
+        return sensed
+
+    def act(self, command: Command) -> None:
+        """Hold ``command`` for one frame: sent when new, physics stepped, playpen tended."""
+        if command != self._last:
+            self.world.command(command)
+            self._last = command
+        self.world.step(self._steps)
+        self.frame += 1
+        self._moved = self.experimenter.tend() if self.experimenter is not None else False
+
+    def _object_id(self) -> int:
+        if self.experimenter is not None:
+            return self.experimenter.object_id
+        if self._placed is None:
+            return -1
+        return self.world.object_names.index(self._placed)

@@ -1,0 +1,155 @@
+"""An evaluation episode: the robot runs one law wherever it would babble.
+
+Set up as exploration is: the experimenter tends the playpen, the objects
+take turns (``turn`` frames each, cycling), and outside the playpen the robot
+homes until it is ``reentry`` inside the edge again. Inside, the
+:class:`~agent.runner.LawRunner` runs the target law through the
+back-chaining executive over the laws in play, deciding every learner step;
+the robot perceives online (:class:`~agent.body.Perception`).
+
+How long the episode runs is the caller's: at most ``frames``, and when a
+``look`` is given it is asked, between two decisions, every ``look_every``
+decisions from frame ``earliest`` on, whether the evidence so far decides;
+the episode ends at the first yes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from agent.body import Body, Perception, Sensed
+from agent.runner import LawRunner
+from agent.specs import BodySpec
+from grounding.features import FEATURES
+from learner.laws import ControlLaw
+from sim.policies import ExplorationPolicy
+
+__all__ = ["EvaluationSchedule", "evaluation_episode", "homing_reentry"]
+
+Look = Callable[[dict[str, np.ndarray]], bool]
+"""Asked with the episode's frames so far: whether the evidence decides (end now)."""
+
+
+@dataclass(frozen=True)
+class EvaluationSchedule:
+    """How an evaluation episode runs: at most ``frames``; the objects' ``turn`` (frames,
+    at least one); a learner step of ``decide_every`` frames; and when to ``look`` at
+    the evidence (from frame ``earliest``, every ``look_every`` decisions)."""
+
+    frames: int
+    turn: int
+    decide_every: int
+    look: Look | None = None
+    earliest: int = 0
+    look_every: int = 1
+
+
+def homing_reentry(
+    spec: BodySpec, motors: Sequence[tuple[float, float]], decide_every: int
+) -> float:
+    """How far inside the edge a robot that left the playpen homes to (m): one learner
+    step of its fastest forward drive, at most half the playpen's radius."""
+    drive = max(max(pair[0] for pair in motors), 0.0)
+    return min(drive * decide_every / spec.rate_hz, spec.world.playpen_radius / 2)
+
+
+def evaluation_episode(
+    spec: BodySpec,
+    perception: Perception,
+    laws: Sequence[ControlLaw],
+    target: str,
+    motors: Sequence[tuple[float, float]],
+    hold_frames: int,
+    schedule: EvaluationSchedule,
+    rngs: tuple[np.random.Generator, ...],
+) -> dict[str, np.ndarray]:
+    """Run law ``target`` among ``laws`` for one episode; its per-frame arrays.
+
+    ``rngs``: laser noise, the experimenter's hand, the executive's random
+    commands, grounding. The arrays: each feature by name, ``motor``,
+    ``hand_moved``, ``episode``, ``robot_pose``, ``truth_object_pose`` (the
+    simulator's, for records only), ``decided`` (a command was chosen at this
+    frame) and ``ran`` (the target's own context held, so its command was
+    chosen), meaningful where ``decided``.
+    """
+    noise_rng, hand_rng, choice_rng, grounding_rng = rngs
+    n = schedule.frames
+    turn = max(schedule.turn, 1)
+    names = spec.experimenter.objects
+    reentry = homing_reentry(spec, motors, schedule.decide_every)
+    arrays = EpisodeArrays(n)
+    stop = n
+    runner = LawRunner(laws, motors, schedule.decide_every, choice_rng)
+    with Body(spec, noise_rng, hand_rng, perception, grounding_rng) as body:
+        # the policy only homes here (inside, the runner chooses): it draws nothing
+        policy = ExplorationPolicy(
+            motors, hold_frames, spec.world.playpen_radius, spec.rate_hz, choice_rng, reentry
+        )
+        made = looked = 0  # decisions so far, and when the evidence was last looked at
+        for k in range(n):
+            if k % turn == 0 and (k == 0 or len(names) > 1):
+                body.present(names[(k // turn) % len(names)])
+                runner.release()
+            if (
+                schedule.look is not None
+                and k >= schedule.earliest
+                and made >= looked + schedule.look_every
+                and runner.idle
+            ):
+                looked = made
+                if schedule.look(arrays.upto(k)):
+                    stop = k
+                    break
+            sensed = body.sense()
+            arrays.record(k, sensed)
+            pose = sensed.percept.pose
+            if not policy.returning(pose):
+                command, decision = runner.step(target, sensed.percept.features)
+                if decision is not None:
+                    arrays.decided[k] = True
+                    arrays.ran[k] = decision.law == target
+                    made += 1
+            else:
+                runner.release()
+                command = policy.homing(pose)
+            arrays.motor[k] = command
+            body.act(command)
+    return arrays.upto(stop)
+
+
+class EpisodeArrays:
+    """The per-frame arrays of an evaluation episode of at most ``n`` frames."""
+
+    def __init__(self, n: int) -> None:
+        self.features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
+        self.motor = np.zeros((n, 2))
+        self.robot_pose = np.zeros((n, 3))
+        self.truth = np.full((n, 3), np.nan)
+        self.hand_moved = np.zeros(n, dtype=bool)
+        self.decided = np.zeros(n, dtype=bool)
+        self.ran = np.zeros(n, dtype=bool)
+
+    def record(self, k: int, sensed: Sensed) -> None:
+        """Frame ``k``'s percept and truth."""
+        self.robot_pose[k] = sensed.percept.pose
+        if sensed.truth.object_pose is not None:
+            self.truth[k] = sensed.truth.object_pose
+        for name, value in sensed.percept.features.items():
+            self.features[name][k] = value
+        self.hand_moved[k] = sensed.truth.hand_moved
+
+    def upto(self, k: int) -> dict[str, np.ndarray]:
+        """Frames ``0 .. k - 1``, by name (views, not copies)."""
+        return {
+            **{name: values[:k] for name, values in self.features.items()},
+            "motor": self.motor[:k],
+            "robot_pose": self.robot_pose[:k],
+            "truth_object_pose": self.truth[:k],
+            "hand_moved": self.hand_moved[:k],
+            "episode": np.zeros(k, dtype=np.int32),
+            "decided": self.decided[:k],
+            "ran": self.ran[:k],
+        }

@@ -1,0 +1,197 @@
+"""The plan monitor: the abstract state read off the robot's percepts, and a plan run
+step by step against it.
+
+:class:`View` turns what the robot perceives (its pose features, and where it
+believes the object is) into a :class:`~planner.pose.PoseState`. :func:`execute`
+runs a plan's steps, each with the law its action came from, watching every
+frame for the step's effect (the robot in the next offset, the heading in the
+next sector, the object in the next cell), and says whether the plan deviated:
+the state after a step was not the one it expected, within slack.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from agent.body import Body
+from agent.specs import PlanSpec
+from learner.laws import ControlLaw
+from planner.errors import PlannerError
+from planner.pose import DIRECTIONS, SECTORS, PoseDomain, PoseState
+from planner.solve import PlanResult, PlanStep, Status, solve
+from sim.types import wrap_angle
+
+__all__ = ["StepOutcome", "View", "execute", "plan_from"]
+
+_SLACK = 0.75  # cells (or sectors) off the plan's state before a step counts as deviated
+_CENTRED = 0.3  # a turn ends this near (in sectors) its sector's centre
+
+
+class Belief(Protocol):
+    """Where the robot believes the object is (None: not seen yet)."""
+
+    object: tuple[float, float] | None
+
+
+@dataclass(frozen=True)
+class StepOutcome:
+    """One plan step as it went: ``outcome`` is ``done`` (its effect was observed),
+    ``deviated`` (it ended in a state the plan did not expect) or ``budget``."""
+
+    action: str
+    arguments: tuple[str, ...]
+    law: str
+    outcome: str
+    sim_seconds: float
+
+
+@dataclass(frozen=True, eq=False)
+class View:
+    """The abstract state as the robot reads it off its percepts."""
+
+    domain: PoseDomain
+    body: Body
+    belief: Belief
+    target: tuple[float, float]
+    push: ControlLaw
+
+    def robot(self) -> tuple[tuple[float, float], float]:
+        """The robot's position and heading, as it perceives them."""
+        features = self._features()
+        x, y = features["robot-position"]
+        hx, hy = features["robot-heading"]
+        return (float(x), float(y)), math.atan2(hy, hx)
+
+    def _features(self):
+        assert self.body.percept is not None
+        return self.body.percept.features
+
+    def _object(self) -> tuple[float, float]:
+        assert self.belief.object is not None
+        return self.belief.object
+
+    def _continuous(self) -> tuple[tuple[float, float], tuple[float, float], float]:
+        robot, heading = self.robot()
+        obj, c = self._object(), self.domain.geometry.cell
+        offset = ((robot[0] - obj[0]) / c, (robot[1] - obj[1]) / c)
+        cell = ((obj[0] - self.target[0]) / c, (obj[1] - self.target[1]) / c)
+        return offset, cell, heading
+
+    def in_contact(self) -> bool:
+        """Whether the push law's context holds now."""
+        features = self._features()
+        return all(
+            bool(atom.holds(np.asarray(features[atom.variable][0], dtype=float)))
+            for atom in self.push.context
+        )
+
+    def state(self) -> PoseState:
+        """The observed state; in contact (the push law's context holds) near the
+        contact offset of the robot's sector, the robot *is* at that offset."""
+        robot, heading = self.robot()
+        state = self.domain.state_of(robot, heading, self._object(), self.target)
+        offset, _, _ = self._continuous()
+        contact = self.domain.geometry.contact_offset(state.sector)
+        if self.in_contact() and _gap(offset, contact) <= 1.0:
+            state = PoseState(state.cell, contact, state.sector)
+        return state
+
+    def centred(self, sector: int) -> bool:
+        """Whether the heading is within :data:`_CENTRED` of ``sector``'s centre."""
+        _, heading = self.robot()
+        width = 2 * math.pi / SECTORS
+        turn = wrap_angle(heading - sector * width)
+        return abs(turn) <= _CENTRED * width
+
+    def near(self, expected: PoseState) -> bool:
+        """Whether the percepts are within slack of ``expected`` (no deviation): the
+        observed state is ``expected``, or each of its parts is near it."""
+        if self.state() == expected:
+            return True
+        offset, cell, heading = self._continuous()
+        sector = 2 * math.pi / SECTORS
+        turn = wrap_angle(heading - expected.sector * sector)
+        if abs(turn) > _SLACK * sector or _gap(cell, expected.cell) > _SLACK:
+            return False
+        contact = self.domain.geometry.contact_offset(expected.sector)
+        if expected.offset == contact and self.in_contact() and _gap(offset, contact) <= 1.0:
+            return True
+        rounded = (round(offset[0]), round(offset[1]))
+        if not self.domain.geometry.allowed(rounded):
+            # too near the object to be a state of its own: it is the expected
+            # offset when that is a neighbour (else every turn in place, shifting
+            # the robot's centre a little, would flip it between two offsets)
+            return _gap(offset, expected.offset) <= 1.0
+        return _gap(offset, expected.offset) <= _SLACK
+
+
+def _gap(a: Sequence[float], b: Sequence[float]) -> float:
+    return max(abs(a[0] - b[0]), abs(a[1] - b[1]))
+
+
+def plan_from(
+    domain: PoseDomain, state: PoseState, target: tuple[float, float], plan: PlanSpec
+) -> PlanResult:
+    """A plan from ``state`` to the object in ``target``'s cell, with the config's planner."""
+    try:
+        problem = domain.problem(state, target)
+    except PlannerError as err:
+        return PlanResult(Status.UNSOLVABLE, plan.planner, message=str(err))
+    return solve(problem, plan.planner, plan.timeout)
+
+
+def execute(
+    view: View,
+    plan: Sequence[PlanStep],
+    state: PoseState,
+    run_law: Callable[[str, Callable[[], bool]], bool],
+    steps: list[StepOutcome],
+    reached: Callable[[], bool],
+) -> bool:
+    """Run ``plan`` from ``state``, each step's outcome appended to ``steps``; whether it
+    deviated (and needs a new plan)."""
+    body = view.body
+    for step in plan:
+        expected = state.after(step.action)
+        law_id = view.domain.law_of[step.action]
+        began = body.seconds
+        robot_from, _ = view.robot()
+
+        def arrived(
+            expected: PoseState = expected,
+            action: str = step.action,
+            robot_from: tuple[float, float] = robot_from,
+        ) -> bool:
+            now = view.state()
+            if action == "push":
+                return now.cell == expected.cell or reached()
+            if action == "move":
+                # there, or as far along the sector as the step goes (a heading a
+                # little off the sector's centre passes beside the cell)
+                robot, _ = view.robot()
+                dx, dy = DIRECTIONS[expected.sector]
+                length = math.hypot(dx, dy)
+                cell = view.domain.geometry.cell
+                along = ((robot[0] - robot_from[0]) * dx + (robot[1] - robot_from[1]) * dy) / length
+                return now.offset == expected.offset or along >= (length - 0.25) * cell
+            return view.centred(expected.sector)
+
+        done = run_law(law_id, arrived)
+        fine = view.near(expected)
+        outcome = "done" if done and fine else ("deviated" if done else "budget")
+        steps.append(
+            StepOutcome(
+                step.action, step.arguments, law_id, outcome, round(body.seconds - began, 3)
+            )
+        )
+        if reached():
+            return False
+        if not (done and fine):
+            return True
+        state = expected
+    return False

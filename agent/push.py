@@ -1,0 +1,268 @@
+"""A goal-directed push: plan in the pose domain, carry the plan out with the laws.
+
+The body puts the robot and one object down, the robot looks around (its
+first turning law) until it has seen the object, reads the abstract state off
+its own percepts (its pose, and the object's grounded position: the median of
+its last few sightings, the last one kept while the object is out of view),
+plans in the pose domain (:mod:`planner.pose`) and runs the plan step by step
+(:mod:`agent.monitor`): a step runs the law its action came from through the
+:class:`~agent.runner.LawRunner`, and ends when its effect is observed or
+after ``plan.step_budget`` learner steps. When the state after a step is not
+the one the plan expected, the robot replans from what it observes. The push
+ends when the robot sees the object in the goal cell (within half a cell's
+diagonal of the goal: 7 cm for 10 cm cells, a margin for its perception inside
+``plan.tolerance``; or within the tolerance, if that is tighter), when the
+planner finds no plan, after ``plan.max_replans`` replans, or after
+``plan.max_seconds`` of simulated time. Success is judged on the simulator's
+truth: the object's final distance from the goal within ``plan.tolerance``.
+
+The greedy baseline (``greedy=True``) runs the push law with no planner, as
+the paper's robot would, and stops when the object happens to be within the
+tolerance.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from agent.body import Body, Perception, Sensed
+from agent.errors import BadRequest
+from agent.monitor import StepOutcome, View, execute, plan_from
+from agent.runner import LawRunner
+from agent.specs import BodySpec, PlanSpec
+from learner.laws import ControlLaw
+from planner.pose import PUSH_LAW, TURN_LAWS, PoseGeometry, pose_domain
+from planner.solve import Status
+from sim.placements import point_in_disc
+from sim.types import Command, Pose2D
+
+__all__ = ["Goal", "PushResult", "check_request", "pose_geometry", "push_episode"]
+
+_SETTLE_FRAMES = 5
+_SIGHTINGS = 5  # object sightings the estimate is the median of
+_PLACE_TRIES = 200
+
+
+@dataclass(frozen=True)
+class Goal:
+    """Where the object should end: ``x``, ``y`` (m), optionally ``yaw`` (rad)."""
+
+    x: float
+    y: float
+    yaw: float | None = None
+
+
+@dataclass(frozen=True)
+class PushResult:
+    """What a push did: the figures of its record (``push-<n>.json``, ``demo-<object>.json``)
+    and, when filmed, the pictures from above (not part of the record)."""
+
+    object: str
+    goal: tuple[float, float]
+    start: dict[str, list[float]]
+    plan: tuple[str, ...]
+    steps: tuple[StepOutcome, ...]
+    replans: int
+    final_error: float
+    sim_seconds: float
+    success: bool
+    planner_seconds: tuple[float, ...]
+    status: str
+    message: str = ""
+    frames: tuple[np.ndarray, ...] = field(default=(), repr=False, compare=False)
+
+
+def pose_geometry(plan: PlanSpec, playpen_radius: float, contact: float) -> PoseGeometry:
+    """The pose domain's sizes: the config's cell, the run's contact, the playpen's floor."""
+    return PoseGeometry(
+        cell=plan.cell, contact=contact, reach=contact + 3 * plan.cell, floor=playpen_radius
+    )
+
+
+def check_request(spec: BodySpec, object_name: str, goal: Goal) -> None:
+    """Refuse, with BadRequest naming why, a push that cannot be asked for."""
+    names = spec.objects.names
+    if object_name not in names:
+        raise BadRequest(f"--object: expected one of {', '.join(names)}, got {object_name!r}")
+    if goal.yaw is not None:
+        raise BadRequest(
+            "--goal: a yaw was given, but no accepted law controls object-heading "
+            "(the pose domain moves the object's position only); give X,Y"
+        )
+    floor = spec.world.playpen_radius
+    if math.hypot(goal.x, goal.y) > floor:
+        raise BadRequest(
+            f"--goal: ({goal.x:g}, {goal.y:g}) is outside the reachable floor, "
+            f"the playpen of radius {floor} m around (0, 0)"
+        )
+
+
+def _free_place(
+    rng: np.random.Generator, radius: float, keep_off: tuple[float, float] | None, gap: float
+) -> tuple[float, float]:
+    for _ in range(_PLACE_TRIES):
+        x, y = point_in_disc(rng, radius)
+        if keep_off is None or math.hypot(x - keep_off[0], y - keep_off[1]) >= gap:
+            return (x, y)
+    raise BadRequest(f"found no free place within {radius} m in {_PLACE_TRIES} draws")
+
+
+class _Belief:
+    """Where the robot believes the object is: the median of its last few sightings
+    (the object stands still unless pushed; the median rides out a misrecognised
+    frame), kept while the object is out of view."""
+
+    def __init__(self) -> None:
+        self.object: tuple[float, float] | None = None
+        self._sightings: list[tuple[float, ...]] = []
+
+    def __call__(self, sensed: Sensed) -> None:
+        position = sensed.percept.features.get("object-position")
+        if position is not None and all(math.isfinite(v) for v in position):
+            self._sightings = [*self._sightings[-(_SIGHTINGS - 1) :], position[:2]]
+            x, y = np.median(np.asarray(self._sightings, dtype=float), axis=0)
+            self.object = (float(x), float(y))
+
+    def within(self, goal: Goal, tolerance: float) -> bool:
+        """Whether the object is believed within ``tolerance`` of ``goal``."""
+        return self.object is not None and math.dist(self.object, (goal.x, goal.y)) <= tolerance
+
+
+def push_episode(
+    spec: BodySpec,
+    plan: PlanSpec,
+    perception: Perception,
+    laws: Sequence[ControlLaw],
+    geometry: PoseGeometry,
+    motors: Sequence[tuple[float, float]],
+    decide_every: int,
+    object_name: str,
+    goal: Goal,
+    rngs: tuple[np.random.Generator, ...],
+    start: tuple[float, float] | None = None,
+    robot_start: Pose2D | None = None,
+    greedy: bool = False,
+    film_every: int | None = None,
+) -> PushResult:
+    """Push ``object_name`` to ``goal`` with the accepted ``laws`` (see the module docstring).
+
+    ``rngs``: placements, laser noise, the executive's random commands,
+    grounding. ``start``: the object's (else a seeded free place in the
+    playpen, ``experimenter.place_margin`` inside its edge); ``robot_start``:
+    the robot's (else a seeded free place clear of the object).
+    """
+    check_request(spec, object_name, goal)
+    floor = geometry.floor
+    domain = pose_domain(laws, geometry)
+    place_rng, noise_rng, choice_rng, grounding_rng = rngs
+    if start is None:
+        start = _free_place(place_rng, floor - spec.experimenter.place_margin, None, 0.0)
+    elif math.hypot(*start) > floor:
+        raise BadRequest(
+            f"--start: ({start[0]:g}, {start[1]:g}) is outside the playpen "
+            f"(radius {floor} m around (0, 0))"
+        )
+    yaw = place_rng.uniform(-math.pi, math.pi)
+    if robot_start is None:
+        footprint = spec.objects.get(object_name).footprint_radius
+        gap = spec.robot.radius + footprint + spec.experimenter.clearance
+        xy = _free_place(place_rng, floor, start, gap)
+        robot_start = Pose2D(xy[0], xy[1], place_rng.uniform(-math.pi, math.pi))
+    by_id = {law.id: law for law in laws}
+    runner = LawRunner(laws, motors, decide_every, choice_rng)
+    budget = plan.step_budget * decide_every
+    limit = round(plan.max_seconds * spec.rate_hz)
+    target = (goal.x, goal.y)
+    steps: list[StepOutcome] = []
+    first_plan: tuple[str, ...] = ()
+    planner_seconds: list[float] = []
+    replans = 0
+    status, message = Status.SOLVED, ""
+    belief = _Belief()
+    with Body(
+        spec, noise_rng, perception=perception, grounding_rng=grounding_rng, film_every=film_every
+    ) as body:
+        body.stage(object_name, Pose2D(start[0], start[1], yaw), robot_start)
+        body.watch(belief)
+        body.sense()
+        for _ in range(_SETTLE_FRAMES):
+            body.act(Command(0.0, 0.0))
+            body.sense()
+
+        def run_law(law: str, done) -> bool:
+            return runner.run(body, law, done, budget, limit)
+
+        # look around (the first turning law) until the object is in view
+        turning = next(law for law in laws if law.id in TURN_LAWS.values())
+        turn_rate = abs(dict(turning.command).get("turn", 0.0)) or 0.3
+        look = math.ceil(2 * math.pi / turn_rate * spec.rate_hz / decide_every) + 1
+        for _ in range(look):
+            if belief.object is not None:
+                break
+            run_law(turning.id, lambda: belief.object is not None)
+        view = View(domain, body, belief, target, by_id[PUSH_LAW])
+
+        # the robot stops when it sees the object in the goal cell (within half the
+        # cell's diagonal of the goal, inside the tolerance by the margin of its
+        # perception), or within the tolerance when that is the tighter
+        aim = min(plan.tolerance, geometry.cell * math.sqrt(0.5))
+
+        def reached() -> bool:
+            return belief.within(goal, aim)
+
+        if greedy:
+            while body.frame < limit and not reached():
+                run_law(PUSH_LAW, reached)
+        else:
+            while body.frame < limit and not reached():
+                if belief.object is None:
+                    status, message = Status.ERROR, "the robot has not seen the object"
+                    break
+                state = view.state()
+                result = plan_from(domain, state, target, plan)
+                planner_seconds.append(result.seconds)
+                if not result.solved:
+                    status, message = result.status, result.message
+                    break
+                if not result.steps:
+                    message = "the object is in the goal cell but not within the tolerance"
+                    break
+                if not first_plan:
+                    first_plan = tuple(str(s) for s in result.steps)
+                deviated = execute(view, result.steps, state, run_law, steps, reached)
+                if not deviated:
+                    continue
+                replans += 1
+                if replans > plan.max_replans:
+                    message = f"gave up after {plan.max_replans} replans"
+                    break
+        truth = body.world.object_pose(object_name)
+        final_error = math.dist((truth.x, truth.y), target)
+        sim_seconds = body.seconds
+        film = tuple(body.film)
+        out_of_time = body.frame >= limit
+    success = final_error <= plan.tolerance
+    if not success and not message and out_of_time:
+        message = f"out of time after {plan.max_seconds:g} s"
+    return PushResult(
+        object=object_name,
+        goal=target,
+        start={
+            "object": [start[0], start[1], yaw],
+            "robot": [robot_start.x, robot_start.y, robot_start.yaw],
+        },
+        plan=first_plan,
+        steps=tuple(steps),
+        replans=replans,
+        final_error=final_error,
+        sim_seconds=sim_seconds,
+        success=success,
+        planner_seconds=tuple(planner_seconds),
+        status=status.value,
+        message=message,
+        frames=film,
+    )

@@ -1,0 +1,82 @@
+"""The law runner: a decision every learner step, its command held for the step.
+
+The learner measured every change over one learner step (``learn.step_seconds``,
+several frames), so a law is run the way it was learned: the back-chaining
+:class:`~planner.executive.Executive` chooses a command from the frame's
+features, the command is held for ``decide_every`` frames, then the next one
+is chosen. Evaluation episodes and plan execution both run their laws through
+this one loop; :meth:`LawRunner.run` is the plan step's form of it (run one
+law until a condition holds or its budget is spent).
+
+The motors are named ``drive`` and ``turn`` (:data:`agent.specs.MOTORS`): the
+order of a command's values and of the learner's motor arrays.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+from agent.body import Body
+from agent.specs import MOTORS
+from learner.laws import ControlLaw
+from planner.executive import Decision, Executive
+from sim.types import Command
+
+__all__ = ["LawRunner"]
+
+
+class LawRunner:
+    """Runs ``laws`` through the executive, choosing a command every ``decide_every`` frames
+    from the motor set ``motors`` (the random command of an unmet chain) with ``rng``."""
+
+    def __init__(
+        self,
+        laws: Sequence[ControlLaw],
+        motors: Sequence[tuple[float, float]],
+        decide_every: int,
+        rng,
+    ) -> None:
+        self.executive = Executive(list(laws), motors, MOTORS, rng)
+        self.decide_every = decide_every
+        self._held = Command(0.0, 0.0)
+        self._left = 0
+
+    @property
+    def idle(self) -> bool:
+        """Whether the last decision's step is over (or none was made): the next
+        :meth:`step` decides anew."""
+        return self._left == 0
+
+    def release(self) -> None:
+        """Drop the held command: the next :meth:`step` decides anew (the robot was
+        made to do something else, or the scene changed)."""
+        self._left = 0
+
+    def step(self, law: str, features) -> tuple[Command, Decision | None]:
+        """The command for this frame while running ``law``, and the decision made at
+        this frame (None while a command is held)."""
+        decision = None
+        if self._left == 0:
+            decision = self.executive.decide(law, features)
+            self._held = Command(*decision.command)
+            self._left = self.decide_every
+        self._left -= 1
+        return self._held, decision
+
+    def run(self, body: Body, law: str, done: Callable[[], bool], budget: int, limit: int) -> bool:
+        """Run ``law`` on ``body`` until ``done()`` (looked at every frame), for at most
+        ``budget`` frames and not beyond the body's frame ``limit``; whether it got done.
+
+        The body must have sensed its present frame; each frame acts, then senses.
+        """
+        self.release()
+        used = 0
+        while used < budget and body.frame < limit:
+            if done():
+                return True
+            assert body.percept is not None
+            command, _ = self.step(law, body.percept.features)
+            body.act(command)
+            body.sense()
+            used += 1
+        return done()

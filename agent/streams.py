@@ -1,0 +1,47 @@
+"""The random streams of an experiment: one per kind of episode, keyed by its index.
+
+Every random draw of a run comes from ``numpy.random.SeedSequence(seed,
+spawn_key=(stream, *key))``: the stream says what kind of work draws (an
+exploration episode, its grounding, an evaluation episode, a push, a demo's
+task) and the key which one. So each piece of work is a pure function of the
+config's seed and its own index, and can run in any order or process.
+
+>>> first = generators(7, Stream.EXPLORE, 0, count=3)
+>>> again = generators(7, Stream.EXPLORE, 0, count=3)
+>>> [g.random() for g in first] == [g.random() for g in again]
+True
+"""
+
+from __future__ import annotations
+
+from enum import IntEnum
+
+import numpy as np
+
+__all__ = ["Stream", "generator", "generators"]
+
+
+class Stream(IntEnum):
+    """The first element of every spawn key: what kind of work draws."""
+
+    EXPLORE = 0
+    """Exploration episode ``e``: laser noise, the experimenter's hand, the babbling."""
+    GROUND = 1
+    """Grounding of exploration episode ``e``: the robot-pose feature noise."""
+    EVALUATE = 2
+    """Evaluation of law ``i`` (its ``r``-th refinement: key ``(i, r)``)."""
+    PUSH = 3
+    """Push ``n`` of a run: placements, laser noise, the executive, grounding."""
+    DEMO = 5
+    """The start and goal of ``playpen run``'s push demo of object ``i``."""
+
+
+def generators(seed: int, stream: Stream, *key: int, count: int) -> tuple[np.random.Generator, ...]:
+    """``count`` independent generators spawned from the stream's ``key``."""
+    root = np.random.SeedSequence(seed, spawn_key=(int(stream), *key))
+    return tuple(np.random.default_rng(child) for child in root.spawn(count))
+
+
+def generator(seed: int, stream: Stream, *key: int) -> np.random.Generator:
+    """The one generator of the stream's ``key`` (the sequence itself, nothing spawned)."""
+    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(int(stream), *key)))

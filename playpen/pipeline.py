@@ -1,0 +1,397 @@
+"""The experiment's pipeline: the stages in order, each skipped when it is up to date.
+
+``explore`` (babble and ground: ``config.toml``, ``trace.npz``,
+``perception.npz``), ``learn`` (``laws.json``), ``evaluate``
+(``evaluation.json``), ``graph`` (``dependency.*``), ``export`` (the PDDL
+files), ``push demos`` (``demo-<object>.json`` and ``.gif``) and ``report``
+(``report.md``, ``report.html``, the plots). :func:`run_pipeline` runs them
+in that order into one run folder, as ``playpen run`` does; a stage is
+skipped when its outputs are newer than its inputs (and the run's config is
+this one), and one process pool, whose workers import every stage's modules
+as they start, serves every stage. Each stage is also a function of its own
+here, which ``playpen <stage>``, the tests and the benchmarks call, so the
+stages are wired together in this one place.
+
+What the pipeline has to say goes through a :class:`Display`: the command
+line's prints lines and draws progress bars, :data:`QUIET` says nothing.
+"""
+
+from __future__ import annotations
+
+import shutil
+import time
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import Executor
+from contextlib import AbstractContextManager, contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+
+from agent.push import Goal
+from learner.laws import ControlLaw
+from planner.dependency import atom_text
+from playpen.config import Config, config_diff
+from playpen.errors import BadInput
+from playpen.pool import worker_pool
+from playpen.records import final_laws, no_pose_reason, read_evaluation, read_laws
+from playpen.report.animation import GIF_EVERY, write_gif
+from playpen.report.write import write_graph, write_report
+from playpen.rundir import RunDir
+from playpen.stages.demos import run_demo
+from playpen.stages.evaluate import evaluate_run
+from playpen.stages.explore import run_exploration
+from playpen.stages.export import DEFAULT_GOAL, export_run
+from playpen.stages.ground import ground_exploration, grounding_arrays
+from playpen.stages.learn import Learned, learn_run
+from playpen.timings import record_timings
+from playpen.verdicts import LawEvaluation, evaluation_line
+
+__all__ = [
+    "QUIET",
+    "STAGES",
+    "Demo",
+    "Display",
+    "evaluate",
+    "evaluated",
+    "explore",
+    "export",
+    "graph",
+    "learn",
+    "push_demos",
+    "report",
+    "run_pipeline",
+]
+
+STAGES = ("explore", "learn", "evaluate", "graph", "export", "push demos", "report")
+WARM = ("playpen.stages.demos", "playpen.stages.evaluate", "playpen.stages.ground")
+"""What a pool's workers import as they start (grounding: numba's registration)."""
+
+
+@contextmanager
+def _quiet_bar(label: str, total: float, unit: str) -> Iterator[Callable[[float], None]]:
+    yield lambda amount: None
+
+
+@contextmanager
+def _quiet_work(label: str) -> Iterator[None]:
+    yield
+
+
+def _silent(text: str) -> None:
+    return None
+
+
+@dataclass(frozen=True)
+class Display:
+    """Where the pipeline's words go: ``say`` a line of the log, ``warn`` a note on
+    stderr, ``bar(label, total, unit)`` a progress bar yielding ``advance(amount)``,
+    ``working(label)`` a spinner for a stage with no measure of its work."""
+
+    say: Callable[[str], None] = _silent
+    warn: Callable[[str], None] = _silent
+    bar: Callable[[str, float, str], AbstractContextManager[Callable[[float], None]]] = _quiet_bar
+    working: Callable[[str], AbstractContextManager[None]] = _quiet_work
+
+
+QUIET = Display()
+
+
+def explore(
+    out: Path,
+    config: Config,
+    workers: int = 1,
+    force: bool = False,
+    pool: Executor | None = None,
+    display: Display = QUIET,
+) -> dict[str, float]:
+    """Explore and ground into ``out`` unless it is up to date; the seconds each took.
+
+    A folder holding a run of another config is refused (BadInput) unless
+    ``force``; an interrupted exploration resumes from its kept episodes.
+    """
+    run = RunDir(out)
+    run.prepare()
+    if run.has(RunDir.CONFIG):
+        changed = config_diff(run.read_config(), config)
+        if changed and not force:
+            raise BadInput(
+                f"--out {out}: holds a run with another config ({', '.join(changed[:3])} "
+                "differ); use a new folder, or --force to redo it with this config"
+            )
+        done = run.has(RunDir.TRACE) and run.has(RunDir.PERCEPTION)
+        if not changed and done and not force:
+            run.read_trace()
+            display.say(f"{run.file(RunDir.TRACE)} is up to date (use --force to redo it)")
+            return {}
+        if changed or force:
+            shutil.rmtree(run.file(RunDir.EPISODES), ignore_errors=True)  # another experiment's
+    run.write_config(config)
+    seconds = config.explore.episodes * config.explore.minutes * 60
+    start = time.perf_counter()
+    with display.bar("explore", seconds, "sim s") as advance:
+        trace = run_exploration(
+            config,
+            workers=workers,
+            progress=lambda frames: advance(frames / config.rate_hz),
+            keep=run.file(RunDir.EPISODES),
+            pool=pool,
+        )
+    explored = time.perf_counter()
+    display.say(f"explored {seconds:.0f} simulated s in {explored - start:.1f} s; grounding")
+    with display.working("ground"):
+        grounded = ground_exploration(config, trace, workers=workers, pool=pool)
+    trace.update(grounding_arrays(grounded))
+    path = run.write_trace(trace)
+    run.write_perception(grounded.grid, grounded.models)
+    shutil.rmtree(run.file(RunDir.EPISODES), ignore_errors=True)  # the trace holds them now
+    done_at = time.perf_counter()
+    display.say(
+        f"wrote {path}: {len(trace['t'])} frames, {seconds:.0f} simulated s, grounded in "
+        f"{done_at - explored:.1f} s"
+    )
+    return {"explore": explored - start, "ground": done_at - explored}
+
+
+def _needs(run: RunDir, names: Sequence[tuple[str, str]]) -> None:
+    for name, stage in names:
+        if not run.has(name):
+            raise BadInput(f"{run.path}: expected {name}; run `playpen {stage}` first")
+
+
+def learn(run: RunDir, display: Display = QUIET) -> Learned:
+    """Mine the run's candidate laws into ``laws.json``."""
+    _needs(run, [(RunDir.CONFIG, "explore --out"), (RunDir.TRACE, "explore --out")])
+    learned = learn_run(run)
+    for name in learned.absent:
+        display.warn(f"{name}: never perceived in this run; no laws for it")
+    for law in learned.laws:
+        display.say(_law_line(law))
+    display.say(f"wrote {run.file(RunDir.LAWS)}: {len(learned.laws)} candidate laws")
+    return learned
+
+
+def _law_line(law: ControlLaw) -> str:
+    context = " and ".join(atom_text(a) for a in law.context)
+    result = " and ".join(atom_text(a) for a in law.result)
+    return (
+        f"{law.id}: when {context or 'anywhere'}, by {result or 'any command'} "
+        f"(train F {law.train.f_measure:.2f})"
+    )
+
+
+def evaluate(
+    run: RunDir, workers: int = 1, pool: Executor | None = None, display: Display = QUIET
+) -> list[LawEvaluation]:
+    """Evaluate every candidate law into ``evaluation.json`` (resuming kept figures)."""
+    _needs(run, [(RunDir.CONFIG, "explore --out")])
+    count = len(read_laws(run)) if run.has(RunDir.LAWS) else 0
+    with display.bar("evaluate", count, "laws") as advance:
+        results = evaluate_run(
+            run, workers, progress=advance, keep=run.file(RunDir.EVALUATIONS), pool=pool
+        )
+    for result in results:
+        display.say(evaluation_line(result))
+    accepted = sum(r.accepted for r in results)
+    display.say(f"wrote {run.file(RunDir.EVALUATION)}: {accepted} of {len(results)} laws accepted")
+    return results
+
+
+def evaluated(run: RunDir) -> tuple[Config, list[ControlLaw], dict[str, LawEvaluation]]:
+    """An evaluated run's config, its laws as evaluated and their figures (BadInput
+    naming the stage to run when a file is missing)."""
+    where = run.path
+    _needs(
+        run,
+        [
+            (RunDir.CONFIG, "explore --out"),
+            (RunDir.TRACE, "explore --out"),
+            (RunDir.LAWS, f"learn {where}"),
+            (RunDir.EVALUATION, f"evaluate {where}"),
+        ],
+    )
+    evaluation = read_evaluation(run)
+    return run.read_config(), final_laws(read_laws(run), evaluation), evaluation
+
+
+def graph(run: RunDir, display: Display = QUIET) -> list[Path]:
+    """Draw the accepted laws' dependency graph (``dependency.dot``, ``.svg``, ``.png``)."""
+    _, laws, evaluation = evaluated(run)
+    paths = write_graph(run, laws, evaluation)
+    for path in paths:
+        display.say(f"wrote {path}")
+    return paths
+
+
+def export(
+    run: RunDir,
+    goal: Goal = DEFAULT_GOAL,
+    out: Path | None = None,
+    examples: bool = False,
+    display: Display = QUIET,
+) -> list[Path]:
+    """Write the accepted laws as PDDL (the pose domain only when the push law was accepted)."""
+    evaluated(run)
+    paths = export_run(run, goal, out, examples)
+    for path in paths:
+        display.say(f"wrote {path}")
+    reason = no_pose_reason(run)
+    if reason:
+        display.warn(f"no pose domain: {reason}")
+    return paths
+
+
+def report(run: RunDir, display: Display = QUIET) -> tuple[Path, Path]:
+    """Write ``report.md`` and ``report.html`` (and the graph and plots they show)."""
+    config, laws, evaluation = evaluated(run)
+    paths = write_report(run, config, laws, evaluation)
+    for path in paths:
+        display.say(f"wrote {path}")
+    return paths
+
+
+@dataclass(frozen=True)
+class Demo:
+    """What a push demo did, and where its files are."""
+
+    object: str
+    success: bool
+    final_error: float
+    sim_seconds: float
+    replans: int
+    record: Path
+    gif: Path
+
+
+def _demo(folder: Path, config: Config, object_name: str) -> Demo:
+    run = RunDir(folder)
+    result, record = run_demo(run, config, object_name, film_every=GIF_EVERY)
+    gif = write_gif(run.file(RunDir.demo(object_name, ".gif")), result, config)
+    return Demo(
+        object_name,
+        result.success,
+        result.final_error,
+        result.sim_seconds,
+        result.replans,
+        record,
+        gif,
+    )
+
+
+def push_demos(
+    run: RunDir,
+    workers: int = 1,
+    names: Sequence[str] | None = None,
+    pool: Executor | None = None,
+    display: Display = QUIET,
+) -> list[Demo]:
+    """The push demos of ``names`` (default every object), side by side in ``workers``
+    processes (or ``pool``); BadInput when the run has nothing to push with."""
+    reason = no_pose_reason(run)
+    if reason:
+        raise BadInput(reason)
+    config = run.read_config()
+    names = list(config.objects.names if names is None else names)
+    with worker_pool(min(workers, len(names)), pool) as executor:
+        if executor is None:
+            demos = [_demo(run.path, config, name) for name in names]
+        else:
+            futures = [executor.submit(_demo, run.path, config, name) for name in names]
+            demos = [future.result() for future in futures]
+    for demo in demos:
+        verdict = "reached" if demo.success else "did not reach"
+        display.say(
+            f"demo: the {demo.object} {verdict} its goal (error {demo.final_error:.3f} m, "
+            f"{demo.sim_seconds:.0f} simulated s, {demo.replans} replans); "
+            f"wrote {demo.record} and {demo.gif}"
+        )
+    return demos
+
+
+def stale(run: RunDir, outputs: Sequence[str], inputs: Sequence[str]) -> bool:
+    """Whether a stage must run: an output is missing or older than an input (an
+    input that is not there, such as the demos of a run that has none, is none)."""
+    if not all(run.has(name) for name in outputs):
+        return True
+    there = [name for name in inputs if run.has(name)]
+    if not there:
+        return False
+    newest = max(run.file(name).stat().st_mtime for name in there)
+    return min(run.file(name).stat().st_mtime for name in outputs) < newest
+
+
+def run_pipeline(
+    out: Path,
+    config: Config,
+    workers: int = 1,
+    force: bool = False,
+    display: Display = QUIET,
+    stages: Sequence[str] = STAGES,
+) -> dict[str, float]:
+    """Run ``stages`` (default all, always in :data:`STAGES` order) into ``out``; the
+    seconds each stage that ran took (recorded in ``timings.json``).
+
+    A stage is skipped when its outputs are newer than its inputs; ``force``
+    redoes every one. Export and the push demos are skipped, with a note,
+    when the run has no accepted push law.
+    """
+    unknown = [name for name in stages if name not in STAGES]
+    if unknown:
+        raise BadInput(f"stages: expected some of {', '.join(STAGES)}, got {unknown[0]!r}")
+    times: dict[str, float] = {}
+    run = RunDir(out)
+
+    def stage(name, outputs, inputs, work, needs_push=False, bar=False) -> None:
+        if name not in stages:
+            return
+        if not force and not stale(run, outputs, inputs):
+            display.say(f"{name}: up to date")
+            return
+        began = time.perf_counter()
+        try:
+            if bar:  # the stage draws its own progress bar
+                work()
+            else:
+                with display.working(name):
+                    work()
+        except BadInput as err:
+            if not needs_push:
+                raise
+            # a run whose push law failed its evaluation has nothing to push with
+            display.warn(f"{name}: skipped: {err}")
+            return
+        times[name] = time.perf_counter() - began
+
+    def demos_todo() -> None:
+        # a demo finished before an interruption is kept (it depends only on the run)
+        todo = [
+            name
+            for name in config.objects.names
+            if force
+            or stale(run, [RunDir.demo(name), RunDir.demo(name, ".gif")], [RunDir.EVALUATION])
+        ]
+        push_demos(run, workers, todo, pool, display)
+
+    # one pool for every stage: its workers import what the stages need once
+    with worker_pool(workers, warm=WARM) as pool:
+        if "explore" in stages:
+            times.update(explore(out, config, workers, force, pool, display))
+        _needs(run, [(RunDir.CONFIG, f"explore --out {out}")])
+        config = run.read_config()
+        demos = [RunDir.demo(name) for name in config.objects.names]
+        explored = (RunDir.CONFIG, RunDir.TRACE, RunDir.PERCEPTION)
+        stage("learn", [RunDir.LAWS], explored, lambda: learn(run, display))
+        if force and "evaluate" in stages:
+            shutil.rmtree(run.file(RunDir.EVALUATIONS), ignore_errors=True)  # redo, not resume
+        evaluation = [RunDir.EVALUATION]
+        work = lambda: evaluate(run, workers, pool, display)  # noqa: E731
+        stage("evaluate", evaluation, [RunDir.LAWS], work, bar=True)
+        stage("graph", RunDir.GRAPH, evaluation, lambda: graph(run, display))
+        work = lambda: export(run, display=display)  # noqa: E731
+        stage("export", RunDir.LAW_EXPORTS, evaluation, work, needs_push=True)
+        stage("push demos", demos, evaluation, demos_todo, needs_push=True)
+        if times:
+            record_timings(run, times)
+    reported = [RunDir.REPORT, RunDir.REPORT_HTML, *RunDir.FIGURES]
+    stage("report", reported, [RunDir.EVALUATION, *demos], lambda: report(run, display))
+    if "report" in times:
+        record_timings(run, {"report": times["report"]})
+    return times

@@ -1,0 +1,170 @@
+"""The run's JSON records: its laws, their evaluation, and its pushes, read and written.
+
+``laws.json`` holds ``{"schema": 1, "laws": [...]}`` in the layout of
+:meth:`learner.laws.ControlLaw.as_json`; ``evaluation.json`` the
+:class:`~playpen.verdicts.LawEvaluation` of each law by id; a push record
+(``push-<n>.json``, ``demo-<object>.json``) the figures of an
+:class:`agent.push.PushResult`. Every reader checks every field it hands on,
+so a damaged file or one of another schema raises
+:class:`~playpen.errors.DamagedRunFile` naming the file, never a KeyError
+later.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping, Sequence
+from dataclasses import asdict
+from typing import Any
+
+from agent.push import PushResult
+from learner.laws import ControlLaw
+from planner.pose import PUSH_LAW
+from playpen.errors import DamagedRunFile
+from playpen.rundir import RunDir
+from playpen.verdicts import EVALUATION_SCHEMA, LawEvaluation, from_json
+
+__all__ = [
+    "LAWS_SCHEMA",
+    "PUSH_SCHEMA",
+    "accepted_laws",
+    "final_laws",
+    "no_pose_reason",
+    "push_record",
+    "read_evaluation",
+    "read_laws",
+    "read_push",
+    "write_evaluation",
+    "write_laws",
+    "write_push",
+]
+
+LAWS_SCHEMA = 1
+PUSH_SCHEMA = 1
+"""The schema of push records (``push-<n>.json``, ``demo-<object>.json``)."""
+
+
+def write_laws(run: RunDir, laws: Sequence[ControlLaw]) -> None:
+    """Write ``laws.json``."""
+    text = json.dumps({"schema": LAWS_SCHEMA, "laws": [law.as_json() for law in laws]}, indent=2)
+    run.write_text(RunDir.LAWS, text + "\n")
+
+
+def read_laws(run: RunDir) -> list[ControlLaw]:
+    """The laws of ``laws.json``; a damaged file or another schema raises DamagedRunFile."""
+    data = run.read_json(RunDir.LAWS, "laws", LAWS_SCHEMA)
+    try:
+        return [ControlLaw.from_json(item) for item in data["laws"]]
+    except (KeyError, TypeError, ValueError) as err:
+        raise DamagedRunFile(f"{run.file(RunDir.LAWS)}: a law is malformed ({err!r})") from err
+
+
+def write_evaluation(run: RunDir, results: Sequence[LawEvaluation]) -> None:
+    """Write ``evaluation.json``: each law's figures by its id, in the order given."""
+    data = {
+        "schema": EVALUATION_SCHEMA,
+        "laws": {result.law: result.as_json() for result in results},
+    }
+    run.write_text(RunDir.EVALUATION, json.dumps(data, indent=2) + "\n")
+
+
+def read_evaluation(run: RunDir) -> dict[str, LawEvaluation]:
+    """The figures of ``evaluation.json`` by law id; damaged or another schema: an error."""
+    data = run.read_json(RunDir.EVALUATION, "evaluation", EVALUATION_SCHEMA)
+    try:
+        return {law: from_json(law, figures) for law, figures in data["laws"].items()}
+    except (KeyError, TypeError, AttributeError, ValueError) as err:
+        raise DamagedRunFile(
+            f"{run.file(RunDir.EVALUATION)}: an evaluation is malformed ({err!r})"
+        ) from err
+
+
+def final_laws(
+    laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation]
+) -> list[ControlLaw]:
+    """The candidates as evaluated: a law refined in its evaluation replaced by the refinement."""
+    return [
+        evaluation[law.id].refined
+        if law.id in evaluation and evaluation[law.id].refined is not None
+        else law
+        for law in laws
+    ]
+
+
+def accepted_laws(run: RunDir) -> list[ControlLaw]:
+    """The run's accepted laws, as evaluated (refinements applied)."""
+    evaluation = read_evaluation(run)
+    return [law for law in final_laws(read_laws(run), evaluation) if evaluation[law.id].accepted]
+
+
+def no_pose_reason(run: RunDir) -> str | None:
+    """Why the run has no pose domain and no push demo, or None when it can have them."""
+    if not run.has(RunDir.EVALUATION):
+        return None
+    evaluation = read_evaluation(run)
+    figures = evaluation.get(PUSH_LAW)
+    if figures is None:
+        return (
+            f"the learner found no law {PUSH_LAW!r} in the exploration, so no action of a pose "
+            "domain could move the object"
+        )
+    if figures.accepted:
+        return None
+    f = figures.counts.f_measure
+    return (
+        f"the push law {PUSH_LAW!r} was {figures.verdict.value} by its evaluation (F "
+        f"{f.estimate:.2f} [{f.low:.2f}, {f.high:.2f}] over {figures.counts.runs} runs), so no "
+        "action of a pose domain could move the object"
+    )
+
+
+def push_record(result: PushResult) -> dict[str, Any]:
+    """A push's record as plain data (without the film), schema-stamped."""
+    data = {"schema": PUSH_SCHEMA, **asdict(result)}
+    del data["frames"]
+    data["steps"] = [asdict(s) for s in result.steps]
+    return data
+
+
+def write_push(run: RunDir, name: str, result: PushResult):
+    """Write a push record as ``name``; its path."""
+    return run.write_text(name, json.dumps(push_record(result), indent=2) + "\n")
+
+
+def read_push(run: RunDir, name: str) -> dict[str, Any]:
+    """A push record of ``run`` (``push-<n>.json``, ``demo-<object>.json``) as plain data;
+    a damaged one, or one of another schema, raises DamagedRunFile naming it."""
+    data = run.read_json(name, "push record", PUSH_SCHEMA)
+    missing = [key for key in _RECORD_FIELDS if key not in data]
+    if missing:
+        raise DamagedRunFile(f"{run.file(name)}: a push record without {', '.join(missing)}")
+    wrong = [key for key, ok in _RECORD_FIELDS.items() if not ok(data[key])]
+    steps = data["steps"]
+    if isinstance(steps, list) and not all(
+        isinstance(step, dict)
+        and isinstance(step.get("action"), str)
+        and isinstance(step.get("law"), str | None)
+        for step in steps
+    ):
+        wrong.append("steps")
+    if wrong:
+        raise DamagedRunFile(f"{run.file(name)}: a push record with malformed {', '.join(wrong)}")
+    return data
+
+
+def _number(value: object) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+_RECORD_FIELDS = {
+    "object": lambda v: isinstance(v, str),
+    "goal": lambda v: isinstance(v, list) and all(_number(x) for x in v),
+    "plan": lambda v: isinstance(v, list) and all(isinstance(x, str) for x in v),
+    "steps": lambda v: isinstance(v, list),
+    "success": lambda v: isinstance(v, bool),
+    "final_error": _number,
+    "sim_seconds": _number,
+    "replans": lambda v: isinstance(v, int) and not isinstance(v, bool),
+}
+"""The fields of a push record that its readers (the report, the summary) use, each
+with the check of its type."""

@@ -1,0 +1,77 @@
+"""Counting a law's runs in its evaluation episode.
+
+:func:`count` turns an episode's arrays into :class:`learner.evidence.Counts`,
+by the rules the learner uses for its examples (a step that crosses a hand
+move or a change of command is no example; the change is the law's label
+with the law's own eps and eps'), with one rule of its own: a run in which
+the law's property stopped being perceived (the object slid out of view, its
+image was cut to too few rays) is *lost* and counts as a miss, not as a step
+without a measurement. The robot ran the law and did not see the change it
+was run for; dropping such runs would judge a law only where it works.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+from grounding.features import FEATURES
+from learner.deltas import Examples, examples
+from learner.evidence import Counts
+from learner.labels import direction, down, up
+from learner.laws import ControlLaw
+from playpen.config import Config
+from playpen.stages.learn import learner_trace
+
+__all__ = ["count", "law_labels"]
+
+
+def law_labels(law: ControlLaw, ex: Examples) -> np.ndarray:
+    """Where the law's change (its label, with its own eps and eps') happened in ``ex``."""
+    delta = ex.deltas[law.property]
+    if law.description == "up":
+        return up(delta, law.epsilon)
+    if law.description == "down":
+        return down(delta, law.epsilon)
+    reference = law.reference
+    if law.epsilon_prime is None:
+        raise ValueError(f"law {law.id!r}: a direction law needs eps'")
+    if reference not in ex.features:  # never perceived in this episode: never labelled
+        return np.zeros(ex.count, dtype=bool)
+    return direction(delta, ex.features[reference], law.epsilon, law.epsilon_prime)
+
+
+def count(config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]) -> Counts:
+    """The law's counts over the decisions of ``episode`` (see the module docstring).
+
+    ``episode`` holds each feature by name, ``motor``, ``hand_moved``,
+    ``episode``, ``decided`` (a command was chosen at this frame) and ``ran``
+    (the law's context held and its command was sent).
+    """
+    n = len(episode["motor"])
+    step, _ = config.learn.frames(config.rate_hz)
+    names = [law.property, law.reference]
+    present = tuple(
+        name for name in FEATURES if name in names and not np.isnan(episode[name]).all()
+    )
+    if law.property not in present or n <= step:
+        decisions = int(episode["decided"][: max(n - step, 0)].sum())
+        in_context = int((episode["decided"] & episode["ran"])[: max(n - step, 0)].sum())
+        return Counts(decisions, in_context, 0, 0, 0, 0)
+    ex = examples(learner_trace(config, dict(episode), present), step, stride=1)
+    at = episode["decided"][ex.start]
+    delta = ex.deltas[law.property][at]
+    defined = np.isfinite(delta).all(axis=1)
+    lost = ex.lost[law.property][at]
+    happened = law_labels(law, ex)[at] & defined
+    in_context = episode["ran"][ex.start][at]
+    runs = in_context & (defined | lost)
+    return Counts(
+        decisions=int(at.sum()),
+        in_context=int(in_context.sum()),
+        runs=int(runs.sum()),
+        lost=int((runs & lost).sum()),
+        hits=int((runs & happened).sum()),
+        changes=int(happened.sum()),
+    )

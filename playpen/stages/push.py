@@ -1,0 +1,154 @@
+"""Goal-directed pushes in a run: its laws, its geometry and its perception, one push.
+
+The robot's loop is :func:`agent.push.push_episode`; this stage gives it the
+run's accepted laws, the pose domain's geometry and the perception learned
+while exploring, and writes the record (``push-<n>.json``). The geometry is
+the run's: the contact distance of the push law is the median robot-to-object
+centre distance over the exploration frames in which its context held
+(:func:`contact_distance`), so "in contact" in the pose domain is what the
+law's ``min-distance`` threshold meant in the data.
+
+Push ``n`` of a run draws from the push stream (:class:`agent.streams.Stream`),
+``SeedSequence(seed, spawn_key=(3, n))``: placements, laser noise, the
+executive's random commands and grounding.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from agent.body import Perception
+from agent.errors import BadRequest
+from agent.push import Goal, PushResult, pose_geometry, push_episode
+from agent.streams import Stream, generators
+from learner.laws import ControlLaw
+from planner.errors import PlannerError
+from planner.pose import PUSH_LAW, PoseDomain, pose_domain
+from planner.solve import Status
+from playpen.config import Config
+from playpen.errors import BadInput, PlanningFailed
+from playpen.records import accepted_laws, write_push
+from playpen.rundir import RunDir
+
+__all__ = [
+    "check_planned",
+    "contact_distance",
+    "parse_point",
+    "push_in_run",
+    "push_run",
+    "run_pose_domain",
+]
+
+
+def parse_point(text: str, what: str, allow_yaw: bool = False) -> Goal:
+    """``X,Y`` (or ``X,Y,YAW_DEG`` when ``allow_yaw``) as a :class:`Goal`; BadInput otherwise."""
+    parts = [p.strip() for p in text.split(",")]
+    shape = "X,Y[,YAW_DEG]" if allow_yaw else "X,Y"
+    if len(parts) not in ((2, 3) if allow_yaw else (2,)):
+        raise BadInput(f"{what}: expected {shape} in metres (yaw in degrees), got {text!r}")
+    try:
+        values = [float(p) for p in parts]
+    except ValueError:
+        raise BadInput(f"{what}: expected {shape} as numbers, got {text!r}") from None
+    if not all(math.isfinite(v) for v in values):
+        raise BadInput(f"{what}: expected finite numbers, got {text!r}")
+    yaw = math.radians(values[2]) if len(values) == 3 else None
+    return Goal(values[0], values[1], yaw)
+
+
+def contact_distance(trace: dict[str, np.ndarray], law: ControlLaw) -> float:
+    """Median robot-to-object centre distance in the trace's frames where ``law``'s context held."""
+    held = np.ones(len(trace["robot-position"]), dtype=bool)
+    for atom in law.context:
+        held &= atom.holds(np.asarray(trace[atom.variable])[:, 0])
+    gap = np.linalg.norm(trace["object-position"] - trace["robot-position"], axis=1)
+    held &= np.isfinite(gap) & ~np.asarray(trace["hand_moved"], dtype=bool)
+    if not held.any():
+        raise BadInput(f"law {law.id!r}: its context never held in the exploration trace")
+    return float(np.median(gap[held]))
+
+
+def run_pose_domain(run: RunDir, config: Config, laws: Sequence[ControlLaw]) -> PoseDomain:
+    """The run's pose domain: its accepted laws, its contact distance, the config's cell."""
+    push = next((law for law in laws if law.id == PUSH_LAW), None)
+    if push is None:
+        raise BadInput(
+            f"{run.path}: no accepted law {PUSH_LAW!r}, so nothing can push "
+            "(see the run's evaluation.json)"
+        )
+    arrays = run.read_trace()
+    contact = contact_distance(arrays, push)
+    try:
+        return pose_domain(laws, pose_geometry(config.plan, config.world.playpen_radius, contact))
+    except PlannerError as err:
+        raise BadInput(f"{run.path}: {err}") from err
+
+
+def push_in_run(
+    run: RunDir,
+    config: Config,
+    object_name: str,
+    goal: Goal,
+    index: int,
+    start: tuple[float, float] | None = None,
+    greedy: bool = False,
+    film_every: int | None = None,
+) -> PushResult:
+    """:func:`agent.push.push_episode` with the run's accepted laws, geometry and
+    perception, drawing from push stream ``index``; a request that cannot be
+    carried out is BadInput."""
+    laws = accepted_laws(run)
+    domain = run_pose_domain(run, config, laws)
+    grid, models = run.read_perception()
+    decide_every, _ = config.learn.frames(config.rate_hz)
+    try:
+        return push_episode(
+            config.body,
+            config.plan,
+            Perception(grid, tuple(models), config.grounding),
+            laws,
+            domain.geometry,
+            config.explore.motor_commands,
+            decide_every,
+            object_name,
+            goal,
+            generators(config.seed, Stream.PUSH, index, count=4),
+            start=start,
+            greedy=greedy,
+            film_every=film_every,
+        )
+    except BadRequest as err:
+        raise BadInput(str(err)) from err
+
+
+def push_run(
+    run: RunDir,
+    object_name: str,
+    goal: Goal,
+    start: tuple[float, float] | None = None,
+    config: Config | None = None,
+    film_every: int | None = None,
+) -> tuple[PushResult, Path]:
+    """One push in ``run`` (with ``config``, default the run's); writes ``push-<n>.json``
+    and returns the result and the record's path. Bad goals are refused before
+    anything is simulated (BadInput); see :func:`check_planned` for a push that
+    found no first plan."""
+    config = run.read_config() if config is None else config
+    index = run.next_push()
+    result = push_in_run(run, config, object_name, goal, index, start=start, film_every=film_every)
+    return result, write_push(run, RunDir.push(index), result)
+
+
+def check_planned(result: PushResult, goal: Goal, record: Path) -> None:
+    """Raise PlanningFailed when the push found no first plan (its record is written)."""
+    if not result.plan and result.status != Status.SOLVED.value:
+        raise PlanningFailed(
+            f"no plan to push the {result.object} to ({goal.x:g}, {goal.y:g}): "
+            f"the planner said {result.status}"
+            + (f" ({result.message})" if result.message else "")
+            + f"; the record is in {record}"
+        )
