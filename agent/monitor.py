@@ -22,7 +22,8 @@ from agent.body import Body
 from agent.specs import PlanSpec
 from learner.laws import ControlLaw
 from planner.errors import PlannerError
-from planner.pose import DIRECTIONS, SECTORS, PoseDomain, PoseState
+from planner.lattice import DIRECTIONS, SECTORS, PoseState
+from planner.pose import PoseDomain
 from planner.solve import PlanResult, PlanStep, Status, solve
 from sim.types import wrap_angle
 

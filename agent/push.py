@@ -35,7 +35,8 @@ from agent.monitor import StepOutcome, View, execute, plan_from
 from agent.runner import LawRunner
 from agent.specs import BodySpec, PlanSpec
 from learner.laws import ControlLaw
-from planner.pose import PUSH_LAW, TURN_LAWS, PoseGeometry, pose_domain
+from planner.lattice import PUSH_LAW, TURN_LAWS, PoseGeometry
+from planner.pose import pose_domain
 from planner.solve import Status
 from sim.placements import point_in_disc
 from sim.types import Command, Pose2D

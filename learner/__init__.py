@@ -10,4 +10,7 @@ atoms), ``edges`` (context bounds moved inward until they hold at their
 edge), ``laws`` (the law type and its JSON form), ``mine`` (candidate laws
 from a trace; one law learned again), ``evidence`` (intervals of a law's
 figures when run, and the sequential stopping rule).
+
+Layer rule: imports nothing of Playpen's; ``planner``, ``agent`` and
+``playpen`` import it.
 """

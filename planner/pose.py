@@ -38,9 +38,9 @@ sectors and the static relations between them (``cell-step``,
 ``on-floor``, ``sector-next``) are the problem's. Neither
 domain uses negative preconditions (pyperplan has none).
 
->>> geometry = PoseGeometry(cell=0.1, contact=0.34, reach=1.0)
->>> geometry.contact_offset(0), geometry.contact_offset(1)
-((-3, 0), (-2, -2))
+The lattice itself (sectors, offsets, the abstract state and its nominal
+successors) and the ids of the laws the actions come from are in
+:mod:`planner.lattice`, which needs no planner.
 """
 
 from __future__ import annotations
@@ -56,111 +56,19 @@ from unified_planning.shortcuts import And, BoolType, UserType
 from learner.laws import ControlLaw
 from planner.dependency import atom_text
 from planner.errors import PlannerError
-
-__all__ = [
-    "DIRECTIONS",
-    "MOVE_LAW",
-    "PUSH_LAW",
-    "SECTORS",
-    "TURN_LAWS",
-    "PoseDomain",
-    "PoseGeometry",
-    "PoseState",
-    "pose_domain",
-    "sector_of",
-]
-
-SECTORS = 8
-"""Heading sectors: eight, one per neighbouring cell."""
-DIRECTIONS: tuple[tuple[int, int], ...] = (
-    (1, 0),
-    (1, 1),
-    (0, 1),
-    (-1, 1),
-    (-1, 0),
-    (-1, -1),
-    (0, -1),
-    (1, -1),
+from planner.lattice import (
+    DIRECTIONS,
+    MOVE_LAW,
+    PUSH_LAW,
+    SECTORS,
+    TURN_LAWS,
+    Cell,
+    PoseGeometry,
+    PoseState,
+    sector_of,
 )
-"""The cell step of each sector (sector s points at s * 45 degrees)."""
 
-MOVE_LAW = "robot-position:direction[robot-heading]"
-TURN_LAWS = {"turn-up": "robot-heading-angle:up", "turn-down": "robot-heading-angle:down"}
-PUSH_LAW = "object-position:direction[robot-heading]"
-
-Cell = tuple[int, int]
-
-
-def sector_of(heading: float) -> int:
-    """The sector whose 45-degree band holds ``heading`` (rad)."""
-    return round(heading / (2 * math.pi / SECTORS)) % SECTORS
-
-
-@dataclass(frozen=True)
-class PoseGeometry:
-    """The sizes the pose domain needs, in metres.
-
-    ``cell`` is the lattice's side; ``contact`` the robot-to-object centre
-    distance at which the push law's contact atom holds; ``reach`` how far
-    from the object the robot's offsets go (the problem widens it to take in
-    the robot's start); ``floor`` the radius, around the origin, of the floor
-    the object may be pushed on.
-    """
-
-    cell: float
-    contact: float
-    reach: float
-    floor: float = math.inf
-
-    def __post_init__(self) -> None:
-        for name in ("cell", "contact", "reach", "floor"):
-            value = getattr(self, name)
-            if not value > 0:
-                raise PlannerError(f"pose geometry: {name} must be positive, got {value}")
-        if self.contact < self.cell:
-            raise PlannerError(
-                f"pose geometry: contact ({self.contact} m) is shorter than a cell "
-                f"({self.cell} m); expected a smaller cell"
-            )
-
-    def contact_offset(self, sector: int) -> Cell:
-        """The robot's offset straight behind the object, ``contact`` away, along ``sector``."""
-        dx, dy = DIRECTIONS[sector]
-        steps = max(1, round(self.contact / (self.cell * math.hypot(dx, dy))))
-        return (-steps * dx, -steps * dy)
-
-    def allowed(self, offset: Cell) -> bool:
-        """Whether the robot may stand at ``offset``: a contact offset, or clear of the
-        object by half a cell more than the contact distance (so that moving around
-        the object does not graze it; a box's corners stand out of its median contact)."""
-        length = math.hypot(*offset) * self.cell
-        return length >= self.contact + self.cell / 2 or offset in self._contacts
-
-    @property
-    def _contacts(self) -> frozenset[Cell]:
-        return frozenset(self.contact_offset(s) for s in range(SECTORS))
-
-
-@dataclass(frozen=True)
-class PoseState:
-    """An abstract state: the object's cell, the robot's offset from it, the robot's sector."""
-
-    cell: Cell
-    offset: Cell
-    sector: int
-
-    def after(self, action: str) -> PoseState:
-        """The state one action later (its nominal effect)."""
-        dx, dy = DIRECTIONS[self.sector]
-        if action == "move":
-            return PoseState(self.cell, (self.offset[0] + dx, self.offset[1] + dy), self.sector)
-        if action == "push":
-            return PoseState((self.cell[0] + dx, self.cell[1] + dy), self.offset, self.sector)
-        if action == "turn-up":
-            return PoseState(self.cell, self.offset, (self.sector + 1) % SECTORS)
-        if action == "turn-down":
-            return PoseState(self.cell, self.offset, (self.sector - 1) % SECTORS)
-        raise PlannerError(f"action: expected move, push, turn-up or turn-down, got {action!r}")
+__all__ = ["PoseDomain", "pose_domain"]
 
 
 @dataclass(frozen=True, eq=False)

@@ -19,7 +19,7 @@ from typing import Any
 
 from agent.push import PushResult
 from learner.laws import ControlLaw
-from planner.pose import PUSH_LAW
+from planner.lattice import PUSH_LAW
 from playpen.errors import DamagedRunFile
 from playpen.rundir import RunDir
 from playpen.verdicts import EVALUATION_SCHEMA, LawEvaluation, from_json

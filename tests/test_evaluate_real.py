@@ -18,6 +18,7 @@ from learner.evidence import Verdict
 from playpen.records import read_evaluation, read_laws
 from playpen.report.findings import FINDINGS, paper_findings
 from playpen.report.write import write_report
+from playpen.rundir import RunDir
 from playpen.stages.episode import is_new_law
 
 

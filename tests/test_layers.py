@@ -56,3 +56,77 @@ def test_the_check_sees_an_import_inside_a_function(tmp_path):
     module = tmp_path / "m.py"
     module.write_text("def f():\n    from playpen.cli import main\n    import planner.solve\n")
     assert _imported_layers(module) == {"playpen": 2, "planner": 3}
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+def _our_modules() -> dict[str, Path]:
+    return {
+        _module_name(path): path for layer in OURS for path in sorted((ROOT / layer).rglob("*.py"))
+    }
+
+
+def _imports(path: Path, modules: dict[str, Path]) -> set[str]:
+    """The modules of ours that ``path`` imports (``from package import module`` counts
+    as importing the module)."""
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            found.update(alias.name for alias in node.names if alias.name in modules)
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module in modules:
+            found.add(node.module)
+            found.update(
+                f"{node.module}.{alias.name}"
+                for alias in node.names
+                if f"{node.module}.{alias.name}" in modules
+            )
+    return found
+
+
+def test_no_module_imports_itself_round_a_circle():
+    import networkx as nx
+
+    modules = _our_modules()
+    graph = nx.DiGraph()
+    for name, path in modules.items():
+        graph.add_node(name)
+        graph.add_edges_from((name, other) for other in _imports(path, modules) if other != name)
+    cycles = list(nx.simple_cycles(graph))
+    assert not cycles, "import circles: " + "; ".join(" -> ".join(c) for c in cycles[:5])
+
+
+APPLICATION = ("base", "playpen.measure", "playpen.stages", "playpen.report", "pipeline")
+"""The application's own layers, lowest first: the base modules (config, errors, run
+folder, records, pool), what only tests and benchmarks use (measure), the stages, the
+report, then the pipeline and the command line."""
+
+
+def _application_layer(module: str) -> int:
+    for level, prefix in enumerate(APPLICATION):
+        if module.startswith(prefix + ".") or module == prefix:
+            return level
+    if module in ("playpen.pipeline", "playpen.cli", "playpen.__main__"):
+        return len(APPLICATION) - 1
+    return 0
+
+
+def test_the_application_imports_downwards_too():
+    """Stages never import the report, the pipeline or the CLI; the report never the
+    pipeline or the CLI; the base modules none of these."""
+    modules = _our_modules()
+    wrong = []
+    for name, path in modules.items():
+        if not name.startswith("playpen"):
+            continue
+        mine = _application_layer(name)
+        for other in _imports(path, modules):
+            if other.startswith("playpen") and _application_layer(other) > mine:
+                wrong.append(f"{name} imports {other}")
+            elif other.startswith("playpen.measure.") and _application_layer(name) != 1:
+                wrong.append(f"{name} imports {other} (for tests and benchmarks only)")
+    assert not wrong, "\n".join(wrong)

@@ -11,7 +11,8 @@ from unified_planning.io import PDDLReader, PDDLWriter
 
 from learner.conjunction import Atom
 from planner.errors import PlannerError
-from planner.pose import MOVE_LAW, PUSH_LAW, PoseGeometry, PoseState, pose_domain, sector_of
+from planner.lattice import MOVE_LAW, PUSH_LAW, PoseGeometry, PoseState, sector_of
+from planner.pose import pose_domain
 from planner.solve import Status, solve
 from tests.support import hand_law as law
 

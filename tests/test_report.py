@@ -18,10 +18,10 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from playpen.pipeline import push_demos
 from playpen.records import read_laws
 from playpen.report.write import feature_thresholds, write_report
 from playpen.rundir import RunDir
-from playpen.stages.demos import run_demo
 from tests.support import run_cli
 
 _FLAGS = (
@@ -97,10 +97,10 @@ def reported(default_evaluated, tmp_path_factory):
     source, config, laws, results = default_evaluated
     run = RunDir(tmp_path_factory.mktemp("report") / "run")
     shutil.copytree(source.path, run.path, ignore=shutil.ignore_patterns("push-*"))
-    result, _, _ = run_demo(run, config, "bin")
+    (demo,) = push_demos(run, names=["bin"])  # the record and its animation, as `playpen run`
     evaluation = {r.law: r for r in results}
     _markdown, page = write_report(run, config, laws, evaluation)
-    return run, config, laws, result, page
+    return run, config, laws, demo, page
 
 
 def _evaluation(run):
@@ -155,7 +155,10 @@ def test_chromium_shows_the_tables_and_pictures(reported, chromium, tmp_path):
     ):
         assert images[alt]["complete"], alt
         assert images[alt]["width"] > 200, (alt, images[alt])
-    assert len(demo.frames) > 1
+    from PIL import Image
+
+    with Image.open(demo.gif) as gif:
+        assert gif.n_frames > 1  # an animation, not a still
 
 
 def test_chromium_draws_a_page_that_is_not_blank(reported, chromium, tmp_path):

@@ -16,7 +16,7 @@ from collections.abc import Mapping, Sequence
 
 from learner.laws import ControlLaw
 from planner.dependency import dependency_graph
-from planner.pose import PUSH_LAW
+from planner.lattice import PUSH_LAW
 
 __all__ = ["FINDINGS", "paper_findings"]
 

@@ -37,7 +37,7 @@ from learner.laws import ControlLaw
 from planner.compile import LawDomain, law_domain
 from planner.dependency import dependency_graph
 from planner.errors import PlannerError
-from planner.pose import PUSH_LAW
+from planner.lattice import PUSH_LAW
 from playpen.errors import BadInput
 from playpen.records import accepted_laws
 from playpen.rundir import RunDir

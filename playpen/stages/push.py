@@ -27,7 +27,8 @@ from agent.push import Goal, PushResult, pose_geometry, push_episode
 from agent.streams import Stream, generators
 from learner.laws import ControlLaw
 from planner.errors import PlannerError
-from planner.pose import PUSH_LAW, PoseDomain, pose_domain
+from planner.lattice import PUSH_LAW
+from planner.pose import PoseDomain, pose_domain
 from planner.solve import Status
 from playpen.config import Config
 from playpen.errors import BadInput, PlanningFailed

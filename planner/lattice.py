@@ -1,0 +1,131 @@
+"""The pose domain's lattice: cells, offsets and sectors, the abstract state, and the
+ids of the laws the domain's actions come from.
+
+The object stands in a cell of a square lattice of side ``cell`` anchored at
+the goal; the robot's position is an offset in cells from the object, its
+heading one of :data:`SECTORS` sectors of 45 degrees (sector ``s`` centred
+on ``s * 45`` degrees, a step to one of the eight neighbouring cells:
+:data:`DIRECTIONS`). :class:`PoseGeometry` holds the sizes,
+:class:`PoseState` a state and its successor under each action. The ids
+(:data:`MOVE_LAW`, :data:`TURN_LAWS`, :data:`PUSH_LAW`) are the one place the
+application, the exporter and the robot's plan monitor read them from.
+Nothing here needs a planner (:mod:`planner.pose` builds the PDDL).
+
+>>> geometry = PoseGeometry(cell=0.1, contact=0.34, reach=1.0)
+>>> geometry.contact_offset(0), geometry.contact_offset(1)
+((-3, 0), (-2, -2))
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from planner.errors import PlannerError
+
+__all__ = [
+    "DIRECTIONS",
+    "MOVE_LAW",
+    "PUSH_LAW",
+    "SECTORS",
+    "TURN_LAWS",
+    "Cell",
+    "PoseGeometry",
+    "PoseState",
+    "sector_of",
+]
+
+SECTORS = 8
+"""Heading sectors: eight, one per neighbouring cell."""
+DIRECTIONS: tuple[tuple[int, int], ...] = (
+    (1, 0),
+    (1, 1),
+    (0, 1),
+    (-1, 1),
+    (-1, 0),
+    (-1, -1),
+    (0, -1),
+    (1, -1),
+)
+"""The cell step of each sector (sector s points at s * 45 degrees)."""
+
+MOVE_LAW = "robot-position:direction[robot-heading]"
+"""The law of ``move``: the self-model's drive law."""
+TURN_LAWS = {"turn-up": "robot-heading-angle:up", "turn-down": "robot-heading-angle:down"}
+"""The laws of ``turn-up`` and ``turn-down``, by action."""
+PUSH_LAW = "object-position:direction[robot-heading]"
+"""The law of ``push``: the object moves along the robot's heading, in contact."""
+
+Cell = tuple[int, int]
+
+
+def sector_of(heading: float) -> int:
+    """The sector whose 45-degree band holds ``heading`` (rad)."""
+    return round(heading / (2 * math.pi / SECTORS)) % SECTORS
+
+
+@dataclass(frozen=True)
+class PoseGeometry:
+    """The sizes the pose domain needs, in metres.
+
+    ``cell`` is the lattice's side; ``contact`` the robot-to-object centre
+    distance at which the push law's contact atom holds; ``reach`` how far
+    from the object the robot's offsets go (the problem widens it to take in
+    the robot's start); ``floor`` the radius, around the origin, of the floor
+    the object may be pushed on.
+    """
+
+    cell: float
+    contact: float
+    reach: float
+    floor: float = math.inf
+
+    def __post_init__(self) -> None:
+        for name in ("cell", "contact", "reach", "floor"):
+            value = getattr(self, name)
+            if not value > 0:
+                raise PlannerError(f"pose geometry: {name} must be positive, got {value}")
+        if self.contact < self.cell:
+            raise PlannerError(
+                f"pose geometry: contact ({self.contact} m) is shorter than a cell "
+                f"({self.cell} m); expected a smaller cell"
+            )
+
+    def contact_offset(self, sector: int) -> Cell:
+        """The robot's offset straight behind the object, ``contact`` away, along ``sector``."""
+        dx, dy = DIRECTIONS[sector]
+        steps = max(1, round(self.contact / (self.cell * math.hypot(dx, dy))))
+        return (-steps * dx, -steps * dy)
+
+    def allowed(self, offset: Cell) -> bool:
+        """Whether the robot may stand at ``offset``: a contact offset, or clear of the
+        object by half a cell more than the contact distance (so that moving around
+        the object does not graze it; a box's corners stand out of its median contact)."""
+        length = math.hypot(*offset) * self.cell
+        return length >= self.contact + self.cell / 2 or offset in self._contacts
+
+    @property
+    def _contacts(self) -> frozenset[Cell]:
+        return frozenset(self.contact_offset(s) for s in range(SECTORS))
+
+
+@dataclass(frozen=True)
+class PoseState:
+    """An abstract state: the object's cell, the robot's offset from it, the robot's sector."""
+
+    cell: Cell
+    offset: Cell
+    sector: int
+
+    def after(self, action: str) -> PoseState:
+        """The state one action later (its nominal effect)."""
+        dx, dy = DIRECTIONS[self.sector]
+        if action == "move":
+            return PoseState(self.cell, (self.offset[0] + dx, self.offset[1] + dy), self.sector)
+        if action == "push":
+            return PoseState((self.cell[0] + dx, self.cell[1] + dy), self.offset, self.sector)
+        if action == "turn-up":
+            return PoseState(self.cell, self.offset, (self.sector + 1) % SECTORS)
+        if action == "turn-down":
+            return PoseState(self.cell, self.offset, (self.sector - 1) % SECTORS)
+        raise PlannerError(f"action: expected move, push, turn-up or turn-down, got {action!r}")
