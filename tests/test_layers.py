@@ -1,9 +1,11 @@
 """The layers import one way: no module imports a layer above its own.
 
-``sim``, ``grounding`` and ``learner`` import nothing of ours (grounding takes
-plain arrays, the learner named feature arrays); ``planner`` imports only
-``learner``; ``playpen``, the application, may import them all. Read from the
-source with ``ast``, so an import inside a function counts too.
+``spec``, the vocabulary every layer's spec checks its fields in, imports
+nothing of ours, and every other layer may import it. ``sim``, ``grounding``
+and ``learner`` import nothing else of ours (grounding takes plain arrays, the
+learner named feature arrays); ``planner`` imports only ``learner``; ``agent``
+the four below it; ``playpen``, the application, may import them all. Read
+from the source with ``ast``, so an import inside a function counts too.
 """
 
 from __future__ import annotations
@@ -14,14 +16,15 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-OURS = ("sim", "grounding", "learner", "planner", "agent", "playpen")
+OURS = ("spec", "sim", "grounding", "learner", "planner", "agent", "playpen")
 MAY_IMPORT = {
-    "sim": set(),
-    "grounding": set(),
-    "learner": set(),
-    "planner": {"learner"},
-    "agent": {"sim", "grounding", "learner", "planner"},
-    "playpen": {"sim", "grounding", "learner", "planner", "agent"},
+    "spec": set(),
+    "sim": {"spec"},
+    "grounding": {"spec"},
+    "learner": {"spec"},
+    "planner": {"spec", "learner"},
+    "agent": {"spec", "sim", "grounding", "learner", "planner"},
+    "playpen": {"spec", "sim", "grounding", "learner", "planner", "agent"},
 }
 
 
