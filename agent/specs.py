@@ -6,12 +6,20 @@ The other sections belong to their layers (``sim.specs``, ``grounding.specs``,
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+from typing import Annotated
 
 from planner.solve import PLANNERS
-from sim.errors import BadSpec
 from sim.types import Command
+from spec.fields import (
+    Fraction,
+    NonEmpty,
+    NonNegativeInt,
+    OneOf,
+    PositiveFloat,
+    PositiveInt,
+    check_fields,
+)
 
 __all__ = ["PROTOCOLS", "EvaluateSpec", "ExploreSpec", "PlanSpec"]
 
@@ -28,23 +36,17 @@ class ExploreSpec:
     length").
     """
 
-    episodes: int = 8
-    minutes: float = 5.0
-    hold_seconds: float = 2.0
-    motor_commands: tuple[tuple[float, float], ...] = ((0.15, 0.0), (0.0, 0.3), (0.0, -0.3))
+    episodes: PositiveInt = 8
+    minutes: PositiveFloat = 5.0
+    hold_seconds: PositiveFloat = 2.0
+    motor_commands: Annotated[tuple[tuple[float, float], ...], NonEmpty] = (
+        (0.15, 0.0),
+        (0.0, 0.3),
+        (0.0, -0.3),
+    )
 
     def __post_init__(self) -> None:
-        if self.episodes < 1:
-            raise BadSpec("episodes", f"expected at least 1, got {self.episodes}")
-        for name in ("minutes", "hold_seconds"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise BadSpec(name, f"expected a positive number, got {value}")
-        if not self.motor_commands:
-            raise BadSpec("motor_commands", "expected at least one [drive, turn] pair, got none")
-        for pair in self.motor_commands:
-            if not all(math.isfinite(v) for v in pair):
-                raise BadSpec("motor_commands", f"expected finite numbers, got {list(pair)}")
+        check_fields(self)
 
     @property
     def commands(self) -> tuple[Command, ...]:
@@ -91,31 +93,17 @@ class EvaluateSpec:
     and that episode decides. 0: no second chance.
     """
 
-    protocol: str = "sequential"
-    minutes: float = 5.0
-    min_runs: int = 30
-    max_minutes: float = 15.0
-    turn_seconds: float = 60.0
-    min_f_measure: float = 0.8
-    min_applicability: float = 0.05
-    refine_rounds: int = 1
+    protocol: Annotated[str, OneOf(PROTOCOLS)] = "sequential"
+    minutes: PositiveFloat = 5.0
+    min_runs: NonNegativeInt = 30
+    max_minutes: PositiveFloat = 15.0
+    turn_seconds: PositiveFloat = 60.0
+    min_f_measure: Fraction = 0.8
+    min_applicability: Fraction = 0.05
+    refine_rounds: NonNegativeInt = 1
 
     def __post_init__(self) -> None:
-        if self.protocol not in PROTOCOLS:
-            raise BadSpec(
-                "protocol", f"expected one of {', '.join(PROTOCOLS)}, got {self.protocol!r}"
-            )
-        for name in ("minutes", "max_minutes", "turn_seconds"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise BadSpec(name, f"expected a positive number, got {value}")
-        for name in ("refine_rounds", "min_runs"):
-            if getattr(self, name) < 0:
-                raise BadSpec(name, f"expected a whole number >= 0, got {getattr(self, name)}")
-        for name in ("min_f_measure", "min_applicability"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and 0 <= value <= 1):
-                raise BadSpec(name, f"expected a number in [0, 1], got {value}")
+        check_fields(self)
 
     @property
     def sequential(self) -> bool:
@@ -147,22 +135,13 @@ class PlanSpec:
     ``max_seconds`` of simulated time or ``max_replans`` replans.
     """
 
-    cell: float = 0.1
-    planner: str = "fast-downward"
-    timeout: float = 10.0
-    tolerance: float = 0.10
-    step_budget: int = 8
-    max_seconds: float = 240.0
-    max_replans: int = 60
+    cell: PositiveFloat = 0.1
+    planner: Annotated[str, OneOf(PLANNERS)] = "fast-downward"
+    timeout: PositiveFloat = 10.0
+    tolerance: PositiveFloat = 0.10
+    step_budget: PositiveInt = 8
+    max_seconds: PositiveFloat = 240.0
+    max_replans: NonNegativeInt = 60
 
     def __post_init__(self) -> None:
-        for name in ("cell", "timeout", "tolerance", "max_seconds"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise BadSpec(name, f"expected a positive number, got {value}")
-        if self.planner not in PLANNERS:
-            raise BadSpec("planner", f"expected one of {', '.join(PLANNERS)}, got {self.planner!r}")
-        if self.step_budget < 1:
-            raise BadSpec("step_budget", f"expected at least 1, got {self.step_budget}")
-        if self.max_replans < 0:
-            raise BadSpec("max_replans", f"expected a whole number >= 0, got {self.max_replans}")
+        check_fields(self)

@@ -7,10 +7,9 @@ traces (docs/architecture.md, "Grounding").
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
-from grounding.errors import BadParameter
+from spec.fields import NonNegativeFloat, PositiveFloat, PositiveInt, check_fields
 
 __all__ = ["GroundingSpec"]
 
@@ -37,84 +36,38 @@ class GroundingSpec:
     ``heading_noise``.
     """
 
-    cell: float = 0.05
-    map_stride: int = 5
-    free_margin: float = 0.05
-    min_free: int = 2
-    vacancy_ratio: float = 1.0
-    range_jump: float = 0.08
-    min_rays: int = 3
-    min_cut_rays: int = 40
-    max_gap: float = 0.5
-    max_speed: float = 0.3
-    jump_tolerance: float = 0.04
-    min_distance_window: int = 3
-    smooth_rays: int = 3
-    voxel: float = 0.01
-    icp_iterations: int = 15
-    seed_iterations: int = 6
-    track_iterations: int = 5
-    max_pair: float = 0.02
-    track_reach: float = 0.05
-    seed_reach: float = 0.1
-    match_residual: float = 0.01
-    match_inliers: float = 0.7
-    merge_inliers: float = 0.9
-    reseed_frames: int = 10
-    grow_residual: float = 0.008
-    grow_inliers: float = 0.9
-    min_constraint: float = 0.15
-    circle_tolerance: float = 0.01
-    new_model_rays: int = 15
-    model_min_views: int = 20
-    position_noise: float = 0.0
-    heading_noise: float = 0.0
+    cell: PositiveFloat = 0.05
+    map_stride: PositiveInt = 5
+    free_margin: NonNegativeFloat = 0.05
+    min_free: PositiveInt = 2
+    vacancy_ratio: NonNegativeFloat = 1.0
+    range_jump: PositiveFloat = 0.08
+    min_rays: PositiveInt = 3
+    min_cut_rays: PositiveInt = 40
+    max_gap: PositiveFloat = 0.5
+    max_speed: PositiveFloat = 0.3
+    jump_tolerance: NonNegativeFloat = 0.04
+    min_distance_window: PositiveInt = 3
+    smooth_rays: PositiveInt = 3
+    voxel: PositiveFloat = 0.01
+    icp_iterations: PositiveInt = 15
+    seed_iterations: PositiveInt = 6
+    track_iterations: PositiveInt = 5
+    max_pair: PositiveFloat = 0.02
+    track_reach: PositiveFloat = 0.05
+    seed_reach: PositiveFloat = 0.1
+    match_residual: PositiveFloat = 0.01
+    match_inliers: PositiveFloat = 0.7
+    merge_inliers: PositiveFloat = 0.9
+    reseed_frames: PositiveInt = 10
+    grow_residual: PositiveFloat = 0.008
+    grow_inliers: PositiveFloat = 0.9
+    min_constraint: PositiveFloat = 0.15
+    circle_tolerance: PositiveFloat = 0.01
+    new_model_rays: PositiveInt = 15
+    model_min_views: PositiveInt = 20
+    position_noise: NonNegativeFloat = 0.0
+    heading_noise: NonNegativeFloat = 0.0
 
     def __post_init__(self) -> None:
-        for name in (
-            "cell",
-            "range_jump",
-            "max_gap",
-            "max_speed",
-            "voxel",
-            "max_pair",
-            "track_reach",
-            "seed_reach",
-            "match_residual",
-            "grow_residual",
-            "circle_tolerance",
-            "match_inliers",
-            "merge_inliers",
-            "grow_inliers",
-            "min_constraint",
-        ):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise BadParameter(name, f"expected a positive number, got {value!r}")
-        for name in (
-            "free_margin",
-            "vacancy_ratio",
-            "jump_tolerance",
-            "position_noise",
-            "heading_noise",
-        ):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value >= 0):
-                raise BadParameter(name, f"expected a number >= 0, got {value!r}")
-        for name in (
-            "map_stride",
-            "min_free",
-            "min_rays",
-            "min_cut_rays",
-            "min_distance_window",
-            "smooth_rays",
-            "icp_iterations",
-            "seed_iterations",
-            "track_iterations",
-            "new_model_rays",
-            "reseed_frames",
-            "model_min_views",
-        ):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-                raise BadParameter(name, f"expected a whole number >= 1, got {value!r}")
+        check_fields(self)

@@ -25,10 +25,12 @@ bounds as they are.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+from typing import Annotated
 
-from learner.errors import BadParameter
+from spec.fields import Interval, PositiveFloat, PositiveInt, check_fields
+
+_Share = Annotated[float, Interval(ge=0, lt=1)]  # a share in [0, 1)
 
 __all__ = ["LearnSpec"]
 
@@ -37,18 +39,18 @@ __all__ = ["LearnSpec"]
 class LearnSpec:
     """How control laws are mined."""
 
-    step_seconds: float = 0.7
-    stride_seconds: float = 0.1
-    min_positives: int = 10
-    bins: int = 100
-    sigma: float = 2.0
-    depth: float = 0.5
-    min_mass: float = 0.05
-    min_gain: float = 0.01
-    z: float = 3.29
-    max_atoms: int = 6
+    step_seconds: PositiveFloat = 0.7
+    stride_seconds: PositiveFloat = 0.1
+    min_positives: PositiveInt = 10
+    bins: PositiveInt = 100
+    sigma: PositiveFloat = 2.0
+    depth: _Share = 0.5
+    min_mass: _Share = 0.05
+    min_gain: _Share = 0.01
+    z: PositiveFloat = 3.29
+    max_atoms: PositiveInt = 6
     lost_is_failure: bool = True
-    edge_precision: float = 0.8
+    edge_precision: _Share = 0.8
 
     def frames(self, rate_hz: float) -> tuple[int, int]:
         """(step, stride) in frames at ``rate_hz``: each at least one, the stride at most a step."""
@@ -56,19 +58,4 @@ class LearnSpec:
         return step, min(step, max(1, round(self.stride_seconds * rate_hz)))
 
     def __post_init__(self) -> None:
-        for name in ("step_seconds", "stride_seconds", "sigma", "z"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise BadParameter(name, f"expected a positive number, got {value!r}")
-        for name in ("depth", "min_mass", "min_gain", "edge_precision"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and 0 <= value < 1):
-                raise BadParameter(name, f"expected a number in [0, 1), got {value!r}")
-        if not isinstance(self.lost_is_failure, bool):
-            raise BadParameter(
-                "lost_is_failure", f"expected true or false, got {self.lost_is_failure!r}"
-            )
-        for name in ("min_positives", "bins", "max_atoms"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-                raise BadParameter(name, f"expected a whole number >= 1, got {value!r}")
+        check_fields(self)

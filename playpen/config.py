@@ -4,7 +4,9 @@ Built from defaults, then a TOML file (``--config FILE``), then ``--set
 key=value`` overrides, in that order; every key is checked against the
 dataclasses below, so a misspelt key is an error that names it and suggests
 the closest, and a value of the wrong type or range is an error that names
-the key and says what was expected. ``to_toml`` writes the effective config
+the key and says what was expected (the spec's own check, ``spec.fields``,
+whose :class:`~spec.fields.BadField` becomes a :class:`ConfigError` naming the
+dotted key). ``to_toml`` writes the effective config
 back out; loading that text gives an equal :class:`Config`.
 
 >>> config = apply_overrides(Config(), ["explore.episodes=2"])
@@ -17,9 +19,7 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import json
-import math
 import tomllib
-import types
 import typing
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field, fields, is_dataclass
@@ -27,12 +27,9 @@ from pathlib import Path
 from typing import Any
 
 from agent.specs import EvaluateSpec, ExploreSpec, PlanSpec
-from grounding.errors import BadParameter
 from grounding.specs import GroundingSpec
-from learner.errors import BadParameter as BadLearnParameter
 from learner.specs import LearnSpec
 from playpen.errors import ConfigError
-from sim.errors import BadSpec
 from sim.specs import (
     ExperimenterSpec,
     LaserSpec,
@@ -41,6 +38,7 @@ from sim.specs import (
     WorldSpec,
     check_scene,
 )
+from spec.fields import BadField, NonNegativeInt, PositiveFloat, check_fields
 
 __all__ = [
     "CONFIG_SCHEMA",
@@ -54,7 +52,6 @@ __all__ = [
 ]
 
 CONFIG_SCHEMA = 1
-_PARAMETER_ERRORS = (BadSpec, BadParameter, BadLearnParameter)  # each names its field
 
 
 @dataclass(frozen=True)
@@ -62,8 +59,8 @@ class Config:
     """Everything an experiment depends on besides code: same config, same results."""
 
     schema: int = CONFIG_SCHEMA
-    seed: int = 0
-    rate_hz: float = 10.0
+    seed: NonNegativeInt = 0
+    rate_hz: PositiveFloat = 10.0
     world: WorldSpec = field(default_factory=WorldSpec)
     robot: RobotSpec = field(default_factory=RobotSpec)
     laser: LaserSpec = field(default_factory=LaserSpec)
@@ -76,15 +73,12 @@ class Config:
     plan: PlanSpec = field(default_factory=PlanSpec)
 
     def __post_init__(self) -> None:
+        check_fields(self)
         if self.schema != CONFIG_SCHEMA:
-            raise BadSpec("schema", f"expected config schema {CONFIG_SCHEMA}, got {self.schema}")
-        if self.seed < 0:
-            raise BadSpec("seed", f"expected a whole number >= 0, got {self.seed}")
-        if not (math.isfinite(self.rate_hz) and self.rate_hz > 0):
-            raise BadSpec("rate_hz", f"expected a positive number, got {self.rate_hz}")
+            raise BadField("schema", f"expected config schema {CONFIG_SCHEMA}, got {self.schema}")
         steps = self.world.physics_hz / self.rate_hz
         if steps < 1 or abs(steps - round(steps)) > 1e-9:
-            raise BadSpec(
+            raise BadField(
                 "rate_hz",
                 f"expected a rate that divides world.physics_hz ({self.world.physics_hz}) "
                 f"into whole physics steps, got {self.rate_hz}",
@@ -92,7 +86,7 @@ class Config:
         check_scene(self.world, self.robot, self.laser, self.objects, self.experimenter)
         for drive, turn in self.explore.motor_commands:
             if abs(drive) > self.robot.max_drive or abs(turn) > self.robot.max_turn:
-                raise BadSpec(
+                raise BadField(
                     "explore.motor_commands",
                     f"expected |drive| <= robot.max_drive ({self.robot.max_drive}) and "
                     f"|turn| <= robot.max_turn ({self.robot.max_turn}), got {[drive, turn]}",
@@ -131,58 +125,20 @@ def _unknown_key(key: str) -> ConfigError:
     return ConfigError(f"unknown config key '{key}'{hint}")
 
 
-def _describe(kind: Any) -> str:
-    if kind is float:
-        return "a number"
-    if kind is int:
-        return "a whole number"
-    if kind is bool:
-        return "true or false"
-    if kind is str:
-        return "a string"
-    args = typing.get_args(kind)
-    if args and args[-1] is Ellipsis:
-        return f"a list, each item {_describe(args[0])}"
-    if args:
-        return f"a list of {len(args)} numbers"
-    return str(kind)
-
-
-def _coerce(kind: Any, value: Any, key: str) -> Any:
-    """Check ``value`` against the type hint ``kind``; return it in that type."""
-
-    def bad() -> ConfigError:
-        return ConfigError(f"config key '{key}': expected {_describe(kind)}, got {value!r}")
-
-    if kind is float:
-        if isinstance(value, bool) or not isinstance(value, int | float):
-            raise bad()
+def _coerce(kind: Any, value: Any) -> Any:
+    """``value`` as read from TOML, in the type of the hint ``kind`` where it converts:
+    an int for a float field, a list for a tuple. Anything else is left as it came
+    for the spec to check (``spec.fields.check_fields``), so the check is made once."""
+    if kind is float and isinstance(value, int) and not isinstance(value, bool):
         return float(value)
-    if kind is int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise bad()
-        return value
-    if kind is bool:
-        if not isinstance(value, bool):
-            raise bad()
-        return value
-    if kind is str:
-        if not isinstance(value, str):
-            raise bad()
-        return value
-    origin = typing.get_origin(kind)
-    if origin is tuple:
+    if typing.get_origin(kind) is tuple and isinstance(value, list | tuple):
         args = typing.get_args(kind)
-        if not isinstance(value, list | tuple):
-            raise bad()
-        if args and args[-1] is Ellipsis:
-            return tuple(_coerce(args[0], item, key) for item in value)
-        if len(value) != len(args):
-            raise bad()
-        return tuple(_coerce(a, item, key) for a, item in zip(args, value, strict=True))
-    if isinstance(kind, types.UnionType):  # pragma: no cover - no such field yet
-        raise bad()
-    raise bad()  # pragma: no cover
+        if args[-1] is Ellipsis:
+            return tuple(_coerce(args[0], item) for item in value)
+        if len(args) == len(value):
+            return tuple(_coerce(a, item) for a, item in zip(args, value, strict=True))
+        return tuple(value)
+    return value
 
 
 def _build(cls: type, data: Mapping[str, Any], prefix: str) -> Any:
@@ -203,10 +159,10 @@ def _build(cls: type, data: Mapping[str, Any], prefix: str) -> Any:
                 raise ConfigError(f"config key '{key}': expected a table of keys, got {value!r}")
             kwargs[f.name] = _build(kind, value, key + ".")
         else:
-            kwargs[f.name] = _coerce(kind, value, key)
+            kwargs[f.name] = _coerce(kind, value)
     try:
         return cls(**kwargs)
-    except _PARAMETER_ERRORS as err:
+    except BadField as err:
         name = err.field if "." in err.field else prefix + err.field
         raise ConfigError(f"config key '{name}': {err.message}") from err
 
@@ -307,7 +263,7 @@ def replace(config: Config, **changes: Any) -> Config:
     """``dataclasses.replace`` with the config's checks turned into ConfigError."""
     try:
         return dataclasses.replace(config, **changes)
-    except _PARAMETER_ERRORS as err:
+    except BadField as err:
         raise ConfigError(f"config key '{err.field}': {err.message}") from err
 
 

@@ -4,7 +4,7 @@ the exploration policy. It imports nothing else of Playpen's.
 """
 
 from sim.env import PlaypenEnv
-from sim.errors import BadSpec, SimError
+from sim.errors import SimError
 from sim.experimenter import Experimenter
 from sim.policies import ExplorationPolicy
 from sim.specs import (
@@ -21,7 +21,6 @@ from sim.types import Command, Pose2D, wrap_angle
 from sim.world import World
 
 __all__ = [
-    "BadSpec",
     "BoxSpec",
     "Command",
     "CylinderSpec",

@@ -20,8 +20,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from sim.errors import BadSpec
 from sim.types import Command, Pose2D, wrap_angle
+from spec.fields import BadField
 
 __all__ = ["ExplorationPolicy"]
 
@@ -39,9 +39,9 @@ class ExplorationPolicy:
         reentry: float = 0.0,
     ) -> None:
         if not motor_commands:
-            raise BadSpec("motor_commands", "expected at least one command, got none")
+            raise BadField("motor_commands", "expected at least one command, got none")
         if hold_frames < 1:
-            raise BadSpec("hold_frames", f"expected at least 1, got {hold_frames}")
+            raise BadField("hold_frames", f"expected at least 1, got {hold_frames}")
         self.commands = tuple(Command(*c) for c in motor_commands)
         self._hold_frames = hold_frames
         self._radius = playpen_radius
@@ -54,7 +54,7 @@ class ExplorationPolicy:
         self._held: Command | None = None
         self._left_frames = 0
         if not (math.isfinite(reentry) and 0.0 <= reentry < playpen_radius):
-            raise BadSpec(
+            raise BadField(
                 "reentry", f"expected a distance in [0, {playpen_radius}) m, got {reentry}"
             )
         self._reentry = reentry

@@ -1,8 +1,9 @@
 """Frozen descriptions of the world the simulator builds.
 
-Each spec checks its own fields when it is made, raising :class:`BadSpec` with
-the field's name, so a bad value is caught where it is written, not deep inside
-pybullet. The application's config composes these specs as its sections; the
+Each field declares its constraints in its annotation (``spec.fields``) and
+each spec checks them when it is made, raising :class:`~spec.fields.BadField`
+with the field's name, so a bad value is caught where it is written, not deep
+inside pybullet. The application's config composes these specs as its sections; the
 simulator never reads a config file itself.
 """
 
@@ -10,8 +11,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields
+from typing import Annotated
 
-from sim.errors import BadSpec
+from spec.fields import (
+    BadField,
+    Interval,
+    NonEmpty,
+    NonNegativeFloat,
+    PositiveFloat,
+    PositiveInt,
+    check_fields,
+)
 
 __all__ = [
     "BoxSpec",
@@ -25,20 +35,6 @@ __all__ = [
 ]
 
 
-def _check_positive(spec: object, *names: str) -> None:
-    for name in names:
-        value = getattr(spec, name)
-        if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
-            raise BadSpec(name, f"expected a positive number, got {value!r}")
-
-
-def _check_non_negative(spec: object, *names: str) -> None:
-    for name in names:
-        value = getattr(spec, name)
-        if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0):
-            raise BadSpec(name, f"expected a number >= 0, got {value!r}")
-
-
 @dataclass(frozen=True)
 class WorldSpec:
     """The room, the virtual playpen in its middle, and the physics rate.
@@ -50,33 +46,19 @@ class WorldSpec:
     default of pybullet) at a third of the cost (docs/architecture.md).
     """
 
-    room_size: float = 4.0
-    wall_height: float = 0.6
-    wall_thickness: float = 0.1
-    playpen_radius: float = 0.6
-    physics_hz: float = 120.0
-    solver_iterations: int = 20
-    gravity: float = 9.81
-    floor_friction: float = 1.0
+    room_size: PositiveFloat = 4.0
+    wall_height: PositiveFloat = 0.6
+    wall_thickness: PositiveFloat = 0.1
+    playpen_radius: PositiveFloat = 0.6
+    physics_hz: PositiveFloat = 120.0
+    solver_iterations: PositiveInt = 20
+    gravity: PositiveFloat = 9.81
+    floor_friction: NonNegativeFloat = 1.0
 
     def __post_init__(self) -> None:
-        _check_positive(
-            self,
-            "room_size",
-            "wall_height",
-            "wall_thickness",
-            "playpen_radius",
-            "physics_hz",
-            "gravity",
-        )
-        _check_non_negative(self, "floor_friction")
-        if not isinstance(self.solver_iterations, int) or self.solver_iterations < 1:
-            raise BadSpec(
-                "solver_iterations",
-                f"expected a whole number >= 1, got {self.solver_iterations!r}",
-            )
+        check_fields(self)
         if self.playpen_radius >= self.room_size / 2:
-            raise BadSpec(
+            raise BadField(
                 "playpen_radius",
                 f"expected less than half the room ({self.room_size / 2} m), "
                 f"got {self.playpen_radius}",
@@ -91,39 +73,28 @@ class RobotSpec:
     is the motors' maximum torque (N m).
     """
 
-    radius: float = 0.2
-    height: float = 0.25
-    clearance: float = 0.02
-    mass: float = 10.0
-    wheel_radius: float = 0.05
-    wheel_width: float = 0.03
-    wheel_friction: float = 1.0
-    wheel_force: float = 20.0
-    body_friction: float = 0.3
-    max_drive: float = 0.5
-    max_turn: float = 1.5
+    radius: PositiveFloat = 0.2
+    height: PositiveFloat = 0.25
+    clearance: NonNegativeFloat = 0.02
+    mass: PositiveFloat = 10.0
+    wheel_radius: PositiveFloat = 0.05
+    wheel_width: PositiveFloat = 0.03
+    wheel_friction: NonNegativeFloat = 1.0
+    wheel_force: PositiveFloat = 20.0
+    body_friction: NonNegativeFloat = 0.3
+    max_drive: PositiveFloat = 0.5
+    max_turn: PositiveFloat = 1.5
 
     def __post_init__(self) -> None:
-        _check_positive(
-            self,
-            "radius",
-            "height",
-            "mass",
-            "wheel_radius",
-            "wheel_width",
-            "wheel_force",
-            "max_drive",
-            "max_turn",
-        )
-        _check_non_negative(self, "wheel_friction", "body_friction", "clearance")
+        check_fields(self)
         if self.wheel_radius >= self.radius / 2:
-            raise BadSpec(
+            raise BadField(
                 "wheel_radius",
                 f"expected less than half the robot radius ({self.radius / 2} m), "
                 f"got {self.wheel_radius}",
             )
         if self.wheel_width >= self.radius / 2:
-            raise BadSpec(
+            raise BadField(
                 "wheel_width",
                 f"expected less than half the robot radius ({self.radius / 2} m), "
                 f"got {self.wheel_width}",
@@ -150,34 +121,28 @@ class LaserSpec:
     noise of ``noise_std`` metres.
     """
 
-    rays: int = 180
-    fov_deg: float = 180.0
-    max_range: float = 4.0
-    noise_std: float = 0.01
-    height: float = 0.3
+    rays: PositiveInt = 180
+    fov_deg: Annotated[float, Interval(gt=0, le=360)] = 180.0
+    max_range: PositiveFloat = 4.0
+    noise_std: NonNegativeFloat = 0.01
+    height: PositiveFloat = 0.3
 
     def __post_init__(self) -> None:
-        if not isinstance(self.rays, int) or isinstance(self.rays, bool) or self.rays < 1:
-            raise BadSpec("rays", f"expected a whole number >= 1, got {self.rays!r}")
-        _check_positive(self, "fov_deg", "max_range", "height")
-        _check_non_negative(self, "noise_std")
-        if self.fov_deg > 360:
-            raise BadSpec("fov_deg", f"expected at most 360, got {self.fov_deg}")
+        check_fields(self)
 
 
 @dataclass(frozen=True)
 class BoxSpec:
     """A box-shaped object (the recycling bin): footprint ``length`` x ``width``."""
 
-    length: float = 0.36
-    width: float = 0.28
-    height: float = 0.45
-    mass: float = 1.5
-    friction: float = 0.4
+    length: PositiveFloat = 0.36
+    width: PositiveFloat = 0.28
+    height: PositiveFloat = 0.45
+    mass: PositiveFloat = 1.5
+    friction: NonNegativeFloat = 0.4
 
     def __post_init__(self) -> None:
-        _check_positive(self, "length", "width", "height", "mass")
-        _check_non_negative(self, "friction")
+        check_fields(self)
 
     @property
     def footprint_radius(self) -> float:
@@ -189,14 +154,13 @@ class BoxSpec:
 class CylinderSpec:
     """An upright cylinder (the trash can)."""
 
-    radius: float = 0.14
-    height: float = 0.5
-    mass: float = 1.5
-    friction: float = 0.4
+    radius: PositiveFloat = 0.14
+    height: PositiveFloat = 0.5
+    mass: PositiveFloat = 1.5
+    friction: NonNegativeFloat = 0.4
 
     def __post_init__(self) -> None:
-        _check_positive(self, "radius", "height", "mass")
-        _check_non_negative(self, "friction")
+        check_fields(self)
 
     @property
     def footprint_radius(self) -> float:
@@ -211,6 +175,9 @@ class ObjectsSpec:
     bin: BoxSpec = field(default_factory=BoxSpec)
     can: CylinderSpec = field(default_factory=CylinderSpec)
 
+    def __post_init__(self) -> None:
+        check_fields(self)
+
     @property
     def names(self) -> tuple[str, ...]:
         """Object names in id order: ``("bin", "can")``."""
@@ -219,7 +186,7 @@ class ObjectsSpec:
     def get(self, name: str) -> BoxSpec | CylinderSpec:
         """The spec of the object called ``name``."""
         if name not in self.names:
-            raise BadSpec("objects", f"expected one of {list(self.names)}, got {name!r}")
+            raise BadField("objects", f"expected one of {list(self.names)}, got {name!r}")
         return getattr(self, name)
 
 
@@ -232,17 +199,13 @@ class ExperimenterSpec:
     ``clearance`` metres between its footprint circle and the robot.
     """
 
-    objects: tuple[str, ...] = ("bin", "can")
-    place_margin: float = 0.1
-    clearance: float = 0.03
-    place_tries: int = 100
+    objects: Annotated[tuple[str, ...], NonEmpty] = ("bin", "can")
+    place_margin: NonNegativeFloat = 0.1
+    clearance: NonNegativeFloat = 0.03
+    place_tries: PositiveInt = 100
 
     def __post_init__(self) -> None:
-        if not self.objects:
-            raise BadSpec("objects", "expected at least one object name, got none")
-        _check_non_negative(self, "place_margin", "clearance")
-        if not isinstance(self.place_tries, int) or self.place_tries < 1:
-            raise BadSpec("place_tries", f"expected a whole number >= 1, got {self.place_tries!r}")
+        check_fields(self)
 
 
 def check_scene(
@@ -252,37 +215,37 @@ def check_scene(
     objects: ObjectsSpec,
     experimenter: ExperimenterSpec,
 ) -> None:
-    """Check that the specs fit together; raise :class:`BadSpec` naming the field.
+    """Check that the specs fit together; raise :class:`BadField` naming the field.
 
     The laser must sit above the robot's body (so no ray can hit the robot) and
     below the top of every object (or it would never see them), and every
     object the experimenter uses must exist and fit in the playpen.
     """
     if laser.height <= robot.top:
-        raise BadSpec(
+        raise BadField(
             "laser.height",
             f"expected above the top of the robot's body ({robot.top} m), got {laser.height}",
         )
     for name in objects.names:
         spec = objects.get(name)
         if laser.height >= spec.height:
-            raise BadSpec(
+            raise BadField(
                 "laser.height",
                 f"expected below the top of the {name} ({spec.height} m), got {laser.height}",
             )
     if laser.max_range <= robot.radius:
-        raise BadSpec(
+        raise BadField(
             "laser.max_range",
             f"expected more than the robot radius ({robot.radius} m), got {laser.max_range}",
         )
     for name in experimenter.objects:
         if name not in objects.names:
-            raise BadSpec(
+            raise BadField(
                 "experimenter.objects",
                 f"expected names from {list(objects.names)}, got {name!r}",
             )
     if experimenter.place_margin >= world.playpen_radius:
-        raise BadSpec(
+        raise BadField(
             "experimenter.place_margin",
             f"expected less than the playpen radius ({world.playpen_radius} m), "
             f"got {experimenter.place_margin}",

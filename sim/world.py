@@ -13,10 +13,10 @@ import math
 import numpy as np
 
 from sim.bodies import GREEN, ORANGE, build_floor_and_walls, build_object, build_robot
-from sim.errors import BadSpec
 from sim.pybullet_quiet import pb
 from sim.specs import LaserSpec, ObjectsSpec, RobotSpec, WorldSpec
 from sim.types import Command, Pose2D
+from spec.fields import BadField
 
 __all__ = ["World"]
 
@@ -44,7 +44,7 @@ class World:
         self.objects_spec = objects
         self._rng = rng
         if laser.height <= robot.top:
-            raise BadSpec(
+            raise BadField(
                 "laser.height",
                 f"expected above the top of the robot's body ({robot.top} m), got {laser.height}",
             )
@@ -109,7 +109,7 @@ class World:
         """Physics steps in one sensing frame at ``rate_hz``; must divide evenly."""
         steps = self.world_spec.physics_hz / rate_hz
         if rate_hz <= 0 or steps < 1 or abs(steps - round(steps)) > 1e-9:
-            raise BadSpec(
+            raise BadField(
                 "rate_hz",
                 f"expected a rate that divides physics_hz ({self.world_spec.physics_hz}) "
                 f"into whole steps, got {rate_hz}",
@@ -135,7 +135,7 @@ class World:
         """Set the wheel motors so the robot drives and turns as commanded."""
         spec = self.robot_spec
         if abs(command.drive) > spec.max_drive or abs(command.turn) > spec.max_turn:
-            raise BadSpec(
+            raise BadField(
                 "command",
                 f"expected |drive| <= {spec.max_drive} and |turn| <= {spec.max_turn}, "
                 f"got {tuple(command)}",

@@ -125,7 +125,7 @@ def test_the_installed_command_runs_without_a_traceback(tmp_path):
     )
     assert result.returncode == 2
     assert result.stderr == (
-        "playpen: error: config key 'laser.fov_deg': expected at most 360, got 400.0\n"
+        "playpen: error: config key 'laser.fov_deg': expected a number in (0, 360], got 400.0\n"
     )
 
 

@@ -10,9 +10,9 @@ import pytest
 from playpen.config import apply_overrides, replace
 from playpen.explore import run_episode, run_exploration
 from playpen.rundir import EXPLORATION_KEYS
-from sim.errors import BadSpec
 from sim.policies import ExplorationPolicy
 from sim.types import Command, Pose2D
+from spec.fields import BadField
 
 
 @pytest.fixture(scope="module")
@@ -153,7 +153,7 @@ def test_a_robot_that_left_homes_until_it_is_back_inside_by_the_reentry_margin()
     assert policy.returning(Pose2D(0.61, 0.0, 0.0))  # out
     assert policy.returning(Pose2D(0.59, 0.0, 0.0))  # jittered back over the edge: still out
     assert not policy.returning(Pose2D(0.49, 0.0, 0.0))  # a margin inside: it decides again
-    with pytest.raises(BadSpec, match="reentry"):
+    with pytest.raises(BadField, match="reentry"):
         ExplorationPolicy(PAPER_MOTOR_SET, 20, 0.6, 10.0, np.random.default_rng(0), reentry=0.6)
 
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from grounding.errors import BadParameter, BadScan
+from grounding.errors import BadScan
 from grounding.icp import estimate_normals, register, transform
 from grounding.occupancy import OccupancyGrid
 from grounding.scans import check_scans, returns_mask
@@ -16,6 +16,7 @@ from grounding.segment import find_objects, object_of_interest
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
 from grounding.tracking import Tracker
+from spec.fields import BadField
 
 ANGLES = np.radians(np.arange(180) - 89.5)
 
@@ -187,9 +188,9 @@ def test_two_faces_of_a_box_give_the_box_centre_and_no_symmetry():
 
 
 def test_grounding_parameters_are_checked():
-    with pytest.raises(BadParameter, match="cell"):
+    with pytest.raises(BadField, match="cell"):
         GroundingSpec(cell=0.0)
-    with pytest.raises(BadParameter, match="min_rays"):
+    with pytest.raises(BadField, match="min_rays"):
         GroundingSpec(min_rays=0)
 
 

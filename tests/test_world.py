@@ -7,11 +7,11 @@ import math
 import numpy as np
 import pytest
 
-from sim.errors import BadSpec
 from sim.experimenter import Experimenter
 from sim.specs import ExperimenterSpec, LaserSpec, ObjectsSpec, RobotSpec, WorldSpec
 from sim.types import Command, Pose2D
 from sim.world import World
+from spec.fields import BadField
 
 
 def _run(world: World, command: Command, seconds: float) -> None:
@@ -47,7 +47,7 @@ def test_robot_moves_only_through_its_wheels():
 
 
 def test_commands_beyond_the_robot_limits_are_refused(world):
-    with pytest.raises(BadSpec, match="command"):
+    with pytest.raises(BadField, match="command"):
         world.command(Command(2.0, 0.0))
 
 
