@@ -4,7 +4,7 @@ the exploration policy. It imports nothing else of Playpen's; the robot that liv
 it (its body, its law runner, the Gymnasium environment) is the `agent` layer above.
 """
 
-from sim.errors import BadSpec, SimError
+from sim.errors import SimError
 from sim.experimenter import Experimenter
 from sim.policies import ExplorationPolicy
 from sim.specs import (
@@ -21,7 +21,6 @@ from sim.types import Command, Pose2D, wrap_angle
 from sim.world import World
 
 __all__ = [
-    "BadSpec",
     "BoxSpec",
     "Command",
     "CylinderSpec",
