@@ -12,7 +12,7 @@ the state after a step was not the one it expected, within slack.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -68,7 +68,7 @@ class View:
         hx, hy = features["robot-heading"]
         return (float(x), float(y)), math.atan2(hy, hx)
 
-    def _features(self):
+    def _features(self) -> Mapping[str, tuple[float, ...]]:
         assert self.body.percept is not None
         return self.body.percept.features
 

@@ -24,7 +24,7 @@ tolerance.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -194,7 +194,7 @@ def push_episode(
             body.act(Command(0.0, 0.0))
             body.sense()
 
-        def run_law(law: str, done) -> bool:
+        def run_law(law: str, done: Callable[[], bool]) -> bool:
             return runner.run(body, law, done, budget, limit)
 
         # look around (the first turning law) until the object is in view

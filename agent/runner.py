@@ -14,7 +14,9 @@ order of a command's values and of the learner's motor arrays.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
+
+import numpy as np
 
 from agent.body import Body
 from agent.specs import MOTORS
@@ -34,7 +36,7 @@ class LawRunner:
         laws: Sequence[ControlLaw],
         motors: Sequence[tuple[float, float]],
         decide_every: int,
-        rng,
+        rng: np.random.Generator,
     ) -> None:
         self.executive = Executive(list(laws), motors, MOTORS, rng)
         self.decide_every = decide_every
@@ -52,7 +54,9 @@ class LawRunner:
         made to do something else, or the scene changed)."""
         self._left = 0
 
-    def step(self, law: str, features) -> tuple[Command, Decision | None]:
+    def step(
+        self, law: str, features: Mapping[str, tuple[float, ...]]
+    ) -> tuple[Command, Decision | None]:
         """The command for this frame while running ``law``, and the decision made at
         this frame (None while a command is held)."""
         decision = None

@@ -39,11 +39,11 @@ AIM_SECONDS = 90.0
 def simulated_seconds(run: RunDir, rate_hz: float) -> dict[str, float]:
     """Simulated seconds per part of the experiment, from the run's own files."""
     trace = run.read_trace()
-    evaluation = json.loads(run.file("evaluation.json").read_text())["laws"]
+    evaluation = json.loads(run.file(RunDir.EVALUATION).read_text())["laws"]
     evaluated = sum(law["frames"] for law in evaluation.values())
     # a refined law ran a first episode too, of the same length, before the one recorded
     evaluated += sum(law["frames"] for law in evaluation.values() if law["refined"])
-    demos = [json.loads(p.read_text()) for p in sorted(run.path.glob("demo-*.json"))]
+    demos = [json.loads(run.file(name).read_text()) for name in run.demos()]
     return {
         "explore": len(trace["t"]) / rate_hz,
         "evaluate": evaluated / rate_hz,
@@ -72,7 +72,7 @@ def main() -> None:
         wall = time.perf_counter() - start
         run = RunDir(out)
         config = run.read_config()
-        stages = json.loads(run.file("timings.json").read_text())["stages"]
+        stages = json.loads(run.file(RunDir.TIMINGS).read_text())["stages"]
         simulated = simulated_seconds(run, config.rate_hz)
         sample = min(2, config.explore.episodes)  # two episodes give the rate
         bare = time_bare_loop(

@@ -15,6 +15,6 @@ nothing else of Playpen's, so it could run on a log from a real robot.
 - ``store``: the grid and library as plain arrays, for acting later
 - ``features``: the feature names and dimensions (names are API)
 
-Layer rule: imports nothing of Playpen's; ``agent`` (online perception) and
+Layer rule: imports nothing of Playpen's but ``spec``; ``agent`` (online perception) and
 ``playpen`` (the batch stage) import it.
 """

@@ -11,6 +11,6 @@ edge), ``laws`` (the law type and its JSON form), ``mine`` (candidate laws
 from a trace; one law learned again), ``evidence`` (intervals of a law's
 figures when run, and the sequential stopping rule).
 
-Layer rule: imports nothing of Playpen's; ``planner``, ``agent`` and
+Layer rule: imports nothing of Playpen's but ``spec``; ``planner``, ``agent`` and
 ``playpen`` import it.
 """

@@ -1,7 +1,7 @@
 """Parameters of law mining, as one frozen spec (the config's ``learn`` section).
 
-``step_seconds`` is the learner's own time step (DESIGN.md, "Time"): per-frame
-changes at 10 Hz drown in laser noise. A step starts every ``stride_seconds``
+``step_seconds`` is the learner's own time step (docs/architecture.md,
+"Learner"): per-frame changes at 10 Hz drown in laser noise. A step starts every ``stride_seconds``
 (by default every frame), so steps overlap and a rare change (a push) is seen
 in every phase; the statistical tests count a change once per step, not once
 per example (``overlap``). ``min_positives`` is the fewest labelled changes a

@@ -80,6 +80,10 @@ class RunDir:
         """The name of the push demo's record (``.json``) or animation (``.gif``)."""
         return f"demo-{object_name}{suffix}"
 
+    def demos(self) -> list[str]:
+        """The names of the run's push demo records, sorted."""
+        return sorted(path.name for path in self.path.glob(self.demo("*")))
+
     @staticmethod
     def push(n: int) -> str:
         """The name of the run's ``n``-th push record."""

@@ -1,7 +1,11 @@
 """The simulated playpen: a pybullet room, a differential-drive robot with a
 laser rangefinder, two pushable objects, the experimenter who tends them and
-the exploration policy. It imports nothing else of Playpen's; the robot that lives in
-it (its body, its law runner, the Gymnasium environment) is the `agent` layer above.
+the exploration policy.
+
+Layer rule: imports nothing of Playpen's but ``spec`` (the field vocabulary
+its specs are checked in); the robot that lives in it (its body, its law
+runner, the Gymnasium environment) is the ``agent`` layer above, and the
+application imports it too.
 """
 
 from sim.errors import SimError

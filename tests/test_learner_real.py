@@ -64,12 +64,13 @@ def test_the_self_model_comes_out_of_the_same_babbling(laws):
     assert laws["robot-position:direction[robot-heading]"].train.f_measure > 0.9
 
 
-def test_another_motor_set_gives_laws_in_its_own_commands():
+def test_another_motor_set_gives_laws_in_its_own_commands(tmp_path):
     # nothing of the default motor set is written into the learner: change it, and the
     # self-model's thresholds and commands follow the new set
     from playpen.config import Config, apply_overrides
-    from playpen.stages.explore import run_exploration
-    from playpen.stages.ground import ground_exploration, grounding_arrays
+    from playpen.pipeline import run_pipeline
+    from playpen.records import read_laws
+    from playpen.rundir import RunDir
 
     config = apply_overrides(
         Config(),
@@ -79,9 +80,8 @@ def test_another_motor_set_gives_laws_in_its_own_commands():
             "explore.motor_commands=[[0.25, 0.0], [0.0, 0.5], [0.0, -0.5]]",
         ],
     )
-    trace = run_exploration(config, workers=2)
-    trace.update(grounding_arrays(ground_exploration(config, trace, workers=2)))
-    laws = {law.id: law for law in mine_laws(learner_trace(config, trace), config.learn)}
+    run_pipeline(tmp_path / "run", config, workers=2, stages=("explore", "learn"))
+    laws = {law.id: law for law in read_laws(RunDir(tmp_path / "run"))}
     turn_up = laws["robot-heading-angle:up"]
     assert dict(turn_up.command) == {"drive": 0.0, "turn": 0.5}
     (atom,) = turn_up.result

@@ -334,7 +334,7 @@ def _plan_lines(data: Mapping) -> list[str]:
 
 def demos_section(run: RunDir) -> str:
     """The run's push demos (``demo-<object>.json`` and ``.gif``), when it has any."""
-    records = sorted(path.name for path in run.path.glob("demo-*.json"))
+    records = run.demos()
     if not records:
         reason = no_pose_reason(run)
         if reason is None:

@@ -33,7 +33,7 @@ def print_summary(folder: RunDir, times: dict[str, float]) -> None:
     pushes = Table(title="push demos", show_edge=False)
     for column in ("object", "reached", "error m", "sim s", "replans", "demo"):
         pushes.add_column(column)
-    for path in sorted(folder.path.glob("demo-*.json")):
+    for path in (folder.file(name) for name in folder.demos()):
         data = read_push(folder, path.name)
         pushes.add_row(
             data["object"],

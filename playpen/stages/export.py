@@ -164,8 +164,9 @@ def pddl_files(
     problem = domain.problem(law_problem_start(domain), context, ran, name="playpen-laws")
     writer = PDDLWriter(problem)
     header = _header(config.seed, domain.law_of)
-    texts["domain-laws.pddl"] = header + writer.get_domain()
-    texts["problem-laws.pddl"] = header + writer.get_problem()
+    domain_file, problem_file = RunDir.LAW_EXPORTS
+    texts[domain_file] = header + writer.get_domain()
+    texts[problem_file] = header + writer.get_problem()
     if not any(law.id == PUSH_LAW for law in laws):
         return PddlFiles(texts)
     pose = run_pose_domain(run, config, laws)
@@ -183,8 +184,9 @@ def pddl_files(
         f"; cells of {geometry.cell:g} m; contact at {geometry.contact:.3f} m (the push law's "
         f"context, measured); floor radius {geometry.floor:g} m\n"
     )
-    texts["domain-pose.pddl"] = header + writer.get_domain()
-    texts["problem-pose.pddl"] = header + writer.get_problem()
+    domain_file, problem_file = RunDir.POSE_EXPORTS
+    texts[domain_file] = header + writer.get_domain()
+    texts[problem_file] = header + writer.get_problem()
     return PddlFiles(texts)
 
 
@@ -202,7 +204,7 @@ def example_files(run: RunDir) -> dict[str, str]:
     if RunDir.POSE_EXPORTS[0] not in texts:
         return dict(sorted(texts.items()))
     for name, start, robot, goal in EXAMPLES:
-        texts[name] = pddl_files(run, goal, start, robot).texts["problem-pose.pddl"]
+        texts[name] = pddl_files(run, goal, start, robot).texts[RunDir.POSE_EXPORTS[1]]
     return dict(sorted(texts.items()))
 
 
