@@ -65,6 +65,7 @@ def evaluation_episode(
     hold_frames: int,
     schedule: EvaluationSchedule,
     rngs: tuple[np.random.Generator, ...],
+    last_stretch: bool = False,
 ) -> dict[str, np.ndarray]:
     """Run law ``target`` among ``laws`` for one episode; its per-frame arrays.
 
@@ -82,7 +83,7 @@ def evaluation_episode(
     reentry = homing_reentry(spec, motors, schedule.decide_every)
     arrays = EpisodeArrays(n)
     stop = n
-    runner = LawRunner(laws, motors, schedule.decide_every, choice_rng)
+    runner = LawRunner(laws, motors, schedule.decide_every, choice_rng, last_stretch)
     with Body(spec, noise_rng, hand_rng, perception, grounding_rng) as body:
         # the policy only homes here (inside, the runner chooses): it draws nothing
         policy = ExplorationPolicy(

@@ -148,6 +148,7 @@ def push_episode(
     robot_start: Pose2D | None = None,
     greedy: bool = False,
     film_every: int | None = None,
+    last_stretch: bool = False,
 ) -> PushResult:
     """Push ``object_name`` to ``goal`` with the accepted ``laws`` (see the module docstring).
 
@@ -174,7 +175,7 @@ def push_episode(
         xy = _free_place(place_rng, floor, start, gap)
         robot_start = Pose2D(xy[0], xy[1], place_rng.uniform(-math.pi, math.pi))
     by_id = {law.id: law for law in laws}
-    runner = LawRunner(laws, motors, decide_every, choice_rng)
+    runner = LawRunner(laws, motors, decide_every, choice_rng, last_stretch)
     budget = plan.step_budget * decide_every
     limit = round(plan.max_seconds * spec.rate_hz)
     target = (goal.x, goal.y)

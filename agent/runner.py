@@ -29,7 +29,8 @@ __all__ = ["LawRunner"]
 
 class LawRunner:
     """Runs ``laws`` through the executive, choosing a command every ``decide_every`` frames
-    from the motor set ``motors`` (the random command of an unmet chain) with ``rng``."""
+    from the motor set ``motors`` (the random command of an unmet chain) with ``rng``;
+    ``last_stretch``: see :class:`planner.executive.Executive`."""
 
     def __init__(
         self,
@@ -37,8 +38,9 @@ class LawRunner:
         motors: Sequence[tuple[float, float]],
         decide_every: int,
         rng: np.random.Generator,
+        last_stretch: bool = False,
     ) -> None:
-        self.executive = Executive(list(laws), motors, MOTORS, rng)
+        self.executive = Executive(list(laws), motors, MOTORS, rng, last_stretch)
         self.decide_every = decide_every
         self._held = Command(0.0, 0.0)
         self._left = 0

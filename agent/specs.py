@@ -95,6 +95,16 @@ class EvaluateSpec:
     changes the law (an atom added or dropped, or a threshold moved by more
     than its feature's eps), the changed law is evaluated in a fresh episode
     and that episode decides. 0: no second chance.
+
+    ``last_stretch``: how the executive back-chains, in evaluation episodes and,
+    so that laws are run as they were judged, in pushes. A law called to meet an
+    atom (the approach law, to bring ``min-distance`` below the push law's
+    contact bound) is run even where its own context stops short on that
+    feature in the direction it was called to move it (the approach law holds
+    only while one step can close a significant change, ``min-distance`` above
+    about 0.23 m): there its change is small, but it is the change asked for.
+    False (the default, the paper's executive): that band is crossed only by
+    random commands.
     """
 
     protocol: Annotated[str, OneOf(PROTOCOLS)] = "sequential"
@@ -105,6 +115,7 @@ class EvaluateSpec:
     min_f_measure: Fraction = 0.8
     min_applicability: Fraction = 0.05
     refine_rounds: NonNegativeInt = 1
+    last_stretch: bool = False
 
     def __post_init__(self) -> None:
         check_fields(self)

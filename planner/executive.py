@@ -10,6 +10,11 @@ motor set when no law meets the atom, when the feature has no value (the
 object is out of sight: no law says which way to move it), or when the law
 that would be called is already in the chain (a cycle).
 
+With ``last_stretch``, a law called to meet an atom on feature ``p`` is run
+even where its own context stops short on ``p`` in the direction it was
+called to move it (see :func:`_beyond`); the paper's executive (the default)
+falls back on a random command there.
+
 The executive sees only laws, feature values and a random generator: it knows
 nothing of pybullet or of how the features were computed.
 
@@ -80,6 +85,7 @@ class Executive:
         motor_set: Sequence[Sequence[float]],
         motors: Sequence[str],
         rng: np.random.Generator,
+        last_stretch: bool = False,
     ) -> None:
         if not motor_set:
             raise ValueError("motor_set: expected at least one command, got none")
@@ -95,6 +101,7 @@ class Executive:
         for law in laws:  # the first law of a change wins, in the order given
             self._fixers.setdefault((law.property, law.description), law)
         self._rng = rng
+        self.last_stretch = last_stretch
 
     def fixer(self, atom: Atom) -> ControlLaw | None:
         """The law that meets ``atom`` when it fails, if there is one."""
@@ -115,6 +122,7 @@ class Executive:
             raise UnknownLaw(f"law {target!r}: not among the executive's {len(self.laws)} laws")
         law = self.laws[target]
         chain: list[str] = []
+        fixing: Atom | None = None  # the atom the present law was called to meet
         while True:
             chain.append(law.id)
             unmet = next(
@@ -122,6 +130,7 @@ class Executive:
                     atom
                     for atom in law.context
                     if not atom.holds(np.array(feature_value(features, atom.variable)))
+                    and not (self.last_stretch and _beyond(atom, fixing))
                 ),
                 None,
             )
@@ -131,4 +140,17 @@ class Executive:
             called = self.fixer(unmet) if math.isfinite(value) else None
             if called is None or called.id in chain:
                 return Decision(self.random_command(), None, tuple(chain), unmet)
-            law = called
+            law, fixing = called, unmet
+
+
+def _beyond(atom: Atom, fixing: Atom | None) -> bool:
+    """Whether ``atom``, failing in the context of a law called to meet ``fixing``, fails
+    only because the feature has gone past it in the direction the law was called to move
+    it: the law moves ``p`` down to meet ``p <= theta`` and its own context says ``p >=
+    theta'`` with ``p`` already below ``theta'``. Below ``theta'`` the law's change is
+    smaller than a significant one, but it is still the change asked for, so with
+    ``last_stretch`` the executive runs the law across that last stretch rather than
+    falling back on a random command."""
+    if fixing is None or atom.variable != fixing.variable:
+        return False
+    return atom.op == (">=" if fixing.op == "<=" else "<=")

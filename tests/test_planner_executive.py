@@ -127,3 +127,30 @@ def test_drawing_writes_a_valid_picture(tmp_path, suffix):
     else:
         assert b"<svg" in data[:2000]
         assert b"min-distance" in data  # labels stay text
+
+
+def test_the_last_stretch_runs_a_law_past_its_own_bound_towards_the_goal():
+    # the approach law is learned only where one step closes a significant change
+    # (min-distance >= 0.25); the push law needs contact (<= 0.2). In between, the
+    # approach law's drive still closes the gap, if by less than its eps
+    approach = law(
+        "min-distance",
+        "down",
+        [Atom("mean-index", "<=", 0.7), Atom("min-distance", ">=", 0.25)],
+        drive=0.15,
+    )
+    laws = [PUSH, approach, LEFT, RIGHT]
+    between = {"min-distance": 0.22, "mean-index": 0.0}
+    plain = Executive(laws, MOTOR_SET, ("drive", "turn"), np.random.default_rng(0))
+    assert plain.decide(PUSH.id, between).law is None  # stuck: a random command
+    stretch = Executive(
+        laws, MOTOR_SET, ("drive", "turn"), np.random.default_rng(0), last_stretch=True
+    )
+    decision = stretch.decide(PUSH.id, between)
+    assert decision.chain == (PUSH.id, approach.id)
+    assert decision.command == (0.15, 0.0)
+    # only the bound on the side the law moves towards is passed: the others still hold it
+    aside = stretch.decide(PUSH.id, {"min-distance": 0.22, "mean-index": 0.9})
+    assert aside.chain == (PUSH.id, approach.id, RIGHT.id)
+    # and a law run as the target itself keeps its whole context
+    assert stretch.decide(approach.id, between).law is None

@@ -103,6 +103,7 @@ def law_episode(
         config.hold_frames,
         schedule,
         episode_rngs(config.seed, index, attempt),
+        spec.last_stretch,
     )
     frames = len(episode["motor"])
     if found and found[-1][1] is not None:

@@ -121,6 +121,7 @@ def push_in_run(
             start=start,
             greedy=greedy,
             film_every=film_every,
+            last_stretch=config.evaluate.last_stretch,
         )
     except BadRequest as err:
         raise BadInput(str(err)) from err

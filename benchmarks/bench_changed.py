@@ -1,0 +1,225 @@
+"""Changed experiments: do the laws, verdicts and pushes follow a change of body or senses?
+
+Each variant changes one thing of the default experiment (the motor set, the
+robot's size, the laser) and runs the chain through the pipeline of
+``playpen run`` (explore, learn, evaluate, and the push demos, one per object,
+where a push law is accepted) on each seed. Per variant it prints which laws
+were accepted on how many seeds, and how often each expected change held.
+
+Every expectation is written from the physics of the change, never from an
+earlier run's output: a robot that can only turn right cannot lower
+``mean-index`` by turning (objects only ever move left in its view); a faster
+drive travels further in a learner step, so the drive law's command and the
+threshold of significant change of ``robot-position`` grow with it; a wider
+robot touches the object further from its centre; a narrower laser sees
+bearings only within its field of view; a noisier laser needs a larger
+threshold of significant change than the same seed's default run; a robot
+that can reverse can drive away from the object.
+
+    .venv/bin/python benchmarks/bench_changed.py                       # 5 seeds, ~40 min
+    .venv/bin/python benchmarks/bench_changed.py --seeds 300-300 --variants reverse
+    .venv/bin/python benchmarks/bench_changed.py --out runs/changed    # keep the runs
+
+The aim (issue 14): each variant's expectations hold on at least 4 of 5
+seeds, and the push law is accepted in every variant.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from learner.laws import ControlLaw
+from planner.lattice import MOVE_LAW, PUSH_LAW
+from playpen.config import Config, apply_overrides
+from playpen.pipeline import run_pipeline
+from playpen.records import final_laws, read_evaluation, read_laws
+from playpen.rundir import RunDir
+
+FOUR = ("mean-index:up", "mean-index:down", "min-distance:down", PUSH_LAW)
+"""The paper's four laws on the object (Figure 3)."""
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """One run of a variant: its config, its laws as evaluated, which were accepted,
+    and the push demos' successes."""
+
+    config: Config
+    laws: dict[str, ControlLaw]
+    accepted: frozenset[str]
+    pushes: dict[str, bool]
+
+
+Expectation = Callable[[Outcome, Outcome | None], bool]
+"""Asked of a variant's run (and the default run of the same seed): whether it held."""
+
+
+def _turns(law: ControlLaw | None) -> bool:
+    return law is not None and any(atom.variable == "turn" for atom in law.result)
+
+
+def _command(outcome: Outcome, law_id: str, motor: str) -> float | None:
+    law = outcome.laws.get(law_id)
+    return None if law is None else dict(law.command).get(motor)
+
+
+def _step(config: Config) -> float:
+    return config.learn.frames(config.rate_hz)[0] / config.rate_hz
+
+
+def _accepted(law_id: str) -> Expectation:
+    return lambda run, _: law_id in run.accepted
+
+
+def _no_lowering_turn(run: Outcome, _: Outcome | None) -> bool:
+    law = run.laws.get("mean-index:down")
+    return not (law is not None and law.id in run.accepted and _turns(law))
+
+
+def _drive_law_sends_the_new_speed(run: Outcome, _: Outcome | None) -> bool:
+    fastest = max(drive for drive, _ in run.config.explore.motor_commands)
+    return MOVE_LAW in run.accepted and _command(run, MOVE_LAW, "drive") == fastest
+
+
+def _eps_follows_the_speed(run: Outcome, _: Outcome | None) -> bool:
+    """eps of robot-position lies above half a step's travel at the default 0.15 m/s
+    and below a whole step's travel at the new speed."""
+    law = run.laws.get(MOVE_LAW)
+    fastest = max(drive for drive, _ in run.config.explore.motor_commands)
+    step = _step(run.config)
+    return law is not None and 0.5 * 0.15 * step < law.epsilon < fastest * step
+
+
+def _contact_at_the_body(run: Outcome, _: Outcome | None) -> bool:
+    """The push law's min-distance bound is within 5 cm of the robot's radius: the laser
+    sits at the robot's centre, and the object touches the body's edge."""
+    law = run.laws.get(PUSH_LAW)
+    if law is None:
+        return False
+    bounds = [a.threshold for a in law.context if a.variable == "min-distance" and a.op == "<="]
+    return bool(bounds) and abs(bounds[0] - run.config.robot.radius) <= 0.05
+
+
+def _bearings_in_view(run: Outcome, _: Outcome | None) -> bool:
+    """Every mean-index bound of the accepted turning laws lies within the field of view."""
+    half = math.radians(run.config.laser.fov_deg) / 2
+    laws = [run.laws[i] for i in ("mean-index:up", "mean-index:down") if i in run.accepted]
+    bounds = [a.threshold for law in laws for a in law.context if a.variable == "mean-index"]
+    return bool(laws) and all(abs(b) <= half for b in bounds)
+
+
+def _eps_rises_with_noise(run: Outcome, default: Outcome | None) -> bool:
+    mine, theirs = run.laws.get("min-distance:down"), None
+    if default is not None:
+        theirs = default.laws.get("min-distance:down")
+    return mine is not None and theirs is not None and mine.epsilon > theirs.epsilon
+
+
+def _reverses_away(run: Outcome, _: Outcome | None) -> bool:
+    law = run.laws.get("min-distance:up")
+    return law is not None and law.id in run.accepted and (_command(run, law.id, "drive") or 0) < 0
+
+
+_MOTORS = "explore.motor_commands"
+VARIANTS: dict[str, tuple[tuple[str, ...], dict[str, Expectation]]] = {
+    "default": ((), {"the four laws accepted": lambda r, _: set(FOUR) <= r.accepted}),
+    "right turn only": (
+        (f"{_MOTORS}=[[0.15, 0.0], [0.0, -0.3]]",),
+        {"no law lowers mean-index by turning": _no_lowering_turn},
+    ),
+    "faster drive": (
+        (f"{_MOTORS}=[[0.3, 0.0], [0.0, 0.3], [0.0, -0.3]]",),
+        {
+            "the drive law sends 0.3 m/s": _drive_law_sends_the_new_speed,
+            "eps of robot-position follows the speed": _eps_follows_the_speed,
+        },
+    ),
+    "wider robot": (("robot.radius=0.3",), {"contact at the body's edge": _contact_at_the_body}),
+    "120-degree laser": (
+        ("laser.fov_deg=120.0",),
+        {"turning laws' bounds within the view": _bearings_in_view},
+    ),
+    "noisy laser": (
+        ("laser.noise_std=0.03",),
+        {
+            "eps of min-distance above the default's": _eps_rises_with_noise,
+            "the four laws accepted": lambda r, _: set(FOUR) <= r.accepted,
+        },
+    ),
+    "reverse too": (
+        (f"{_MOTORS}=[[0.15, 0.0], [0.0, 0.3], [0.0, -0.3], [-0.15, 0.0]]",),
+        {"min-distance up by reversing": _reverses_away},
+    ),
+}
+
+
+def run_variant(config: Config, out: Path, workers: int) -> Outcome:
+    """The chain on ``config`` into ``out`` (resumed when it is there already)."""
+    stages = ("explore", "learn", "evaluate", "push demos")
+    run_pipeline(out, config, workers, stages=stages)
+    run = RunDir(out)
+    evaluation = read_evaluation(run)
+    laws = {law.id: law for law in final_laws(read_laws(run), evaluation)}
+    pushes = {}
+    for name in run.demos():
+        pushes[name] = bool(json.loads(run.file(name).read_text())["success"])
+    accepted = frozenset(law for law, figures in evaluation.items() if figures.accepted)
+    return Outcome(config, laws, accepted, pushes)
+
+
+def _seeds(text: str) -> range:
+    first, _, last = text.partition("-")
+    return range(int(first), int(last or first) + 1)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=_seeds, default=_seeds("300-304"))
+    parser.add_argument("--variants", nargs="+", default=list(VARIANTS), choices=list(VARIANTS))
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--out", type=Path, help="keep the runs here (and reuse them)")
+    args = parser.parse_args()
+    root = args.out or Path(tempfile.mkdtemp(prefix="bench-changed-"))
+    names = list(dict.fromkeys(["default", *args.variants]))  # the default is the reference
+    results: dict[str, list[Outcome]] = {name: [] for name in names}
+    for seed in args.seeds:
+        for name in names:
+            overrides = (f"seed={seed}", *VARIANTS[name][0])
+            config = apply_overrides(Config(), overrides)
+            folder = root / name.replace(" ", "-") / f"seed-{seed}"
+            outcome = run_variant(config, folder, args.workers)
+            results[name].append(outcome)
+            print(f"seed {seed} {name}: accepted {', '.join(sorted(outcome.accepted))}", flush=True)
+    print(f"\n{len(args.seeds)} seeds ({args.seeds.start}-{args.seeds.stop - 1}), runs in {root}")
+    for name in names:
+        print(_summary(name, results[name], results["default"]))
+
+
+def _summary(name: str, runs: list[Outcome], defaults: list[Outcome]) -> str:
+    n = len(runs)
+    counts: dict[str, int] = {}
+    for run in runs:
+        for law in run.accepted:
+            counts[law] = counts.get(law, 0) + 1
+    lines = [f"\n{name} ({', '.join(VARIANTS[name][0]) or 'the default config'})"]
+    for label, holds in VARIANTS[name][1].items():
+        held = sum(holds(run, default) for run, default in zip(runs, defaults, strict=True))
+        verdict = "met" if held >= math.ceil(0.8 * n) else "NOT MET"
+        lines.append(f"  expected: {label}: {held}/{n} ({verdict})")
+    push = sum(PUSH_LAW in run.accepted for run in runs)
+    lines.append(f"  push law accepted: {push}/{n}")
+    done = [ok for run in runs for ok in run.pushes.values()]
+    lines.append(f"  push demos reached: {sum(done)}/{len(done)}")
+    lines.append("  accepted: " + ", ".join(f"{law} {c}/{n}" for law, c in sorted(counts.items())))
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    main()
