@@ -68,7 +68,7 @@ from planner.lattice import (
     sector_of,
 )
 
-__all__ = ["PoseDomain", "pose_domain"]
+__all__ = ["PoseDomain", "pose_domain", "pose_domain_refusal"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -246,12 +246,11 @@ def _check_free_context(law: ControlLaw) -> None:
         )
 
 
-def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomain:
-    """Compile the accepted ``laws`` into the pose domain (see the module docstring).
-
-    Needs the push law, the self-model's drive law and at least one turning
-    law; a missing one is a :class:`PlannerError` that names it.
-    """
+def _needed_laws(
+    laws: Sequence[ControlLaw],
+) -> tuple[ControlLaw, ControlLaw, dict[str, ControlLaw | None]]:
+    """The push law, the drive law and the turning laws (by action) among ``laws``, each
+    checked; a PlannerError naming the law that is missing or cannot be translated."""
     push, move = _law(laws, PUSH_LAW), _law(laws, MOVE_LAW)
     turns = {name: _law(laws, law_id) for name, law_id in TURN_LAWS.items()}
     for law_id, law in ((PUSH_LAW, push), (MOVE_LAW, move)):
@@ -268,6 +267,26 @@ def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomai
     for law in turns.values():
         if law is not None:
             _check_free_context(law)
+    return push, move, turns
+
+
+def pose_domain_refusal(laws: Sequence[ControlLaw]) -> str | None:
+    """Why no pose domain can be compiled from ``laws`` (a law it needs is missing, or
+    reads what the domain cannot translate), or None when it can."""
+    try:
+        _needed_laws(laws)
+    except PlannerError as err:
+        return str(err)
+    return None
+
+
+def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomain:
+    """Compile the accepted ``laws`` into the pose domain (see the module docstring).
+
+    Needs the push law, the self-model's drive law and at least one turning
+    law; a missing one is a :class:`PlannerError` that names it.
+    """
+    push, move, turns = _needed_laws(laws)
     coord, delta, sector = UserType("coord"), UserType("delta"), UserType("sector")
     f = {
         "object-at": Fluent("object-at", BoolType(), x=coord, y=coord),

@@ -20,6 +20,7 @@ from typing import Any
 from agent.push import PushResult
 from learner.laws import ControlLaw
 from planner.lattice import PUSH_LAW
+from planner.pose import pose_domain_refusal
 from playpen.errors import DamagedRunFile
 from playpen.rundir import RunDir
 from playpen.verdicts import EVALUATION_SCHEMA, LawEvaluation, from_json
@@ -98,7 +99,9 @@ def accepted_laws(run: RunDir) -> list[ControlLaw]:
 
 
 def no_pose_reason(run: RunDir) -> str | None:
-    """Why the run has no pose domain and no push demo, or None when it can have them."""
+    """Why the run has no pose domain and no push demo, or None when it can have them:
+    the push law not learned or not accepted, or another law the pose domain needs
+    missing or reading what it cannot translate (:func:`planner.pose.pose_domain_refusal`)."""
     if not run.has(RunDir.EVALUATION):
         return None
     evaluation = read_evaluation(run)
@@ -108,14 +111,14 @@ def no_pose_reason(run: RunDir) -> str | None:
             f"the learner found no law {PUSH_LAW!r} in the exploration, so no action of a pose "
             "domain could move the object"
         )
-    if figures.accepted:
-        return None
-    f = figures.counts.f_measure
-    return (
-        f"the push law {PUSH_LAW!r} was {figures.verdict.value} by its evaluation (F "
-        f"{f.estimate:.2f} [{f.low:.2f}, {f.high:.2f}] over {figures.counts.runs} runs), so no "
-        "action of a pose domain could move the object"
-    )
+    if not figures.accepted:
+        f = figures.counts.f_measure
+        return (
+            f"the push law {PUSH_LAW!r} was {figures.verdict.value} by its evaluation (F "
+            f"{f.estimate:.2f} [{f.low:.2f}, {f.high:.2f}] over {figures.counts.runs} runs), "
+            "so no action of a pose domain could move the object"
+        )
+    return pose_domain_refusal(accepted_laws(run))
 
 
 def push_record(result: PushResult) -> dict[str, Any]:

@@ -149,3 +149,38 @@ def test_without_the_push_law_the_law_domain_is_exported_and_the_reason_given(
     actions = [step.action for step in result.steps]
     assert actions[-1] == "min-distance-down"
     assert set(actions[:-1]) <= {"mean-index-up", "mean-index-down"}
+
+
+def test_without_the_drive_law_the_law_domain_is_exported_and_the_missing_law_named(
+    default_evaluated, tmp_path, capsys
+):
+    """A changed experiment whose push law was accepted but whose self-model drive law was
+    not (say) must not be silently wrong downstream: export writes the law domain and
+    names the missing law; a push is refused (exit 2) naming it too."""
+    import json
+    import shutil
+
+    from planner.lattice import MOVE_LAW
+    from playpen.records import no_pose_reason
+    from playpen.rundir import RunDir
+
+    source = default_evaluated[0]
+    run = RunDir(tmp_path / "run")
+    run.path.mkdir()
+    for name in ("config.toml", "trace.npz", "perception.npz", "laws.json", "evaluation.json"):
+        shutil.copy(source.file(name), run.file(name))
+    data = json.loads(run.file("evaluation.json").read_text())
+    data["laws"][MOVE_LAW].update(verdict="discarded", accepted=False)
+    run.file("evaluation.json").write_text(json.dumps(data))
+    capsys.readouterr()
+    assert exit_code(["export", str(run.path)]) == 0
+    err = capsys.readouterr().err
+    for name in RunDir.LAW_EXPORTS:
+        assert run.has(name), name
+    for name in RunDir.POSE_EXPORTS:
+        assert not run.has(name), name
+    assert MOVE_LAW in err
+    assert MOVE_LAW in no_pose_reason(run)
+    assert exit_code(["push", str(run.path), "--object", "bin", "--goal", "0.2,0.1"]) == 2
+    assert MOVE_LAW in capsys.readouterr().err
+    assert not list(run.path.glob("push-*.json"))  # refused before anything was simulated

@@ -11,10 +11,10 @@
 - ``domain-pose.pddl`` and ``problem-pose.pddl``: the pose domain
   (:func:`planner.pose.pose_domain`) with the problem of pushing the object
   from ``start`` to ``goal`` (defaults :data:`DEFAULT_START`,
-  :data:`DEFAULT_ROBOT`, :data:`DEFAULT_GOAL`). Only when the push law was
-  accepted: without it no action moves the object, and
-  :func:`playpen.records.no_pose_reason`
-  says so for the summary and the report.
+  :data:`DEFAULT_ROBOT`, :data:`DEFAULT_GOAL`). Only when the laws it needs
+  (the push law, the drive law, a turning law) were accepted and read what it
+  can translate: else :func:`playpen.records.no_pose_reason` says which law
+  and why, for the summary and the report.
 
 The text is deterministic: the same run gives the same bytes, in any
 process. Each file starts with a comment naming the run's seed and, for
@@ -39,7 +39,7 @@ from planner.dependency import dependency_graph
 from planner.errors import PlannerError
 from planner.lattice import PUSH_LAW
 from playpen.errors import BadInput
-from playpen.records import accepted_laws
+from playpen.records import accepted_laws, no_pose_reason
 from playpen.rundir import RunDir
 from playpen.stages.push import run_pose_domain
 
@@ -150,7 +150,8 @@ def pddl_files(
     robot: tuple[float, float, float] = DEFAULT_ROBOT,
 ) -> PddlFiles:
     """The PDDL texts of the run's accepted laws (nothing is written): the law domain's
-    two, and the pose domain's two when the push law was accepted."""
+    two, and the pose domain's two when the laws it needs were accepted
+    (:func:`playpen.records.no_pose_reason` says why not)."""
     if not run.has(RunDir.EVALUATION):
         raise BadInput(f"{run.path}: expected {RunDir.EVALUATION}; run `playpen evaluate` first")
     config = run.read_config()
@@ -167,7 +168,7 @@ def pddl_files(
     domain_file, problem_file = RunDir.LAW_EXPORTS
     texts[domain_file] = header + writer.get_domain()
     texts[problem_file] = header + writer.get_problem()
-    if not any(law.id == PUSH_LAW for law in laws):
+    if no_pose_reason(run) is not None:  # the law domain alone, and the reason said
         return PddlFiles(texts)
     pose = run_pose_domain(run, config, laws)
     if goal.yaw is not None:
