@@ -17,8 +17,8 @@ planner finds no plan, after ``plan.max_replans`` replans, or after
 truth: the object's final distance from the goal within ``plan.tolerance``.
 
 The greedy baseline (``greedy=True``) runs the push law with no planner, as
-the paper's robot would, and stops when the object happens to be within the
-tolerance.
+the paper's robot would, and stops when the robot sees the object within the
+same aim as a planned push.
 """
 
 from __future__ import annotations

@@ -11,7 +11,6 @@ from typing import Annotated
 
 from planner.engines import PLANNERS
 from sim.specs import ExperimenterSpec, LaserSpec, ObjectsSpec, RobotSpec, WorldSpec
-from sim.types import Command
 from spec.fields import (
     Fraction,
     NonEmpty,
@@ -51,11 +50,6 @@ class ExploreSpec:
 
     def __post_init__(self) -> None:
         check_fields(self)
-
-    @property
-    def commands(self) -> tuple[Command, ...]:
-        """The motor set as :class:`Command` values."""
-        return tuple(Command(*pair) for pair in self.motor_commands)
 
 
 PROTOCOLS = ("sequential", "paper")
@@ -141,8 +135,8 @@ class PlanSpec:
     """Planning in the pose domain and carrying plans out (``playpen push``).
 
     ``cell`` is the side of the floor's cells (m): at 0.1 the goal cell's
-    centre, which is the goal, is within 5 cm of anything in the cell, well
-    inside the default ``tolerance`` (m) of a push demo; the robot's drive
+    centre, which is the goal, is within 7 cm (half the cell's diagonal) of
+    anything in the cell, inside the default ``tolerance`` (m) of a push demo; the robot's drive
     law covers about one cell per learner step. ``planner`` is the engine
     (``fast-downward`` or ``pyperplan``, which is only fit for small
     problems), ``timeout`` its limit per plan (s). A plan step runs its law

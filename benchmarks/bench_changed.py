@@ -35,6 +35,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from bench_evaluate import seed_range
+
 from learner.laws import ControlLaw
 from planner.lattice import MOVE_LAW, PUSH_LAW
 from playpen.config import Config, apply_overrides
@@ -72,10 +74,6 @@ def _command(outcome: Outcome, law_id: str, motor: str) -> float | None:
 
 def _step(config: Config) -> float:
     return config.learn.frames(config.rate_hz)[0] / config.rate_hz
-
-
-def _accepted(law_id: str) -> Expectation:
-    return lambda run, _: law_id in run.accepted
 
 
 def _no_lowering_turn(run: Outcome, _: Outcome | None) -> bool:
@@ -174,14 +172,9 @@ def run_variant(config: Config, out: Path, workers: int) -> Outcome:
     return Outcome(config, laws, accepted, pushes)
 
 
-def _seeds(text: str) -> range:
-    first, _, last = text.partition("-")
-    return range(int(first), int(last or first) + 1)
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=_seeds, default=_seeds("300-304"))
+    parser.add_argument("--seeds", type=seed_range, default=seed_range("300-304"))
     parser.add_argument("--variants", nargs="+", default=list(VARIANTS), choices=list(VARIANTS))
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", type=Path, help="keep the runs here (and reuse them)")

@@ -2,7 +2,7 @@
 
 For each seed of each set: explore the default config (all cores), ground
 it, mine the candidate laws, evaluate every candidate, then check the
-paper's findings (``playpen.findings``) against the accepted laws and their
+paper's findings (``playpen.report.findings``) against the accepted laws and their
 dependency graph. Three sets by default, side by side:
 
 - ``dev``: seeds 0-9, on which the method was developed;
@@ -108,7 +108,8 @@ def run_seed(config: Config, out: Path, workers: int) -> Outcome:
     return Outcome(found, push, opened, times)
 
 
-def _seeds(text: str) -> range:
+def seed_range(text: str) -> range:
+    """``A-B`` (or ``A``) as the range of seeds A to B, both included."""
     first, _, last = text.partition("-")
     return range(int(first), int(last or first) + 1)
 
@@ -136,7 +137,7 @@ def main() -> None:
     sets = {name: SETS[name] for name in args.sets}
     for item in args.set_seeds:
         name, _, seeds = item.partition("=")
-        sets[name] = (_seeds(seeds), ())
+        sets[name] = (seed_range(seeds), ())
     root = args.out or Path(tempfile.mkdtemp(prefix="playpen-bench-"))
     summary: dict[str, dict[str, int]] = {}
     totals: dict[str, float] = {}

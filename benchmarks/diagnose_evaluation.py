@@ -1,7 +1,7 @@
 """Why a candidate law's runs fail in its evaluation episode, by the simulator's truth.
 
 Re-runs the evaluation episode of each ``--law`` (one at a time), takes its runs as
-``playpen.judgement.count`` does and gives each miss a category from the truth over its step:
+``playpen.stages.judgement.count`` does and gives each miss a category from the truth over its step:
 ``lost: FOV edge`` / ``lost: inside FOV`` (true outline past the outermost ray, or not); push law:
 ``robot wedged`` (< 1 cm), ``object moved < eps``, ``moved, off heading`` (1 - cos >= eps'), else
 ``perceived < eps`` / ``perceived off heading``; ``mean-index`` laws: ``true bearing moved < eps``

@@ -8,7 +8,7 @@ on ``s * 45`` degrees, a step to one of the eight neighbouring cells:
 :data:`DIRECTIONS`). :class:`PoseGeometry` holds the sizes,
 :class:`PoseState` a state and its successor under each action. The ids
 (:data:`MOVE_LAW`, :data:`TURN_LAWS`, :data:`PUSH_LAW`) are the one place the
-application, the exporter and the robot's plan monitor read them from.
+application, the exporter and the robot's push episode read them from.
 Nothing here needs a planner (:mod:`planner.pose` builds the PDDL).
 
 >>> geometry = PoseGeometry(cell=0.1, contact=0.34, reach=1.0)

@@ -16,17 +16,17 @@ import typer
 
 from playpen import pipeline
 from playpen.config import Config, apply_overrides, load_config, replace, to_toml
+from playpen.display import Display
 from playpen.errors import BadInput, PlaypenError
 from playpen.progress import progress_bar, working
-from playpen.report.animation import GIF_EVERY, write_gif
 from playpen.report.summary import print_summary
 from playpen.rundir import RunDir
 from playpen.stages.export import DEFAULT_GOAL
-from playpen.stages.push import check_planned, parse_point, push_run
+from playpen.stages.push import parse_point
 
 __all__ = ["app", "main"]
 
-DISPLAY = pipeline.Display(
+DISPLAY = Display(
     say=typer.echo,
     warn=lambda text: typer.echo(text, err=True),
     bar=progress_bar,
@@ -118,10 +118,7 @@ def evaluate_command(
     workers: WorkersOption = 0,
 ) -> None:
     """Run every candidate law until the evidence decides; write RUN/evaluation.json."""
-    folder = RunDir(run)
-    if not folder.has(RunDir.CONFIG):
-        raise BadInput(f"{run}: expected a run folder with {RunDir.CONFIG}")
-    pipeline.evaluate(folder, _workers(workers), display=DISPLAY)
+    pipeline.evaluate(RunDir(run), _workers(workers), display=DISPLAY)
 
 
 @app.command("graph")
@@ -192,17 +189,14 @@ def push_command(
     overrides = [] if tolerance is None else [f"plan.tolerance={tolerance!r}"]
     overrides += [] if planner is None else [f"plan.planner={planner}"]
     config = apply_overrides(config, overrides)
-    result, path = push_run(
+    result, path = pipeline.push(
         folder,
         object_name,
         target,
         None if where is None else (where.x, where.y),
-        config=config,
-        film_every=None if gif is None else GIF_EVERY,
+        config,
+        gif,
     )
-    if gif is not None:
-        write_gif(gif, result, config)
-    check_planned(result, target, path)
     verdict = "reached" if result.success else "did not reach"
     typer.echo(
         f"the {object_name} {verdict} ({target.x:g}, {target.y:g}): error "

@@ -12,24 +12,25 @@ as they start, serves every stage. Each stage is also a function of its own
 here, which ``playpen <stage>``, the tests and the benchmarks call, so the
 stages are wired together in this one place.
 
-What the pipeline has to say goes through a :class:`Display`: the command
-line's prints lines and draws progress bars, :data:`QUIET` says nothing.
+What the pipeline has to say goes through a :class:`~playpen.display.Display`:
+the command line's prints lines and draws progress bars, ``QUIET`` says
+nothing.
 """
 
 from __future__ import annotations
 
 import shutil
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Sequence
 from concurrent.futures import Executor
-from contextlib import AbstractContextManager, contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
-from agent.push import Goal
+from agent.push import Goal, PushResult
 from learner.laws import ControlLaw
 from planner.dependency import atom_text
 from playpen.config import Config, config_diff
+from playpen.display import QUIET, Display
 from playpen.errors import BadInput
 from playpen.pool import worker_pool
 from playpen.records import final_laws, no_pose_reason, read_evaluation, read_laws
@@ -42,20 +43,20 @@ from playpen.stages.explore import run_exploration
 from playpen.stages.export import DEFAULT_GOAL, export_run
 from playpen.stages.ground import ground_exploration, grounding_arrays
 from playpen.stages.learn import Learned, learn_run
+from playpen.stages.push import check_planned, push_run
 from playpen.timings import record_timings
 from playpen.verdicts import LawEvaluation, evaluation_line
 
 __all__ = [
-    "QUIET",
     "STAGES",
     "Demo",
-    "Display",
     "evaluate",
     "evaluated",
     "explore",
     "export",
     "graph",
     "learn",
+    "push",
     "push_demos",
     "report",
     "run_pipeline",
@@ -64,35 +65,6 @@ __all__ = [
 STAGES = ("explore", "learn", "evaluate", "graph", "export", "push demos", "report")
 WARM = ("playpen.stages.demos", "playpen.stages.evaluate", "playpen.stages.ground")
 """What a pool's workers import as they start (grounding: numba's registration)."""
-
-
-@contextmanager
-def _quiet_bar(label: str, total: float, unit: str) -> Iterator[Callable[[float], None]]:
-    yield lambda amount: None
-
-
-@contextmanager
-def _quiet_work(label: str) -> Iterator[None]:
-    yield
-
-
-def _silent(text: str) -> None:
-    return None
-
-
-@dataclass(frozen=True)
-class Display:
-    """Where the pipeline's words go: ``say`` a line of the log, ``warn`` a note on
-    stderr, ``bar(label, total, unit)`` a progress bar yielding ``advance(amount)``,
-    ``working(label)`` a spinner for a stage with no measure of its work."""
-
-    say: Callable[[str], None] = _silent
-    warn: Callable[[str], None] = _silent
-    bar: Callable[[str, float, str], AbstractContextManager[Callable[[float], None]]] = _quiet_bar
-    working: Callable[[str], AbstractContextManager[None]] = _quiet_work
-
-
-QUIET = Display()
 
 
 def explore(
@@ -248,6 +220,34 @@ def report(run: RunDir, display: Display = QUIET) -> tuple[Path, Path]:
     return paths
 
 
+def push(
+    run: RunDir,
+    object_name: str,
+    goal: Goal,
+    start: tuple[float, float] | None = None,
+    config: Config | None = None,
+    gif: Path | None = None,
+) -> tuple[PushResult, Path]:
+    """One push in ``run`` (``playpen push``): ``push-<n>.json``, and the animation at
+    ``gif`` when given. A ``gif`` that cannot be written is refused before anything
+    is simulated; a push that found no first plan is PlanningFailed, after its
+    record (and animation) are written."""
+    if gif is not None and (gif.is_dir() or (gif.parent.exists() and not gif.parent.is_dir())):
+        raise BadInput(f"--gif {gif}: expected a file in a folder")
+    result, record = push_run(
+        run, object_name, goal, start, config, None if gif is None else GIF_EVERY
+    )
+    if gif is not None:
+        try:
+            write_gif(gif, result, config or run.read_config())
+        except OSError as err:
+            raise BadInput(
+                f"--gif {gif}: cannot be written ({err.strerror}); the record is in {record}"
+            ) from err
+    check_planned(result, goal, record)
+    return result, record
+
+
 @dataclass(frozen=True)
 class Demo:
     """What a push demo did, and where its files are."""
@@ -330,8 +330,9 @@ def run_pipeline(
     seconds each stage that ran took (recorded in ``timings.json``).
 
     A stage is skipped when its outputs are newer than its inputs; ``force``
-    redoes every one. Export and the push demos are skipped, with a note,
-    when the run has no accepted push law.
+    redoes every one. The push demos are skipped, with a note, when the run
+    lacks a law the pose domain needs (:func:`playpen.records.no_pose_reason`);
+    export then writes the law domain alone and says why.
     """
     unknown = [name for name in stages if name not in STAGES]
     if unknown:
@@ -353,9 +354,9 @@ def run_pipeline(
                 with display.working(name):
                     work()
         except BadInput as err:
-            if not needs_push:
+            if not needs_push or no_pose_reason(run) is None:
                 raise
-            # a run whose push law failed its evaluation has nothing to push with
+            # a run without the laws a pose domain needs has nothing to push with
             display.warn(f"{name}: skipped: {err}")
             return
         times[name] = time.perf_counter() - began

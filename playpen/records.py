@@ -93,9 +93,17 @@ def final_laws(
 
 
 def accepted_laws(run: RunDir) -> list[ControlLaw]:
-    """The run's accepted laws, as evaluated (refinements applied)."""
+    """The run's accepted laws, as evaluated (refinements applied); an evaluation that
+    lacks a law of ``laws.json`` is a damaged run file."""
     evaluation = read_evaluation(run)
-    return [law for law in final_laws(read_laws(run), evaluation) if evaluation[law.id].accepted]
+    laws = read_laws(run)
+    missing = [law.id for law in laws if law.id not in evaluation]
+    if missing:
+        raise DamagedRunFile(
+            f"{run.file(RunDir.EVALUATION)}: has no figures for {', '.join(missing)} of "
+            f"{RunDir.LAWS}; run `playpen evaluate {run.path}` again"
+        )
+    return [law for law in final_laws(laws, evaluation) if evaluation[law.id].accepted]
 
 
 def no_pose_reason(run: RunDir) -> str | None:

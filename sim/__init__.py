@@ -8,7 +8,6 @@ runner, the Gymnasium environment) is the ``agent`` layer above, and the
 application imports it too.
 """
 
-from sim.errors import SimError
 from sim.experimenter import Experimenter
 from sim.policies import ExplorationPolicy
 from sim.specs import (
@@ -35,7 +34,6 @@ __all__ = [
     "ObjectsSpec",
     "Pose2D",
     "RobotSpec",
-    "SimError",
     "World",
     "WorldSpec",
     "check_scene",

@@ -13,7 +13,7 @@ shape's symmetry (a rectangle looks the same turned by 180 degrees).
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -44,10 +44,6 @@ class GroundingAccuracy:
     classes: int
     features_out_of_view: int
     hand_moves_joined: int
-
-    def as_dict(self) -> dict[str, object]:
-        """Plain data, for printing or JSON."""
-        return asdict(self)
 
 
 def _class_map(object_class: np.ndarray, object_id: np.ndarray) -> dict[int, int]:

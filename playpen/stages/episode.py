@@ -38,7 +38,7 @@ from playpen.stages.judgement import count
 from playpen.stages.learn import learner_trace, perceived_features
 from playpen.verdicts import LawEvaluation
 
-__all__ = ["CHECK_EVERY", "episode_rngs", "is_new_law", "law_episode", "refine"]
+__all__ = ["CHECK_EVERY", "is_new_law", "law_episode", "law_rngs", "refine"]
 
 CHECK_EVERY = 5
 """Decisions between two looks at the evidence (3.5 simulated seconds at the default step)."""
@@ -46,7 +46,7 @@ _POSE_FEATURES = frozenset({"object-position", "object-heading"})
 """The features read off the fitted shape model (the others need only the image)."""
 
 
-def episode_rngs(seed: int, index: int, attempt: int = 0) -> tuple[np.random.Generator, ...]:
+def law_rngs(seed: int, index: int, attempt: int = 0) -> tuple[np.random.Generator, ...]:
     """The (laser noise, experimenter, executive, grounding) generators of law ``index``
     (``attempt`` > 0: the episode of its ``attempt``-th refinement)."""
     key = (index,) if attempt == 0 else (index, attempt)
@@ -102,7 +102,7 @@ def law_episode(
         config.explore.motor_commands,
         config.hold_frames,
         schedule,
-        episode_rngs(config.seed, index, attempt),
+        law_rngs(config.seed, index, attempt),
         spec.last_stretch,
     )
     frames = len(episode["motor"])

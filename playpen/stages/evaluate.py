@@ -35,8 +35,8 @@ A law that is discarded is refined (:func:`playpen.stages.episode.refine`,
 learned again from the exploration plus its own evaluation episodes; when
 that gives a new law, the new law is run in a fresh episode, which decides;
 its result keeps the law itself under ``refined`` and the first evaluation
-under ``first``. Later rounds chain through the refined versions of accepted
-laws (:func:`playpen.records.final_laws`).
+under ``first``. Later laws chain through the refined versions of accepted
+laws.
 
 Each episode is a pure function of the run, the law's index and the verdicts
 on the laws it may call, so the episodes run in a process pool: a law starts

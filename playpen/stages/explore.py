@@ -25,13 +25,13 @@ from playpen.config import Config
 from playpen.pool import worker_pool
 from playpen.rundir import TRACE_SCHEMA, RunDir
 
-__all__ = ["episode_rngs", "run_episode", "run_exploration"]
+__all__ = ["explore_rngs", "run_episode", "run_exploration"]
 
 Progress = Callable[[int], None]
 """Called with a number of frames just finished."""
 
 
-def episode_rngs(seed: int, episode: int) -> tuple[np.random.Generator, ...]:
+def explore_rngs(seed: int, episode: int) -> tuple[np.random.Generator, ...]:
     """The (laser noise, experimenter, policy) generators of one episode."""
     return generators(seed, Stream.EXPLORE, episode, count=3)
 
@@ -48,7 +48,7 @@ def run_episode(
         config.hold_frames,
         n,
         names[episode % len(names)],
-        episode_rngs(config.seed, episode),
+        explore_rngs(config.seed, episode),
         progress,
     )
     return {

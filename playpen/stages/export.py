@@ -178,7 +178,7 @@ def pddl_files(
     try:
         problem = pose.problem(state, target, name="playpen-pose")
     except PlannerError as err:
-        raise BadInput(f"--goal: {err}") from err
+        raise BadInput(f"--goal: {str(err).removeprefix('goal: ')}") from err
     writer = PDDLWriter(problem)
     geometry = pose.geometry
     header = _header(config.seed, pose.law_of) + (
@@ -219,5 +219,10 @@ def export_run(
         texts.update(pddl_files(run, goal).texts)
     target = run if out is None else RunDir(out)
     if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
+        if out.exists() and not out.is_dir():
+            raise BadInput(f"--out {out}: expected a folder, found a file")
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as err:
+            raise BadInput(f"--out {out}: cannot create the folder: {err.strerror}") from err
     return [target.write_text(name, text) for name, text in texts.items()]
