@@ -36,7 +36,7 @@ from agent.runner import LawRunner
 from agent.specs import BodySpec, PlanSpec
 from learner.laws import ControlLaw
 from planner.lattice import PUSH_LAW, TURN_LAWS, PoseGeometry
-from planner.pose import pose_domain
+from planner.pose import PoseDomain
 from planner.solve import Status
 from sim.placements import point_in_disc
 from sim.types import Command, Pose2D
@@ -138,7 +138,7 @@ def push_episode(
     plan: PlanSpec,
     perception: Perception,
     laws: Sequence[ControlLaw],
-    geometry: PoseGeometry,
+    domain: PoseDomain,
     motors: Sequence[tuple[float, float]],
     decide_every: int,
     object_name: str,
@@ -150,7 +150,8 @@ def push_episode(
     film_every: int | None = None,
     last_stretch: bool = False,
 ) -> PushResult:
-    """Push ``object_name`` to ``goal`` with the accepted ``laws`` (see the module docstring).
+    """Push ``object_name`` to ``goal`` with the accepted ``laws`` and the pose ``domain``
+    compiled from them (see the module docstring).
 
     ``rngs``: placements, laser noise, the executive's random commands,
     grounding. ``start``: the object's (else a seeded free place in the
@@ -158,8 +159,8 @@ def push_episode(
     the robot's (else a seeded free place clear of the object).
     """
     check_request(spec, object_name, goal)
+    geometry = domain.geometry
     floor = geometry.floor
-    domain = pose_domain(laws, geometry)
     place_rng, noise_rng, choice_rng, grounding_rng = rngs
     if start is None:
         start = _free_place(place_rng, floor - spec.experimenter.place_margin, None, 0.0)

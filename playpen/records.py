@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict
+from pathlib import Path
 from typing import Any
 
 from agent.push import PushResult
@@ -30,6 +31,7 @@ __all__ = [
     "PUSH_SCHEMA",
     "accepted_laws",
     "final_laws",
+    "kept_laws",
     "no_pose_reason",
     "push_record",
     "read_evaluation",
@@ -103,7 +105,14 @@ def accepted_laws(run: RunDir) -> list[ControlLaw]:
             f"{run.file(RunDir.EVALUATION)}: has no figures for {', '.join(missing)} of "
             f"{RunDir.LAWS}; run `playpen evaluate {run.path}` again"
         )
-    return [law for law in final_laws(laws, evaluation) if evaluation[law.id].accepted]
+    return kept_laws(final_laws(laws, evaluation), evaluation)
+
+
+def kept_laws(
+    laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation]
+) -> list[ControlLaw]:
+    """Those of ``laws`` whose evaluation accepted them (a law not evaluated is not kept)."""
+    return [law for law in laws if law.id in evaluation and evaluation[law.id].accepted]
 
 
 def no_pose_reason(run: RunDir) -> str | None:
@@ -137,7 +146,7 @@ def push_record(result: PushResult) -> dict[str, Any]:
     return data
 
 
-def write_push(run: RunDir, name: str, result: PushResult):
+def write_push(run: RunDir, name: str, result: PushResult) -> Path:
     """Write a push record as ``name``; its path."""
     return run.write_text(name, json.dumps(push_record(result), indent=2) + "\n")
 

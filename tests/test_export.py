@@ -111,25 +111,35 @@ def test_the_run_folder_gets_the_four_files(default_evaluated, capsys):
         assert name in written
 
 
-def test_without_the_push_law_the_law_domain_is_exported_and_the_reason_given(
-    default_evaluated, tmp_path, capsys
-):
+def _with_law_discarded(source, tmp_path, law_id: str):
+    """A copy of the evaluated run ``source`` in which law ``law_id`` was discarded."""
     import json
     import shutil
 
-    from playpen.records import no_pose_reason
-    from playpen.report.sections import demos_section
     from playpen.rundir import RunDir
 
-    source = default_evaluated[0]
     run = RunDir(tmp_path / "run")
     run.path.mkdir()
     for name in ("config.toml", "trace.npz", "perception.npz", "laws.json", "evaluation.json"):
         shutil.copy(source.file(name), run.file(name))
     data = json.loads(run.file("evaluation.json").read_text())
-    push = data["laws"]["object-position:direction[robot-heading]"]
-    push.update(verdict="discarded", accepted=False)  # as a seed whose push law failed
+    data["laws"][law_id].update(verdict="discarded", accepted=False)
     run.file("evaluation.json").write_text(json.dumps(data))
+    return run
+
+
+def test_without_the_push_law_the_law_domain_is_exported_and_the_reason_given(
+    default_evaluated, tmp_path, capsys
+):
+
+    from playpen.records import no_pose_reason
+    from playpen.report.sections import demos_section
+    from playpen.rundir import RunDir
+
+    # as a seed whose push law failed
+    run = _with_law_discarded(
+        default_evaluated[0], tmp_path, "object-position:direction[robot-heading]"
+    )
     capsys.readouterr()
     assert exit_code(["export", str(run.path)]) == 0
     err = capsys.readouterr().err
@@ -157,21 +167,12 @@ def test_without_the_drive_law_the_law_domain_is_exported_and_the_missing_law_na
     """A changed experiment whose push law was accepted but whose self-model drive law was
     not (say) must not be silently wrong downstream: export writes the law domain and
     names the missing law; a push is refused (exit 2) naming it too."""
-    import json
-    import shutil
 
     from planner.lattice import MOVE_LAW
     from playpen.records import no_pose_reason
     from playpen.rundir import RunDir
 
-    source = default_evaluated[0]
-    run = RunDir(tmp_path / "run")
-    run.path.mkdir()
-    for name in ("config.toml", "trace.npz", "perception.npz", "laws.json", "evaluation.json"):
-        shutil.copy(source.file(name), run.file(name))
-    data = json.loads(run.file("evaluation.json").read_text())
-    data["laws"][MOVE_LAW].update(verdict="discarded", accepted=False)
-    run.file("evaluation.json").write_text(json.dumps(data))
+    run = _with_law_discarded(default_evaluated[0], tmp_path, MOVE_LAW)
     capsys.readouterr()
     assert exit_code(["export", str(run.path)]) == 0
     err = capsys.readouterr().err

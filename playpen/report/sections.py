@@ -21,14 +21,13 @@ from learner.laws import ControlLaw
 from learner.thresholds import Threshold
 from planner.dependency import atom_text
 from playpen.config import Config, to_toml
-from playpen.records import no_pose_reason, read_push
+from playpen.records import kept_laws, no_pose_reason, read_push
 from playpen.report.findings import paper_findings
 from playpen.rundir import RunDir
 from playpen.timings import read_timings
 from playpen.verdicts import LawEvaluation
 
 __all__ = [
-    "accepted",
     "config_section",
     "demos_section",
     "exploration_section",
@@ -41,15 +40,9 @@ __all__ = [
 ]
 
 
-def accepted(
-    laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation]
-) -> list[ControlLaw]:
-    return [law for law in laws if law.id in evaluation and evaluation[law.id].accepted]
-
-
 def laws_section(laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation]) -> str:
     """The accepted laws, written as the paper's Figure 3 writes them."""
-    kept = accepted(laws, evaluation)
+    kept = kept_laws(laws, evaluation)
     lines = ["## Accepted control laws", ""]
     if not kept:
         return "\n".join([*lines, "No law passed its evaluation.", ""])

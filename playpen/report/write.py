@@ -19,9 +19,9 @@ from learner.mine import change_thresholds
 from learner.thresholds import Threshold
 from planner.dependency import dependency_graph, draw, to_dot
 from playpen.config import Config
+from playpen.records import kept_laws
 from playpen.report.figures import draw_exploration, draw_thresholds
 from playpen.report.sections import (
-    accepted,
     config_section,
     demos_section,
     exploration_section,
@@ -44,7 +44,7 @@ def write_graph(
     run: RunDir, laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation]
 ) -> list[Path]:
     """Write the accepted laws' dependency graph as DOT, SVG and PNG."""
-    graph = dependency_graph(accepted(laws, evaluation))
+    graph = dependency_graph(kept_laws(laws, evaluation))
     dot, svg, png = RunDir.GRAPH
     paths = [run.write_text(dot, to_dot(graph))]
     for name in (svg, png):
@@ -95,7 +95,7 @@ def write_report(
     write_graph(run, laws, evaluation)
     trace = run.read_trace()
     _, found = write_figures(run, config, trace)
-    kept = len(accepted(laws, evaluation))
+    kept = len(kept_laws(laws, evaluation))
     header = "\n".join(
         [
             f"# Playpen run: seed {config.seed}",

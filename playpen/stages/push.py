@@ -112,7 +112,7 @@ def push_in_run(
             config.plan,
             Perception(grid, tuple(models), config.grounding),
             laws,
-            domain.geometry,
+            domain,
             config.explore.motor_commands,
             decide_every,
             object_name,
