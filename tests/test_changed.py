@@ -1,9 +1,13 @@
-"""A changed experiment end to end: laws learned with a faster drive push with that drive.
+"""Changed experiments end to end: the laws, their evaluation and a push follow the change.
 
-The robot's drive is 0.3 m/s instead of 0.15; nothing downstream may assume the
-default. The run is made by the pipeline, as ``playpen run`` makes it (seed
-301, whose push law ``benchmarks/bench_changed.py`` saw accepted with this
-motor set), and one push is planned and carried out in it.
+A reverse drive added to the motor set makes a new law possible (drive away
+from the object: ``min-distance`` up); a short exploration finds it and its
+evaluation episode runs it at least ``evaluate.min_runs`` times, though its
+action leads out of the playpen. With a 0.3 m/s drive instead of 0.15,
+nothing downstream may assume the default: the run is made by the pipeline,
+as ``playpen run`` makes it (seed 301, whose push law
+``benchmarks/bench_changed.py`` saw accepted with this motor set), and one
+push is planned and carried out in it.
 """
 
 from __future__ import annotations
@@ -15,12 +19,37 @@ from agent.push import Goal
 from planner.lattice import MOVE_LAW, PUSH_LAW
 from playpen.config import Config, apply_overrides
 from playpen.pipeline import run_pipeline
-from playpen.records import accepted_laws
+from playpen.records import accepted_laws, read_laws
 from playpen.rundir import RunDir
+from playpen.stages.episode import law_episode
 from playpen.stages.push import push_in_run
 from sim.types import Command
 
 FAST = [0.3, 0.0], [0.0, 0.3], [0.0, -0.3]
+REVERSE_TOO = [0.15, 0.0], [0.0, 0.3], [0.0, -0.3], [-0.15, 0.0]
+
+
+def test_a_new_motor_gives_a_new_law_that_its_evaluation_runs_enough(tmp_path):
+    config = apply_overrides(
+        Config(),
+        [
+            "seed=7",
+            f"explore.motor_commands={[list(c) for c in REVERSE_TOO]}",
+            "explore.episodes=2",
+            "explore.minutes=2",
+        ],
+    )
+    out = tmp_path / "run"
+    run_pipeline(out, config, workers=2, stages=("explore", "learn"))
+    run = RunDir(out)
+    laws = read_laws(run)
+    index = next((i for i, law in enumerate(laws) if law.id == "min-distance:up"), None)
+    assert index is not None, f"no law drives away from the object among {[law.id for law in laws]}"
+    assert dict(laws[index].command)["drive"] < 0  # the new motor: the reverse drive
+    grid, models = run.read_perception()
+    _, figures = law_episode(config, laws, index, grid, models)
+    assert figures.counts.runs >= config.evaluate.min_runs
+    assert figures.decided  # the evidence decided, before the episode's cap
 
 
 @pytest.mark.slow
