@@ -25,6 +25,7 @@ from agent.runner import LawRunner
 from agent.specs import BodySpec
 from grounding.features import FEATURES
 from learner.laws import ControlLaw
+from planner.executive import PAPER, Chaining
 from sim.policies import ExplorationPolicy
 
 __all__ = ["EvaluationSchedule", "evaluation_episode", "homing_reentry"]
@@ -65,7 +66,7 @@ def evaluation_episode(
     hold_frames: int,
     schedule: EvaluationSchedule,
     rngs: tuple[np.random.Generator, ...],
-    last_stretch: bool = False,
+    chaining: Chaining = PAPER,
 ) -> dict[str, np.ndarray]:
     """Run law ``target`` among ``laws`` for one episode; its per-frame arrays.
 
@@ -83,7 +84,7 @@ def evaluation_episode(
     reentry = homing_reentry(spec, motors, schedule.decide_every)
     arrays = EpisodeArrays(n)
     stop = n
-    runner = LawRunner(laws, motors, schedule.decide_every, choice_rng, last_stretch)
+    runner = LawRunner(laws, motors, schedule.decide_every, choice_rng, chaining)
     with Body(spec, noise_rng, hand_rng, perception, grounding_rng) as body:
         # the policy only homes here (inside, the runner chooses): it draws nothing
         policy = ExplorationPolicy(
@@ -94,6 +95,7 @@ def evaluation_episode(
             if k % turn == 0 and (k == 0 or len(names) > 1):
                 body.present(names[(k // turn) % len(names)])
                 runner.release()
+                runner.forget()
             if (
                 schedule.look is not None
                 and k >= schedule.earliest

@@ -35,6 +35,7 @@ from agent.monitor import StepOutcome, View, execute, plan_from
 from agent.runner import LawRunner
 from agent.specs import BodySpec, PlanSpec
 from learner.laws import ControlLaw
+from planner.executive import PAPER, Chaining
 from planner.lattice import PUSH_LAW, TURN_LAWS, PoseGeometry
 from planner.pose import PoseDomain
 from planner.solve import Status
@@ -148,7 +149,7 @@ def push_episode(
     robot_start: Pose2D | None = None,
     greedy: bool = False,
     film_every: int | None = None,
-    last_stretch: bool = False,
+    chaining: Chaining = PAPER,
 ) -> PushResult:
     """Push ``object_name`` to ``goal`` with the accepted ``laws`` and the pose ``domain``
     compiled from them (see the module docstring).
@@ -176,7 +177,7 @@ def push_episode(
         xy = _free_place(place_rng, floor, start, gap)
         robot_start = Pose2D(xy[0], xy[1], place_rng.uniform(-math.pi, math.pi))
     by_id = {law.id: law for law in laws}
-    runner = LawRunner(laws, motors, decide_every, choice_rng, last_stretch)
+    runner = LawRunner(laws, motors, decide_every, choice_rng, chaining)
     budget = plan.step_budget * decide_every
     limit = round(plan.max_seconds * spec.rate_hz)
     target = (goal.x, goal.y)

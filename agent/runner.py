@@ -14,6 +14,7 @@ order of a command's values and of the learner's motor arrays.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
@@ -21,7 +22,7 @@ import numpy as np
 from agent.body import Body
 from agent.specs import MOTORS
 from learner.laws import ControlLaw
-from planner.executive import Decision, Executive
+from planner.executive import PAPER, Chaining, Decision, Executive, feature_value
 from sim.types import Command
 
 __all__ = ["LawRunner"]
@@ -30,7 +31,9 @@ __all__ = ["LawRunner"]
 class LawRunner:
     """Runs ``laws`` through the executive, choosing a command every ``decide_every`` frames
     from the motor set ``motors`` (the random command of an unmet chain) with ``rng``;
-    ``last_stretch``: see :class:`planner.executive.Executive`."""
+    ``chaining``: see :class:`planner.executive.Chaining`. The runner keeps what the
+    executive's memory reads: each scalar feature's last seen value, until
+    :meth:`forget`."""
 
     def __init__(
         self,
@@ -38,9 +41,10 @@ class LawRunner:
         motors: Sequence[tuple[float, float]],
         decide_every: int,
         rng: np.random.Generator,
-        last_stretch: bool = False,
+        chaining: Chaining = PAPER,
     ) -> None:
-        self.executive = Executive(list(laws), motors, MOTORS, rng, last_stretch)
+        self.executive = Executive(list(laws), motors, MOTORS, rng, chaining)
+        self._seen: dict[str, float] = {}
         self.decide_every = decide_every
         self._held = Command(0.0, 0.0)
         self._left = 0
@@ -56,14 +60,22 @@ class LawRunner:
         made to do something else, or the scene changed)."""
         self._left = 0
 
+    def forget(self) -> None:
+        """Forget what was last seen (another object is in play, or the scene was set anew)."""
+        self._seen.clear()
+
     def step(
         self, law: str, features: Mapping[str, tuple[float, ...]]
     ) -> tuple[Command, Decision | None]:
         """The command for this frame while running ``law``, and the decision made at
         this frame (None while a command is held)."""
         decision = None
+        for name in features:
+            value = feature_value(features, name)
+            if math.isfinite(value):
+                self._seen[name] = value
         if self._left == 0:
-            decision = self.executive.decide(law, features)
+            decision = self.executive.decide(law, features, self._seen)
             self._held = Command(*decision.command)
             self._left = self.decide_every
         self._left -= 1

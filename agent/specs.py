@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from typing import Annotated
 
 from planner.engines import PLANNERS
+from planner.executive import Chaining
 from sim.specs import ExperimenterSpec, LaserSpec, ObjectsSpec, RobotSpec, WorldSpec
 from spec.fields import (
     Fraction,
@@ -99,6 +100,12 @@ class EvaluateSpec:
     about 0.23 m): there its change is small, but it is the change asked for.
     False (the default, the paper's executive): that band is crossed only by
     random commands.
+
+    ``memory``: also in evaluation and pushes, a feature out of sight is read
+    as it was last seen when the executive chooses which law to call (the
+    object that slid out of the laser's view on the left is turned back to);
+    False (the paper's): an unseen object is searched for by random commands.
+    Both switches are :class:`planner.executive.Chaining`.
     """
 
     protocol: Annotated[str, OneOf(PROTOCOLS)] = "sequential"
@@ -110,6 +117,7 @@ class EvaluateSpec:
     min_applicability: Fraction = 0.05
     refine_rounds: NonNegativeInt = 1
     last_stretch: bool = False
+    memory: bool = False
 
     def __post_init__(self) -> None:
         check_fields(self)
@@ -123,6 +131,11 @@ class EvaluateSpec:
     def episode_minutes(self) -> float:
         """The longest an evaluation episode runs, in simulated minutes."""
         return self.max_minutes if self.sequential else self.minutes
+
+    @property
+    def chaining(self) -> Chaining:
+        """How the executive back-chains (``last_stretch``, ``memory``)."""
+        return Chaining(self.last_stretch, self.memory)
 
     @property
     def rounds(self) -> int:

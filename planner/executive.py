@@ -10,10 +10,18 @@ motor set when no law meets the atom, when the feature has no value (the
 object is out of sight: no law says which way to move it), or when the law
 that would be called is already in the chain (a cycle).
 
-With ``last_stretch``, a law called to meet an atom on feature ``p`` is run
-even where its own context stops short on ``p`` in the direction it was
-called to move it (see :func:`_beyond`); the paper's executive (the default)
-falls back on a random command there.
+Two ways past the paper's random command, each one switch of
+:class:`Chaining` (both off: the paper's executive):
+
+- ``last_stretch``: a law called to meet an atom on feature ``p`` is run even
+  where its own context stops short on ``p`` in the direction it was called
+  to move it (see :func:`_beyond`).
+- ``memory``: a feature out of sight now is read, below the target, as it was
+  last seen (``seen``, kept by the caller): the object that slid out of view
+  on the left is turned back to, rather than searched for at random. A law
+  called to move an unseen feature is run without its own bounds on it,
+  which cannot be checked blind; the target's own context is read only from
+  what is seen, so the target is never said to run on a memory.
 
 The executive sees only laws, feature values and a random generator: it knows
 nothing of pybullet or of how the features were computed.
@@ -43,7 +51,20 @@ from learner.conjunction import Atom
 from learner.laws import ControlLaw
 from planner.errors import UnknownLaw
 
-__all__ = ["Decision", "Executive", "feature_value", "fixing_description"]
+__all__ = ["PAPER", "Chaining", "Decision", "Executive", "feature_value", "fixing_description"]
+
+
+@dataclass(frozen=True)
+class Chaining:
+    """How the executive back-chains where the paper's falls back on a random command
+    (module docstring); both off is the paper's executive."""
+
+    last_stretch: bool = False
+    memory: bool = False
+
+
+PAPER = Chaining()
+"""The paper's executive: an unmet chain ends in a random command."""
 
 
 @dataclass(frozen=True)
@@ -85,7 +106,7 @@ class Executive:
         motor_set: Sequence[Sequence[float]],
         motors: Sequence[str],
         rng: np.random.Generator,
-        last_stretch: bool = False,
+        chaining: Chaining = PAPER,
     ) -> None:
         if not motor_set:
             raise ValueError("motor_set: expected at least one command, got none")
@@ -101,7 +122,7 @@ class Executive:
         for law in laws:  # the first law of a change wins, in the order given
             self._fixers.setdefault((law.property, law.description), law)
         self._rng = rng
-        self.last_stretch = last_stretch
+        self.chaining = chaining
 
     def fixer(self, atom: Atom) -> ControlLaw | None:
         """The law that meets ``atom`` when it fails, if there is one."""
@@ -116,31 +137,54 @@ class Executive:
         """A command drawn from the motor set."""
         return self.motor_set[int(self._rng.integers(len(self.motor_set)))]
 
-    def decide(self, target: str, features: Mapping[str, object]) -> Decision:
-        """What to send now to run law ``target`` (``UnknownLaw`` if there is no such law)."""
+    def decide(
+        self,
+        target: str,
+        features: Mapping[str, object],
+        seen: Mapping[str, float] | None = None,
+    ) -> Decision:
+        """What to send now to run law ``target`` (``UnknownLaw`` if there is no such law);
+        ``seen``: each scalar feature's last seen value (read only with ``memory``)."""
         if target not in self.laws:
             raise UnknownLaw(f"law {target!r}: not among the executive's {len(self.laws)} laws")
+        memory = seen if self.chaining.memory and seen else {}
         law = self.laws[target]
         chain: list[str] = []
         fixing: Atom | None = None  # the atom the present law was called to meet
         while True:
             chain.append(law.id)
-            unmet = next(
-                (
-                    atom
-                    for atom in law.context
-                    if not atom.holds(np.array(feature_value(features, atom.variable)))
-                    and not (self.last_stretch and _beyond(atom, fixing))
-                ),
-                None,
-            )
+            unmet = self._unmet(law, features, memory if chain[1:] else {}, fixing)
             if unmet is None:
                 return Decision(self.command_of(law), law.id, tuple(chain))
             value = feature_value(features, unmet.variable)
+            if not math.isfinite(value):
+                value = memory.get(unmet.variable, math.nan)
             called = self.fixer(unmet) if math.isfinite(value) else None
             if called is None or called.id in chain:
                 return Decision(self.random_command(), None, tuple(chain), unmet)
             law, fixing = called, unmet
+
+    def _unmet(
+        self,
+        law: ControlLaw,
+        features: Mapping[str, object],
+        memory: Mapping[str, float],
+        fixing: Atom | None,
+    ) -> Atom | None:
+        """The first atom of ``law``'s context that fails, read from ``features`` and,
+        for what is out of sight, ``memory`` (module docstring)."""
+        for atom in law.context:
+            value = feature_value(features, atom.variable)
+            if not math.isfinite(value) and atom.variable in memory:
+                if fixing is not None and atom.variable == fixing.variable:
+                    continue  # called to bring it back: its bounds cannot be checked blind
+                value = memory[atom.variable]
+            if atom.holds(np.array(value)):
+                continue
+            if self.chaining.last_stretch and _beyond(atom, fixing):
+                continue
+            return atom
+        return None
 
 
 def _beyond(atom: Atom, fixing: Atom | None) -> bool:

@@ -11,6 +11,7 @@ from agent.body import Body, Percept, Truth
 from agent.runner import LawRunner
 from agent.specs import BodySpec
 from agent.streams import Stream, generator, generators
+from planner.executive import Chaining
 from playpen.config import Config
 from sim.types import Command, Pose2D
 from tests.support import APPROACH, CHAIN, UP
@@ -99,6 +100,21 @@ def test_an_unmet_context_back_chains_to_a_law_that_meets_it():
     assert decision is not None
     assert decision.chain == (APPROACH.id, "mean-index:down")
     assert decision.command == (0.0, 0.3)  # the turning law's command, not the approach's
+
+
+def test_the_runner_remembers_what_it_last_saw_until_told_to_forget():
+    runner = LawRunner(
+        CHAIN, [(0.15, 0.0), (0.0, 0.3)], 1, np.random.default_rng(0), Chaining(memory=True)
+    )
+    runner.step(APPROACH.id, {"min-distance": 0.5, "mean-index": 1.0})  # seen, off to one side
+    unseen = {"min-distance": np.nan, "mean-index": np.nan}
+    _, decision = runner.step(APPROACH.id, unseen)
+    assert decision is not None
+    assert decision.chain == (APPROACH.id, "mean-index:down")  # turns back to where it was
+    runner.forget()
+    _, decision = runner.step(APPROACH.id, unseen)
+    assert decision is not None
+    assert decision.law is None  # nothing remembered: a random command
 
 
 def test_each_stream_and_key_draws_its_own_numbers():

@@ -10,7 +10,7 @@ import pytest
 from learner.conjunction import Atom
 from planner.dependency import dependency_graph, draw, layers, to_dot
 from planner.errors import UnknownLaw
-from planner.executive import Executive
+from planner.executive import Chaining, Executive
 from tests.support import hand_law
 
 MOTOR_SET = [(0.15, 0.0), (0.0, 0.3), (0.0, -0.3)]
@@ -144,7 +144,7 @@ def test_the_last_stretch_runs_a_law_past_its_own_bound_towards_the_goal():
     plain = Executive(laws, MOTOR_SET, ("drive", "turn"), np.random.default_rng(0))
     assert plain.decide(PUSH.id, between).law is None  # stuck: a random command
     stretch = Executive(
-        laws, MOTOR_SET, ("drive", "turn"), np.random.default_rng(0), last_stretch=True
+        laws, MOTOR_SET, ("drive", "turn"), np.random.default_rng(0), Chaining(last_stretch=True)
     )
     decision = stretch.decide(PUSH.id, between)
     assert decision.chain == (PUSH.id, approach.id)
@@ -154,3 +154,32 @@ def test_the_last_stretch_runs_a_law_past_its_own_bound_towards_the_goal():
     assert aside.chain == (PUSH.id, approach.id, RIGHT.id)
     # and a law run as the target itself keeps its whole context
     assert stretch.decide(approach.id, between).law is None
+
+
+def test_memory_turns_back_to_an_object_that_slid_out_of_view():
+    unseen = {"min-distance": np.nan, "mean-index": np.nan}
+    last = {"min-distance": 0.6, "mean-index": 1.3}  # last seen far, off to the left
+    plain = executive()
+    assert plain.decide(PUSH.id, unseen, last).law is None  # the paper's: search at random
+    remembering = Executive(
+        LAWS, MOTOR_SET, ("drive", "turn"), np.random.default_rng(0), Chaining(memory=True)
+    )
+    decision = remembering.decide(PUSH.id, unseen, last)
+    # push needs contact -> approach needs the object ahead -> the turn that lowers mean-index,
+    # run though its own bound (mean-index >= -1.1) cannot be checked while the object is unseen
+    assert decision.chain == (PUSH.id, APPROACH.id, RIGHT.id)
+    assert decision.command == (0.0, 0.3)
+    # last seen to the right: the other turn
+    assert remembering.decide(PUSH.id, unseen, {**last, "mean-index": -1.3}).law == LEFT.id
+    # nothing seen yet: nothing to remember
+    assert remembering.decide(PUSH.id, unseen, {}).law is None
+
+
+def test_memory_never_makes_the_target_run_on_what_it_cannot_see():
+    remembering = Executive(
+        LAWS, MOTOR_SET, ("drive", "turn"), np.random.default_rng(0), Chaining(memory=True)
+    )
+    last = {"min-distance": 0.19, "mean-index": 0.0}  # in contact when last seen
+    decision = remembering.decide(PUSH.id, {"min-distance": np.nan, "mean-index": np.nan}, last)
+    assert decision.law == APPROACH.id  # it drives on towards where the object was
+    assert decision.law != PUSH.id  # but the push is not said to run

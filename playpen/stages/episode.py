@@ -103,7 +103,7 @@ def law_episode(
         config.hold_frames,
         schedule,
         law_rngs(config.seed, index, attempt),
-        spec.last_stretch,
+        spec.chaining,
     )
     frames = len(episode["motor"])
     if found and found[-1][1] is not None:

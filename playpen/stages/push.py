@@ -121,7 +121,7 @@ def push_in_run(
             start=start,
             greedy=greedy,
             film_every=film_every,
-            last_stretch=config.evaluate.last_stretch,
+            chaining=config.evaluate.chaining,
         )
     except BadRequest as err:
         raise BadInput(str(err)) from err
