@@ -41,7 +41,7 @@ from learner.laws import ControlLaw
 from planner.lattice import MOVE_LAW, PUSH_LAW
 from playpen.config import Config, apply_overrides
 from playpen.pipeline import run_pipeline
-from playpen.records import final_laws, read_evaluation, read_laws
+from playpen.records import final_laws, learned_config, read_evaluation, read_laws
 from playpen.rundir import RunDir
 
 FOUR = ("mean-index:up", "mean-index:down", "min-distance:down", PUSH_LAW)
@@ -50,8 +50,8 @@ FOUR = ("mean-index:up", "mean-index:down", "min-distance:down", PUSH_LAW)
 
 @dataclass(frozen=True)
 class Outcome:
-    """One run of a variant: its config, its laws as evaluated, which were accepted,
-    and the push demos' successes."""
+    """One run of a variant: its config (with the learner step the run recorded), its
+    laws as evaluated, which were accepted, and the push demos' successes."""
 
     config: Config
     laws: dict[str, ControlLaw]
@@ -169,7 +169,7 @@ def run_variant(config: Config, out: Path, workers: int) -> Outcome:
     for name in run.demos():
         pushes[name] = bool(json.loads(run.file(name).read_text())["success"])
     accepted = frozenset(law for law, figures in evaluation.items() if figures.accepted)
-    return Outcome(config, laws, accepted, pushes)
+    return Outcome(learned_config(run, config), laws, accepted, pushes)
 
 
 def main() -> None:

@@ -32,6 +32,7 @@ from learner.deltas import examples
 from learner.labels import direction_misalignment
 from learner.mine import change_thresholds
 from learner.thresholds import alignment_threshold, change_threshold, null_misalignment
+from playpen.records import learned_config
 from playpen.rundir import RunDir
 from playpen.stages.learn import learner_trace, perceived_features
 
@@ -54,7 +55,7 @@ def main() -> None:
     args = parser.parse_args()
     for path in args.runs:
         run = RunDir(path)
-        config = run.read_config()
+        config = learned_config(run)
         arrays = run.read_trace()
         trace = learner_trace(config, arrays, perceived_features(arrays))
         step, stride = config.learn.frames(config.rate_hz)

@@ -80,7 +80,7 @@ def main() -> None:
     parser.add_argument("--sizes", type=int, nargs="+", default=[10_000, 100_000, 1_000_000])
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
-    spec = LearnSpec()
+    spec = LearnSpec(step="fixed")  # the miner's time at the fixed step, not the chooser's
     rows = []
     for size in args.sizes:
         trace = synthetic_trace(size, np.random.default_rng(args.seed))

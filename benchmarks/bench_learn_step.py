@@ -1,19 +1,24 @@
-"""The learner's time step: which steps give each feature a natural threshold.
+"""The learner's time step: the one chosen from each run's data, and the evidence.
 
-For a grounded run (``RUN/trace.npz``; explored with the default config when
-no run is given), measures each feature's change over steps of 0.1 .. 1.0 s
-and prints the threshold of significant change found in the histogram of
-|dp|, marked ``*`` where it sits at a significant valley (natural) rather than
-at the two-sigma fallback. Draws the smoothed histograms at the configured
-default step, with the threshold, to ``--figure`` (a PNG).
+For each grounded run (``RUN/trace.npz``; explored with the default config when
+no run is given), prints the step :func:`learner.step.choose_step` reads from
+the trace (``learn.step = "data"``, whatever the run's config says), the
+reason, the features the motors drive (their growth exponents) and each
+feature's shortest step with a natural threshold. ``--table`` adds, per
+candidate step, each feature's threshold, marked ``*`` where it sits at a
+significant valley (natural) rather than at the two-sigma fallback.
+``--figure`` draws the smoothed histograms at the first run's chosen step (a PNG).
 
     .venv/bin/python benchmarks/bench_learn_step.py                 # explores first (~1.5 min)
-    .venv/bin/python benchmarks/bench_learn_step.py --run runs/default --figure step.png
+    .venv/bin/python benchmarks/bench_learn_step.py runs/default --table --figure step.png
+    .venv/bin/python benchmarks/bench_learn_step.py runs/changed/*/seed-30[01]
 
-The default ``learn.step_seconds`` is the shortest step at which every feature
-of the robot and of the object's image (all but object-position and
-object-heading, whose changes are mostly grounding jitter and rare pushes) has
-a natural threshold. Per-frame changes (0.1 s) drown in laser noise.
+The rule (docs/architecture.md, "The learner's step, chosen from the data"):
+the shortest candidate step, up to the median run of one command, at which
+the most of the features the motors drive have a natural threshold. Before
+it, ``learn.step_seconds`` = 0.7 was chosen by hand as the shortest step at
+which every feature of the robot and of the object's image had one; the rule
+finds those features itself and gives 0.7 on the default run (seed 0).
 """
 
 from __future__ import annotations
@@ -28,14 +33,13 @@ import numpy as np
 
 from grounding.features import FEATURES
 from learner.mine import change_thresholds
-from learner.thresholds import Threshold
+from learner.step import StepChoice, choose_step
+from learner.trace import FeatureTrace
 from playpen.config import Config
 from playpen.pipeline import run_pipeline
 from playpen.report.figures import draw_thresholds
 from playpen.rundir import RunDir
 from playpen.stages.learn import learner_trace, perceived_features
-
-STEPS = (0.1, 0.2, 0.3, 0.5, 0.7, 1.0)
 
 
 def load_or_explore(run: Path | None) -> tuple[Config, dict[str, np.ndarray]]:
@@ -52,35 +56,61 @@ def load_or_explore(run: Path | None) -> tuple[Config, dict[str, np.ndarray]]:
     return config, trace
 
 
-def thresholds(config: Config, trace: dict, step_seconds: float) -> dict[str, Threshold]:
-    feature_trace = learner_trace(config, trace, perceived_features(trace))
-    return change_thresholds(feature_trace, replace(config.learn, step_seconds=step_seconds))
+def chosen(config: Config, trace: FeatureTrace) -> StepChoice:
+    """The step the data gives, whatever the run's config says."""
+    return choose_step(trace, replace(config.learn, step="data"))
+
+
+def print_choice(name: str, choice: StepChoice) -> None:
+    print(f"{name}: {choice.seconds:g} s  ({choice.reason})")
+    cells = []
+    for growth in choice.growth:
+        first = choice.first_natural(growth.feature)
+        mark = "driven" if growth.driven else "not driven"
+        natural = "none" if first is None else f"{first:g} s"
+        cells.append(f"{growth.feature} {growth.exponent:.2f} {mark}, natural from {natural}")
+    print("    " + "\n    ".join(cells))
+
+
+def print_table(choice: StepChoice) -> None:
+    names = [n for n in FEATURES if any(g.feature == n for g in choice.growth)]
+    print(f"{'step s':>7} " + " ".join(f"{n[:16]:>17}" for n in names))
+    for candidate in choice.candidates:
+        found = {r.feature: r for r in candidate.readings}
+        cells = " ".join(
+            f"{found[n].threshold:>16.4f}{'*' if found[n].natural else ' '}"
+            if n in found
+            else f"{'-':>17}"
+            for n in names
+        )
+        mark = "  <- chosen" if candidate.frames == choice.frames else ""
+        print(f"{candidate.seconds:>7.2f} {cells}{mark}")
+    print("* natural threshold (a significant valley); otherwise mean + 2 sigma")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--run", type=Path, help="a grounded run folder (default: explore one)")
-    parser.add_argument("--figure", type=Path, help="where to draw the default step's histograms")
+    parser.add_argument(
+        "runs", nargs="*", type=Path, help="grounded run folders (default: explore one)"
+    )
+    parser.add_argument("--table", action="store_true", help="every candidate's thresholds")
+    parser.add_argument("--figure", type=Path, help="where to draw the first run's histograms")
     args = parser.parse_args()
-    config, trace = load_or_explore(args.run)
-    default = config.learn.step_seconds
-    steps = sorted(set(STEPS) | {default})
-    names = [n for n in FEATURES if n in perceived_features(trace)]
-    print(f"{'step s':>7} " + " ".join(f"{n[:16]:>17}" for n in names))
-    for step in steps:
-        found = thresholds(config, trace, step)
-        cells = " ".join(
-            f"{found[n].value:>16.4f}{'*' if found[n].natural else ' '}" for n in names
-        )
-        mark = "  <- learn.step_seconds" if step == default else ""
-        print(f"{step:>7.2f} {cells}{mark}")
-    print("* natural threshold (a significant valley); otherwise mean + 2 sigma")
-    figure = args.figure
-    if figure is None:
-        figure = Path(tempfile.gettempdir()) / "playpen-learn-step.png"
-    with figure.open("wb") as handle:
-        draw_thresholds(thresholds(config, trace, default), default, handle)
-    print(f"histograms at the default step: {figure}")
+    first: tuple[Config, FeatureTrace, StepChoice] | None = None
+    for run in args.runs or [None]:
+        config, arrays = load_or_explore(run)
+        trace = learner_trace(config, arrays, perceived_features(arrays))
+        choice = chosen(config, trace)
+        print_choice(str(run or "the default config"), choice)
+        if args.table:
+            print_table(choice)
+        first = first or (config, trace, choice)
+    if args.figure is not None and first is not None:
+        config, trace, choice = first
+        found = change_thresholds(trace, config.learn.at(choice.seconds))
+        with args.figure.open("wb") as handle:
+            draw_thresholds(found, choice.seconds, handle)
+        print(f"histograms at the chosen step: {args.figure}")
 
 
 if __name__ == "__main__":

@@ -31,7 +31,7 @@ from learner.deltas import examples
 from learner.labels import direction_misalignment
 from learner.laws import ControlLaw
 from playpen.config import apply_overrides
-from playpen.records import read_laws
+from playpen.records import learned_config, read_laws
 from playpen.rundir import RunDir
 from playpen.stages.episode import law_episode
 from playpen.stages.evaluate import evaluation_order
@@ -230,7 +230,7 @@ def main() -> None:
     parser.add_argument("--all", action="store_true", help="chain through every candidate law")
     args = parser.parse_args()
     run = RunDir(args.run)
-    config, laws = apply_overrides(run.read_config(), args.set), read_laws(run)
+    config, laws = apply_overrides(learned_config(run), args.set), read_laws(run)
     grid, models = run.read_perception()
     # read as plain JSON: read_evaluation refuses folders whose "schema" is not the current one
     raw = {}

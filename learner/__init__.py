@@ -1,7 +1,8 @@
 """The learner: control laws mined from a trace of named features and motors.
 
 Imports nothing else of Playpen's, so it could mine any such trace:
-``trace`` (the input type), ``deltas`` (changes over the learner's time
+``trace`` (the input type), ``step`` (the learner's time step, chosen from
+the trace), ``deltas`` (changes over that
 step, and which features were lost over it), ``thresholds`` (significant
 change from the smoothed histogram's valley or the two-sigma fallback; eps'
 against the law of unrelated directions), ``labels`` (up, down, direction),

@@ -10,8 +10,10 @@ follow p_k more often than directions unrelated to it would
 candidate the greedy conjunction over the scalar features (context) and the
 motors (result) isolates the labelled changes; a candidate with fewer than
 ``spec.min_positives`` labelled changes, or whose conjunction found no atom,
-is no law: nothing changes reliably there. The step is ``spec.step_seconds``
-at the trace's rate, and one starts every ``spec.stride_seconds``.
+is no law: nothing changes reliably there. The step is the spec's once fixed
+(``learn.step = "fixed"``: ``spec.step_seconds`` at the trace's rate), else the
+one :func:`learner.step.choose_step` reads from the trace; one starts every
+``spec.stride_seconds``.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ from learner.edges import tighten_edges
 from learner.labels import direction, direction_misalignment, down, up
 from learner.laws import ControlLaw, TrainFigures
 from learner.specs import LearnSpec
+from learner.step import fit_step
 from learner.thresholds import Threshold, alignment_threshold, change_threshold
 from learner.trace import FeatureTrace
 
@@ -147,7 +150,7 @@ def change_thresholds(trace: FeatureTrace, spec: LearnSpec | None = None) -> dic
     """Each feature's threshold of significant change (with the histogram it was read
     from) over the learner's step, as :func:`mine_laws` finds it; features with fewer
     than two defined changes are left out."""
-    spec = spec or LearnSpec()
+    spec = fit_step(trace, spec or LearnSpec())
     ex = examples(trace, *spec.frames(trace.rate_hz))
     found = {}
     for prop in sorted(trace.dims):
@@ -158,8 +161,9 @@ def change_thresholds(trace: FeatureTrace, spec: LearnSpec | None = None) -> dic
 
 
 def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[ControlLaw]:
-    """The candidate control laws of ``trace``, mined as ``spec`` says."""
-    spec = spec or LearnSpec()
+    """The candidate control laws of ``trace``, mined as ``spec`` says (over the step
+    it fixes, or else the one chosen from ``trace``)."""
+    spec = fit_step(trace, spec or LearnSpec())
     step_frames, stride = spec.frames(trace.rate_hz)
     overlap = step_frames / stride
     ex = examples(trace, step_frames, stride)

@@ -1,7 +1,14 @@
 """Parameters of law mining, as one frozen spec (the config's ``learn`` section).
 
-``step_seconds`` is the learner's own time step (docs/architecture.md,
-"Learner"): per-frame changes at 10 Hz drown in laser noise. A step starts every ``stride_seconds``
+``step`` says where the learner's own time step comes from (docs/architecture.md,
+"The learner's step, chosen from the data"): ``"data"`` (the default) chooses
+it from the trace (:func:`learner.step.choose_step`: the shortest step at which
+the features the motors drive have natural thresholds of significant change);
+``"fixed"`` takes ``step_seconds`` as it stands (which is also the step
+``"data"`` falls back on when the trace offers none). Per-frame changes at
+10 Hz drown in laser noise. :meth:`LearnSpec.frames` gives the step in frames
+only once it is fixed (:meth:`LearnSpec.at`), so nothing can use a step the
+data did not choose. A step starts every ``stride_seconds``
 (by default every frame), so steps overlap and a rare change (a push) is seen
 in every phase; the statistical tests count a change once per step, not once
 per example (``overlap``). ``min_positives`` is the fewest labelled changes a
@@ -25,20 +32,28 @@ bounds as they are.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Annotated
 
-from spec.fields import Interval, PositiveFloat, PositiveInt, check_fields
+from spec.fields import Interval, OneOf, PositiveFloat, PositiveInt, check_fields
 
 _Share = Annotated[float, Interval(ge=0, lt=1)]  # a share in [0, 1)
 
-__all__ = ["LearnSpec"]
+__all__ = ["STEP_RULES", "LearnSpec", "StepNotFixed"]
+
+STEP_RULES = ("data", "fixed")
+"""Where the learner's step comes from: chosen from the trace, or ``step_seconds``."""
+
+
+class StepNotFixed(ValueError):
+    """A step in frames was asked of a spec whose step is still to be chosen from the data."""
 
 
 @dataclass(frozen=True)
 class LearnSpec:
     """How control laws are mined."""
 
+    step: Annotated[str, OneOf(STEP_RULES)] = "data"
     step_seconds: PositiveFloat = 0.7
     stride_seconds: PositiveFloat = 0.1
     min_positives: PositiveInt = 10
@@ -52,8 +67,21 @@ class LearnSpec:
     lost_is_failure: bool = True
     edge_precision: _Share = 0.8
 
+    def at(self, step_seconds: float) -> LearnSpec:
+        """This spec with its step fixed at ``step_seconds``."""
+        return replace(self, step="fixed", step_seconds=step_seconds)
+
     def frames(self, rate_hz: float) -> tuple[int, int]:
-        """(step, stride) in frames at ``rate_hz``: each at least one, the stride at most a step."""
+        """(step, stride) in frames at ``rate_hz``: each at least one, the stride at most a step.
+
+        Only for a fixed step: with ``step = "data"`` the step is the trace's to
+        choose, so asking for it is :class:`StepNotFixed`.
+        """
+        if self.step != "fixed":
+            raise StepNotFixed(
+                'the learner\'s step is chosen from the data (learn.step = "data"): fix it '
+                "first, with the step the run recorded or learner.step.fit_step"
+            )
         step = max(1, round(self.step_seconds * rate_hz))
         return step, min(step, max(1, round(self.stride_seconds * rate_hz)))
 

@@ -1,7 +1,7 @@
 """The experiment's pipeline: the stages in order, each skipped when it is up to date.
 
 ``explore`` (babble and ground: ``config.toml``, ``trace.npz``,
-``perception.npz``), ``learn`` (``laws.json``), ``evaluate``
+``perception.npz``), ``learn`` (``step.json``, ``laws.json``), ``evaluate``
 (``evaluation.json``), ``graph`` (``dependency.*``), ``export`` (the PDDL
 files), ``push demos`` (``demo-<object>.json`` and ``.gif``) and ``report``
 (``report.md``, ``report.html``, the plots). :func:`run_pipeline` runs them
@@ -33,7 +33,13 @@ from playpen.config import Config, config_diff
 from playpen.display import QUIET, Display
 from playpen.errors import BadInput
 from playpen.pool import worker_pool
-from playpen.records import final_laws, no_pose_reason, read_evaluation, read_laws
+from playpen.records import (
+    final_laws,
+    learned_config,
+    no_pose_reason,
+    read_evaluation,
+    read_laws,
+)
 from playpen.report.animation import GIF_EVERY, write_gif
 from playpen.report.write import write_graph, write_report
 from playpen.rundir import RunDir
@@ -130,11 +136,13 @@ def _needs(run: RunDir, names: Sequence[tuple[str, str]]) -> None:
 
 
 def learn(run: RunDir, display: Display = QUIET) -> Learned:
-    """Mine the run's candidate laws into ``laws.json``."""
+    """Choose the learner's step into ``step.json``; mine the run's candidate laws into
+    ``laws.json``."""
     _needs(run, [(RunDir.CONFIG, "explore --out"), (RunDir.TRACE, "explore --out")])
     learned = learn_run(run)
     for name in learned.absent:
         display.warn(f"{name}: never perceived in this run; no laws for it")
+    display.say(f"learner step {learned.step.seconds:g} s: {learned.step.reason}")
     for law in learned.laws:
         display.say(_law_line(law))
     display.say(f"wrote {run.file(RunDir.LAWS)}: {len(learned.laws)} candidate laws")
@@ -168,8 +176,9 @@ def evaluate(
 
 
 def evaluated(run: RunDir) -> tuple[Config, list[ControlLaw], dict[str, LawEvaluation]]:
-    """An evaluated run's config, its laws as evaluated and their figures (BadInput
-    naming the stage to run when a file is missing)."""
+    """An evaluated run's config (its learner step fixed at the recorded one:
+    :func:`playpen.records.learned_config`), its laws as evaluated and their figures
+    (BadInput naming the stage to run when a file is missing)."""
     where = run.path
     _needs(
         run,
@@ -177,11 +186,12 @@ def evaluated(run: RunDir) -> tuple[Config, list[ControlLaw], dict[str, LawEvalu
             (RunDir.CONFIG, "explore --out"),
             (RunDir.TRACE, "explore --out"),
             (RunDir.LAWS, f"learn {where}"),
+            (RunDir.STEP, f"learn {where}"),
             (RunDir.EVALUATION, f"evaluate {where}"),
         ],
     )
     evaluation = read_evaluation(run)
-    return run.read_config(), final_laws(read_laws(run), evaluation), evaluation
+    return learned_config(run), final_laws(read_laws(run), evaluation), evaluation
 
 
 def graph(run: RunDir, display: Display = QUIET) -> list[Path]:
@@ -379,12 +389,12 @@ def run_pipeline(
         config = run.read_config()
         demos = [RunDir.demo(name) for name in config.objects.names]
         explored = (RunDir.CONFIG, RunDir.TRACE, RunDir.PERCEPTION)
-        stage("learn", [RunDir.LAWS], explored, lambda: learn(run, display))
+        stage("learn", [RunDir.LAWS, RunDir.STEP], explored, lambda: learn(run, display))
         if force and "evaluate" in stages:
             shutil.rmtree(run.file(RunDir.EVALUATIONS), ignore_errors=True)  # redo, not resume
         evaluation = [RunDir.EVALUATION]
         work = lambda: evaluate(run, workers, pool, display)  # noqa: E731
-        stage("evaluate", evaluation, [RunDir.LAWS], work, bar=True)
+        stage("evaluate", evaluation, [RunDir.LAWS, RunDir.STEP], work, bar=True)
         stage("graph", RunDir.GRAPH, evaluation, lambda: graph(run, display))
         work = lambda: export(run, display=display)  # noqa: E731
         stage("export", RunDir.LAW_EXPORTS, evaluation, work, needs_push=True)

@@ -1,7 +1,11 @@
 """The run's JSON records: its laws, their evaluation, and its pushes, read and written.
 
 ``laws.json`` holds ``{"schema": 1, "laws": [...]}`` in the layout of
-:meth:`learner.laws.ControlLaw.as_json`; ``evaluation.json`` the
+:meth:`learner.laws.ControlLaw.as_json`; ``step.json`` the learner's step those
+laws were mined over (:meth:`learner.step.StepChoice.as_json`, schema-stamped),
+which every later stage takes through :func:`learned_config`, so a run decides,
+counts and pushes over the step its laws were learned at, whatever the
+config's ``learn`` keys say; ``evaluation.json`` the
 :class:`~playpen.verdicts.LawEvaluation` of each law by id; a push record
 (``push-<n>.json``, ``demo-<object>.json``) the figures of an
 :class:`agent.push.PushResult`. Every reader checks every field it hands on,
@@ -20,31 +24,39 @@ from typing import Any
 
 from agent.push import PushResult
 from learner.laws import ControlLaw
+from learner.step import StepChoice
 from planner.lattice import PUSH_LAW
 from planner.pose import pose_domain_refusal
-from playpen.errors import DamagedRunFile
+from playpen.config import Config, replace
+from playpen.errors import BadInput, DamagedRunFile
 from playpen.rundir import RunDir
 from playpen.verdicts import EVALUATION_SCHEMA, LawEvaluation, from_json
 
 __all__ = [
     "LAWS_SCHEMA",
     "PUSH_SCHEMA",
+    "STEP_SCHEMA",
     "accepted_laws",
     "final_laws",
     "kept_laws",
+    "learned_config",
     "no_pose_reason",
     "push_record",
     "read_evaluation",
     "read_laws",
     "read_push",
+    "read_step",
     "write_evaluation",
     "write_laws",
     "write_push",
+    "write_step",
 ]
 
 LAWS_SCHEMA = 1
 PUSH_SCHEMA = 1
 """The schema of push records (``push-<n>.json``, ``demo-<object>.json``)."""
+STEP_SCHEMA = 1
+"""The schema of ``step.json``."""
 
 
 def write_laws(run: RunDir, laws: Sequence[ControlLaw]) -> None:
@@ -60,6 +72,35 @@ def read_laws(run: RunDir) -> list[ControlLaw]:
         return [ControlLaw.from_json(item) for item in data["laws"]]
     except (KeyError, TypeError, ValueError) as err:
         raise DamagedRunFile(f"{run.file(RunDir.LAWS)}: a law is malformed ({err!r})") from err
+
+
+def write_step(run: RunDir, choice: StepChoice) -> None:
+    """Write ``step.json``: the learner's step and the evidence it was chosen from."""
+    text = json.dumps({"schema": STEP_SCHEMA, **choice.as_json()}, indent=2)
+    run.write_text(RunDir.STEP, text + "\n")
+
+
+def read_step(run: RunDir) -> StepChoice:
+    """The step of ``step.json``; a missing file is BadInput (learn first), a damaged
+    one or another schema DamagedRunFile."""
+    if not run.has(RunDir.STEP):
+        raise BadInput(
+            f"{run.path}: expected {RunDir.STEP}, the step the laws were learned at; "
+            f"run `playpen learn {run.path}` first"
+        )
+    data = run.read_json(RunDir.STEP, "learner step", STEP_SCHEMA)
+    try:
+        return StepChoice.from_json(data)
+    except (KeyError, TypeError, ValueError, AttributeError) as err:
+        raise DamagedRunFile(f"{run.file(RunDir.STEP)}: the step is malformed ({err!r})") from err
+
+
+def learned_config(run: RunDir, config: Config | None = None) -> Config:
+    """``config`` (default the run's) with the learner's step fixed at the one the run
+    recorded (``step.json``): what evaluation, pushes and the report must use, so
+    they decide and measure over the step the laws were learned at."""
+    config = run.read_config() if config is None else config
+    return replace(config, learn=config.learn.at(read_step(run).seconds))
 
 
 def write_evaluation(run: RunDir, results: Sequence[LawEvaluation]) -> None:

@@ -62,6 +62,8 @@ class RunDir:
     TRACE = "trace.npz"
     PERCEPTION = "perception.npz"
     LAWS = "laws.json"
+    STEP = "step.json"
+    """The learner's step, as ``playpen learn`` chose it, and the evidence it read."""
     EVALUATION = "evaluation.json"
     TIMINGS = "timings.json"
     GRAPH = ("dependency.dot", "dependency.svg", "dependency.png")

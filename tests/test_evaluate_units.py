@@ -8,6 +8,7 @@ import pytest
 from grounding.features import FEATURES
 from learner.conjunction import Atom
 from learner.laws import ControlLaw
+from learner.specs import LearnSpec
 from playpen.config import Config
 from playpen.stages.episode import _reads_object_pose, is_new_law
 from playpen.stages.evaluate import evaluation_order
@@ -43,7 +44,7 @@ def _episode(n: int, step: int, ran_every: int, works: float, rng) -> dict[str, 
 
 @pytest.mark.parametrize("works", [1.0, 0.5])
 def test_precision_is_the_share_of_runs_that_changed_the_feature(works):
-    config = Config()
+    config = Config(learn=LearnSpec(step="fixed"))
     step = round(config.learn.step_seconds * config.rate_hz)
     episode = _episode(7000, step, 2, works, np.random.default_rng(1))
     counts = count(config, _law("mean-index", "up"), episode)
@@ -56,7 +57,7 @@ def test_precision_is_the_share_of_runs_that_changed_the_feature(works):
 
 
 def test_a_run_whose_feature_is_lost_is_a_miss_not_a_blank():
-    config = Config()
+    config = Config(learn=LearnSpec(step="fixed"))
     step = round(config.learn.step_seconds * config.rate_hz)
     episode = _episode(7000, step, 2, 1.0, np.random.default_rng(1))
     law = _law("mean-index", "up")
@@ -76,7 +77,7 @@ def test_a_run_whose_feature_is_lost_is_a_miss_not_a_blank():
 
 
 def test_a_law_whose_feature_was_never_perceived_scores_nothing():
-    config = Config()
+    config = Config(learn=LearnSpec(step="fixed"))
     step = round(config.learn.step_seconds * config.rate_hz)
     episode = _episode(700, step, 2, 1.0, np.random.default_rng(1))
     episode["min-distance"][:] = np.nan

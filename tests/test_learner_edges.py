@@ -39,7 +39,7 @@ def _bound(law, variable="c", op="<="):
 
 
 def test_a_bound_moves_inward_until_its_edge_works():
-    spec = LearnSpec(step_seconds=0.5)
+    spec = LearnSpec(step="fixed", step_seconds=0.5)
     loose = {
         law.id: law
         for law in mine_laws(_fringe_trace(), dataclasses.replace(spec, edge_precision=0.0))
@@ -66,7 +66,7 @@ def _vanishing_trace(seed: int = 0, holds: int = 1500, hold: int = 10) -> Featur
 
 
 def test_a_step_that_loses_the_feature_counts_against_the_law():
-    spec = dataclasses.replace(LearnSpec(step_seconds=0.5), edge_precision=0.0)
+    spec = dataclasses.replace(LearnSpec(step="fixed", step_seconds=0.5), edge_precision=0.0)
     trace = _vanishing_trace()
     ex = examples(trace, 5, 1)
     assert ex.lost["m"].any()
@@ -82,7 +82,7 @@ def test_a_step_that_loses_the_feature_counts_against_the_law():
 
 
 def test_relearning_keeps_the_law_s_label_and_weighs_whole_steps():
-    spec = LearnSpec(step_seconds=0.5)
+    spec = LearnSpec(step="fixed", step_seconds=0.5)
     trace = _fringe_trace()
     law = {law.id: law for law in mine_laws(trace, spec)}["x:up"]
     ex = examples(trace, 5, 1)

@@ -31,7 +31,7 @@ def _trace(seed: int = 0, holds: int = 600, hold: int = 10) -> FeatureTrace:
 
 
 def test_the_planted_law_is_mined_from_the_data():
-    laws = {law.id: law for law in mine_laws(_trace(), LearnSpec(step_seconds=0.5))}
+    laws = {law.id: law for law in mine_laws(_trace(), LearnSpec(step="fixed", step_seconds=0.5))}
     law = laws["x:up"]
     context = {(a.variable, a.op): a.threshold for a in law.context}
     result = {(a.variable, a.op): a.threshold for a in law.result}
@@ -44,7 +44,7 @@ def test_the_planted_law_is_mined_from_the_data():
 
 
 def test_laws_load_back_from_json_into_equal_objects():
-    for law in mine_laws(_trace(), LearnSpec(step_seconds=0.5)):
+    for law in mine_laws(_trace(), LearnSpec(step="fixed", step_seconds=0.5)):
         assert ControlLaw.from_json(law.as_json()) == law
 
 
@@ -67,7 +67,7 @@ def _moving_trace(seed: int = 0, holds: int = 400, hold: int = 20) -> FeatureTra
 
 
 def test_a_planted_direction_law_is_mined_and_unrelated_pairs_are_not():
-    laws = {law.id: law for law in mine_laws(_moving_trace())}
+    laws = {law.id: law for law in mine_laws(_moving_trace(), LearnSpec(step="fixed"))}
     law = laws["p:direction[h]"]
     assert [(a.variable, a.op) for a in law.result] == [("drive", ">=")]
     assert 0 < law.result[0].threshold < 0.15

@@ -78,6 +78,7 @@ def test_another_motor_set_gives_laws_in_its_own_commands(tmp_path):
             "explore.episodes=2",
             "explore.minutes=1.5",
             "explore.motor_commands=[[0.25, 0.0], [0.0, 0.5], [0.0, -0.5]]",
+            "learn.step=fixed",  # the 0.7 s step, so eps compares with the default set's
         ],
     )
     run_pipeline(tmp_path / "run", config, workers=2, stages=("explore", "learn"))

@@ -66,7 +66,7 @@ def _learned_twice(capsys, first: Path, second: Path) -> None:
     assert run_cli(capsys, "explore", "--out", str(first), *short)[0] == 0
     assert run_cli(capsys, "learn", str(first))[0] == 0
     second.mkdir()
-    for name in ("config.toml", "trace.npz", "perception.npz", "laws.json"):
+    for name in ("config.toml", "trace.npz", "perception.npz", "step.json", "laws.json"):
         (second / name).write_bytes((first / name).read_bytes())
 
 

@@ -1,5 +1,6 @@
 """The report's Markdown sections, each a function so a later report can reuse it:
-:func:`config_section` (the experiment's config), :func:`thresholds_section`
+:func:`config_section` (the experiment's config), :func:`step_section` (the
+learner's step, why it was chosen and the evidence), :func:`thresholds_section`
 (each feature's smoothed |change| histogram with the chosen eps marked),
 :func:`laws_section` (the accepted laws as the paper's Figure 3 writes
 CL1-CL4), :func:`table_section` (the paper's Figure 4 for every candidate),
@@ -18,6 +19,7 @@ import numpy as np
 from grounding.features import FEATURES
 from learner.evidence import Verdict
 from learner.laws import ControlLaw
+from learner.step import StepChoice
 from learner.thresholds import Threshold
 from planner.dependency import atom_text
 from playpen.config import Config, to_toml
@@ -34,6 +36,7 @@ __all__ = [
     "findings_section",
     "graph_section",
     "laws_section",
+    "step_section",
     "table_section",
     "thresholds_section",
     "timings_section",
@@ -236,6 +239,60 @@ def config_section(config: Config) -> str:
             "",
         ]
     )
+
+
+def step_section(choice: StepChoice) -> str:
+    """The learner's step: which, why (one sentence), and the evidence it was read from."""
+    how = "chosen from the data" if choice.rule == "data" else "fixed by the config"
+    names = [name for name in FEATURES if any(g.feature == name for g in choice.growth)]
+    chosen = next((c for c in choice.candidates if c.frames == choice.frames), None)
+    lines = [
+        "## The learner's step",
+        "",
+        f"Every change was measured over {choice.seconds:g} s ({choice.frames} frames), "
+        f'{how} (`learn.step = "{choice.rule}"`): {choice.reason}. A feature counts when '
+        "the motors drive it: under some command its median |Δ| grows with the step nearer "
+        "a steady motion's (exponent 1) than a random walk's (0.5).",
+        "",
+        "| feature | growth exponent | driven | shortest natural step | at the chosen step |",
+        "| --- | --- | --- | --- | --- |",
+    ]
+    for name in names:
+        growth = next(g for g in choice.growth if g.feature == name)
+        first = choice.first_natural(name)
+        reading = (
+            None
+            if chosen is None
+            else next((r for r in chosen.readings if r.feature == name), None)
+        )
+        at = (
+            "—"
+            if reading is None
+            else (f"ε {reading.threshold:.4g}, " + ("a valley" if reading.natural else "no valley"))
+        )
+        lines.append(
+            f"| `{name}` | {growth.exponent:.2f} | {'yes' if growth.driven else 'no'} | "
+            f"{'none' if first is None else f'{first:g} s'} | {at} |"
+        )
+    lines += [
+        "",
+        '<details markdown="1"><summary>every candidate step: ✓ where the threshold is '
+        "natural (a valley)</summary>",
+        "",
+        "| step s | driven features natural | " + " | ".join(f"`{n}`" for n in names) + " |",
+        "| --- | --- | " + " | ".join("---" for _ in names) + " |",
+    ]
+    driven = choice.driven
+    for candidate in choice.candidates:
+        natural = {r.feature for r in candidate.readings if r.natural}
+        marks = " | ".join("✓" if n in natural else "·" for n in names)
+        mark = " ←" if candidate.frames == choice.frames else ""
+        lines.append(
+            f"| {candidate.seconds:g}{mark} | {candidate.natural(driven)} of {len(driven)} | "
+            f"{marks} |"
+        )
+    lines += ["", "</details>", ""]
+    return "\n".join(lines)
 
 
 def thresholds_section(found: Mapping[str, Threshold], config: Config) -> str:

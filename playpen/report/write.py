@@ -19,7 +19,7 @@ from learner.mine import change_thresholds
 from learner.thresholds import Threshold
 from planner.dependency import dependency_graph, draw, to_dot
 from playpen.config import Config
-from playpen.records import kept_laws
+from playpen.records import kept_laws, read_step
 from playpen.report.figures import draw_exploration, draw_thresholds
 from playpen.report.sections import (
     config_section,
@@ -28,6 +28,7 @@ from playpen.report.sections import (
     findings_section,
     graph_section,
     laws_section,
+    step_section,
     table_section,
     thresholds_section,
     timings_section,
@@ -54,7 +55,8 @@ def write_graph(
 
 
 def feature_thresholds(config: Config, trace: Mapping[str, np.ndarray]) -> dict[str, Threshold]:
-    """The thresholds the learner read from the run's trace (as ``playpen learn`` did)."""
+    """The thresholds the learner read from the run's trace (as ``playpen learn`` did,
+    given ``config`` with the run's step: :func:`playpen.records.learned_config`)."""
     return change_thresholds(
         learner_trace(config, dict(trace), perceived_features(dict(trace))), config.learn
     )
@@ -91,7 +93,8 @@ def write_report(
     laws: Sequence[ControlLaw],
     evaluation: Mapping[str, LawEvaluation],
 ) -> tuple[Path, Path]:
-    """Write ``report.md`` and ``report.html`` (and the graph files and plots they show)."""
+    """Write ``report.md`` and ``report.html`` (and the graph files and plots they show);
+    ``config`` is the run's with its recorded step (:func:`playpen.records.learned_config`)."""
     write_graph(run, laws, evaluation)
     trace = run.read_trace()
     _, found = write_figures(run, config, trace)
@@ -116,11 +119,12 @@ def write_report(
         laws_section(laws, evaluation),
         table_section(laws, evaluation, config),
         graph_section(),
+        step_section(read_step(run)),
         thresholds_section(found, config),
         exploration_section(trace, config),
         demos_section(run),
         timings_section(run),
-        config_section(config),
+        config_section(run.read_config()),  # as the run was configured
     ]
     text = "\n".join(section for section in sections if section)
     markdown = run.write_text(RunDir.REPORT, text)

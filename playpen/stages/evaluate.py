@@ -5,7 +5,8 @@ over the robot's loop :func:`agent.evaluation.evaluation_episode`), set up as
 exploration is: the experimenter tends the playpen (the objects take turns of
 ``evaluate.turn_seconds``), and outside it the robot homes. Inside, where it
 would babble, it runs the law through the back-chaining executive over all
-the candidates, choosing a command every learner step (``learn.step_seconds``)
+the candidates, choosing a command every learner step (the step the laws
+were learned at, as ``step.json`` recorded it: :func:`playpen.records.learned_config`)
 and holding it for that step. It perceives online: every scan is grounded
 against the background grid and shape library learned while exploring
 (``perception.npz``). How long an episode runs is the protocol's
@@ -62,7 +63,7 @@ from learner.laws import ControlLaw
 from planner.dependency import dependency_graph, layers
 from playpen.errors import BadInput
 from playpen.pool import worker_pool
-from playpen.records import read_laws, write_evaluation
+from playpen.records import learned_config, read_laws, read_step, write_evaluation
 from playpen.rundir import RunDir
 from playpen.stages.episode import law_episode, refine
 from playpen.verdicts import LawEvaluation, from_json
@@ -79,7 +80,7 @@ Progress = Callable[[int], None]
 def _evaluate_one(args: tuple[str, int, tuple[int, ...], dict[int, dict]]) -> LawEvaluation:
     path, index, available, replaced = args
     run = RunDir(path)
-    config = run.read_config()
+    config = learned_config(run)
     laws = read_laws(run)
     for i, data in replaced.items():
         laws[i] = ControlLaw.from_json(data)
@@ -175,7 +176,8 @@ def evaluate_run(
                 f"{run.path}: expected {name}; run `playpen explore` and `playpen learn` first"
             )
     laws = read_laws(run)
-    run.read_perception()  # fail here, once, on a missing or damaged file
+    read_step(run)  # fail here, once, on a missing or damaged file
+    run.read_perception()
     rounds = evaluation_order(laws)
     round_of = {i: r for r, round_ in enumerate(rounds) for i in round_}
     graph = dependency_graph(laws)
@@ -239,8 +241,9 @@ def evaluate_run(
 
 
 def _stamp(run: RunDir) -> str:
-    """What a kept evaluation was made from: the run's config and candidate laws."""
+    """What a kept evaluation was made from: the run's config, step and candidate laws."""
     digest = hashlib.sha256(run.file(RunDir.CONFIG).read_bytes())
+    digest.update(run.file(RunDir.STEP).read_bytes())
     digest.update(run.file(RunDir.LAWS).read_bytes())
     return digest.hexdigest()
 

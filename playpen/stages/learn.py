@@ -7,7 +7,10 @@ experimenter moved the object into are skipped, episodes are sessions, and
 heading of a symmetric object, say, when only the can was placed) is left out
 and named in :attr:`Learned.absent`, since the learner refuses a feature that
 is NaN in every frame; a trace whose arrays do not hold together is a damaged
-run file. The laws are written to ``laws.json`` (:mod:`playpen.records`).
+run file. The learner's step is chosen first (:func:`learner.step.choose_step`,
+by ``learn.step``) and the laws mined over it; the laws are written to
+``laws.json``, the step and its evidence to ``step.json``
+(:mod:`playpen.records`), for every later stage to use.
 """
 
 from __future__ import annotations
@@ -21,10 +24,11 @@ from grounding.features import ANGULAR, FEATURES
 from learner.errors import LearnerError
 from learner.laws import ControlLaw
 from learner.mine import mine_laws
+from learner.step import StepChoice, choose_step
 from learner.trace import FeatureTrace
 from playpen.config import Config
 from playpen.errors import BadInput, DamagedRunFile
-from playpen.records import write_laws
+from playpen.records import write_laws, write_step
 from playpen.rundir import RunDir
 
 __all__ = ["Learned", "learn_run", "learner_trace", "perceived_features"]
@@ -32,10 +36,12 @@ __all__ = ["Learned", "learn_run", "learner_trace", "perceived_features"]
 
 @dataclass(frozen=True)
 class Learned:
-    """A run's mined laws, and the features left out because they never had a value."""
+    """A run's mined laws, the step they were mined over, and the features left out
+    because they never had a value."""
 
     laws: tuple[ControlLaw, ...]
     absent: tuple[str, ...]
+    step: StepChoice
 
 
 def perceived_features(trace: dict[str, np.ndarray]) -> tuple[str, ...]:
@@ -64,7 +70,8 @@ def learner_trace(
 
 
 def learn_run(run: RunDir) -> Learned:
-    """Mine the run's candidate laws and write ``laws.json``."""
+    """Choose the learner's step, mine the run's candidate laws over it; write
+    ``step.json`` and ``laws.json``."""
     config = run.read_config()
     arrays = run.read_trace()
     present = perceived_features(arrays)
@@ -74,8 +81,10 @@ def learn_run(run: RunDir) -> Learned:
     except LearnerError as err:
         raise DamagedRunFile(f"{run.file(run.TRACE)}: {err}") from err
     try:
-        laws = mine_laws(trace, config.learn)
+        step = choose_step(trace, config.learn)
+        laws = mine_laws(trace, config.learn.at(step.seconds))
     except LearnerError as err:
         raise BadInput(f"{run.file(run.TRACE)}: cannot learn from it as configured: {err}") from err
+    write_step(run, step)
     write_laws(run, laws)
-    return Learned(laws=tuple(laws), absent=absent)
+    return Learned(laws=tuple(laws), absent=absent, step=step)

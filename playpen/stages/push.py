@@ -32,7 +32,7 @@ from planner.pose import PoseDomain, pose_domain
 from planner.solve import Status
 from playpen.config import Config
 from playpen.errors import BadInput, PlanningFailed
-from playpen.records import accepted_laws, write_push
+from playpen.records import accepted_laws, learned_config, write_push
 from playpen.rundir import RunDir
 
 __all__ = [
@@ -100,8 +100,10 @@ def push_in_run(
     film_every: int | None = None,
 ) -> PushResult:
     """:func:`agent.push.push_episode` with the run's accepted laws, geometry and
-    perception, drawing from push stream ``index``; a request that cannot be
+    perception, drawing from push stream ``index``, deciding every learner step as the
+    run recorded it (whatever ``config.learn`` says); a request that cannot be
     carried out is BadInput."""
+    config = learned_config(run, config)
     laws = accepted_laws(run)
     domain = run_pose_domain(run, config, laws)
     grid, models = run.read_perception()
