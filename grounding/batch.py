@@ -25,6 +25,7 @@ import numpy as np
 from grounding.features import FEATURES
 from grounding.grounder import Grounder
 from grounding.library import build_library, track_model
+from grounding.noise import follow_noise
 from grounding.occupancy import OccupancyGrid
 from grounding.scans import check_scans
 from grounding.shapes import ShapeModel
@@ -97,10 +98,12 @@ def learn_perception(
     Builds the grid from the trace's scans, finds and tracks the object
     images (no track spans two sessions; tracks are numbered on across
     sessions in the order they begin), and learns the library from the
-    tracks. Draws no random numbers.
+    tracks. Draws no random numbers. The thresholds that follow the range
+    noise do so from the noise the grid measured (:mod:`grounding.noise`).
     """
     ranges, angles, poses, t, sessions = _check_frames(ranges, angles, poses, t, session)
     grid = OccupancyGrid.build(ranges, angles, poses, max_range, spec)
+    spec = follow_noise(spec, grid.range_noise)
     order = list(dict.fromkeys(int(s) for s in sessions))
     masks = [sessions == s for s in order]
     jobs = [

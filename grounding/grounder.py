@@ -13,6 +13,10 @@ cuts (it reaches the first or the last ray) to fewer than ``min_cut_rays``
 rays: the part in view no longer pins the object's centre, which then jumps
 by tens of centimetres.
 
+The thresholds bound to the range noise follow the noise the grid measured
+(:func:`grounding.noise.follow_noise`; on the default laser they are as
+configured).
+
 :class:`Grounder` works frame by frame against a fixed library, so the same
 code grounds a recorded trace (:mod:`grounding.batch`) and a robot acting
 live.
@@ -28,6 +32,7 @@ import numpy as np
 from grounding.features import OBJECT_FEATURES
 from grounding.icp import Fit, register, transform
 from grounding.library import recognise
+from grounding.noise import follow_noise
 from grounding.occupancy import OccupancyGrid
 from grounding.segment import ObjectImage, find_objects, object_of_interest
 from grounding.shapes import ShapeModel
@@ -68,10 +73,10 @@ class Grounder:
         self.grid = grid
         self.angles = np.asarray(angles, dtype=float)
         self.max_range = max_range
-        self.spec = spec
+        self.spec = follow_noise(spec, grid.range_noise)
         self.models = models
         self._rng = rng
-        self._tracker = Tracker(spec.max_speed, spec.jump_tolerance, spec.max_gap)
+        self._tracker = Tracker(self.spec.max_speed, self.spec.jump_tolerance, self.spec.max_gap)
         self._track = -1
         self._class = -1
         self._poses: list[tuple[float, float, float] | None] = []

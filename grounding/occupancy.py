@@ -10,7 +10,10 @@ elsewhere. A return landing in a cell seen vacant is therefore non-static:
 something moved into space that was empty (paper, Figure 1b).
 
 The grid is built from the robot's own scans (every ``map_stride``-th frame of
-a trace); its extent is the bounding box of what those scans reached.
+a trace); its extent is the bounding box of what those scans reached. The
+same scans give the laser's range noise (:func:`grounding.noise.range_noise`),
+which the grid keeps: the free margin and the guard around static cells
+follow it, and so do the grounder's noise-bound thresholds.
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ from functools import cached_property
 import numpy as np
 from scipy import ndimage
 
+from grounding.noise import follow_noise, guard_cells, range_noise
 from grounding.scans import check_scans, returns_mask
 from grounding.specs import GroundingSpec
 
@@ -31,7 +35,12 @@ _CHUNK = 64  # frames per vectorised block while building
 
 @dataclass(frozen=True, eq=False)
 class OccupancyGrid:
-    """Free and hit counts per cell; ``origin`` is the map position of cell (0, 0)'s corner."""
+    """Free and hit counts per cell; ``origin`` is the map position of cell (0, 0)'s corner.
+
+    ``range_noise`` is the range noise (m) measured from the scans the grid was
+    built from (0: unknown, the configured thresholds stand); ``noise_z`` how
+    many of its standard deviations a noisy return may land off its surface.
+    """
 
     origin: tuple[float, float]
     cell: float
@@ -39,17 +48,22 @@ class OccupancyGrid:
     hits: np.ndarray
     min_free: int
     vacancy_ratio: float
+    range_noise: float = 0.0
+    noise_z: float = 3.29
 
     @cached_property
     def vacant_cells(self) -> np.ndarray:
-        """Boolean grid (rows = y, columns = x): cells seen vacant, with all 8 neighbours.
+        """Boolean grid (rows = y, columns = x): cells seen vacant, with all neighbours
+        within the guard (:func:`grounding.noise.guard_cells`; one cell on the default laser).
 
         The neighbours guard the edge of static surfaces: a noisy return from a
         wall can land in the cell just in front of it, which rays passing by
-        have seen free; requiring the whole 3 x 3 block keeps it static.
+        have seen free; requiring the whole block (3 x 3 for a guard of one
+        cell) keeps it static.
         """
         seen = (self.free >= self.min_free) & (self.free >= self.vacancy_ratio * self.hits)
-        return ndimage.binary_erosion(seen, structure=np.ones((3, 3), dtype=bool))
+        side = 2 * guard_cells(self.range_noise, self.cell, self.noise_z) + 1
+        return ndimage.binary_erosion(seen, structure=np.ones((side, side), dtype=bool))
 
     def cells_of(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(row, column, inside) of each map point; ``inside`` is False off the grid."""
@@ -73,13 +87,16 @@ class OccupancyGrid:
         max_range: float,
         spec: GroundingSpec,
     ) -> OccupancyGrid:
-        """Accumulate the evidence of every ``spec.map_stride``-th scan."""
+        """Accumulate the evidence of every ``spec.map_stride``-th scan, and measure
+        the range noise on them; the free margin follows the noise."""
         ranges = np.asarray(ranges, dtype=float)
         angles = np.asarray(angles, dtype=float)
         poses = np.asarray(poses, dtype=float)
         check_scans(ranges, angles, poses)
         ranges = ranges[:: spec.map_stride]
         poses = poses[:: spec.map_stride]
+        noise = range_noise(ranges, max_range)
+        spec = follow_noise(spec, noise)
         hit = returns_mask(ranges, max_range)
         reach = np.where(
             np.isnan(ranges), 0.0, np.minimum(np.nan_to_num(ranges, posinf=max_range), max_range)
@@ -122,4 +139,6 @@ class OccupancyGrid:
             hits=hits.reshape(shape),
             min_free=spec.min_free,
             vacancy_ratio=spec.vacancy_ratio,
+            range_noise=noise,
+            noise_z=spec.noise_z,
         )

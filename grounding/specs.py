@@ -34,6 +34,10 @@ class GroundingSpec:
     when their registration residual is below ``match_residual``.
     Robot pose features get Gaussian noise ``position_noise`` and
     ``heading_noise``.
+    Range noise: the thresholds that are distances against the laser's range
+    noise are at least ``noise_z`` standard deviations of the noise measured
+    from the scans (:func:`grounding.noise.follow_noise`); on the default
+    laser every configured value is above its floor.
     """
 
     cell: PositiveFloat = 0.05
@@ -68,6 +72,7 @@ class GroundingSpec:
     model_min_views: PositiveInt = 20
     position_noise: NonNegativeFloat = 0.0
     heading_noise: NonNegativeFloat = 0.0
+    noise_z: PositiveFloat = 3.29
 
     def __post_init__(self) -> None:
         check_fields(self)

@@ -38,6 +38,8 @@ def perception_arrays(grid: OccupancyGrid, models: Sequence[ShapeModel]) -> dict
         "grid_hits": np.asarray(grid.hits),
         "grid_min_free": np.array(grid.min_free),
         "grid_vacancy_ratio": np.array(grid.vacancy_ratio),
+        "grid_range_noise": np.array(grid.range_noise),
+        "grid_noise_z": np.array(grid.noise_z),
         "model_count": np.array(len(models)),
     }
     states = [model.state() for model in models]
@@ -54,8 +56,18 @@ def perception_arrays(grid: OccupancyGrid, models: Sequence[ShapeModel]) -> dict
 def perception_from_arrays(
     arrays: Mapping[str, np.ndarray],
 ) -> tuple[OccupancyGrid, list[ShapeModel]]:
-    """The grid and models of :func:`perception_arrays` (KeyError if an array is missing)."""
+    """The grid and models of :func:`perception_arrays` (KeyError if an array is missing).
+
+    Arrays written before the grid kept the range noise lack it: such a grid
+    has noise 0, the configured thresholds, as it was grounded with.
+    """
     origin = arrays["grid_origin"]
+    noise = {}
+    if "grid_range_noise" in arrays:
+        noise = {
+            "range_noise": float(arrays["grid_range_noise"]),
+            "noise_z": float(arrays["grid_noise_z"]),
+        }
     grid = OccupancyGrid(
         origin=(float(origin[0]), float(origin[1])),
         cell=float(arrays["grid_cell"]),
@@ -63,6 +75,7 @@ def perception_from_arrays(
         hits=np.asarray(arrays["grid_hits"]),
         min_free=int(arrays["grid_min_free"]),
         vacancy_ratio=float(arrays["grid_vacancy_ratio"]),
+        **noise,
     )
     models = []
     for i in range(int(arrays["model_count"])):

@@ -10,8 +10,9 @@ from scipy.spatial import cKDTree
 
 from grounding.errors import BadScan
 from grounding.icp import estimate_normals, register, transform
+from grounding.noise import follow_noise, guard_cells, range_noise
 from grounding.occupancy import OccupancyGrid
-from grounding.scans import check_scans, returns_mask
+from grounding.scans import check_scans, returns_mask, to_map
 from grounding.segment import find_objects, object_of_interest
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
@@ -222,3 +223,49 @@ def test_a_class_model_keeps_what_two_of_its_views_agree_on():
     assert model.points[:, 0].max() > 0.29
     model.require_support(2)
     assert model.points[:, 0].max() < 0.19
+
+
+# --- range noise ------------------------------------------------------------
+
+
+@pytest.mark.parametrize("sigma", [0.01, 0.03])
+def test_the_range_noise_is_measured_from_the_scans(sigma):
+    rng = np.random.default_rng(1)
+    poses = np.column_stack(
+        (rng.uniform(-0.5, 0.5, 100), rng.uniform(-0.5, 0.5, 100), rng.uniform(-3, 3, 100))
+    )
+    clean = np.array([_room_scan(p, disc=(0.2, 0.1, 0.14)) for p in poses])
+    assert range_noise(clean, 4.0) < 0.002  # only the surfaces' curvature and corners
+    noisy = clean + rng.normal(0, sigma, clean.shape)
+    assert range_noise(noisy, 4.0) == pytest.approx(sigma, rel=0.05)
+
+
+def test_thresholds_follow_the_noise_only_above_their_configured_values():
+    spec = GroundingSpec()
+    assert follow_noise(spec, 0.0) is spec
+    assert follow_noise(spec, 0.0105) == spec  # the default laser: every value as configured
+    noisy = follow_noise(spec, 0.03)
+    assert noisy.range_jump == pytest.approx(3.29 * math.sqrt(2) * 0.03)
+    assert noisy.max_pair == pytest.approx(3.29 * 0.03 / math.sqrt(3))
+    assert noisy.track_reach >= noisy.max_pair
+    assert noisy.seed_reach >= noisy.max_pair
+    assert noisy.min_distance_window == 25
+    assert follow_noise(noisy, 0.03) == noisy
+    assert guard_cells(0.0105, 0.05, 3.29) == 1
+    assert guard_cells(0.03, 0.05, 3.29) == 2
+
+
+def test_a_noisier_laser_keeps_a_wider_guard_before_the_walls(room_grid):
+    rng = np.random.default_rng(2)
+    poses = np.column_stack(
+        (rng.uniform(-0.5, 0.5, 200), rng.uniform(-0.5, 0.5, 200), rng.uniform(-3, 3, 200))
+    )
+    ranges = np.array([_room_scan(p) for p in poses]) + rng.normal(0, 0.03, (200, 180))
+    grid = OccupancyGrid.build(ranges, ANGLES, poses, 4.0, GroundingSpec(map_stride=1))
+    assert grid.range_noise == pytest.approx(0.03, rel=0.05)
+    assert room_grid.range_noise == pytest.approx(0.01, rel=0.05)
+    # no noisy wall return is read as an object
+    hit = returns_mask(ranges, 4.0)
+    views = zip(ranges, hit, poses, strict=True)
+    points = np.vstack([to_map(r[h], ANGLES[h], p) for r, h, p in views])
+    assert not grid.vacant(points).any()
