@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from typing import Annotated
 
 from planner.engines import PLANNERS
-from planner.executive import Chaining
+from planner.executive import PAPER, Chaining
 from sim.specs import ExperimenterSpec, LaserSpec, ObjectsSpec, RobotSpec, WorldSpec
 from spec.fields import (
     Fraction,
@@ -78,7 +78,8 @@ class EvaluateSpec:
     which a law run ``min_runs`` times is judged by its point estimates
     (marked marginal) and one run fewer times is undecided. ``"paper"`` is the
     paper's protocol: one episode of ``minutes``, judged by its point
-    estimates, and no refinement. ``min_runs`` = 30: at 30 runs of a law that
+    estimates, no refinement, and the paper's executive (``last_stretch`` and
+    ``memory`` off). ``min_runs`` = 30: at 30 runs of a law that
     always works the interval of F is about [0.95, 1], clear of 0.8, so a
     good law is decided as soon as it may; at F 0.9 (precision 0.81, recall
     1) the interval clears 0.8 after 30-60 runs, later when recall is below 1
@@ -91,21 +92,21 @@ class EvaluateSpec:
     than its feature's eps), the changed law is evaluated in a fresh episode
     and that episode decides. 0: no second chance.
 
-    ``last_stretch``: how the executive back-chains, in evaluation episodes and,
-    so that laws are run as they were judged, in pushes. A law called to meet an
-    atom (the approach law, to bring ``min-distance`` below the push law's
-    contact bound) is run even where its own context stops short on that
-    feature in the direction it was called to move it (the approach law holds
-    only while one step can close a significant change, ``min-distance`` above
-    about 0.23 m): there its change is small, but it is the change asked for.
-    False (the default, the paper's executive): that band is crossed only by
-    random commands.
-
-    ``memory``: also in evaluation and pushes, a feature out of sight is read
-    as it was last seen when the executive chooses which law to call (the
-    object that slid out of the laser's view on the left is turned back to);
-    False (the paper's): an unseen object is searched for by random commands.
-    Both switches are :class:`planner.executive.Chaining`.
+    ``last_stretch`` and ``memory``: how the executive back-chains, in
+    evaluation episodes and, so that laws are run as they were judged, in
+    pushes (:class:`planner.executive.Chaining`). Both false is the paper's
+    executive, whose chain ends in a random command wherever no law's
+    context holds; both true (the default) make the approach to contact
+    independent of the motor set's odds (docs/architecture.md, "Changed
+    experiments"). ``last_stretch``: a law called to move a feature is run
+    without its own bounds on that feature (the approach law, called to bring
+    ``min-distance`` to the push law's contact bound, drives on below its own
+    bound of about 0.25-0.30 m, where one step can no longer close a
+    significant change; a turning law brings in an object at the edge of the
+    view). ``memory``: a feature out of sight is read as it was last seen
+    when the executive chooses which law to call (the object that slid out
+    of the laser's view on the left is turned back to, not searched for at
+    random).
     """
 
     protocol: Annotated[str, OneOf(PROTOCOLS)] = "sequential"
@@ -116,8 +117,8 @@ class EvaluateSpec:
     min_f_measure: Fraction = 0.8
     min_applicability: Fraction = 0.05
     refine_rounds: NonNegativeInt = 1
-    last_stretch: bool = False
-    memory: bool = False
+    last_stretch: bool = True
+    memory: bool = True
 
     def __post_init__(self) -> None:
         check_fields(self)
@@ -134,8 +135,10 @@ class EvaluateSpec:
 
     @property
     def chaining(self) -> Chaining:
-        """How the executive back-chains (``last_stretch``, ``memory``)."""
-        return Chaining(self.last_stretch, self.memory)
+        """How the executive back-chains: ``last_stretch`` and ``memory``, under the
+        sequential protocol; the paper's protocol is the paper's evaluation whole, its
+        executive too."""
+        return Chaining(self.last_stretch, self.memory) if self.sequential else PAPER
 
     @property
     def rounds(self) -> int:

@@ -13,9 +13,17 @@ that would be called is already in the chain (a cycle).
 Two ways past the paper's random command, each one switch of
 :class:`Chaining` (both off: the paper's executive):
 
-- ``last_stretch``: a law called to meet an atom on feature ``p`` is run even
-  where its own context stops short on ``p`` in the direction it was called
-  to move it (see :func:`_beyond`).
+- ``last_stretch``: a law called to meet an atom on feature ``p`` is run
+  without its own bounds on ``p``; its atoms on other features still hold
+  it. The learner bounds a law's context on its own property where one step
+  no longer makes a *significant* change: the approach law holds only from
+  ``min-distance`` about 0.25-0.30 m, since from nearer one step ends in
+  contact (0.20 m) before it has closed a whole eps; a turning law holds
+  only while the object's bearing is inside the view by a margin. Called to
+  close the last stretch to contact, or to bring an object at the edge of the
+  view in, the law's change is smaller than significant but it is the change
+  asked for; the paper's executive sends a random command there, so whether
+  the robot gets there depends on the motor set's odds.
 - ``memory``: a feature out of sight now is read, below the target, as it was
   last seen (``seen``, kept by the caller): the object that slid out of view
   on the left is turned back to, rather than searched for at random. A law
@@ -173,28 +181,16 @@ class Executive:
     ) -> Atom | None:
         """The first atom of ``law``'s context that fails, read from ``features`` and,
         for what is out of sight, ``memory`` (module docstring)."""
+        moving = fixing.variable if fixing is not None else None
         for atom in law.context:
+            if self.chaining.last_stretch and atom.variable == moving:
+                continue  # called to move this feature: run it the whole way
             value = feature_value(features, atom.variable)
             if not math.isfinite(value) and atom.variable in memory:
-                if fixing is not None and atom.variable == fixing.variable:
+                if atom.variable == moving:
                     continue  # called to bring it back: its bounds cannot be checked blind
                 value = memory[atom.variable]
             if atom.holds(np.array(value)):
                 continue
-            if self.chaining.last_stretch and _beyond(atom, fixing):
-                continue
             return atom
         return None
-
-
-def _beyond(atom: Atom, fixing: Atom | None) -> bool:
-    """Whether ``atom``, failing in the context of a law called to meet ``fixing``, fails
-    only because the feature has gone past it in the direction the law was called to move
-    it: the law moves ``p`` down to meet ``p <= theta`` and its own context says ``p >=
-    theta'`` with ``p`` already below ``theta'``. Below ``theta'`` the law's change is
-    smaller than a significant one, but it is still the change asked for, so with
-    ``last_stretch`` the executive runs the law across that last stretch rather than
-    falling back on a random command."""
-    if fixing is None or atom.variable != fixing.variable:
-        return False
-    return atom.op == (">=" if fixing.op == "<=" else "<=")

@@ -183,3 +183,25 @@ def test_memory_never_makes_the_target_run_on_what_it_cannot_see():
     decision = remembering.decide(PUSH.id, {"min-distance": np.nan, "mean-index": np.nan}, last)
     assert decision.law == APPROACH.id  # it drives on towards where the object was
     assert decision.law != PUSH.id  # but the push is not said to run
+
+
+def test_the_stretch_brings_in_an_object_beyond_a_turning_law_s_own_bound():
+    # the turning law is learned only inside the view by a margin (|mean-index| <= 1.1);
+    # called to bring an object at the very edge (1.3) in, it is run there all the same
+    down = law(
+        "mean-index",
+        "down",
+        [Atom("mean-index", ">=", -1.1), Atom("mean-index", "<=", 1.1)],
+        turn=0.3,
+    )
+    laws = [PUSH, APPROACH, LEFT, down]
+    edge = {"min-distance": 0.6, "mean-index": 1.3}
+    plain = Executive(laws, MOTOR_SET, ("drive", "turn"), np.random.default_rng(0))
+    assert plain.decide(PUSH.id, edge).law is None
+    stretch = Executive(
+        laws, MOTOR_SET, ("drive", "turn"), np.random.default_rng(0), Chaining(last_stretch=True)
+    )
+    decision = stretch.decide(PUSH.id, edge)
+    assert decision.chain == (PUSH.id, APPROACH.id, down.id)
+    assert decision.command == (0.0, 0.3)
+    assert stretch.decide(down.id, edge).law is None  # run as the target, it keeps its bounds
