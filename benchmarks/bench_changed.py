@@ -16,12 +16,14 @@ bearings only within its field of view; a noisier laser needs a larger
 threshold of significant change than the same seed's default run; a robot
 that can reverse can drive away from the object.
 
-    .venv/bin/python benchmarks/bench_changed.py                       # 5 seeds, ~40 min
-    .venv/bin/python benchmarks/bench_changed.py --seeds 300-300 --variants reverse
+    .venv/bin/python benchmarks/bench_changed.py                       # 5 seeds, ~90 min
+    .venv/bin/python benchmarks/bench_changed.py --seeds 310-310 --variants "reverse too"
     .venv/bin/python benchmarks/bench_changed.py --out runs/changed    # keep the runs
 
 The aim (issue 14): each variant's expectations hold on at least 4 of 5
-seeds, and the push law is accepted in every variant.
+seeds, and the push law is accepted in every variant. The method was
+developed on seeds 300 and 301 (and 305, 401 for the noisy laser and the
+learner's step); the default seeds, 310-314, were not looked at before.
 """
 
 from __future__ import annotations
@@ -174,7 +176,7 @@ def run_variant(config: Config, out: Path, workers: int) -> Outcome:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=seed_range, default=seed_range("300-304"))
+    parser.add_argument("--seeds", type=seed_range, default=seed_range("310-314"))
     parser.add_argument("--variants", nargs="+", default=list(VARIANTS), choices=list(VARIANTS))
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", type=Path, help="keep the runs here (and reuse them)")
@@ -189,7 +191,9 @@ def main() -> None:
             folder = root / name.replace(" ", "-") / f"seed-{seed}"
             outcome = run_variant(config, folder, args.workers)
             results[name].append(outcome)
-            print(f"seed {seed} {name}: accepted {', '.join(sorted(outcome.accepted))}", flush=True)
+            step = outcome.config.learn.step_seconds
+            accepted = ", ".join(sorted(outcome.accepted))
+            print(f"seed {seed} {name} (step {step:g} s): accepted {accepted}", flush=True)
     print(f"\n{len(args.seeds)} seeds ({args.seeds.start}-{args.seeds.stop - 1}), runs in {root}")
     for name in names:
         print(_summary(name, results[name], results["default"]))
