@@ -53,7 +53,7 @@ class StepNotFixed(ValueError):
 class LearnSpec:
     """How control laws are mined."""
 
-    step: Annotated[str, OneOf(STEP_RULES)] = "data"
+    step: Annotated[str, OneOf(STEP_RULES)] = "fixed"
     step_seconds: PositiveFloat = 0.7
     stride_seconds: PositiveFloat = 0.1
     min_positives: PositiveInt = 10

@@ -50,7 +50,7 @@ def _trace(rate: float, seed: int = 0, holds: int = 1500) -> FeatureTrace:
 
 @pytest.mark.parametrize("rate", [0.01, 0.005])
 def test_the_step_is_where_the_driven_change_clears_the_noise(rate):
-    choice = choose_step(_trace(rate), LearnSpec())
+    choice = choose_step(_trace(rate), LearnSpec(step="data"))
     # the moving mode's centre k rate clears the resting changes' 2 JITTER only from
     # k = 2 JITTER / rate; past k = 4 JITTER / rate the two modes no longer touch
     assert 2 * JITTER / rate <= choice.frames <= 4 * JITTER / rate + 1
@@ -62,13 +62,13 @@ def test_the_step_is_where_the_driven_change_clears_the_noise(rate):
 
 
 def test_a_slower_body_gets_a_longer_step():
-    fast, slow = (choose_step(_trace(rate), LearnSpec()) for rate in (0.01, 0.005))
+    fast, slow = (choose_step(_trace(rate), LearnSpec(step="data")) for rate in (0.01, 0.005))
     assert slow.frames > fast.frames
     assert slow.frames == pytest.approx(2 * fast.frames, abs=2)
 
 
 def test_only_features_the_motors_move_at_a_steady_rate_count():
-    choice = choose_step(_trace(0.01), LearnSpec())
+    choice = choose_step(_trace(0.01), LearnSpec(step="data"))
     growth = {g.feature: g for g in choice.growth}
     assert growth["x"].exponent == pytest.approx(1.0, abs=0.15)
     assert dict(growth["x"].command)["drive"] == 1.0  # the command that moves it
@@ -92,13 +92,13 @@ def test_with_no_natural_threshold_the_fixed_step_is_kept_and_said():
     assert "learn.step_seconds" in choice.reason
 
 
-def test_a_fixed_step_is_one_config_key_away():
+def test_the_step_from_the_data_is_one_config_key_away():
     config = apply_overrides(Config(), ["learn.step=fixed", "learn.step_seconds=0.5"])
     trace = _trace(0.01)
     choice = choose_step(trace, config.learn)
     assert (choice.rule, choice.frames, choice.seconds) == ("fixed", 5, 0.5)
     assert config.learn.frames(RATE_HZ) == (5, 1)
-    data = choose_step(trace, Config().learn)
+    data = choose_step(trace, LearnSpec(step="data"))
     assert data.rule == "data"
     assert data.frames != 5  # the data chose its own
     # mining over the fixed step reads the thresholds of 5-frame changes
@@ -108,7 +108,7 @@ def test_a_fixed_step_is_one_config_key_away():
 
 def test_a_step_still_to_be_chosen_has_no_frames_and_a_bad_rule_is_one_line():
     with pytest.raises(StepNotFixed, match="chosen from the data"):
-        Config().learn.frames(RATE_HZ)
+        LearnSpec(step="data").frames(RATE_HZ)
     with pytest.raises(ConfigError) as info:
         apply_overrides(Config(), ["learn.step=dat"])
     assert str(info.value) == "config key 'learn.step': expected one of data, fixed, got 'dat'"
@@ -117,7 +117,7 @@ def test_a_step_still_to_be_chosen_has_no_frames_and_a_bad_rule_is_one_line():
 def test_the_choice_loads_back_from_its_record(tmp_path):
     run = RunDir(tmp_path)
     run.write_config(Config())
-    choice = choose_step(_trace(0.01), LearnSpec())
+    choice = choose_step(_trace(0.01), LearnSpec(step="data"))
     write_step(run, choice)
     assert read_step(run) == choice
     assert StepChoice.from_json(json.loads(json.dumps(choice.as_json()))) == choice
@@ -130,10 +130,10 @@ def test_the_choice_loads_back_from_its_record(tmp_path):
 
 
 def _recorded(tmp_path, seconds: float) -> RunDir:
-    """A run folder of the default config (``learn.step = "data"``, step_seconds 0.7)
-    whose learn stage recorded a step of ``seconds``."""
+    """A run folder of the default config with ``learn.step = "data"`` (step_seconds
+    0.7) whose learn stage recorded a step of ``seconds``."""
     run = RunDir(tmp_path)
-    run.write_config(Config())
+    run.write_config(apply_overrides(Config(), ["learn.step=data"]))
     frames = round(seconds * RATE_HZ)
     write_step(run, StepChoice("data", frames / RATE_HZ, frames, "by hand", (), ()))
     return run
