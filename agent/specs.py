@@ -99,11 +99,10 @@ class EvaluateSpec:
     context holds; both true (the default) make the approach to contact
     independent of the motor set's odds (docs/architecture.md, "Changed
     experiments"). ``last_stretch``: a law called to move a feature is run
-    without its own bounds on that feature (the approach law, called to bring
-    ``min-distance`` to the push law's contact bound, drives on below its own
-    bound of about 0.25-0.30 m, where one step can no longer close a
-    significant change; a turning law brings in an object at the edge of the
-    view). ``memory``: a feature out of sight is read as it was last seen
+    where the feature has gone past its own bound the way it was called to
+    move it (the approach law, called to bring ``min-distance`` to the push
+    law's contact bound, drives on below its own bound of about 0.25-0.30 m,
+    where one step can no longer close a significant change). ``memory``: a feature out of sight is read as it was last seen
     when the executive chooses which law to call (the object that slid out
     of the laser's view on the left is turned back to, not searched for at
     random).

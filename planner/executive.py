@@ -14,16 +14,16 @@ Two ways past the paper's random command, each one switch of
 :class:`Chaining` (both off: the paper's executive):
 
 - ``last_stretch``: a law called to meet an atom on feature ``p`` is run
-  without its own bounds on ``p``; its atoms on other features still hold
-  it. The learner bounds a law's context on its own property where one step
-  no longer makes a *significant* change: the approach law holds only from
-  ``min-distance`` about 0.25-0.30 m, since from nearer one step ends in
-  contact (0.20 m) before it has closed a whole eps; a turning law holds
-  only while the object's bearing is inside the view by a margin. Called to
-  close the last stretch to contact, or to bring an object at the edge of the
-  view in, the law's change is smaller than significant but it is the change
-  asked for; the paper's executive sends a random command there, so whether
-  the robot gets there depends on the motor set's odds.
+  even where ``p`` has gone past its own bound in the direction it was
+  called to move it (:func:`_beyond`); its atoms on other features, and its
+  bound on the far side, still hold it. The learner bounds a law's context on
+  its own property where one step no longer makes a *significant* change:
+  the approach law holds only from ``min-distance`` about 0.25-0.30 m, since
+  from nearer one step ends in contact (0.20 m) before it has closed a whole
+  eps. Called to close that last stretch, its change is smaller than
+  significant but it is the change asked for; the paper's executive sends a
+  random command there, so whether the robot reaches contact depends on the
+  motor set's odds.
 - ``memory``: a feature out of sight now is read, below the target, as it was
   last seen (``seen``, kept by the caller): the object that slid out of view
   on the left is turned back to, rather than searched for at random. A law
@@ -183,8 +183,8 @@ class Executive:
         for what is out of sight, ``memory`` (module docstring)."""
         moving = fixing.variable if fixing is not None else None
         for atom in law.context:
-            if self.chaining.last_stretch and atom.variable == moving:
-                continue  # called to move this feature: run it the whole way
+            if self.chaining.last_stretch and _beyond(atom, fixing):
+                continue  # gone past its own bound the way it was called: the last stretch
             value = feature_value(features, atom.variable)
             if not math.isfinite(value) and atom.variable in memory:
                 if atom.variable == moving:
@@ -194,3 +194,15 @@ class Executive:
                 continue
             return atom
         return None
+
+
+def _beyond(atom: Atom, fixing: Atom | None) -> bool:
+    """Whether ``atom`` of a law called to meet ``fixing`` is the law's own bound on the
+    same feature on the side it was called to move it past: the law moves ``p`` down to
+    meet ``p <= theta`` and its own context says ``p >= theta'``. Below ``theta'`` the
+    law's change is smaller than a significant one, but it is still the change asked
+    for (the last stretch). Its bound on the other side (``p <= theta''``: a turning law
+    at the edge of the view) is not passed."""
+    if fixing is None or atom.variable != fixing.variable:
+        return False
+    return atom.op == (">=" if fixing.op == "<=" else "<=")

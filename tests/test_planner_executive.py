@@ -185,9 +185,10 @@ def test_memory_never_makes_the_target_run_on_what_it_cannot_see():
     assert decision.law != PUSH.id  # but the push is not said to run
 
 
-def test_the_stretch_brings_in_an_object_beyond_a_turning_law_s_own_bound():
-    # the turning law is learned only inside the view by a margin (|mean-index| <= 1.1);
-    # called to bring an object at the very edge (1.3) in, it is run there all the same
+def test_the_stretch_passes_only_the_bound_a_law_has_gone_past():
+    # a turning law learned inside the view by a margin (|mean-index| <= 1.1), called to
+    # bring in an object at the very edge (1.3), has yet to reach its bound: not passed
+    # (measured: passing it too lowered the push law's precision, docs/architecture.md)
     down = law(
         "mean-index",
         "down",
@@ -195,13 +196,7 @@ def test_the_stretch_brings_in_an_object_beyond_a_turning_law_s_own_bound():
         turn=0.3,
     )
     laws = [PUSH, APPROACH, LEFT, down]
-    edge = {"min-distance": 0.6, "mean-index": 1.3}
-    plain = Executive(laws, MOTOR_SET, ("drive", "turn"), np.random.default_rng(0))
-    assert plain.decide(PUSH.id, edge).law is None
     stretch = Executive(
         laws, MOTOR_SET, ("drive", "turn"), np.random.default_rng(0), Chaining(last_stretch=True)
     )
-    decision = stretch.decide(PUSH.id, edge)
-    assert decision.chain == (PUSH.id, APPROACH.id, down.id)
-    assert decision.command == (0.0, 0.3)
-    assert stretch.decide(down.id, edge).law is None  # run as the target, it keeps its bounds
+    assert stretch.decide(PUSH.id, {"min-distance": 0.6, "mean-index": 1.3}).law is None
