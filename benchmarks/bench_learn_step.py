@@ -3,22 +3,26 @@
 For each grounded run (``RUN/trace.npz``; explored with the default config when
 no run is given), prints the step :func:`learner.step.choose_step` reads from
 the trace (``learn.step = "data"``, whatever the run's config says), the
-reason, the features the motors drive (their growth exponents) and each
-feature's shortest step with a natural threshold. ``--table`` adds, per
-candidate step, each feature's threshold, marked ``*`` where it sits at a
-significant valley (natural) rather than at the two-sigma fallback.
-``--figure`` draws the smoothed histograms at the first run's chosen step (a PNG).
+reason, and per feature its growth exponent, its driving commands, the
+shortest step at which it stands clear of its noise and the shortest with a
+natural threshold. ``--table`` adds, per candidate step, each driven feature's
+share of labelled changes its driving commands make (``+`` where it stands
+clear) and its threshold, marked ``*`` where it sits at a significant valley
+(natural) rather than at the two-sigma fallback. ``--figure`` draws the
+smoothed histograms at the first run's chosen step (a PNG).
 
     .venv/bin/python benchmarks/bench_learn_step.py                 # explores first (~1.5 min)
     .venv/bin/python benchmarks/bench_learn_step.py runs/default --table --figure step.png
     .venv/bin/python benchmarks/bench_learn_step.py runs/changed/*/seed-30[01]
 
 The rule (docs/architecture.md, "The learner's step, chosen from the data"):
-the shortest candidate step, up to the median run of one command, at which
-the most of the features the motors drive have a natural threshold. Before
-it, ``learn.step_seconds`` = 0.7 was chosen by hand as the shortest step at
-which every feature of the robot and of the object's image had one; the rule
-finds those features itself and gives 0.7 on the default run (seed 0).
+the shortest candidate step, up to the median frame's run of one command, at
+which every feature the motors drive stands clear of its noise: at least 0.8
+of its changes above its threshold are its driving commands' doing beyond its
+jitter's, and some of each driving command's changes are above it.
+``learn.step_seconds`` = 0.7 was chosen by hand as the shortest step at which
+every feature of the robot and of the object's image had a natural threshold;
+on the default experiment's traces the rule gives 0.4-0.8 s.
 """
 
 from __future__ import annotations
@@ -65,27 +69,36 @@ def print_choice(name: str, choice: StepChoice) -> None:
     print(f"{name}: {choice.seconds:g} s  ({choice.reason})")
     cells = []
     for growth in choice.growth:
-        first = choice.first_natural(growth.feature)
+        first, clear = choice.first_natural(growth.feature), choice.first_clear(growth.feature)
         mark = "driven" if growth.driven else "not driven"
         natural = "none" if first is None else f"{first:g} s"
-        cells.append(f"{growth.feature} {growth.exponent:.2f} {mark}, natural from {natural}")
+        cleared = "never" if clear is None else f"from {clear:g} s"
+        driving = "; ".join(
+            ", ".join(f"{m} {v:g}" for m, v in c if v) or "stop" for c in growth.driving
+        )
+        cells.append(
+            f"{growth.feature} {growth.exponent:.2f} {mark} (by {driving or 'none'}), "
+            f"clear {cleared}, natural from {natural}"
+        )
     print("    " + "\n    ".join(cells))
 
 
 def print_table(choice: StepChoice) -> None:
-    names = [n for n in FEATURES if any(g.feature == n for g in choice.growth)]
-    print(f"{'step s':>7} " + " ".join(f"{n[:16]:>17}" for n in names))
+    names = [n for n in FEATURES if n in choice.counted]
+    print(f"{'step s':>7} " + " ".join(f"{n[:22]:>23}" for n in names))
     for candidate in choice.candidates:
         found = {r.feature: r for r in candidate.readings}
         cells = " ".join(
-            f"{found[n].threshold:>16.4f}{'*' if found[n].natural else ' '}"
+            f"{found[n].share:>6.2f}{'+' if found[n].clear else ' '} "
+            f"{found[n].threshold:>14.4f}{'*' if found[n].natural else ' '}"
             if n in found
-            else f"{'-':>17}"
+            else f"{'-':>23}"
             for n in names
         )
         mark = "  <- chosen" if candidate.frames == choice.frames else ""
         print(f"{candidate.seconds:>7.2f} {cells}{mark}")
-    print("* natural threshold (a significant valley); otherwise mean + 2 sigma")
+    print("share of labelled changes the driving commands make, + where clear; threshold,")
+    print("* where natural (a significant valley), otherwise mean + 2 sigma")
 
 
 def main() -> None:

@@ -2,7 +2,7 @@
 
 Imports nothing else of Playpen's, so it could mine any such trace:
 ``trace`` (the input type), ``step`` (the learner's time step, chosen from
-the trace), ``deltas`` (changes over that
+the trace), ``steprecord`` (that choice and its evidence, as data), ``deltas`` (changes over that
 step, and which features were lost over it), ``thresholds`` (significant
 change from the smoothed histogram's valley or the two-sigma fallback; eps'
 against the law of unrelated directions), ``labels`` (up, down, direction),

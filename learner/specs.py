@@ -1,11 +1,12 @@
 """Parameters of law mining, as one frozen spec (the config's ``learn`` section).
 
 ``step`` says where the learner's own time step comes from (docs/architecture.md,
-"The learner's step, chosen from the data"): ``"data"`` (the default) chooses
-it from the trace (:func:`learner.step.choose_step`: the shortest step at which
-the features the motors drive have natural thresholds of significant change);
-``"fixed"`` takes ``step_seconds`` as it stands (which is also the step
-``"data"`` falls back on when the trace offers none). Per-frame changes at
+"The learner's step, chosen from the data"): ``"fixed"`` (the default) takes
+``step_seconds`` as it stands; ``"data"`` chooses it from the trace
+(:func:`learner.step.choose_step`: the shortest step at which, for every feature
+the motors drive, most of the changes the learner labels are the driving
+commands' doing, not the noise's) and falls back on ``step_seconds`` when the
+trace offers none. Per-frame changes at
 10 Hz drown in laser noise. :meth:`LearnSpec.frames` gives the step in frames
 only once it is fixed (:meth:`LearnSpec.at`), so nothing can use a step the
 data did not choose. A step starts every ``stride_seconds``

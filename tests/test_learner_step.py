@@ -4,13 +4,15 @@ fixed by one config key, recorded in the run and used by evaluation and pushes."
 from __future__ import annotations
 
 import json
+import math
 
 import numpy as np
 import pytest
+from scipy.stats import norm
 
 from learner.mine import change_thresholds
 from learner.specs import LearnSpec, StepNotFixed
-from learner.step import DRIVEN, StepChoice, choose_step
+from learner.step import CLEAR, DRIVEN, StepChoice, choose_step
 from learner.trace import FeatureTrace
 from playpen.config import Config, apply_overrides
 from playpen.errors import BadInput, ConfigError, DamagedRunFile
@@ -19,21 +21,22 @@ from playpen.rundir import RunDir
 
 RATE_HZ = 10.0
 HOLD = 20  # frames a babbled command is held: the median run of one command
-JITTER = 0.01  # the half-width of the bounded (uniform) measurement noise
+JITTER = 0.01  # the standard deviation of the (normal) measurement noise
 
 
-def _trace(rate: float, seed: int = 0, holds: int = 1500) -> FeatureTrace:
+def _trace(rate: float, seed: int = 0, holds: int = 1500, jitter: float = JITTER) -> FeatureTrace:
     """``x`` moves ``rate`` a frame while driving, ``h`` 0.05 a frame either way while
     turning; ``jitter`` only jitters; ``walk`` is a random walk. Every feature carries
-    uniform noise in [-JITTER, JITTER], so a change over k frames of a feature at rest
-    lies within 2 JITTER, and one of a moving feature within 2 JITTER of k rate."""
+    normal noise of standard deviation ``jitter`` per frame, so the change over k
+    frames of a feature at rest is N(0, 2 jitter^2), and of a moving one
+    N(k rate, 2 jitter^2)."""
     rng = np.random.default_rng(seed)
     commands = np.array([(1.0, 0.0), (0.0, 1.0), (0.0, -1.0)])[rng.integers(0, 3, holds)]
     drive, turn = np.repeat(commands, HOLD, axis=0).T
     n = len(drive)
 
     def noise() -> np.ndarray:
-        return rng.uniform(-JITTER, JITTER, n)
+        return rng.normal(0, jitter, n)
 
     return FeatureTrace(
         features={
@@ -48,23 +51,41 @@ def _trace(rate: float, seed: int = 0, holds: int = 1500) -> FeatureTrace:
     )
 
 
+def _share(rate: float, frames: int, eps: float, jitter: float = JITTER) -> float:
+    """The share of ``x``'s changes over ``frames`` above ``eps`` that driving makes
+    beyond what its jitter would, from the construction: a third of the examples
+    drive (N(frames rate, s^2)), two thirds turn (N(0, s^2)), s = sqrt 2 jitter, and
+    the jitter alone puts N(0, s^2) above ``eps`` at the turning examples' rate."""
+    s = math.sqrt(2) * jitter
+    driven = norm.sf((eps - frames * rate) / s) + norm.cdf((-eps - frames * rate) / s)
+    rest = 2 * norm.sf(eps / s)
+    return (driven - rest) / (driven + 2 * rest)
+
+
 @pytest.mark.parametrize("rate", [0.01, 0.005])
-def test_the_step_is_where_the_driven_change_clears_the_noise(rate):
+def test_the_step_is_where_the_labelled_changes_are_the_motors_doing(rate):
     choice = choose_step(_trace(rate), LearnSpec(step="data"))
-    # the moving mode's centre k rate clears the resting changes' 2 JITTER only from
-    # k = 2 JITTER / rate; past k = 4 JITTER / rate the two modes no longer touch
-    assert 2 * JITTER / rate <= choice.frames <= 4 * JITTER / rate + 1
     assert choice.rule == "data"
     assert choice.seconds == choice.frames / RATE_HZ
     assert choice.candidates[-1].frames >= HOLD  # candidates reach past a held command
+    shares = {}
+    for candidate in choice.candidates[: choice.frames + 2]:
+        x = next(r for r in candidate.readings if r.feature == "x")
+        shares[candidate.frames] = _share(rate, candidate.frames, x.threshold)
+        assert x.share == pytest.approx(shares[candidate.frames], abs=0.05)
+    # the shortest step at which, by construction, CLEAR of the labels are the drive's
+    first = min(k for k, share in shares.items() if share >= CLEAR)
+    assert abs(choice.frames - first) <= 1
     at = next(c for c in choice.candidates if c.frames == choice.frames)
-    assert {r.feature for r in at.readings if r.natural} >= {"x", "h"}
+    assert at.clear_features() >= {"x", "h"}
 
 
-def test_a_slower_body_gets_a_longer_step():
+def test_a_slower_or_noisier_body_gets_a_longer_step():
     fast, slow = (choose_step(_trace(rate), LearnSpec(step="data")) for rate in (0.01, 0.005))
+    noisy = choose_step(_trace(0.01, jitter=2 * JITTER), LearnSpec(step="data"))
     assert slow.frames > fast.frames
     assert slow.frames == pytest.approx(2 * fast.frames, abs=2)
+    assert noisy.frames == slow.frames  # only rate / jitter matters: the same changes, scaled
 
 
 def test_only_features_the_motors_move_at_a_steady_rate_count():
@@ -72,13 +93,16 @@ def test_only_features_the_motors_move_at_a_steady_rate_count():
     growth = {g.feature: g for g in choice.growth}
     assert growth["x"].exponent == pytest.approx(1.0, abs=0.15)
     assert dict(growth["x"].command)["drive"] == 1.0  # the command that moves it
+    assert [dict(c) for c in growth["x"].driving] == [{"drive": 1.0, "turn": 0.0}]
+    assert sorted(dict(c)["turn"] for c in growth["h"].driving) == [-1.0, 1.0]
+    assert growth["x"].jitter == pytest.approx(JITTER * math.sqrt(2) * 0.674, rel=0.1)
     assert growth["jitter"].exponent == pytest.approx(0.0, abs=0.1)
     assert growth["walk"].exponent == pytest.approx(0.5, abs=0.15)
-    assert set(choice.driven) == {"x", "h"}
+    assert set(choice.driven) == set(choice.counted) == {"x", "h"}
     assert growth["walk"].exponent < DRIVEN
 
 
-def test_with_no_natural_threshold_the_fixed_step_is_kept_and_said():
+def test_with_no_driven_change_clear_of_its_noise_the_fixed_step_is_kept_and_said():
     rng = np.random.default_rng(3)
     n = 4000
     drive = np.repeat(rng.integers(0, 2, n // HOLD), HOLD).astype(float)
@@ -121,6 +145,17 @@ def test_the_choice_loads_back_from_its_record(tmp_path):
     write_step(run, choice)
     assert read_step(run) == choice
     assert StepChoice.from_json(json.loads(json.dumps(choice.as_json()))) == choice
+    # a record written before the shares were measured still loads, with none
+    old = choice.as_json()
+    for g in old["growth"]:
+        del g["driving"], g["jitter"]
+    for c in old["candidates"]:
+        for r in c["readings"]:
+            del r["share"], r["labelled"], r["clear"]
+    loaded = StepChoice.from_json(old)
+    assert (loaded.seconds, loaded.driven, loaded.counted) == (choice.seconds, choice.driven, ())
+    assert loaded.first_clear("x") is None
+    assert loaded.first_natural("x") == choice.first_natural("x")
     run.write_text(RunDir.STEP, json.dumps({"schema": 1, "rule": "data"}))
     with pytest.raises(DamagedRunFile, match="step is malformed"):
         read_step(run)
