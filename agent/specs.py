@@ -97,15 +97,15 @@ class EvaluateSpec:
     pushes (:class:`planner.executive.Chaining`). Both false is the paper's
     executive, whose chain ends in a random command wherever no law's
     context holds; both true (the default) make the approach to contact
-    independent of the motor set's odds (docs/architecture.md, "Changed
+    depend far less on the motor set's odds (docs/architecture.md, "Changed
     experiments"). ``last_stretch``: a law called to move a feature is run
     where the feature has gone past its own bound the way it was called to
     move it (the approach law, called to bring ``min-distance`` to the push
     law's contact bound, drives on below its own bound of about 0.25-0.30 m,
-    where one step can no longer close a significant change). ``memory``: a feature out of sight is read as it was last seen
-    when the executive chooses which law to call (the object that slid out
-    of the laser's view on the left is turned back to, not searched for at
-    random).
+    where one step can no longer close a significant change). ``memory``: a
+    feature out of sight is read as it was last seen when the executive
+    chooses which law to call (the object that slid out of the laser's view
+    on the left is turned back to, not searched for at random).
     """
 
     protocol: Annotated[str, OneOf(PROTOCOLS)] = "sequential"
