@@ -92,9 +92,9 @@ class EvaluateSpec:
     than its feature's eps), the changed law is evaluated in a fresh episode
     and that episode decides. 0: no second chance.
 
-    ``last_stretch`` and ``memory``: how the executive back-chains, in
-    evaluation episodes and, so that laws are run as they were judged, in
-    pushes (:class:`planner.executive.Chaining`). Both false is the paper's
+    ``last_stretch`` and ``memory``: how the executive back-chains in
+    evaluation episodes (:class:`planner.executive.Chaining`; a push has its
+    own, :class:`PlanSpec`). Both false is the paper's
     executive, whose chain ends in a random command wherever no law's
     context holds; both true (the default) make the approach to contact
     depend far less on the motor set's odds (docs/architecture.md, "Changed
@@ -157,6 +157,13 @@ class PlanSpec:
     problems), ``timeout`` its limit per plan (s). A plan step runs its law
     for at most ``step_budget`` learner steps; a push ends after
     ``max_seconds`` of simulated time or ``max_replans`` replans.
+
+    ``last_stretch`` and ``memory``: how the executive back-chains while it
+    carries out a plan step (as :class:`EvaluateSpec`'s, which judge the
+    laws). Off by default, the paper's executive: in a push the plan itself
+    brings the robot to contact (its move and turn steps), and on the
+    default run's 40 seeded pushes (``benchmarks/bench_push.py``) both on
+    reached 85 % of the goals (the can's 75 %) against 92 % (90 %) off.
     """
 
     cell: PositiveFloat = 0.1
@@ -166,9 +173,16 @@ class PlanSpec:
     step_budget: PositiveInt = 8
     max_seconds: PositiveFloat = 240.0
     max_replans: NonNegativeInt = 60
+    last_stretch: bool = False
+    memory: bool = False
 
     def __post_init__(self) -> None:
         check_fields(self)
+
+    @property
+    def chaining(self) -> Chaining:
+        """How the executive back-chains in a plan step."""
+        return Chaining(self.last_stretch, self.memory)
 
 
 @dataclass(frozen=True)

@@ -123,7 +123,7 @@ def push_in_run(
             start=start,
             greedy=greedy,
             film_every=film_every,
-            chaining=config.evaluate.chaining,
+            chaining=config.plan.chaining,
         )
     except BadRequest as err:
         raise BadInput(str(err)) from err
