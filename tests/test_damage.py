@@ -22,9 +22,10 @@ READERS = {
     "trace.npz": ("learn",),
     "perception.npz": ("evaluate", "--workers", "1"),
     "laws.json": ("evaluate", "--workers", "1"),
+    "step.json": ("evaluate", "--workers", "1"),
     "evaluation.json": ("report",),
 }
-FILES = ("config.toml", "trace.npz", "perception.npz", "laws.json", "evaluation.json")
+FILES = ("config.toml", "trace.npz", "perception.npz", "laws.json", "step.json", "evaluation.json")
 
 
 def _another_schema(name: str, data: bytes) -> bytes:

@@ -120,7 +120,8 @@ def _with_law_discarded(source, tmp_path, law_id: str):
 
     run = RunDir(tmp_path / "run")
     run.path.mkdir()
-    for name in ("config.toml", "trace.npz", "perception.npz", "laws.json", "evaluation.json"):
+    files = ("config.toml", "trace.npz", "perception.npz", "laws.json", "step.json")
+    for name in (*files, "evaluation.json"):
         shutil.copy(source.file(name), run.file(name))
     data = json.loads(run.file("evaluation.json").read_text())
     data["laws"][law_id].update(verdict="discarded", accepted=False)
