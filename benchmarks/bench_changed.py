@@ -16,14 +16,16 @@ bearings only within its field of view; a noisier laser needs a larger
 threshold of significant change than the same seed's default run; a robot
 that can reverse can drive away from the object.
 
-    .venv/bin/python benchmarks/bench_changed.py                       # 5 seeds, ~90 min
+    .venv/bin/python benchmarks/bench_changed.py                       # 5 seeds, ~70 min
     .venv/bin/python benchmarks/bench_changed.py --seeds 310-310 --variants "reverse too"
     .venv/bin/python benchmarks/bench_changed.py --out runs/changed    # keep the runs
 
 The aim (issue 14): each variant's expectations hold on at least 4 of 5
 seeds, and the push law is accepted in every variant. The method was
 developed on seeds 300 and 301 (and 305, 401 for the noisy laser and the
-learner's step); the default seeds, 310-314, were not looked at before.
+learner's step); the default seeds, 310-314, were fresh for the figures of
+2026-12-16 (docs/architecture.md, "Changed experiments"): a change tuned on
+them needs other fresh seeds (``--seeds``) for its claim.
 """
 
 from __future__ import annotations
