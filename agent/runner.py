@@ -44,6 +44,7 @@ class LawRunner:
         chaining: Chaining = PAPER,
     ) -> None:
         self.executive = Executive(list(laws), motors, MOTORS, rng, chaining)
+        self._remember = chaining.memory
         self._seen: dict[str, float] = {}
         self.decide_every = decide_every
         self._held = Command(0.0, 0.0)
@@ -70,10 +71,11 @@ class LawRunner:
         """The command for this frame while running ``law``, and the decision made at
         this frame (None while a command is held)."""
         decision = None
-        for name in features:
-            value = feature_value(features, name)
-            if math.isfinite(value):
-                self._seen[name] = value
+        if self._remember:  # the executive reads the memory only with chaining.memory
+            for name in features:
+                value = feature_value(features, name)
+                if math.isfinite(value):
+                    self._seen[name] = value
         if self._left == 0:
             decision = self.executive.decide(law, features, self._seen)
             self._held = Command(*decision.command)

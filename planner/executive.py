@@ -161,7 +161,7 @@ class Executive:
         fixing: Atom | None = None  # the atom the present law was called to meet
         while True:
             chain.append(law.id)
-            unmet = self._unmet(law, features, memory if chain[1:] else {}, fixing)
+            unmet = self._unmet(law, features, memory if len(chain) > 1 else {}, fixing)
             if unmet is None:
                 return Decision(self.command_of(law), law.id, tuple(chain))
             value = feature_value(features, unmet.variable)

@@ -129,18 +129,10 @@ def _with_law_discarded(source, tmp_path, law_id: str):
     return run
 
 
-def test_without_the_push_law_the_law_domain_is_exported_and_the_reason_given(
-    default_evaluated, tmp_path, capsys
-):
-
-    from playpen.records import no_pose_reason
-    from playpen.report.sections import demos_section
+def _export_law_domain_only(run, capsys) -> str:
+    """Export ``run``, check only the law domain's files were written; what it said on stderr."""
     from playpen.rundir import RunDir
 
-    # as a seed whose push law failed
-    run = _with_law_discarded(
-        default_evaluated[0], tmp_path, "object-position:direction[robot-heading]"
-    )
     capsys.readouterr()
     assert exit_code(["export", str(run.path)]) == 0
     err = capsys.readouterr().err
@@ -148,6 +140,21 @@ def test_without_the_push_law_the_law_domain_is_exported_and_the_reason_given(
         assert run.has(name), name
     for name in RunDir.POSE_EXPORTS:
         assert not run.has(name), name
+    return err
+
+
+def test_without_the_push_law_the_law_domain_is_exported_and_the_reason_given(
+    default_evaluated, tmp_path, capsys
+):
+
+    from playpen.records import no_pose_reason
+    from playpen.report.sections import demos_section
+
+    # as a seed whose push law failed
+    run = _with_law_discarded(
+        default_evaluated[0], tmp_path, "object-position:direction[robot-heading]"
+    )
+    err = _export_law_domain_only(run, capsys)
     assert "no pose domain: the push law" in err
     assert "discarded" in no_pose_reason(run)
     assert "None, and no pose domain" in demos_section(run)
@@ -171,16 +178,9 @@ def test_without_the_drive_law_the_law_domain_is_exported_and_the_missing_law_na
 
     from planner.lattice import MOVE_LAW
     from playpen.records import no_pose_reason
-    from playpen.rundir import RunDir
 
     run = _with_law_discarded(default_evaluated[0], tmp_path, MOVE_LAW)
-    capsys.readouterr()
-    assert exit_code(["export", str(run.path)]) == 0
-    err = capsys.readouterr().err
-    for name in RunDir.LAW_EXPORTS:
-        assert run.has(name), name
-    for name in RunDir.POSE_EXPORTS:
-        assert not run.has(name), name
+    err = _export_law_domain_only(run, capsys)
     assert MOVE_LAW in err
     assert MOVE_LAW in no_pose_reason(run)
     assert exit_code(["push", str(run.path), "--object", "bin", "--goal", "0.2,0.1"]) == 2

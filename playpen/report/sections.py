@@ -1,18 +1,17 @@
 """The report's Markdown sections, each a function so a later report can reuse it:
-:func:`config_section` (the experiment's config), :func:`step_section` (the
-learner's step, why it was chosen and the evidence), :func:`thresholds_section`
+:func:`config_section` (the experiment's config), :func:`thresholds_section`
 (each feature's smoothed |change| histogram with the chosen eps marked),
 :func:`laws_section` (the accepted laws as the paper's Figure 3 writes
 CL1-CL4), :func:`table_section` (the paper's Figure 4 for every candidate),
 :func:`graph_section` (the dependency graph), :func:`exploration_section`
 (the robot's and the objects' paths), :func:`demos_section` (the push demos
 with their plans and animations) and :func:`timings_section`.
+The learner's step has its own, :mod:`playpen.report.step`;
 :mod:`playpen.report.write` writes them out.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -20,7 +19,6 @@ import numpy as np
 from grounding.features import FEATURES
 from learner.evidence import Verdict
 from learner.laws import ControlLaw
-from learner.step import CLEAR, StepChoice
 from learner.thresholds import Threshold
 from planner.dependency import atom_text
 from playpen.config import Config, to_toml
@@ -37,7 +35,6 @@ __all__ = [
     "findings_section",
     "graph_section",
     "laws_section",
-    "step_section",
     "table_section",
     "thresholds_section",
     "timings_section",
@@ -240,91 +237,6 @@ def config_section(config: Config) -> str:
             "",
         ]
     )
-
-
-def _commands(commands: tuple[tuple[tuple[str, float], ...], ...]) -> str:
-    """Motor commands as ``drive 0.15`` / ``turn -0.3`` (their non-zero motors)."""
-    names = []
-    for command in commands:
-        moving = [f"{motor} {value:g}" for motor, value in command if value]
-        names.append(", ".join(moving) or "stop")
-    return "; ".join(names) or "none"
-
-
-def _figure(value: float) -> str:
-    return "—" if not math.isfinite(value) else f"{value:.2f}"
-
-
-def step_section(choice: StepChoice) -> str:
-    """The learner's step: which, why (one sentence), and the evidence it was read from."""
-    how = "chosen from the data" if choice.rule == "data" else "fixed by the config"
-    names = [name for name in FEATURES if any(g.feature == name for g in choice.growth)]
-    chosen = next((c for c in choice.candidates if c.frames == choice.frames), None)
-    lines = [
-        "## The learner's step",
-        "",
-        f"Every change was measured over {choice.seconds:g} s ({choice.frames} frames), "
-        f'{how} (`learn.step = "{choice.rule}"`): {choice.reason}. A command drives a '
-        "feature when under it the feature's median |Δ| grows with the step nearer a steady "
-        "motion's (exponent 1) than a random walk's (0.5) and the learner sees some of those "
-        "changes (above the threshold ε). At a step, a driven feature stands clear of its "
-        f"noise when at least {CLEAR:g} of its changes above ε are its driving commands' doing "
-        "beyond its jitter's (the share) and each driving command has some of its changes "
-        f"above ε (labelled); the data's rule takes the shortest step at which every driven "
-        "feature with a driving command stands clear.",
-        "",
-        "| feature | growth exponent | driving commands | jitter | shortest clear step | "
-        "shortest natural step | at the chosen step |",
-        "| --- | --- | --- | --- | --- | --- | --- |",
-    ]
-    for name in names:
-        growth = next(g for g in choice.growth if g.feature == name)
-        clear, natural = choice.first_clear(name), choice.first_natural(name)
-        reading = (
-            None
-            if chosen is None
-            else next((r for r in chosen.readings if r.feature == name), None)
-        )
-        at = (
-            "—"
-            if reading is None
-            else (
-                f"ε {reading.threshold:.4g} ({'a valley' if reading.natural else 'no valley'}), "
-                f"share {_figure(reading.share)}, labelled {_figure(reading.labelled)}"
-            )
-        )
-        jitter = "—" if not math.isfinite(growth.jitter) else f"{growth.jitter:.3g}"
-        lines.append(
-            f"| `{name}` | {growth.exponent:.2f} | {_commands(growth.driving)} | {jitter} | "
-            f"{'none' if clear is None else f'{clear:g} s'} | "
-            f"{'none' if natural is None else f'{natural:g} s'} | {at} |"
-        )
-    counted = choice.counted
-    lines += [
-        "",
-        '<details markdown="1"><summary>every candidate step: each driven feature\'s share '
-        "(✓ where it stands clear, * where ε is natural, a valley; — where no change is above "
-        "ε)</summary>",
-        "",
-        "| step s | clear | " + " | ".join(f"`{n}`" for n in counted) + " |",
-        "| --- | --- | " + " | ".join("---" for _ in counted) + " |",
-    ]
-    for candidate in choice.candidates:
-        found = {r.feature: r for r in candidate.readings}
-        cells = " | ".join(
-            f"{_figure(found[n].share)}{' ✓' if found[n].clear else ''}"
-            f"{' *' if found[n].natural else ''}"
-            if n in found
-            else "—"
-            for n in counted
-        )
-        mark = " ←" if candidate.frames == choice.frames else ""
-        lines.append(
-            f"| {candidate.seconds:g}{mark} | {candidate.clear(counted)} of {len(counted)} | "
-            f"{cells} |"
-        )
-    lines += ["", "</details>", ""]
-    return "\n".join(lines)
 
 
 def thresholds_section(found: Mapping[str, Threshold], config: Config) -> str:

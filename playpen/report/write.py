@@ -28,11 +28,11 @@ from playpen.report.sections import (
     findings_section,
     graph_section,
     laws_section,
-    step_section,
     table_section,
     thresholds_section,
     timings_section,
 )
+from playpen.report.step import step_section
 from playpen.report.webpage import markdown_page
 from playpen.rundir import RunDir
 from playpen.stages.learn import learner_trace, perceived_features
