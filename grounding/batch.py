@@ -17,7 +17,7 @@ starts no processes.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -103,7 +103,7 @@ def learn_perception(
     """
     ranges, angles, poses, t, sessions = _check_frames(ranges, angles, poses, t, session)
     grid = OccupancyGrid.build(ranges, angles, poses, max_range, spec)
-    spec = follow_noise(spec, grid.range_noise)
+    configured, spec = spec, follow_noise(spec, grid.range_noise)
     order = list(dict.fromkeys(int(s) for s in sessions))
     masks = [sessions == s for s in order]
     jobs = [
@@ -118,7 +118,8 @@ def learn_perception(
         offset += count
     tracks = [by_track[key] for key in sorted(by_track)]
     built = list(mapper(_track_model, [(frames, spec) for frames in tracks]))
-    return grid, build_library(built, spec)
+    compare = replace(configured, thin_radius=spec.thin_radius) if spec.thin_radius > 0 else spec
+    return grid, build_library(built, spec, compare)
 
 
 def ground_frames(

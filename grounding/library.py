@@ -131,7 +131,9 @@ def track_model(frames: Sequence[tuple[np.ndarray, int]], spec: GroundingSpec) -
         if model is None or pose is None:
             if rays >= spec.new_model_rays and constraint_of(points) >= spec.min_constraint:
                 origin = points.mean(axis=0)
-                model = ShapeModel(points - origin, spec.voxel, spec.circle_tolerance)
+                model = ShapeModel(
+                    points - origin, spec.voxel, spec.circle_tolerance, spec.thin_radius
+                )
                 pose = (0.0, float(origin[0]), float(origin[1]))
             continue
         fit = register(
@@ -165,9 +167,18 @@ def _overlap(model: ShapeModel, known: ShapeModel, spec: GroundingSpec) -> tuple
     return max(fit.inliers, float((back < spec.max_pair).mean())), fit
 
 
-def build_library(built: Sequence[ShapeModel | None], spec: GroundingSpec) -> list[ShapeModel]:
+def build_library(
+    built: Sequence[ShapeModel | None], spec: GroundingSpec, compare: GroundingSpec | None = None
+) -> list[ShapeModel]:
     """Shape models of the objects seen, one per class, from each track's model
-    (:func:`track_model`; None for a track that gave none), in track order."""
+    (:func:`track_model`; None for a track that gave none), in track order.
+
+    ``compare``: the thresholds two models are compared at (default ``spec``).
+    Models thinned onto their surfaces (``spec.thin_radius``) are as precise
+    as images of the default laser, so they are compared at the configured
+    thresholds rather than at the noise's floors, which would merge a can
+    with a box."""
+    compare = spec if compare is None else compare
     models = [m for m in built if m is not None and m.views >= spec.model_min_views]
     models.sort(key=lambda m: -len(m.points))
     classes: list[ShapeModel] = []
@@ -177,17 +188,19 @@ def build_library(built: Sequence[ShapeModel | None], spec: GroundingSpec) -> li
         for index, known in enumerate(classes):
             if known.symmetric != model.symmetric:
                 continue
-            direct = _overlap(model, known, spec)
+            direct = _overlap(model, known, compare)
             if direct is None or direct[0] < spec.merge_inliers:
                 continue
-            mirror = None if model.symmetric else _overlap(mirrored, known, spec)
+            mirror = None if model.symmetric else _overlap(mirrored, known, compare)
             if mirror is not None and mirror[0] > direct[0]:
                 continue  # its mirror image fits better: the match proves nothing
             if best is None or direct[0] > best[0]:
                 best = (direct[0], index, direct[1])
         if best is None:
             classes.append(
-                ShapeModel(model.points - model.centre, spec.voxel, spec.circle_tolerance)
+                ShapeModel(
+                    model.points - model.centre, spec.voxel, spec.circle_tolerance, spec.thin_radius
+                )
             )
         else:
             _, index, fit = best

@@ -103,6 +103,8 @@ def follow_noise(spec: GroundingSpec, noise: float) -> GroundingSpec:
     p = point_noise(noise, spec)
     rms = p * _rms_quantile(spec.new_model_rays, z)
     max_pair = max(spec.max_pair, z * p)
+    # a model thinned onto its surface is as precise as the configured thresholds assume
+    thin = z * p > spec.max_pair or spec.thin_radius > 0
     window = math.ceil((z * noise / spec.max_pair) ** 2)
     return replace(
         spec,
@@ -112,11 +114,12 @@ def follow_noise(spec: GroundingSpec, noise: float) -> GroundingSpec:
         track_reach=max(spec.track_reach, max_pair),
         seed_reach=max(spec.seed_reach, max_pair),
         match_residual=max(spec.match_residual, rms),
-        circle_tolerance=max(spec.circle_tolerance, rms),
+        circle_tolerance=spec.circle_tolerance if thin else max(spec.circle_tolerance, rms),
         grow_residual=max(spec.grow_residual, p),
         jump_tolerance=max(spec.jump_tolerance, z * noise),
         voxel=max(spec.voxel, p),
         min_distance_window=max(spec.min_distance_window, window),
+        thin_radius=max(spec.thin_radius, z * p) if thin else spec.thin_radius,
     )
 
 

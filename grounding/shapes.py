@@ -23,14 +23,18 @@ from grounding.icp import estimate_normals
 __all__ = ["ShapeModel"]
 
 _MIN_POINTS_FOR_SHAPE = 12
+_THIN_PASSES = 2
 
 
 class ShapeModel:
     """A growing point model of one object, in the object's own frame."""
 
-    def __init__(self, points: np.ndarray, voxel: float, circle_tolerance: float) -> None:
+    def __init__(
+        self, points: np.ndarray, voxel: float, circle_tolerance: float, thin: float = 0.0
+    ) -> None:
         self.voxel = voxel
         self.circle_tolerance = circle_tolerance
+        self.thin = thin
         self._keys = np.empty(0, dtype=np.int64)
         self._sums = np.empty((0, 2))
         self._counts = np.empty(0)
@@ -75,23 +79,26 @@ class ShapeModel:
 
     def state(self) -> dict[str, np.ndarray]:
         """The arrays that make up the model (see :meth:`from_state`)."""
+        scalars = [self.voxel, self.circle_tolerance, self.views, self.consensus]
+        if self.thin > 0:
+            scalars.append(self.thin)  # absent: not thinned (the default laser's models)
         return {
             "keys": self._keys.copy(),
             "sums": self._sums.copy(),
             "counts": self._counts.copy(),
             "support": self._support.copy(),
-            "scalars": np.array(
-                [self.voxel, self.circle_tolerance, self.views, self.consensus], dtype=float
-            ),
+            "scalars": np.array(scalars, dtype=float),
         }
 
     @classmethod
     def from_state(cls, state: dict[str, np.ndarray]) -> ShapeModel:
         """The model whose :meth:`state` this is."""
-        voxel, tolerance, views, consensus = (float(v) for v in state["scalars"])
+        scalars = [float(v) for v in state["scalars"]]
+        voxel, tolerance, views, consensus = scalars[:4]
         model = cls.__new__(cls)
         model.voxel = voxel
         model.circle_tolerance = tolerance
+        model.thin = scalars[4] if len(scalars) > 4 else 0.0
         model._keys = np.asarray(state["keys"], dtype=np.int64)
         model._sums = np.asarray(state["sums"], dtype=float).reshape(-1, 2)
         model._counts = np.asarray(state["counts"], dtype=float)
@@ -110,7 +117,10 @@ class ShapeModel:
             keep = self._support >= self.consensus
             if keep.sum() < _MIN_POINTS_FOR_SHAPE:
                 keep = np.ones(len(self._support), dtype=bool)
-            self._cache["points"] = self._sums[keep] / self._counts[keep, None]
+            points = self._sums[keep] / self._counts[keep, None]
+            if self.thin > 0:
+                points = _thinned(points, self._counts[keep], self.thin)
+            self._cache["points"] = points
         return self._cache["points"]  # type: ignore[return-value]
 
     @property
@@ -155,6 +165,57 @@ class ShapeModel:
     def radius(self) -> float:
         """Mean distance of the points from the centre."""
         return float(np.linalg.norm(self.points - self.centre, axis=1).mean())
+
+
+def _thinned(points: np.ndarray, weights: np.ndarray, radius: float) -> np.ndarray:
+    """``points`` moved onto the surface they scatter about (moving least squares).
+
+    Around each point, the ``weights``-weighted neighbours within ``radius``
+    give a local frame (their centroid, and the direction of most spread as
+    the tangent); a parabola across that frame, fitted to them by weighted
+    least squares, is the surface there, and the point is moved onto it along
+    the normal. Across a noisy surface points are densest on the surface
+    itself, so a band of noisy voxel means is drawn back to a curve; the
+    parabola keeps a curved surface (a can) from being flattened as a line
+    would. Done twice, since the first pass starts from the band's edge. A
+    point with fewer than two neighbours has no surface to be moved onto
+    (a stray return), and is dropped.
+    """
+    if len(points) < 3:
+        return points
+    n = len(points)
+    own = np.arange(n)
+    for _ in range(_THIN_PASSES):
+        pairs = cKDTree(points).query_pairs(radius, output_type="ndarray")
+        i = np.concatenate((pairs[:, 0], pairs[:, 1], own))
+        j = np.concatenate((pairs[:, 1], pairs[:, 0], own))
+        w = weights[j]
+        total = np.bincount(i, w, n)
+        mean = np.column_stack([np.bincount(i, w * points[j, k], n) / total for k in (0, 1)])
+        d = points[j] - mean[i]
+        sxx = np.bincount(i, w * d[:, 0] * d[:, 0], n)
+        sxy = np.bincount(i, w * d[:, 0] * d[:, 1], n)
+        syy = np.bincount(i, w * d[:, 1] * d[:, 1], n)
+        along = 0.5 * np.arctan2(2 * sxy, sxx - syy)
+        tangent = np.column_stack((np.cos(along), np.sin(along)))
+        normal = np.column_stack((-tangent[:, 1], tangent[:, 0]))
+        s = np.einsum("ij,ij->i", d, tangent[i])  # neighbours in each point's frame
+        u = np.einsum("ij,ij->i", d, normal[i])
+        powers = np.stack([s**k for k in range(5)])
+        moments = np.stack([np.bincount(i, w * powers[k], n) for k in range(5)], axis=1)
+        gram = np.stack([moments[:, k : k + 3] for k in range(3)], axis=1)
+        rhs = np.stack([np.bincount(i, w * powers[k] * u, n) for k in range(3)], axis=1)
+        gram += 1e-12 * np.eye(3)
+        coef = np.linalg.solve(gram, rhs[..., None])[..., 0]
+        here = points - mean
+        at = np.einsum("ij,ij->i", here, tangent)
+        surface = coef[:, 0] + coef[:, 1] * at + coef[:, 2] * at * at
+        points = mean + at[:, None] * tangent + surface[:, None] * normal
+        held = np.bincount(i, minlength=n) >= 3  # fewer: no surface to move onto
+        points, weights, n, own = points[held], weights[held], int(held.sum()), own[: held.sum()]
+        if n < 3:
+            break
+    return points
 
 
 def _fit_circle(points: np.ndarray, tolerance: float) -> tuple[float, float, float] | None:

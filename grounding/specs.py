@@ -73,6 +73,7 @@ class GroundingSpec:
     position_noise: NonNegativeFloat = 0.0
     heading_noise: NonNegativeFloat = 0.0
     noise_z: PositiveFloat = 3.29
+    thin_radius: NonNegativeFloat = 0.0
 
     def __post_init__(self) -> None:
         check_fields(self)
