@@ -12,9 +12,12 @@ earlier run's output: a robot that can only turn right cannot lower
 drive travels further in a learner step, so the drive law's command and the
 threshold of significant change of ``robot-position`` grow with it; a wider
 robot touches the object further from its centre; a narrower laser sees
-bearings only within its field of view; a noisier laser needs a larger
-threshold of significant change than the same seed's default run; a robot
-that can reverse can drive away from the object.
+bearings only within its field of view; with a noisier laser the object's
+pose, registered from image points that average only a few ranges, is
+noisier, so its threshold of significant change is larger than the same
+seed's default run's, while ``min-distance``, averaged over a window that
+widens with the noise, keeps the default's; a robot that can reverse can
+drive away from the object.
 
     .venv/bin/python benchmarks/bench_changed.py                       # 5 seeds, ~70 min
     .venv/bin/python benchmarks/bench_changed.py --seeds 310-310 --variants "reverse too"
@@ -117,11 +120,26 @@ def _bearings_in_view(run: Outcome, _: Outcome | None) -> bool:
     return bool(laws) and all(abs(b) <= half for b in bounds)
 
 
-def _eps_rises_with_noise(run: Outcome, default: Outcome | None) -> bool:
-    mine, theirs = run.laws.get("min-distance:down"), None
-    if default is not None:
-        theirs = default.laws.get("min-distance:down")
-    return mine is not None and theirs is not None and mine.epsilon > theirs.epsilon
+def _epsilons(run: Outcome, default: Outcome | None, law_id: str) -> tuple[float, float] | None:
+    mine = run.laws.get(law_id)
+    theirs = None if default is None else default.laws.get(law_id)
+    return None if mine is None or theirs is None else (mine.epsilon, theirs.epsilon)
+
+
+def _pose_eps_rises_with_noise(run: Outcome, default: Outcome | None) -> bool:
+    """eps of object-position (the push law's) above the same seed's default run's: the
+    pose is registered from image points, each a mean of ``smooth_rays`` ranges, so their
+    noise grows with the laser's (1.7 cm against 0.6 cm at 3 cm noise)."""
+    pair = _epsilons(run, default, PUSH_LAW)
+    return pair is not None and pair[0] > pair[1]
+
+
+def _range_eps_as_the_default(run: Outcome, default: Outcome | None) -> bool:
+    """eps of min-distance within 10 % of the same seed's default run's: min-distance is
+    a running mean over a window that widens with the noise (26 rays at 3 cm, 3 by default)
+    until its noise is the default's, so its threshold is the motion's, not the noise's."""
+    pair = _epsilons(run, default, "min-distance:down")
+    return pair is not None and abs(pair[0] - pair[1]) <= 0.1 * pair[1]
 
 
 def _reverses_away(run: Outcome, _: Outcome | None) -> bool:
@@ -151,7 +169,8 @@ VARIANTS: dict[str, tuple[tuple[str, ...], dict[str, Expectation]]] = {
     "noisy laser": (
         ("laser.noise_std=0.03",),
         {
-            "eps of min-distance above the default's": _eps_rises_with_noise,
+            "eps of object-position above the default's": _pose_eps_rises_with_noise,
+            "eps of min-distance within 10 % of the default's": _range_eps_as_the_default,
             "the four laws accepted": lambda r, _: set(FOUR) <= r.accepted,
         },
     ),

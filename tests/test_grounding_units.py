@@ -225,6 +225,45 @@ def test_a_class_model_keeps_what_two_of_its_views_agree_on():
     assert model.points[:, 0].max() < 0.19
 
 
+def _noisy_views(outline: np.ndarray, noise: float, views: int, seed: int) -> np.ndarray:
+    """``views`` copies of ``outline`` with Gaussian noise ``noise`` on every point."""
+    rng = np.random.default_rng(seed)
+    return np.vstack([outline + rng.normal(0, noise, outline.shape) for _ in range(views)])
+
+
+def test_a_thinned_model_draws_a_noisy_arc_back_onto_its_circle():
+    angle = np.linspace(-2.0, 1.0, 60)
+    arc = np.c_[0.14 * np.cos(angle), 0.14 * np.sin(angle)]
+    points = _noisy_views(arc, 0.017, 30, seed=1)  # an image point's noise at 3 cm laser noise
+    thick = ShapeModel(points, voxel=0.018, circle_tolerance=0.01)
+    thin = ShapeModel(points, voxel=0.018, circle_tolerance=0.01, thin=0.058)
+
+    def off_circle(model: ShapeModel) -> float:
+        return float(np.sqrt(np.mean((np.hypot(*model.points.T) - 0.14) ** 2)))
+
+    assert off_circle(thick) > 0.02  # voxel means keep the noise band's width
+    assert off_circle(thin) < 0.006  # a line's projection would flatten it by more
+    assert not thick.symmetric and thin.symmetric
+    assert thin.circle[2] == pytest.approx(0.14, abs=0.005)
+    assert thin.centre == pytest.approx([0.0, 0.0], abs=0.005)
+
+
+def test_a_thinned_box_keeps_its_faces_and_drops_a_stray_return():
+    corner = _rectangle(0.36, 0.28, step=0.01)
+    corner = corner[(corner[:, 1] > 0.13) | (corner[:, 0] > 0.17)]
+    points = np.vstack((_noisy_views(corner, 0.017, 30, seed=2), [[0.6, 0.6]]))
+    thick = ShapeModel(points, voxel=0.018, circle_tolerance=0.01)
+    model = ShapeModel(points, voxel=0.018, circle_tolerance=0.01, thin=0.058)
+    assert not model.symmetric
+    # the box's centre, from the faces' extents: a thick band moves it by the band's width
+    assert np.hypot(*thick.centre) > 0.04
+    assert np.hypot(*model.centre) < 0.025
+    assert np.hypot(*model.points.T).max() < 0.4  # the stray point has no surface
+    again = ShapeModel.from_state(model.state())
+    assert again.thin == model.thin
+    assert again.points == pytest.approx(model.points)
+
+
 # --- range noise ------------------------------------------------------------
 
 
@@ -244,12 +283,16 @@ def test_thresholds_follow_the_noise_only_above_their_configured_values():
     spec = GroundingSpec()
     assert follow_noise(spec, 0.0) is spec
     assert follow_noise(spec, 0.0105) == spec  # the default laser: every value as configured
+    assert follow_noise(spec, 0.0105).thin_radius == 0.0  # and its models are not thinned
     noisy = follow_noise(spec, 0.03)
     assert noisy.range_jump == pytest.approx(3.29 * math.sqrt(2) * 0.03)
     assert noisy.max_pair == pytest.approx(3.29 * 0.03 / math.sqrt(3))
     assert noisy.track_reach >= noisy.max_pair
     assert noisy.seed_reach >= noisy.max_pair
     assert noisy.min_distance_window == 25
+    # its models are thinned onto their surfaces, and judged round at the configured tolerance
+    assert noisy.thin_radius == pytest.approx(noisy.max_pair)
+    assert noisy.circle_tolerance == spec.circle_tolerance
     assert follow_noise(noisy, 0.03) == noisy
     assert guard_cells(0.0105, 0.05, 3.29) == 1
     assert guard_cells(0.03, 0.05, 3.29) == 2
