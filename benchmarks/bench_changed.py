@@ -27,8 +27,10 @@ The aim (issue 14): each variant's expectations hold on at least 4 of 5
 seeds, and the push law is accepted in every variant. The method was
 developed on seeds 300 and 301 (and 305, 401 for the noisy laser and the
 learner's step); the default seeds, 310-314, were fresh for the figures of
-2026-12-16 (docs/architecture.md, "Changed experiments"): a change tuned on
-them needs other fresh seeds (``--seeds``) for its claim.
+2026-12-16 (docs/architecture.md, "Changed experiments"), the thinned shape
+models included: a change tuned on them needs other fresh seeds
+(``--seeds``) for its claim. The noisy laser's eps expectations were
+rewritten after that table's first run (the docs say how).
 """
 
 from __future__ import annotations

@@ -81,10 +81,19 @@ def follow_noise(spec: GroundingSpec, noise: float) -> GroundingSpec:
     - ``max_pair`` >= ``z p``: a point of a fitting image lies within it of
       the model; ``track_reach`` and ``seed_reach`` are at least ``max_pair``
       (pairs are sought at least as far as they are judged).
-    - ``match_residual`` and ``circle_tolerance`` >= ``p sqrt(chi2 / n)``,
-      the upper ``z`` quantile of the RMS of ``n = new_model_rays`` normal
-      residuals (the smallest image a model is made from): a genuine fit
-      passes.
+    - ``match_residual`` >= ``p sqrt(chi2 / n)``, the upper ``z`` quantile
+      of the RMS of ``n = new_model_rays`` normal residuals (the smallest
+      image a model is made from): a genuine fit passes.
+    - ``thin_radius`` >= ``z p`` once that exceeds the configured
+      ``max_pair``: voxel means cannot average a noise band wider than a
+      voxel (a model stays as thick as the band, and a box's centre, read
+      from its faces' extents, moves by the band's width), so each model is
+      thinned onto its surface (:class:`grounding.shapes.ShapeModel`). A
+      thinned model is as precise as the configured thresholds assume, so
+      ``circle_tolerance`` then stays as configured, and two models are
+      compared at the configured thresholds
+      (:func:`grounding.library.build_library`); otherwise
+      ``circle_tolerance`` >= the ``match_residual`` floor.
     - ``grow_residual`` >= ``p``: an image is added to a model only when it
       fits as well as the noise allows on average (the stricter test).
     - ``jump_tolerance`` >= ``z noise``: the image's centroid moves by about

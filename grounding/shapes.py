@@ -9,6 +9,12 @@ bounding box aligned with the surface's dominant directions (two faces of a
 box already give the whole box). A model whose points lie on a circle is rotationally symmetric,
 so no heading can be read from it: it reports ``symmetric``, and the object's
 heading is a failure.
+
+A noisy laser's points scatter across a band wider than a voxel, and voxel
+means keep the band: such a model is *thinned* (``thin`` > 0, set from the
+measured noise by :func:`grounding.noise.follow_noise`), each voxel mean
+moved onto a parabola fitted to its neighbours, where the points are
+densest, so a can's arc is a circle again and a box's faces lines.
 """
 
 from __future__ import annotations

@@ -31,13 +31,18 @@ class GroundingSpec:
     image's centroid moves more than ``max_speed * dt + jump_tolerance``.
     Shape models: points kept on a ``voxel`` grid, registered by ICP of at most
     ``icp_iterations`` iterations. A track's model joins a known object's model
-    when their registration residual is below ``match_residual``.
+    when their registration residual is below ``match_residual``. With
+    ``thin_radius`` > 0 a model's points are drawn onto the surface they
+    scatter about (a local parabola through the neighbours within that
+    radius), so a noisy laser's models are as thin as the default's (0: not
+    thinned; a noisy laser sets it, see below).
     Robot pose features get Gaussian noise ``position_noise`` and
     ``heading_noise``.
     Range noise: the thresholds that are distances against the laser's range
     noise are at least ``noise_z`` standard deviations of the noise measured
     from the scans (:func:`grounding.noise.follow_noise`); on the default
-    laser every configured value is above its floor.
+    laser every configured value is above its floor, and the models are not
+    thinned.
     """
 
     cell: PositiveFloat = 0.05

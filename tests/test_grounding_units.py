@@ -242,8 +242,9 @@ def test_a_thinned_model_draws_a_noisy_arc_back_onto_its_circle():
         return float(np.sqrt(np.mean((np.hypot(*model.points.T) - 0.14) ** 2)))
 
     assert off_circle(thick) > 0.02  # voxel means keep the noise band's width
-    assert off_circle(thin) < 0.006  # a line's projection would flatten it by more
-    assert not thick.symmetric and thin.symmetric
+    assert off_circle(thin) < 0.006
+    assert not thick.symmetric
+    assert thin.symmetric
     assert thin.circle[2] == pytest.approx(0.14, abs=0.005)
     assert thin.centre == pytest.approx([0.0, 0.0], abs=0.005)
 
