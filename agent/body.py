@@ -16,7 +16,9 @@ command for one frame: it is sent when it differs from the last, the
 physics steps one frame, and the experimenter looks at the playpen.
 
 The robot's pose in the percept is the simulator's today (the pose noise of
-grounding's features is the only error on it).
+grounding's features is the only error on it); next to it, the percept
+carries the pose the robot dead-reckons from its wheel encoders
+(:mod:`agent.odometry`), from where it was set down.
 """
 
 from __future__ import annotations
@@ -27,11 +29,13 @@ from typing import Self
 
 import numpy as np
 
+from agent.odometry import Odometry
 from agent.specs import BodySpec
 from grounding.grounder import Grounder
 from grounding.occupancy import OccupancyGrid
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
+from sim.encoders import Encoders
 from sim.experimenter import Experimenter
 from sim.types import Command, Pose2D
 from sim.world import World
@@ -53,12 +57,14 @@ class Perception:
 @dataclass(frozen=True)
 class Percept:
     """One frame as the robot perceives it: the time (s), its pose, the laser's ranges
-    and the grounded features by name (empty without :class:`Perception`)."""
+    and the grounded features by name (empty without :class:`Perception`), and its
+    pose by dead reckoning from the wheel encoders (:mod:`agent.odometry`)."""
 
     time: float
     pose: Pose2D
     ranges: np.ndarray
     features: Mapping[str, tuple[float, ...]]
+    odometry: Pose2D | None = None
 
 
 @dataclass(frozen=True)
@@ -87,7 +93,9 @@ class Body:
 
     ``noise_rng`` draws the laser's noise; ``hand_rng``, when given, the
     experimenter's placements (the robot is set down at once);
-    ``grounding_rng`` the noise of grounding's pose features. ``film_every``:
+    ``grounding_rng`` the noise of grounding's pose features; ``odometry_rng``, when
+    given, the wheel encoders' errors (``robot.odometry``; without it they count
+    exactly). ``film_every``:
     keep a picture from above every that many frames (:attr:`film`).
     """
 
@@ -99,6 +107,7 @@ class Body:
         perception: Perception | None = None,
         grounding_rng: np.random.Generator | None = None,
         film_every: int | None = None,
+        odometry_rng: np.random.Generator | None = None,
     ) -> None:
         self.spec = spec
         self.world = World(spec.world, spec.robot, spec.laser, spec.objects, noise_rng)
@@ -119,6 +128,9 @@ class Body:
         if hand_rng is not None:
             self.experimenter = Experimenter(self.world, spec.experimenter, hand_rng)
             self.experimenter.set_robot_down()
+        self.encoders = Encoders(self.world, spec.robot.odometry, odometry_rng)
+        # dead reckoning starts where the robot was set down (localisation: issue 15)
+        self.odometry = Odometry(spec.robot, self.world.robot_pose())
         self.frame = 0
         self.percept: Percept | None = None
         self.film: list[np.ndarray] = []
@@ -159,6 +171,8 @@ class Body:
             self.world.park_object(other)
         self.world.place_object(name, pose)
         self.world.reset_robot(robot)
+        self.encoders.restart()
+        self.odometry.restart(robot)
         self._placed = name
 
     def watch(self, watcher: Callable[[Sensed], None]) -> None:
@@ -179,7 +193,8 @@ class Body:
             features = self.grounder.step(ranges, np.asarray(pose), self.seconds).features
         if self._film_every and self.frame % self._film_every == 0:
             self.film.append(world.render_top())
-        self.percept = Percept(self.seconds, pose, ranges, features)
+        odometry = self.odometry.update(self.encoders.read())
+        self.percept = Percept(self.seconds, pose, ranges, features, odometry)
         sensed = Sensed(self.percept, Truth(pose, object_id, object_pose, self._moved))
         for watcher in self._watchers:
             watcher(sensed)

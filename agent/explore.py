@@ -29,25 +29,29 @@ def explore_episode(
     hold_frames: int,
     frames: int,
     object_name: str,
-    rngs: tuple[np.random.Generator, np.random.Generator, np.random.Generator],
+    rngs: tuple[np.random.Generator, ...],
     progress: Callable[[int], None] | None = None,
 ) -> dict[str, np.ndarray]:
     """``frames`` frames of babbling with ``object_name`` in the playpen.
 
-    ``rngs``: the laser's noise, the experimenter's hand, the policy's choices.
-    Returns per-frame ``ranges``, ``robot_pose``, ``motor``, ``hand_moved``,
+    ``rngs``: the laser's noise, the experimenter's hand, the policy's choices,
+    and (when there is a fourth) the wheel encoders' errors.
+    Returns per-frame ``ranges``, ``robot_pose``, ``odometry_pose`` (dead
+    reckoning from the wheel encoders), ``motor``, ``hand_moved``,
     ``object_id`` and ``truth_object_pose`` (NaN while no object is down),
     plus the laser's ``angles`` and the world's ``object_names``.
     ``progress`` is called with a number of frames just done.
     """
-    noise_rng, hand_rng, policy_rng = rngs
+    noise_rng, hand_rng, policy_rng = rngs[:3]
+    odometry_rng = rngs[3] if len(rngs) > 3 else None
     ranges = np.empty((frames, spec.laser.rays), dtype=np.float32)
     robot_pose = np.empty((frames, 3))
+    odometry_pose = np.empty((frames, 3))
     motor = np.empty((frames, 2))
     hand_moved = np.zeros(frames, dtype=bool)
     object_id = np.empty(frames, dtype=np.int8)
     truth = np.full((frames, 3), np.nan)
-    with Body(spec, noise_rng, hand_rng=hand_rng) as body:
+    with Body(spec, noise_rng, hand_rng=hand_rng, odometry_rng=odometry_rng) as body:
         body.present(object_name)
         policy = ExplorationPolicy(
             motors, hold_frames, spec.world.playpen_radius, spec.rate_hz, policy_rng
@@ -56,6 +60,7 @@ def explore_episode(
             sensed = body.sense()
             percept, true = sensed.percept, sensed.truth
             robot_pose[k] = percept.pose
+            odometry_pose[k] = percept.odometry
             ranges[k] = percept.ranges
             hand_moved[k] = true.hand_moved
             object_id[k] = true.object_id
@@ -74,6 +79,7 @@ def explore_episode(
         "ranges": ranges,
         "angles": angles,
         "robot_pose": robot_pose,
+        "odometry_pose": odometry_pose,
         "motor": motor,
         "hand_moved": hand_moved,
         "object_id": object_id,

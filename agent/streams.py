@@ -25,7 +25,8 @@ class Stream(IntEnum):
     """The first element of every spawn key: what kind of work draws."""
 
     EXPLORE = 0
-    """Exploration episode ``e``: laser noise, the experimenter's hand, the babbling."""
+    """Exploration episode ``e``: laser noise, the experimenter's hand, the babbling, the
+    wheel encoders."""
     GROUND = 1
     """Grounding of exploration episode ``e``: the robot-pose feature noise."""
     EVALUATE = 2

@@ -14,7 +14,10 @@ library is a one-off per run, reported separately.
 
 Aims (issue 3): mean-index within 2 deg, min-distance within 2 cm,
 object-position median <= 3 cm, bin heading median <= 10 deg, recognition
->= 95 %; online grounding <= 1 ms per frame median.
+>= 95 %; online grounding <= 1 ms per frame median. It also prints the error
+of the robot's dead-reckoned pose (wheel odometry, ``robot.odometry``) against
+the truth: the figure localisation (issue 15) has to bring to a position p95
+of 3 cm and a heading p95 of 2 deg.
 """
 
 from __future__ import annotations
@@ -29,6 +32,7 @@ import numpy as np
 from grounding.grounder import Grounder
 from playpen.config import Config, apply_overrides
 from playpen.measure.accuracy import grounding_accuracy
+from playpen.measure.pose import pose_error
 from playpen.pipeline import run_pipeline
 from playpen.rundir import RunDir
 
@@ -101,6 +105,14 @@ def main() -> None:
             f"shape models; features out of view {acc.features_out_of_view}; hand moves "
             f"joined to a track {acc.hand_moves_joined}"
         )
+        if "odometry_pose" in trace:
+            odo = pose_error(trace["odometry_pose"], trace["robot_pose"])
+            print(
+                f"  robot pose by dead reckoning (wheel odometry from where the robot was set "
+                f"down): position median {odo.position_median_m * 100:.1f} cm, p95 "
+                f"{odo.position_p95_m * 100:.1f} cm, max {odo.position_max_m * 100:.1f} cm; "
+                f"heading p95 {odo.heading_p95_deg:.1f} deg, max {odo.heading_max_deg:.1f} deg"
+            )
         print(
             f"  time per frame: simulation {sim * 1e3:.2f} ms; grounding online step median "
             f"{np.median(online) * 1e3:.2f} ms (p90 {np.quantile(online, 0.9) * 1e3:.2f} ms), "

@@ -29,6 +29,7 @@ __all__ = [
     "ExperimenterSpec",
     "LaserSpec",
     "ObjectsSpec",
+    "OdometrySpec",
     "RobotSpec",
     "WorldSpec",
     "check_scene",
@@ -66,11 +67,33 @@ class WorldSpec:
 
 
 @dataclass(frozen=True)
+class OdometrySpec:
+    """The wheel encoders, and how far what they count is from how the robot moved.
+
+    Each wheel's encoder counts ``ticks_per_rev`` ticks a turn. The wheel's
+    effective radius differs from the nominal by ``scale_error`` of it (sd,
+    drawn once per body: tyre wear, load), and each frame the travel the
+    encoder counted differs from the wheel's by ``slip`` of it (sd: slip on
+    the floor, a bump). Defaults from a small differential-drive robot on a
+    hard floor: a 12-bit magnetic encoder on the wheel shaft, as on the
+    TurtleBot 3's Dynamixel XL430 motors (4096 ticks a turn); wheel odometry
+    calibrated to about 1 %, and a few per cent of slip per step.
+    """
+
+    ticks_per_rev: PositiveInt = 4096
+    scale_error: NonNegativeFloat = 0.01
+    slip: NonNegativeFloat = 0.02
+
+    def __post_init__(self) -> None:
+        check_fields(self)
+
+
+@dataclass(frozen=True)
 class RobotSpec:
     """A round differential-drive robot, driven through its two wheels.
 
     ``max_drive`` and ``max_turn`` bound the commands it accepts; ``wheel_force``
-    is the motors' maximum torque (N m).
+    is the motors' maximum torque (N m); ``odometry`` its wheel encoders.
     """
 
     radius: PositiveFloat = 0.2
@@ -84,6 +107,7 @@ class RobotSpec:
     body_friction: NonNegativeFloat = 0.3
     max_drive: PositiveFloat = 0.5
     max_turn: PositiveFloat = 1.5
+    odometry: OdometrySpec = field(default_factory=OdometrySpec)
 
     def __post_init__(self) -> None:
         check_fields(self)

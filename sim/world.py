@@ -152,6 +152,16 @@ class World:
             physicsClientId=self._client,
         )
 
+    def wheel_angles(self) -> tuple[float, float]:
+        """How far the left and right wheels have turned since the robot was last
+        set down (rad, forward positive): what their encoders measure."""
+        states = pb.getJointStates(
+            self._robot.body,
+            (self._robot.left_wheel, self._robot.right_wheel),
+            physicsClientId=self._client,
+        )
+        return (float(states[0][0]), float(states[1][0]))
+
     def robot_pose(self) -> Pose2D:
         """The robot's true planar pose."""
         return self._pose_of(self._robot.body)

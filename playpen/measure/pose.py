@@ -1,0 +1,44 @@
+"""How far the robot's own estimate of its pose is from the simulator's truth
+(benchmarks and tests only): the position error's quantiles in metres and the
+heading error's in degrees, over every frame of a trace."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["PoseError", "pose_error"]
+
+
+@dataclass(frozen=True)
+class PoseError:
+    """Error of a pose estimate against the truth, over ``frames`` frames."""
+
+    frames: int
+    position_median_m: float
+    position_p95_m: float
+    position_max_m: float
+    heading_p95_deg: float
+    heading_max_deg: float
+
+
+def pose_error(estimate: np.ndarray, truth: np.ndarray) -> PoseError:
+    """The error of ``estimate`` against ``truth``, both frames x (x, y, yaw)."""
+    estimate, truth = np.asarray(estimate, dtype=float), np.asarray(truth, dtype=float)
+    if estimate.shape != truth.shape or estimate.ndim != 2 or estimate.shape[1] != 3:
+        raise ValueError(
+            f"poses: expected two arrays of frames x 3 alike, "
+            f"got {estimate.shape} and {truth.shape}"
+        )
+    position = np.hypot(*(estimate[:, :2] - truth[:, :2]).T)
+    turn = estimate[:, 2] - truth[:, 2]
+    heading = np.degrees(np.abs(np.arctan2(np.sin(turn), np.cos(turn))))
+    return PoseError(
+        frames=len(position),
+        position_median_m=float(np.median(position)),
+        position_p95_m=float(np.quantile(position, 0.95)),
+        position_max_m=float(position.max()),
+        heading_p95_deg=float(np.quantile(heading, 0.95)),
+        heading_max_deg=float(heading.max()),
+    )
