@@ -7,11 +7,40 @@ traces (docs/architecture.md, "Grounding").
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from spec.fields import NonNegativeFloat, PositiveFloat, PositiveInt, check_fields
 
-__all__ = ["GroundingSpec"]
+__all__ = ["GroundingSpec", "LocaliseSpec"]
+
+
+@dataclass(frozen=True)
+class LocaliseSpec:
+    """How the robot's pose is localised against the background
+    (:mod:`grounding.localise`, whose docstring says what each does).
+
+    Map: the mean return of each ``cell`` hit at least ``min_hits`` times, a
+    lookup of ``resolution`` reaching ``reach``; a map being built takes every
+    ``add_every``-th registered scan. Registration: ``iterations`` of
+    point-to-line ICP, pairs within ``max_pair``; it counts with at least
+    ``min_inliers`` of the points paired and a constraint of at least
+    ``min_constraint``. Returns nearer the laser than ``near`` are left out
+    (twice the default robot's radius: an object it pushes).
+    """
+
+    cell: PositiveFloat = 0.05
+    min_hits: PositiveInt = 3
+    resolution: PositiveFloat = 0.01
+    reach: PositiveFloat = 0.1
+    add_every: PositiveInt = 5
+    iterations: PositiveInt = 8
+    max_pair: PositiveFloat = 0.05
+    min_inliers: PositiveFloat = 0.5
+    min_constraint: PositiveFloat = 0.05
+    near: NonNegativeFloat = 0.4
+
+    def __post_init__(self) -> None:
+        check_fields(self)
 
 
 @dataclass(frozen=True)
@@ -38,6 +67,7 @@ class GroundingSpec:
     thinned; a noisy laser sets it, see below).
     Robot pose features get Gaussian noise ``position_noise`` and
     ``heading_noise``.
+    Localisation of the robot's pose: ``localise`` (:class:`LocaliseSpec`).
     Range noise: the thresholds that are distances against the laser's range
     noise are at least ``noise_z`` standard deviations of the noise measured
     from the scans (:func:`grounding.noise.follow_noise`); on the default
@@ -79,6 +109,7 @@ class GroundingSpec:
     heading_noise: NonNegativeFloat = 0.0
     noise_z: PositiveFloat = 3.29
     thin_radius: NonNegativeFloat = 0.0
+    localise: LocaliseSpec = field(default_factory=LocaliseSpec)
 
     def __post_init__(self) -> None:
         check_fields(self)

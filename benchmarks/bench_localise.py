@@ -1,0 +1,120 @@
+"""Localisation on seeded explorations: dead reckoning, and scans registered to the background.
+
+For each seed: explore (the default 8 x 5 simulated minutes; the wheel
+encoders' errors are the config's ``robot.odometry``), then localise every
+episode from where the robot was set down (:mod:`grounding.localise`), the
+map built as it goes. Then each episode is localised again against the map
+made from the other seven episodes' estimates: how well a later stage (an
+evaluation, a push) would be localised against what exploration learned.
+Per seed it prints the position error (median, p95, max) and heading error
+(p95, max) against the simulator's truth for dead reckoning and for both
+localisations, the share of scans registered, and localisation's time per
+frame next to the simulation's.
+
+    .venv/bin/python benchmarks/bench_localise.py                   # seeds 0-5 and 100-105
+    .venv/bin/python benchmarks/bench_localise.py --seeds 0 --minutes 2
+
+Aims (issue 15): position p95 <= 3 cm and heading p95 <= 2 deg on every
+seed, and no divergence (no frame more than 10 cm off). Developed on seed 0
+(the near-returns rule: docs/architecture.md, "The robot's own pose");
+seeds 1-5 and 100-105 were not looked at before the figures of 2026-12-16.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from grounding.localise import BackgroundMap, localise_episode, map_points
+from playpen.config import Config, apply_overrides
+from playpen.measure.pose import PoseError, pose_error
+from playpen.stages.explore import run_exploration
+
+DIVERGED = 0.10  # m: a frame further off than this is a divergence
+
+
+def _line(name: str, error: PoseError) -> str:
+    return (
+        f"  {name:<24} position median {error.position_median_m * 100:5.1f} cm, p95 "
+        f"{error.position_p95_m * 100:5.1f} cm, max {error.position_max_m * 100:5.1f} cm; "
+        f"heading p95 {error.heading_p95_deg:5.2f} deg, max {error.heading_max_deg:5.2f} deg"
+    )
+
+
+def localise_trace(config: Config, trace: dict, known: dict[int, BackgroundMap] | None = None):
+    """Estimated poses and registered flags of every episode (against ``known[e]`` if given)."""
+    spec = config.grounding.localise
+    poses = np.empty_like(trace["robot_pose"])
+    registered = np.zeros(len(poses), dtype=bool)
+    for episode in np.unique(trace["episode"]):
+        rows = trace["episode"] == episode
+        poses[rows], registered[rows] = localise_episode(
+            trace["ranges"][rows],
+            trace["angles"],
+            trace["odometry_pose"][rows],
+            tuple(trace["robot_pose"][rows][0]),  # where the robot was set down
+            config.laser.max_range,
+            spec,
+            None if known is None else known[int(episode)],
+        )
+    return poses, registered
+
+
+def held_out_maps(config: Config, trace: dict, poses: np.ndarray) -> dict[int, BackgroundMap]:
+    """Per episode, the map of the other episodes' scans at their estimated poses."""
+    spec = config.grounding.localise
+    stride = config.grounding.map_stride
+    maps = {}
+    for episode in np.unique(trace["episode"]):
+        others = np.flatnonzero(trace["episode"] != episode)[::stride]
+        points = map_points(
+            trace["ranges"][others], trace["angles"], poses[others], config.laser.max_range, spec
+        )
+        maps[int(episode)] = BackgroundMap.build(points, spec)
+    return maps
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, nargs="+", default=[*range(6), *range(100, 106)])
+    parser.add_argument("--minutes", type=float, help="simulated minutes per episode")
+    parser.add_argument("--workers", type=int, default=2)
+    args = parser.parse_args()
+    met = 0
+    for seed in args.seeds:
+        overrides = [f"seed={seed}"]
+        if args.minutes is not None:
+            overrides.append(f"explore.minutes={args.minutes}")
+        config = apply_overrides(Config(), overrides)
+        began = time.perf_counter()
+        trace = run_exploration(config, workers=args.workers)
+        simulated = (time.perf_counter() - began) * args.workers / len(trace["t"])
+        truth = trace["robot_pose"]
+        began = time.perf_counter()
+        poses, registered = localise_trace(config, trace)
+        localised = (time.perf_counter() - began) / len(trace["t"])
+        again, again_registered = localise_trace(config, trace, held_out_maps(config, trace, poses))
+        slam, known = pose_error(poses, truth), pose_error(again, truth)
+        print(f"seed {seed}: {len(truth)} frames")
+        print(_line("dead reckoning", pose_error(trace["odometry_pose"], truth)))
+        print(_line("mapping as it goes", slam) + f"; registered {registered.mean():.1%}")
+        print(
+            _line("against the others' map", known) + f"; registered {again_registered.mean():.1%}"
+        )
+        print(
+            f"  time per frame: localisation {localised * 1e3:.2f} ms (map built along), "
+            f"simulation {simulated * 1e3:.2f} ms; ratio {localised / simulated:.2f}"
+        )
+        good = all(
+            e.position_p95_m <= 0.03 and e.heading_p95_deg <= 2 and e.position_max_m <= DIVERGED
+            for e in (slam, known)
+        )
+        met += good
+    aims = "p95 <= 3 cm, <= 2 deg, never > 10 cm off"
+    print(f"seeds meeting the aims ({aims}): {met} of {len(args.seeds)}")
+
+
+if __name__ == "__main__":
+    main()
