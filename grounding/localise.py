@@ -51,7 +51,7 @@ from grounding.icp import estimate_normals
 from grounding.scans import returns_mask
 from grounding.specs import LocaliseSpec
 
-__all__ = ["BackgroundMap", "localise_episode", "map_points"]
+__all__ = ["BackgroundMap", "Localiser", "localise_episode", "map_points"]
 
 Pose = tuple[float, float, float]
 
@@ -120,6 +120,56 @@ def map_points(
     return cells.means(spec.min_hits)
 
 
+class Localiser:
+    """Localises one episode frame by frame (see the module docstring).
+
+    ``start``: the pose of the first frame (where the robot was set down);
+    ``known``: a map learned before, or None to build one along the way.
+    """
+
+    def __init__(
+        self,
+        angles: np.ndarray,
+        max_range: float,
+        spec: LocaliseSpec,
+        start: Pose,
+        known: BackgroundMap | None = None,
+    ) -> None:
+        self.angles = np.asarray(angles, dtype=float)
+        self.max_range = max_range
+        self.spec = spec
+        self.pose: Pose = tuple(float(v) for v in start)
+        self.registered = False
+        self._map = known
+        self._cells = None if known is not None else _Cells(spec.cell)
+        self._odometry: np.ndarray | None = None
+        self._frame = 0
+
+    def step(self, ranges: np.ndarray, odometry) -> Pose:
+        """The pose at this frame: the scan ``ranges``, the dead-reckoned ``odometry``."""
+        spec = self.spec
+        odometry = np.asarray(odometry, dtype=float)
+        if self._odometry is not None:
+            self.pose = _moved(self.pose, self._odometry, odometry)
+        self._odometry = odometry
+        local = _local(np.asarray(ranges, dtype=float), self.angles, self.max_range, spec.near)
+        self.registered = False
+        if self._map is not None and len(local):
+            fitted, inliers, constraint = _register(local, self.pose, self._map, spec)
+            if inliers >= spec.min_inliers * len(local) and constraint >= spec.min_constraint:
+                self.pose, self.registered = fitted, True
+        k, self._frame = self._frame, self._frame + 1
+        if self._cells is not None:
+            young = k < _FIRST_FRAMES
+            if (self.registered or self._map is None) and (young or k % spec.add_every == 0):
+                self._cells.add(_to_map(local, self.pose))
+            if k % _rebuild_every(k) == 0:
+                points = self._cells.means(1 if young else spec.min_hits)
+                if len(points) >= 3:
+                    self._map = BackgroundMap.build(points, spec)
+        return self.pose
+
+
 def localise_episode(
     ranges: np.ndarray,
     angles: np.ndarray,
@@ -129,39 +179,15 @@ def localise_episode(
     spec: LocaliseSpec,
     known: BackgroundMap | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The pose of every frame of one episode, and whether its scan was registered.
-
-    ``odometry``: the dead-reckoned poses (frames x 3), whose frame-to-frame
-    motion predicts each pose; ``start``: the first frame's pose. Against
-    ``known`` when given; else the map is built along the way (see the
-    module docstring).
-    """
-    ranges = np.asarray(ranges, dtype=float)
-    odometry = np.asarray(odometry, dtype=float)
-    n = len(ranges)
-    poses = np.empty((n, 3))
-    registered = np.zeros(n, dtype=bool)
-    cells = None if known is not None else _Cells(spec.cell)
-    current = known
-    pose = tuple(float(v) for v in start)
-    for k in range(n):
-        if k:
-            pose = _moved(pose, odometry[k - 1], odometry[k])
-        local = _local(ranges[k], angles, max_range, spec.near)
-        if current is not None and len(local):
-            fitted, inliers, constraint = _register(local, pose, current, spec)
-            if inliers >= spec.min_inliers * len(local) and constraint >= spec.min_constraint:
-                pose, registered[k] = fitted, True
-        poses[k] = pose
-        if cells is None:
-            continue
-        young = k < _FIRST_FRAMES
-        if (registered[k] or current is None) and (young or k % spec.add_every == 0):
-            cells.add(_to_map(local, pose))
-        if k % _rebuild_every(k) == 0:
-            points = cells.means(1 if young else spec.min_hits)
-            if len(points) >= 3:
-                current = BackgroundMap.build(points, spec)
+    """The pose of every frame of one recorded episode, and whether its scan was
+    registered (:class:`Localiser` over its frames). ``odometry``: the
+    dead-reckoned poses (frames x 3)."""
+    localiser = Localiser(angles, max_range, spec, start, known)
+    poses = np.empty((len(ranges), 3))
+    registered = np.zeros(len(ranges), dtype=bool)
+    for k, (scan, odo) in enumerate(zip(ranges, odometry, strict=True)):
+        poses[k] = localiser.step(scan, odo)
+        registered[k] = localiser.registered
     return poses, registered
 
 

@@ -1,0 +1,89 @@
+"""Localisation against the background, on scans of a square room made by hand."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from grounding.localise import BackgroundMap, localise_episode, map_points
+from grounding.specs import LocaliseSpec
+from playpen.measure.pose import pose_error
+from tests.test_grounding_units import ANGLES, _room_scan
+
+
+def _drive(frames: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """A robot wandering inside a 4 m room: its true poses, and odometry that drifts
+    (each frame's motion off by a few per cent, as slipping wheels make it)."""
+    rng = np.random.default_rng(seed)
+    truth = np.empty((frames, 3))
+    odometry = np.empty((frames, 3))
+    truth[0] = odometry[0] = (-0.3, 0.2, 0.4)
+    for k in range(1, frames):
+        ahead, turn = (0.015, 0.0) if (k // 40) % 3 else (0.0, 0.03)
+        x, y, yaw = truth[k - 1]
+        truth[k] = (x + ahead * math.cos(yaw), y + ahead * math.sin(yaw), yaw + turn)
+        if abs(truth[k, 0]) > 1.2 or abs(truth[k, 1]) > 1.2:  # turn back towards the middle
+            truth[k, :2] = truth[k - 1, :2]
+            truth[k, 2] += 0.1
+        step = truth[k] - truth[k - 1]
+        x, y, yaw = odometry[k - 1]
+        gone = math.hypot(*step[:2]) * (1 + rng.normal(0, 0.05))
+        turned = step[2] * (1 + rng.normal(0, 0.05)) + rng.normal(0, 0.002)
+        odometry[k] = (x + gone * math.cos(yaw), y + gone * math.sin(yaw), yaw + turned)
+    return truth, odometry
+
+
+def _scans(truth: np.ndarray, rng: np.random.Generator, disc_ahead: bool) -> np.ndarray:
+    scans = []
+    for pose in truth:
+        disc = None
+        if disc_ahead:  # an object pushed along just in front of the robot
+            disc = (pose[0] + 0.3 * math.cos(pose[2]), pose[1] + 0.3 * math.sin(pose[2]), 0.1)
+        scans.append(_room_scan(pose, disc=disc) + rng.normal(0, 0.01, len(ANGLES)))
+    return np.array(scans)
+
+
+def test_scans_registered_to_the_map_they_build_undo_the_odometry_drift():
+    truth, odometry = _drive(1500, seed=3)
+    scans = _scans(truth, np.random.default_rng(4), disc_ahead=False)
+    poses, registered = localise_episode(
+        scans, ANGLES, odometry, tuple(truth[0]), 4.0, LocaliseSpec()
+    )
+    drift, localised = pose_error(odometry, truth), pose_error(poses, truth)
+    assert drift.position_p95_m > 0.1  # the odometry alone drifts
+    assert localised.position_p95_m < 0.01
+    assert localised.heading_p95_deg < 0.5
+    assert registered.mean() > 0.95
+
+
+def test_an_object_pushed_along_in_front_is_left_out_of_the_registration():
+    truth, odometry = _drive(1500, seed=5)
+    scans = _scans(truth, np.random.default_rng(6), disc_ahead=True)
+    start = tuple(truth[0])
+    kept, _ = localise_episode(scans, ANGLES, odometry, start, 4.0, LocaliseSpec(near=0.0))
+    left_out, _ = localise_episode(scans, ANGLES, odometry, start, 4.0, LocaliseSpec())
+    # registered to itself, the object moving with the robot holds the estimate back
+    assert pose_error(kept, truth).position_p95_m > 0.03
+    assert pose_error(left_out, truth).position_p95_m < 0.01
+
+
+def test_a_known_map_localises_a_new_episode_from_where_it_starts():
+    truth, _ = _drive(800, seed=7)
+    scans = _scans(truth, np.random.default_rng(8), disc_ahead=False)
+    spec = LocaliseSpec()
+    known = BackgroundMap.build(map_points(scans[::5], ANGLES, truth[::5], 4.0, spec), spec)
+    later, later_odometry = _drive(600, seed=9)
+    later_scans = _scans(later, np.random.default_rng(10), disc_ahead=False)
+    poses, _ = localise_episode(
+        later_scans, ANGLES, later_odometry, tuple(later[0]), 4.0, spec, known
+    )
+    assert pose_error(poses, later).position_p95_m < 0.01
+
+
+def test_localisation_settings_are_checked():
+    from spec.fields import BadField
+
+    with pytest.raises(BadField, match="max_pair"):
+        LocaliseSpec(max_pair=0.0)
