@@ -15,10 +15,13 @@ hand), which is kept for records and for judging. :meth:`Body.act` holds a
 command for one frame: it is sent when it differs from the last, the
 physics steps one frame, and the experimenter looks at the playpen.
 
-The robot's pose in the percept is the simulator's today (the pose noise of
-grounding's features is the only error on it); next to it, the percept
-carries the pose the robot dead-reckons from its wheel encoders
-(:mod:`agent.odometry`), from where it was set down.
+The robot's pose in the percept is, with ``pose_source = "estimate"``, its
+own: dead-reckoned from its wheel encoders (:mod:`agent.odometry`, also in
+the percept) from where it was set down, and localised against the
+background (:mod:`grounding.localise`: against the learned grid's surface
+when the body is given perception, else mapping as it goes). With
+``"truth"`` it is the simulator's (the pose noise of grounding's features is
+then the only error on it). The truth is in :class:`Truth` either way.
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ import numpy as np
 from agent.odometry import Odometry
 from agent.specs import BodySpec
 from grounding.grounder import Grounder
+from grounding.localise import BackgroundMap, Localiser
 from grounding.occupancy import OccupancyGrid
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
@@ -129,8 +133,13 @@ class Body:
             self.experimenter = Experimenter(self.world, spec.experimenter, hand_rng)
             self.experimenter.set_robot_down()
         self.encoders = Encoders(self.world, spec.robot.odometry, odometry_rng)
-        # dead reckoning starts where the robot was set down (localisation: issue 15)
-        self.odometry = Odometry(spec.robot, self.world.robot_pose())
+        self._background = None
+        if perception is not None and spec.pose_source == "estimate":
+            surface = perception.grid.surface(spec.localise.min_hits)
+            if len(surface) >= 3:
+                self._background = BackgroundMap.build(surface, spec.localise)
+        self.localiser: Localiser | None = None
+        self._set_down(self.world.robot_pose())
         self.frame = 0
         self.percept: Percept | None = None
         self.film: list[np.ndarray] = []
@@ -171,9 +180,21 @@ class Body:
             self.world.park_object(other)
         self.world.place_object(name, pose)
         self.world.reset_robot(robot)
-        self.encoders.restart()
-        self.odometry.restart(robot)
+        self._set_down(robot)
         self._placed = name
+
+    def _set_down(self, pose: Pose2D) -> None:
+        """The robot was set down at ``pose``: what it knows of where it is starts there."""
+        self.encoders.restart()
+        self.odometry = Odometry(self.spec.robot, pose)
+        if self.spec.pose_source == "estimate":
+            self.localiser = Localiser(
+                self.world.angles,
+                self.spec.laser.max_range,
+                self.spec.localise,
+                pose,
+                self._background,
+            )
 
     def watch(self, watcher: Callable[[Sensed], None]) -> None:
         """Call ``watcher`` with every frame sensed from now on (a belief kept over time)."""
@@ -184,18 +205,21 @@ class Body:
     def sense(self) -> Sensed:
         """Sense the present frame: scan, ground (with perception), and note the truth."""
         world = self.world
-        pose = world.robot_pose()
+        true = world.robot_pose()
         object_id = self._object_id()
         object_pose = world.object_pose(world.object_names[object_id]) if object_id >= 0 else None
-        ranges = world.scan(pose)
+        ranges = world.scan(true)
+        odometry = self.odometry.update(self.encoders.read())
+        pose = true
+        if self.localiser is not None:
+            pose = Pose2D(*self.localiser.step(ranges, odometry))
         features: Mapping[str, tuple[float, ...]] = {}
         if self.grounder is not None:
             features = self.grounder.step(ranges, np.asarray(pose), self.seconds).features
         if self._film_every and self.frame % self._film_every == 0:
             self.film.append(world.render_top())
-        odometry = self.odometry.update(self.encoders.read())
         self.percept = Percept(self.seconds, pose, ranges, features, odometry)
-        sensed = Sensed(self.percept, Truth(pose, object_id, object_pose, self._moved))
+        sensed = Sensed(self.percept, Truth(true, object_id, object_pose, self._moved))
         for watcher in self._watchers:
             watcher(sensed)
         return sensed

@@ -130,6 +130,7 @@ class EpisodeArrays:
         self.features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
         self.motor = np.zeros((n, 2))
         self.robot_pose = np.zeros((n, 3))
+        self.truth_robot_pose = np.zeros((n, 3))
         self.truth = np.full((n, 3), np.nan)
         self.hand_moved = np.zeros(n, dtype=bool)
         self.decided = np.zeros(n, dtype=bool)
@@ -138,6 +139,7 @@ class EpisodeArrays:
     def record(self, k: int, sensed: Sensed) -> None:
         """Frame ``k``'s percept and truth."""
         self.robot_pose[k] = sensed.percept.pose
+        self.truth_robot_pose[k] = sensed.truth.robot
         if sensed.truth.object_pose is not None:
             self.truth[k] = sensed.truth.object_pose
         for name, value in sensed.percept.features.items():
@@ -150,6 +152,7 @@ class EpisodeArrays:
             **{name: values[:k] for name, values in self.features.items()},
             "motor": self.motor[:k],
             "robot_pose": self.robot_pose[:k],
+            "truth_robot_pose": self.truth_robot_pose[:k],
             "truth_object_pose": self.truth[:k],
             "hand_moved": self.hand_moved[:k],
             "episode": np.zeros(k, dtype=np.int32),

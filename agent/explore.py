@@ -36,8 +36,9 @@ def explore_episode(
 
     ``rngs``: the laser's noise, the experimenter's hand, the policy's choices,
     and (when there is a fourth) the wheel encoders' errors.
-    Returns per-frame ``ranges``, ``robot_pose``, ``odometry_pose`` (dead
-    reckoning from the wheel encoders), ``motor``, ``hand_moved``,
+    Returns per-frame ``ranges``, ``robot_pose`` (the pose the robot
+    perceived: ``pose_source``), ``odometry_pose`` (dead reckoning from the
+    wheel encoders), ``truth_robot_pose`` (the simulator's), ``motor``, ``hand_moved``,
     ``object_id`` and ``truth_object_pose`` (NaN while no object is down),
     plus the laser's ``angles`` and the world's ``object_names``.
     ``progress`` is called with a number of frames just done.
@@ -47,6 +48,7 @@ def explore_episode(
     ranges = np.empty((frames, spec.laser.rays), dtype=np.float32)
     robot_pose = np.empty((frames, 3))
     odometry_pose = np.empty((frames, 3))
+    truth_robot_pose = np.empty((frames, 3))
     motor = np.empty((frames, 2))
     hand_moved = np.zeros(frames, dtype=bool)
     object_id = np.empty(frames, dtype=np.int8)
@@ -61,6 +63,7 @@ def explore_episode(
             percept, true = sensed.percept, sensed.truth
             robot_pose[k] = percept.pose
             odometry_pose[k] = percept.odometry
+            truth_robot_pose[k] = true.robot
             ranges[k] = percept.ranges
             hand_moved[k] = true.hand_moved
             object_id[k] = true.object_id
@@ -80,6 +83,7 @@ def explore_episode(
         "angles": angles,
         "robot_pose": robot_pose,
         "odometry_pose": odometry_pose,
+        "truth_robot_pose": truth_robot_pose,
         "motor": motor,
         "hand_moved": hand_moved,
         "object_id": object_id,

@@ -6,9 +6,10 @@ The other sections belong to their layers (``sim.specs``, ``grounding.specs``,
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Annotated
 
+from grounding.specs import POSE_SOURCES, LocaliseSpec
 from planner.engines import PLANNERS
 from planner.executive import PAPER, Chaining
 from sim.specs import ExperimenterSpec, LaserSpec, ObjectsSpec, RobotSpec, WorldSpec
@@ -187,7 +188,9 @@ class PlanSpec:
 
 @dataclass(frozen=True)
 class BodySpec:
-    """The world the robot lives in, and the rate at which it senses and acts (Hz)."""
+    """The world the robot lives in, the rate at which it senses and acts (Hz), and
+    where its pose comes from (``pose_source``: ``"estimate"``, localised as
+    ``localise`` says; ``"truth"``, the simulator's)."""
 
     world: WorldSpec
     robot: RobotSpec
@@ -195,6 +198,8 @@ class BodySpec:
     objects: ObjectsSpec
     experimenter: ExperimenterSpec
     rate_hz: PositiveFloat
+    localise: LocaliseSpec = field(default_factory=LocaliseSpec)
+    pose_source: Annotated[str, OneOf(POSE_SOURCES)] = "truth"
 
     def __post_init__(self) -> None:
         check_fields(self)

@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from playpen.config import Config, apply_overrides
+from playpen.measure.truth import true_robot_pose
 from playpen.stages.explore import run_exploration
 from sim.pybullet_quiet import pb
 from sim.types import Pose2D
@@ -54,7 +55,7 @@ def time_bare_loop(config: Config, trace: dict[str, np.ndarray]) -> float:
         ) as world:
             client = world.client
             steps = world.steps_per_frame(config.rate_hz)
-            x, y, yaw = trace["robot_pose"][rows[0]]
+            x, y, yaw = true_robot_pose(trace)[rows[0]]
             world.reset_robot(Pose2D(x, y, yaw))
             oid = int(trace["object_id"][rows[0]])
             if oid >= 0:

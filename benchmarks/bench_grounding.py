@@ -33,6 +33,7 @@ from grounding.grounder import Grounder
 from playpen.config import Config, apply_overrides
 from playpen.measure.accuracy import grounding_accuracy
 from playpen.measure.pose import pose_error
+from playpen.measure.truth import true_robot_pose
 from playpen.pipeline import run_pipeline
 from playpen.rundir import RunDir
 
@@ -63,10 +64,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     parser.add_argument("--minutes", type=float, help="simulated minutes per episode")
+    parser.add_argument("--set", action="append", default=[], help="a config override")
     args = parser.parse_args()
     rows = []
     for seed in args.seeds:
-        overrides = [f"seed={seed}"]
+        overrides = [f"seed={seed}", *args.set]
         if args.minutes is not None:
             overrides.append(f"explore.minutes={args.minutes}")
         config = apply_overrides(Config(), overrides)
@@ -105,8 +107,17 @@ def main() -> None:
             f"shape models; features out of view {acc.features_out_of_view}; hand moves "
             f"joined to a track {acc.hand_moves_joined}"
         )
+        truth = true_robot_pose(trace)
+        if config.grounding.pose_source == "estimate":
+            own = pose_error(trace["robot_pose"], truth)
+            print(
+                f"  robot pose as the robot localised it: position median "
+                f"{own.position_median_m * 100:.1f} cm, p95 {own.position_p95_m * 100:.1f} cm, "
+                f"max {own.position_max_m * 100:.1f} cm; heading p95 {own.heading_p95_deg:.2f} "
+                f"deg, max {own.heading_max_deg:.2f} deg"
+            )
         if "odometry_pose" in trace:
-            odo = pose_error(trace["odometry_pose"], trace["robot_pose"])
+            odo = pose_error(trace["odometry_pose"], truth)
             print(
                 f"  robot pose by dead reckoning (wheel odometry from where the robot was set "
                 f"down): position median {odo.position_median_m * 100:.1f} cm, p95 "

@@ -30,6 +30,7 @@ import numpy as np
 from grounding.localise import BackgroundMap, localise_episode, map_points
 from playpen.config import Config, apply_overrides
 from playpen.measure.pose import PoseError, pose_error
+from playpen.measure.truth import true_robot_pose
 from playpen.stages.explore import run_exploration
 
 DIVERGED = 0.10  # m: a frame further off than this is a divergence
@@ -54,7 +55,7 @@ def localise_trace(config: Config, trace: dict, known: dict[int, BackgroundMap] 
             trace["ranges"][rows],
             trace["angles"],
             trace["odometry_pose"][rows],
-            tuple(trace["robot_pose"][rows][0]),  # where the robot was set down
+            tuple(true_robot_pose(trace)[rows][0]),  # where the robot was set down
             config.laser.max_range,
             spec,
             None if known is None else known[int(episode)],
@@ -91,7 +92,7 @@ def main() -> None:
         began = time.perf_counter()
         trace = run_exploration(config, workers=args.workers)
         simulated = (time.perf_counter() - began) * args.workers / len(trace["t"])
-        truth = trace["robot_pose"]
+        truth = true_robot_pose(trace)
         began = time.perf_counter()
         poses, registered = localise_trace(config, trace)
         localised = (time.perf_counter() - began) / len(trace["t"])

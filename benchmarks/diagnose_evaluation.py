@@ -31,6 +31,7 @@ from learner.deltas import examples
 from learner.labels import direction_misalignment
 from learner.laws import ControlLaw
 from playpen.config import apply_overrides
+from playpen.measure.truth import true_robot_pose
 from playpen.records import learned_config, read_laws
 from playpen.rundir import RunDir
 from playpen.stages.episode import law_episode
@@ -117,7 +118,7 @@ def diagnose(config, law: ControlLaw, ep: dict) -> list[dict]:
     lost, hit = ex.lost[law.property], law_labels(law, ex) & defined
     keep = ep["decided"][ex.start] & ep["ran"][ex.start] & (defined | lost)
     names = object_names(config, len(ep["motor"]))
-    robot, truth = ep["robot_pose"], ep["truth_object_pose"]
+    robot, truth = true_robot_pose(ep), ep["truth_object_pose"]
     mi, pos = ep["mean-index"], ep["object-position"]
     records = []
     for i in np.flatnonzero(keep):
@@ -188,7 +189,7 @@ def draw(config, cases: list[tuple[str, dict, dict]], path: Path) -> None:
     rows = -(-len(cases) // cols)
     fig, axes = plt.subplots(rows, cols, figsize=(3 * cols, 3.3 * rows), squeeze=False)
     for ax, (law_id, r, ep) in zip(axes.flat, cases, strict=False):
-        t, pose = r["t"], ep["robot_pose"]
+        t, pose = r["t"], true_robot_pose(ep)
         for j, ls in ((t, "-"), (t + k, ":")):
             x, y, yaw = pose[j]
             ax.add_patch(plt.Circle((x, y), config.robot.radius, fill=False, ls=ls, color="C0"))

@@ -40,6 +40,9 @@ class OccupancyGrid:
     ``range_noise`` is the range noise (m) measured from the scans the grid was
     built from (0: unknown, the configured thresholds stand); ``noise_z`` how
     many of its standard deviations a noisy return may land off its surface.
+    ``hit_sums`` (rows x columns x 2) sums the map positions of the returns in
+    each cell, so that :meth:`surface` can say where in a cell its surface
+    lies (None for a grid stored before it was kept).
     """
 
     origin: tuple[float, float]
@@ -50,6 +53,7 @@ class OccupancyGrid:
     vacancy_ratio: float
     range_noise: float = 0.0
     noise_z: float = 3.29
+    hit_sums: np.ndarray | None = None
 
     @cached_property
     def vacant_cells(self) -> np.ndarray:
@@ -64,6 +68,19 @@ class OccupancyGrid:
         seen = (self.free >= self.min_free) & (self.free >= self.vacancy_ratio * self.hits)
         side = 2 * guard_cells(self.range_noise, self.cell, self.noise_z) + 1
         return ndimage.binary_erosion(seen, structure=np.ones((side, side), dtype=bool))
+
+    def surface(self, min_hits: int) -> np.ndarray:
+        """The static background's surface (n x 2): the mean return of each cell hit at
+        least ``min_hits`` times and not seen vacant (empty without ``hit_sums``).
+
+        Along a wall that mean lies on the wall to within the noise over the
+        hits, far finer than the cell: what the robot localises against
+        (:mod:`grounding.localise`).
+        """
+        if self.hit_sums is None:
+            return np.empty((0, 2))
+        keep = (self.hits >= min_hits) & ~self.vacant_cells
+        return self.hit_sums[keep] / self.hits[keep][:, None]
 
     def cells_of(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(row, column, inside) of each map point; ``inside`` is False off the grid."""
@@ -131,7 +148,15 @@ class OccupancyGrid:
             free += np.bincount(row * shape[1] + col, minlength=free.size)
         col = np.floor((ends_x[hit] - origin[0]) / cell).astype(np.int64)
         row = np.floor((ends_y[hit] - origin[1]) / cell).astype(np.int64)
-        hits += np.bincount(row * shape[1] + col, minlength=hits.size)
+        index = row * shape[1] + col
+        hits += np.bincount(index, minlength=hits.size)
+        sums = np.stack(
+            [
+                np.bincount(index, weights=ends[hit], minlength=hits.size)
+                for ends in (ends_x, ends_y)
+            ],
+            axis=-1,
+        )
         return cls(
             origin=(float(origin[0]), float(origin[1])),
             cell=cell,
@@ -141,4 +166,5 @@ class OccupancyGrid:
             vacancy_ratio=spec.vacancy_ratio,
             range_noise=noise,
             noise_z=spec.noise_z,
+            hit_sums=sums.reshape(*shape, 2),
         )

@@ -8,10 +8,14 @@ traces (docs/architecture.md, "Grounding").
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Annotated
 
-from spec.fields import NonNegativeFloat, PositiveFloat, PositiveInt, check_fields
+from spec.fields import NonNegativeFloat, OneOf, PositiveFloat, PositiveInt, check_fields
 
-__all__ = ["GroundingSpec", "LocaliseSpec"]
+__all__ = ["POSE_SOURCES", "GroundingSpec", "LocaliseSpec"]
+
+POSE_SOURCES = ("truth", "estimate")
+"""Where the robot's pose comes from: the simulator's, or the robot's own estimate."""
 
 
 @dataclass(frozen=True)
@@ -67,7 +71,9 @@ class GroundingSpec:
     thinned; a noisy laser sets it, see below).
     Robot pose features get Gaussian noise ``position_noise`` and
     ``heading_noise``.
-    Localisation of the robot's pose: ``localise`` (:class:`LocaliseSpec`).
+    The robot's pose: with ``pose_source = "estimate"`` the robot's own,
+    dead-reckoned from its wheel encoders and localised against the background
+    (``localise``, :class:`LocaliseSpec`); with ``"truth"`` the simulator's.
     Range noise: the thresholds that are distances against the laser's range
     noise are at least ``noise_z`` standard deviations of the noise measured
     from the scans (:func:`grounding.noise.follow_noise`); on the default
@@ -110,6 +116,7 @@ class GroundingSpec:
     noise_z: PositiveFloat = 3.29
     thin_radius: NonNegativeFloat = 0.0
     localise: LocaliseSpec = field(default_factory=LocaliseSpec)
+    pose_source: Annotated[str, OneOf(POSE_SOURCES)] = "truth"
 
     def __post_init__(self) -> None:
         check_fields(self)

@@ -40,6 +40,7 @@ def perception_arrays(grid: OccupancyGrid, models: Sequence[ShapeModel]) -> dict
         "grid_vacancy_ratio": np.array(grid.vacancy_ratio),
         "grid_range_noise": np.array(grid.range_noise),
         "grid_noise_z": np.array(grid.noise_z),
+        **({} if grid.hit_sums is None else {"grid_hit_sums": np.asarray(grid.hit_sums)}),
         "model_count": np.array(len(models)),
     }
     states = [model.state() for model in models]
@@ -75,6 +76,7 @@ def perception_from_arrays(
         hits=np.asarray(arrays["grid_hits"]),
         min_free=int(arrays["grid_min_free"]),
         vacancy_ratio=float(arrays["grid_vacancy_ratio"]),
+        hit_sums=np.asarray(arrays["grid_hit_sums"]) if "grid_hit_sums" in arrays else None,
         **noise,
     )
     models = []

@@ -96,7 +96,14 @@ class Config:
     def body(self) -> BodySpec:
         """The world the robot lives in, and its rate: what the agent's body is made of."""
         return BodySpec(
-            self.world, self.robot, self.laser, self.objects, self.experimenter, self.rate_hz
+            self.world,
+            self.robot,
+            self.laser,
+            self.objects,
+            self.experimenter,
+            self.rate_hz,
+            self.grounding.localise,
+            self.grounding.pose_source,
         )
 
     @property

@@ -8,6 +8,7 @@ circle at the laser's height). Grounding is measured against it.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,7 +16,7 @@ import numpy as np
 from playpen.config import Config
 from sim.specs import BoxSpec
 
-__all__ = ["ObjectTruth", "object_truth"]
+__all__ = ["ObjectTruth", "object_truth", "true_robot_pose"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -71,10 +72,16 @@ def _ray_circle(ox, oy, dx, dy, radius):
     return np.where((disc >= 0) & (t > 0), t, np.inf)
 
 
+def true_robot_pose(trace: Mapping[str, np.ndarray]) -> np.ndarray:
+    """The simulator's robot pose per frame: ``truth_robot_pose``, or for a trace made
+    before it was kept (when the robot's pose was always the simulator's) ``robot_pose``."""
+    return trace["truth_robot_pose"] if "truth_robot_pose" in trace else trace["robot_pose"]
+
+
 def object_truth(config: Config, trace: dict[str, np.ndarray]) -> ObjectTruth:
     """Which rays of each frame hit the object in the playpen, and at what range."""
     angles = trace["angles"]
-    pose = trace["robot_pose"]
+    pose = true_robot_pose(trace)
     obj = trace["truth_object_pose"]
     heading = angles[None, :] + pose[:, 2:3]
     out = np.full((len(pose), len(angles)), np.inf)
