@@ -218,9 +218,9 @@ def _thinned(points: np.ndarray, weights: np.ndarray, radius: float) -> np.ndarr
         surface = coef[:, 0] + coef[:, 1] * at + coef[:, 2] * at * at
         points = mean + at[:, None] * tangent + surface[:, None] * normal
         held = np.bincount(i, minlength=n) >= 3  # fewer: no surface to move onto
+        if held.sum() < 3:
+            break  # too few points for any surface: keep them as they are
         points, weights, n, own = points[held], weights[held], int(held.sum()), own[: held.sum()]
-        if n < 3:
-            break
     return points
 
 

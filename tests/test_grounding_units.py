@@ -260,6 +260,8 @@ def test_a_thinned_box_keeps_its_faces_and_drops_a_stray_return():
     assert np.hypot(*thick.centre) > 0.04
     assert np.hypot(*model.centre) < 0.025
     assert np.hypot(*model.points.T).max() < 0.4  # the stray point has no surface
+    sparse = ShapeModel(points[::400], voxel=0.018, circle_tolerance=0.01, thin=0.02)
+    assert len(sparse.points) >= 3  # too sparse to thin: kept, not emptied
     again = ShapeModel.from_state(model.state())
     assert again.thin == model.thin
     assert again.points == pytest.approx(model.points)
