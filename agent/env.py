@@ -4,13 +4,17 @@ Observation: ``{"ranges": (rays,) float32, "pose": (x, y, yaw) float32}``;
 action: ``[drive, turn]`` within the robot's limits. There is no task, so the
 reward is always 0 and an episode ends only by truncation after
 ``max_seconds``. ``info`` carries what an experimenter or a test may need:
-``hand_moved``, ``object_id`` and the true ``object_pose`` (NaN when none).
+``hand_moved``, ``object_id``, the true ``object_pose`` (NaN when none) and
+the true ``robot_pose``. ``pose_source="estimate"`` makes the observed pose
+the robot's own (dead reckoning localised against the background, see
+:mod:`agent.body`); the default ``"truth"`` observes the simulator's.
 The experimenter cycles through its objects, one per reset.
 
 The env runs on the same body as exploration, evaluation and pushes: a
 step is :meth:`Body.act` then :meth:`Body.sense`, so the Gymnasium checker
 checks the code that runs the experiments. Each reset spawns the body's
-laser-noise and experimenter generators from the env's ``np_random``.
+laser-noise, experimenter and wheel-encoder generators from the env's
+``np_random``.
 """
 
 from __future__ import annotations
@@ -50,6 +54,7 @@ class PlaypenEnv(gym.Env):
         rate_hz: float = 10.0,
         max_seconds: float = 300.0,
         render_mode: str | None = None,
+        pose_source: str = "truth",
     ) -> None:
         self._specs = (
             world or WorldSpec(),
@@ -66,6 +71,8 @@ class PlaypenEnv(gym.Env):
         self.render_mode = render_mode
         self.metadata = {**self.metadata, "render_fps": rate_hz}
         self._rate_hz = rate_hz
+        self._pose_source = pose_source
+        BodySpec(*self._specs, rate_hz=rate_hz, pose_source=pose_source)  # checks it
         self._max_frames = max(1, round(max_seconds * rate_hz))
         world_spec, robot_spec, laser_spec, _, _ = self._specs
         half = world_spec.room_size / 2
@@ -90,8 +97,9 @@ class PlaypenEnv(gym.Env):
         if seed is not None:
             self._resets = 0
         self.close()
-        noise_rng, hand_rng = self.np_random.spawn(2)
-        self._body = Body(BodySpec(*self._specs, rate_hz=self._rate_hz), noise_rng, hand_rng)
+        noise_rng, hand_rng, odometry_rng = self.np_random.spawn(3)
+        spec = BodySpec(*self._specs, rate_hz=self._rate_hz, pose_source=self._pose_source)
+        self._body = Body(spec, noise_rng, hand_rng, odometry_rng=odometry_rng)
         objects = self._specs[-1].objects
         self._body.present(objects[self._resets % len(objects)])
         self._resets += 1
@@ -129,5 +137,10 @@ class PlaypenEnv(gym.Env):
             "pose": np.asarray(sensed.percept.pose, dtype=np.float32),
         }
         pose = np.full(3, np.nan) if truth.object_pose is None else np.asarray(truth.object_pose)
-        info = {"hand_moved": truth.hand_moved, "object_id": truth.object_id, "object_pose": pose}
+        info = {
+            "hand_moved": truth.hand_moved,
+            "object_id": truth.object_id,
+            "object_pose": pose,
+            "robot_pose": np.asarray(truth.robot),
+        }
         return observation, info

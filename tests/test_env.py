@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from gymnasium.utils.env_checker import check_env
 
 from agent.env import PlaypenEnv
+from spec.fields import BadField
 
 
 def test_passes_the_gymnasium_env_checker():
@@ -43,3 +45,19 @@ def test_resets_cycle_the_objects():
         assert ids == [0, 1, 0]
     finally:
         env.close()
+
+
+def test_the_observed_pose_can_be_the_robots_own():
+    env = PlaypenEnv(max_seconds=20.0, pose_source="estimate")
+    observation, info = env.reset(seed=3)
+    seen, true = [], []
+    for _ in range(150):
+        observation, _, _, _, info = env.step(np.array([0.15, 0.3], dtype=np.float32))
+        seen.append(observation["pose"])
+        true.append(info["robot_pose"])
+    env.close()
+    error = np.hypot(*(np.array(seen)[:, :2] - np.array(true)[:, :2]).T)
+    assert error.max() < 0.03
+    assert error.max() > 0  # its own estimate, not the simulator's pose
+    with pytest.raises(BadField, match="pose_source"):
+        PlaypenEnv(pose_source="guess")
