@@ -32,6 +32,7 @@ import numpy as np
 from grounding.grounder import Grounder
 from playpen.config import Config, apply_overrides
 from playpen.measure.accuracy import grounding_accuracy
+from playpen.measure.interventions import intervention_agreement
 from playpen.measure.pose import pose_error
 from playpen.measure.truth import true_robot_pose
 from playpen.pipeline import run_pipeline
@@ -107,6 +108,13 @@ def main() -> None:
             f"shape models; features out of view {acc.features_out_of_view}; hand moves "
             f"joined to a track {acc.hand_moves_joined}"
         )
+        if "perceived_move" in trace:
+            seen = intervention_agreement(trace)
+            print(
+                f"  the experimenter's moves seen by the robot (a track broken where no motion "
+                f"explains it): {seen.seen} of {seen.hand_moves}; of its {seen.perceived} seen "
+                f"moves, {seen.explained} were the experimenter's"
+            )
         truth = true_robot_pose(trace)
         if config.grounding.pose_source == "estimate":
             own = pose_error(trace["robot_pose"], truth)

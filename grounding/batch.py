@@ -37,13 +37,15 @@ __all__ = ["TraceGrounding", "ground_frames", "ground_trace", "learn_perception"
 
 @dataclass(frozen=True, eq=False)
 class TraceGrounding:
-    """A whole trace grounded: each feature as frames x dim, tracks, classes, the library."""
+    """A whole trace grounded: each feature as frames x dim, tracks, classes, the library,
+    and per frame whether the object was seen moved (:class:`FrameGrounding`)."""
 
     features: dict[str, np.ndarray]
     object_track: np.ndarray
     object_class: np.ndarray
     grid: OccupancyGrid
     models: list[ShapeModel]
+    object_moved: np.ndarray | None = None
 
 
 def _check_frames(ranges, angles, poses, t, session):
@@ -144,15 +146,21 @@ def ground_frames(
     features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
     track = np.full(n, -1, dtype=np.int32)
     cls = np.full(n, -1, dtype=np.int32)
+    moved = np.zeros(n, dtype=bool)
     for k in range(n):
         frame = grounder.interpret(
             grounder.perceive(ranges[k], poses[k]), poses[k], float(t[k]), int(sessions[k])
         )
         for name, value in frame.features.items():
             features[name][k] = value
-        track[k], cls[k] = frame.track, frame.object_class
+        track[k], cls[k], moved[k] = frame.track, frame.object_class, frame.moved
     return TraceGrounding(
-        features=features, object_track=track, object_class=cls, grid=grid, models=models
+        features=features,
+        object_track=track,
+        object_class=cls,
+        grid=grid,
+        models=models,
+        object_moved=moved,
     )
 
 

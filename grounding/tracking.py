@@ -20,7 +20,13 @@ __all__ = ["Tracker"]
 
 
 class Tracker:
-    """Assigns track ids (0, 1, 2, ...) to successive sightings."""
+    """Assigns track ids (0, 1, 2, ...) to successive sightings.
+
+    ``jumped`` says whether the last sighting opened a new track because the
+    object turned up further from where it was last seen than motion could
+    have taken it in the time (at most ``max_gap`` of it: unseen, an object
+    does not move by itself), not merely after a while out of view.
+    """
 
     def __init__(self, max_speed: float, jump_tolerance: float, max_gap: float) -> None:
         self._max_speed = max_speed
@@ -29,6 +35,7 @@ class Tracker:
         self._next = 0
         self._current = -1
         self._last: tuple[float, int, float, float] | None = None  # t, session, x, y
+        self.jumped = False
 
     def update(self, t: float, session: int, centroid: np.ndarray | None) -> int:
         """The track of this frame's sighting (``centroid`` in the map), -1 for none."""
@@ -37,11 +44,14 @@ class Tracker:
         x, y = float(centroid[0]), float(centroid[1])
         last = self._last
         continues = False
+        self.jumped = False
         if last is not None and session == last[1]:
             dt = t - last[0]
+            jump = math.hypot(x - last[2], y - last[3])
             if 0 < dt <= self._max_gap:
-                jump = math.hypot(x - last[2], y - last[3])
                 continues = jump <= self._max_speed * dt + self._tolerance
+            reach = self._max_speed * min(max(dt, 0.0), self._max_gap) + self._tolerance
+            self.jumped = not continues and jump > reach
         if not continues:
             self._current = self._next
             self._next += 1

@@ -267,6 +267,38 @@ def test_a_thinned_box_keeps_its_faces_and_drops_a_stray_return():
     assert again.points == pytest.approx(model.points)
 
 
+def test_a_track_that_breaks_where_no_motion_could_take_it_is_a_seen_move():
+    tracker = Tracker(max_speed=0.3, jump_tolerance=0.04, max_gap=0.5)
+    tracker.update(0.0, 0, np.array([0.0, 0.0]))
+    tracker.update(0.1, 0, np.array([0.02, 0.0]))
+    assert not tracker.jumped  # moved as a push moves it
+    tracker.update(5.0, 0, np.array([0.03, 0.0]))
+    assert not tracker.jumped  # a new track after a while unseen, but where it was
+    tracker.update(5.1, 0, np.array([0.6, 0.4]))
+    assert tracker.jumped  # lifted elsewhere
+    tracker.update(9.0, 0, np.array([-0.5, 0.4]))
+    assert tracker.jumped  # unseen, it did not move by itself that far
+    tracker.update(9.0, 1, np.array([0.0, 0.0]))
+    assert not tracker.jumped  # another session: nothing to compare with
+
+
+def test_seen_moves_are_scored_against_the_experimenters_flag():
+    from playpen.measure.interventions import intervention_agreement
+
+    trace = {
+        "episode": np.zeros(8, dtype=int),
+        "object_track": np.array([0, 0, -1, 1, 1, 2, -1, 3]),
+        "hand_moved": np.array([1, 0, 1, 0, 0, 0, 0, 0], dtype=bool),
+        "perceived_move": np.array([0, 0, 0, 1, 0, 1, 0, 0], dtype=bool),
+    }
+    found = intervention_agreement(trace)
+    # the first placement is not judged; the move at frame 2 is seen at frame 3;
+    # the move perceived at frame 5 had no hand behind it
+    assert (found.hand_moves, found.seen, found.perceived, found.explained) == (1, 1, 2, 1)
+    assert found.recall == 1.0
+    assert found.precision == 0.5
+
+
 # --- range noise ------------------------------------------------------------
 
 

@@ -3,7 +3,8 @@
 The application's wiring of ``grounding``: it hands the trace's plain arrays
 to :mod:`grounding.batch` (which knows nothing of the
 simulator) and returns the arrays the trace gains, each feature under its own
-name (frames x dim), plus ``object_track`` and ``object_class``. The robot-pose
+name (frames x dim), plus ``object_track``, ``object_class`` and ``perceived_move``
+(the object seen moved: :class:`grounding.grounder.FrameGrounding`). The robot-pose
 noise of episode ``e`` draws from the run's grounding stream,
 ``SeedSequence(seed, spawn_key=(1, e))``, so episodes can be grounded in
 parallel once the grid and library are learned.
@@ -80,6 +81,7 @@ def ground_exploration(
     features = {name: np.empty((n, dim)) for name, dim in FEATURES.items()}
     track = np.empty(n, dtype=np.int32)
     cls = np.empty(n, dtype=np.int32)
+    moved = np.zeros(n, dtype=bool)
     offset = 0  # track ids number on across episodes
     for mask, part in zip(rows, parts, strict=True):
         for name in FEATURES:
@@ -88,8 +90,14 @@ def ground_exploration(
         track[mask] = np.where(seen, part.object_track + offset, -1)
         offset += int(part.object_track.max()) + 1 if seen.any() else 0
         cls[mask] = part.object_class
+        moved[mask] = part.object_moved
     return TraceGrounding(
-        features=features, object_track=track, object_class=cls, grid=grid, models=models
+        features=features,
+        object_track=track,
+        object_class=cls,
+        grid=grid,
+        models=models,
+        object_moved=moved,
     )
 
 
@@ -98,4 +106,6 @@ def grounding_arrays(grounded: TraceGrounding) -> dict[str, np.ndarray]:
     arrays = {name: grounded.features[name] for name in FEATURES}
     arrays["object_track"] = grounded.object_track
     arrays["object_class"] = grounded.object_class
+    if grounded.object_moved is not None:
+        arrays["perceived_move"] = grounded.object_moved
     return arrays
