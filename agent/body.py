@@ -32,6 +32,7 @@ from typing import Self
 
 import numpy as np
 
+from agent.errors import AgentError
 from agent.odometry import Odometry
 from agent.specs import BodySpec
 from grounding.grounder import Grounder
@@ -136,8 +137,13 @@ class Body:
         self._background = None
         if perception is not None and spec.pose_source == "estimate":
             surface = perception.grid.surface(spec.localise.min_hits)
-            if len(surface) >= 3:
-                self._background = BackgroundMap.build(surface, spec.localise)
+            if len(surface) < 3:
+                raise AgentError(
+                    "perception: its grid keeps no surface to localise against (a "
+                    "perception.npz from before 2026-12-16); explore again "
+                    '(`playpen explore --force`), or set grounding.pose_source = "truth"'
+                )
+            self._background = BackgroundMap.build(surface, spec.localise)
         self.localiser: Localiser | None = None
         self._set_down(self.world.robot_pose())
         self.frame = 0

@@ -13,8 +13,8 @@ The experimenter cycles through its objects, one per reset.
 The env runs on the same body as exploration, evaluation and pushes: a
 step is :meth:`Body.act` then :meth:`Body.sense`, so the Gymnasium checker
 checks the code that runs the experiments. Each reset spawns the body's
-laser-noise, experimenter and wheel-encoder generators from the env's
-``np_random``.
+laser-noise and experimenter generators from the env's ``np_random``, and
+the wheel encoders' from the laser's.
 """
 
 from __future__ import annotations
@@ -97,7 +97,8 @@ class PlaypenEnv(gym.Env):
         if seed is not None:
             self._resets = 0
         self.close()
-        noise_rng, hand_rng, odometry_rng = self.np_random.spawn(3)
+        noise_rng, hand_rng = self.np_random.spawn(2)
+        (odometry_rng,) = noise_rng.spawn(1)  # spawning draws nothing: the laser's noise as before
         spec = BodySpec(*self._specs, rate_hz=self._rate_hz, pose_source=self._pose_source)
         self._body = Body(spec, noise_rng, hand_rng, odometry_rng=odometry_rng)
         objects = self._specs[-1].objects

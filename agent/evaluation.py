@@ -71,13 +71,16 @@ def evaluation_episode(
     """Run law ``target`` among ``laws`` for one episode; its per-frame arrays.
 
     ``rngs``: laser noise, the experimenter's hand, the executive's random
-    commands, grounding. The arrays: each feature by name, ``motor``,
-    ``hand_moved``, ``episode``, ``robot_pose``, ``truth_object_pose`` (the
-    simulator's, for records only), ``decided`` (a command was chosen at this
+    commands, grounding, and (a fifth) the wheel encoders' errors. The arrays:
+    each feature by name, ``motor``,
+    ``hand_moved``, ``episode``, ``robot_pose`` (as the robot perceived it),
+    ``truth_robot_pose`` and ``truth_object_pose`` (the simulator's, for
+    records only), ``decided`` (a command was chosen at this
     frame) and ``ran`` (the target's own context held, so its command was
     chosen), meaningful where ``decided``.
     """
-    noise_rng, hand_rng, choice_rng, grounding_rng = rngs
+    noise_rng, hand_rng, choice_rng, grounding_rng = rngs[:4]
+    odometry_rng = rngs[4] if len(rngs) > 4 else None
     n = schedule.frames
     turn = max(schedule.turn, 1)
     names = spec.experimenter.objects
@@ -85,7 +88,9 @@ def evaluation_episode(
     arrays = EpisodeArrays(n)
     stop = n
     runner = LawRunner(laws, motors, schedule.decide_every, choice_rng, chaining)
-    with Body(spec, noise_rng, hand_rng, perception, grounding_rng) as body:
+    with Body(
+        spec, noise_rng, hand_rng, perception, grounding_rng, odometry_rng=odometry_rng
+    ) as body:
         # the policy only homes here (inside, the runner chooses): it draws nothing
         policy = ExplorationPolicy(
             motors, hold_frames, spec.world.playpen_radius, spec.rate_hz, choice_rng, reentry

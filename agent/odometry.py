@@ -26,10 +26,10 @@ class Odometry:
         self._track = robot.track
         self.restart(start)
 
-    def restart(self, start: Pose2D, ticks: tuple[int, int] = (0, 0)) -> None:
-        """Integrate on from ``start``, the encoders reading ``ticks`` there."""
+    def restart(self, start: Pose2D) -> None:
+        """Integrate on from ``start``, the encoders (restarted too) reading zero there."""
         self.pose = Pose2D(*start)
-        self._ticks = ticks
+        self._ticks = (0, 0)
 
     def update(self, ticks: tuple[int, int]) -> Pose2D:
         """The pose after the wheels counted ``ticks`` (since the encoders' restart)."""

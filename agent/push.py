@@ -155,14 +155,16 @@ def push_episode(
     compiled from them (see the module docstring).
 
     ``rngs``: placements, laser noise, the executive's random commands,
-    grounding. ``start``: the object's (else a seeded free place in the
-    playpen, ``experimenter.place_margin`` inside its edge); ``robot_start``:
-    the robot's (else a seeded free place clear of the object).
+    grounding, and (a fifth) the wheel encoders' errors. ``start``: the
+    object's (else a seeded free place in the playpen,
+    ``experimenter.place_margin`` inside its edge); ``robot_start``: the
+    robot's (else a seeded free place clear of the object).
     """
     check_request(spec, object_name, goal)
     geometry = domain.geometry
     floor = geometry.floor
-    place_rng, noise_rng, choice_rng, grounding_rng = rngs
+    place_rng, noise_rng, choice_rng, grounding_rng = rngs[:4]
+    odometry_rng = rngs[4] if len(rngs) > 4 else None
     if start is None:
         start = _free_place(place_rng, floor - spec.experimenter.place_margin, None, 0.0)
     elif math.hypot(*start) > floor:
@@ -188,7 +190,12 @@ def push_episode(
     status, message = Status.SOLVED, ""
     belief = _Belief()
     with Body(
-        spec, noise_rng, perception=perception, grounding_rng=grounding_rng, film_every=film_every
+        spec,
+        noise_rng,
+        perception=perception,
+        grounding_rng=grounding_rng,
+        film_every=film_every,
+        odometry_rng=odometry_rng,
     ) as body:
         body.stage(object_name, Pose2D(start[0], start[1], yaw), robot_start)
         body.watch(belief)

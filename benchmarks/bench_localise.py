@@ -27,7 +27,8 @@ import time
 
 import numpy as np
 
-from grounding.localise import BackgroundMap, localise_episode, map_points
+from grounding.localise import BackgroundMap, localise_episode
+from grounding.occupancy import OccupancyGrid
 from playpen.config import Config, apply_overrides
 from playpen.measure.pose import PoseError, pose_error
 from playpen.measure.truth import true_robot_pose
@@ -64,16 +65,21 @@ def localise_trace(config: Config, trace: dict, known: dict[int, BackgroundMap] 
 
 
 def held_out_maps(config: Config, trace: dict, poses: np.ndarray) -> dict[int, BackgroundMap]:
-    """Per episode, the map of the other episodes' scans at their estimated poses."""
+    """Per episode, the map the body localises against, built as exploration builds it
+    (the background grid's static surface) from the other episodes' scans at their
+    estimated poses."""
     spec = config.grounding.localise
-    stride = config.grounding.map_stride
     maps = {}
     for episode in np.unique(trace["episode"]):
-        others = np.flatnonzero(trace["episode"] != episode)[::stride]
-        points = map_points(
-            trace["ranges"][others], trace["angles"], poses[others], config.laser.max_range, spec
+        others = trace["episode"] != episode
+        grid = OccupancyGrid.build(
+            trace["ranges"][others],
+            trace["angles"],
+            poses[others],
+            config.laser.max_range,
+            config.grounding,
         )
-        maps[int(episode)] = BackgroundMap.build(points, spec)
+        maps[int(episode)] = BackgroundMap.build(grid.surface(spec.min_hits), spec)
     return maps
 
 

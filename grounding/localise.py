@@ -31,7 +31,10 @@ contact; with them out, 0.6 cm.
 **Mapping and localising at once** (:func:`localise_episode` without a
 map): the map is built as the robot goes, from the scans it has registered
 (every scan at first, then every ``add_every``-th), and rebuilt at growing
-intervals. With a map (one learned before), the pose is only registered.
+intervals. Such a map is not only the static background: an object further
+than ``near`` enters it too, and is not taken out when it moves (the
+registration's ``max_pair`` and inlier share carry it). With a map learned
+before (the grid's static surface), the pose is only registered.
 
 The start pose is given: where the robot was set down. (A square room looks
 the same from four sides, so a scan alone could not tell which wall is
@@ -47,7 +50,7 @@ import numpy as np
 from numba import njit
 from scipy.spatial import cKDTree
 
-from grounding.icp import estimate_normals
+from grounding.icp import estimate_normals, transform
 from grounding.scans import returns_mask
 from grounding.specs import LocaliseSpec
 
@@ -73,6 +76,8 @@ class BackgroundMap:
     def build(cls, points: np.ndarray, spec: LocaliseSpec) -> BackgroundMap:
         """The map of ``points`` (n x 2, at least 3)."""
         points = np.ascontiguousarray(points, dtype=float)
+        if points.ndim != 2 or points.shape[1] != 2 or len(points) < 3:
+            raise ValueError(f"points: expected at least 3 map points (n x 2), got {points.shape}")
         low = points.min(axis=0) - spec.reach
         high = points.max(axis=0) + spec.reach
         shape = np.ceil((high - low) / spec.resolution).astype(np.int64) + 1
@@ -207,8 +212,7 @@ def _local(scan: np.ndarray, angles: np.ndarray, max_range: float, near: float) 
 
 
 def _to_map(local: np.ndarray, pose) -> np.ndarray:
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    return local @ np.array([[c, s], [-s, c]]) + np.array([pose[0], pose[1]])
+    return transform(local, (pose[2], pose[0], pose[1]))
 
 
 def _moved(pose: Pose, before: np.ndarray, after: np.ndarray) -> Pose:
@@ -218,7 +222,8 @@ def _moved(pose: Pose, before: np.ndarray, after: np.ndarray) -> Pose:
     ahead, left = c * dx + s * dy, -s * dx + c * dy
     c, s = math.cos(pose[2]), math.sin(pose[2])
     turn = math.remainder(after[2] - before[2], 2 * math.pi)
-    return (pose[0] + c * ahead - s * left, pose[1] + s * ahead + c * left, pose[2] + turn)
+    yaw = math.remainder(pose[2] + turn, 2 * math.pi)
+    return (pose[0] + c * ahead - s * left, pose[1] + s * ahead + c * left, yaw)
 
 
 def _register(

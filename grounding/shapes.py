@@ -219,7 +219,7 @@ def _thinned(points: np.ndarray, weights: np.ndarray, radius: float) -> np.ndarr
         points = mean + at[:, None] * tangent + surface[:, None] * normal
         held = np.bincount(i, minlength=n) >= 3  # fewer: no surface to move onto
         if held.sum() < 3:
-            break  # too few points for any surface: keep them as they are
+            break  # too few points left for any surface: keep this pass's points
         points, weights, n, own = points[held], weights[held], int(held.sum()), own[: held.sum()]
     return points
 

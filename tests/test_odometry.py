@@ -51,8 +51,8 @@ def test_small_steps_along_an_arc_end_on_the_circle():
 def test_restarting_integrates_on_from_the_new_pose():
     odometry = Odometry(ROBOT, Pose2D(0.0, 0.0, 0.0))
     odometry.update((300, 300))
-    odometry.restart(Pose2D(-1.0, 0.5, 0.0), ticks=(300, 300))
-    assert odometry.update((300, 300)) == Pose2D(-1.0, 0.5, 0.0)
+    odometry.restart(Pose2D(-1.0, 0.5, 0.0))
+    assert odometry.update((0, 0)) == Pose2D(-1.0, 0.5, 0.0)
 
 
 def test_exact_encoders_count_the_wheels_turn_to_the_tick(world):

@@ -26,9 +26,14 @@ class PoseError:
 def pose_error(estimate: np.ndarray, truth: np.ndarray) -> PoseError:
     """The error of ``estimate`` against ``truth``, both frames x (x, y, yaw)."""
     estimate, truth = np.asarray(estimate, dtype=float), np.asarray(truth, dtype=float)
-    if estimate.shape != truth.shape or estimate.ndim != 2 or estimate.shape[1] != 3:
+    if (
+        estimate.shape != truth.shape
+        or estimate.ndim != 2
+        or estimate.shape[1:] != (3,)
+        or not len(estimate)
+    ):
         raise ValueError(
-            f"poses: expected two arrays of frames x 3 alike, "
+            f"poses: expected two arrays of frames x 3 alike (at least one frame), "
             f"got {estimate.shape} and {truth.shape}"
         )
     position = np.hypot(*(estimate[:, :2] - truth[:, :2]).T)

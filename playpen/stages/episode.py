@@ -50,7 +50,7 @@ def law_rngs(seed: int, index: int, attempt: int = 0) -> tuple[np.random.Generat
     """The (laser noise, experimenter, executive, grounding) generators of law ``index``
     (``attempt`` > 0: the episode of its ``attempt``-th refinement)."""
     key = (index,) if attempt == 0 else (index, attempt)
-    return generators(seed, Stream.EVALUATE, *key, count=4)
+    return generators(seed, Stream.EVALUATE, *key, count=5)
 
 
 def law_episode(
