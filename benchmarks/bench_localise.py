@@ -3,9 +3,10 @@
 For each seed: explore (the default 8 x 5 simulated minutes; the wheel
 encoders' errors are the config's ``robot.odometry``), then localise every
 episode from where the robot was set down (:mod:`grounding.localise`), the
-map built as it goes. Then each episode is localised again against the map
-made from the other seven episodes' estimates: how well a later stage (an
-evaluation, a push) would be localised against what exploration learned.
+map built as it goes. Then each episode is localised again against the
+static surface of a background grid built from the other seven episodes'
+scans at their estimated poses: how a later stage (an evaluation, a push)
+is localised against what exploration learned.
 Per seed it prints the position error (median, p95, max) and heading error
 (p95, max) against the simulator's truth for dead reckoning and for both
 localisations, the share of scans registered, and localisation's time per
