@@ -71,7 +71,7 @@ def evaluation_episode(
     """Run law ``target`` among ``laws`` for one episode; its per-frame arrays.
 
     ``rngs``: laser noise, the experimenter's hand, the executive's random
-    commands, grounding, and (a fifth) the wheel encoders' errors. The arrays:
+    commands, grounding, the wheel encoders' errors. The arrays:
     each feature by name, ``motor``,
     ``hand_moved``, ``episode``, ``robot_pose`` (as the robot perceived it),
     ``truth_robot_pose`` and ``truth_object_pose`` (the simulator's, for
@@ -79,8 +79,7 @@ def evaluation_episode(
     frame) and ``ran`` (the target's own context held, so its command was
     chosen), meaningful where ``decided``.
     """
-    noise_rng, hand_rng, choice_rng, grounding_rng = rngs[:4]
-    odometry_rng = rngs[4] if len(rngs) > 4 else None
+    noise_rng, hand_rng, choice_rng, grounding_rng, odometry_rng = rngs
     n = schedule.frames
     turn = max(schedule.turn, 1)
     names = spec.experimenter.objects

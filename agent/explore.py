@@ -35,7 +35,7 @@ def explore_episode(
     """``frames`` frames of babbling with ``object_name`` in the playpen.
 
     ``rngs``: the laser's noise, the experimenter's hand, the policy's choices,
-    and (when there is a fourth) the wheel encoders' errors.
+    the wheel encoders' errors.
     Returns per-frame ``ranges``, ``robot_pose`` (the pose the robot
     perceived: ``pose_source``), ``odometry_pose`` (dead reckoning from the
     wheel encoders), ``truth_robot_pose`` (the simulator's), ``motor``, ``hand_moved``,
@@ -43,8 +43,7 @@ def explore_episode(
     plus the laser's ``angles`` and the world's ``object_names``.
     ``progress`` is called with a number of frames just done.
     """
-    noise_rng, hand_rng, policy_rng = rngs[:3]
-    odometry_rng = rngs[3] if len(rngs) > 3 else None
+    noise_rng, hand_rng, policy_rng, odometry_rng = rngs
     ranges = np.empty((frames, spec.laser.rays), dtype=np.float32)
     robot_pose = np.empty((frames, 3))
     odometry_pose = np.empty((frames, 3))

@@ -155,7 +155,7 @@ def push_episode(
     compiled from them (see the module docstring).
 
     ``rngs``: placements, laser noise, the executive's random commands,
-    grounding, and (a fifth) the wheel encoders' errors. ``start``: the
+    grounding, the wheel encoders' errors. ``start``: the
     object's (else a seeded free place in the playpen,
     ``experimenter.place_margin`` inside its edge); ``robot_start``: the
     robot's (else a seeded free place clear of the object).
@@ -163,8 +163,7 @@ def push_episode(
     check_request(spec, object_name, goal)
     geometry = domain.geometry
     floor = geometry.floor
-    place_rng, noise_rng, choice_rng, grounding_rng = rngs[:4]
-    odometry_rng = rngs[4] if len(rngs) > 4 else None
+    place_rng, noise_rng, choice_rng, grounding_rng, odometry_rng = rngs
     if start is None:
         start = _free_place(place_rng, floor - spec.experimenter.place_margin, None, 0.0)
     elif math.hypot(*start) > floor:

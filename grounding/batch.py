@@ -45,7 +45,7 @@ class TraceGrounding:
     object_class: np.ndarray
     grid: OccupancyGrid
     models: list[ShapeModel]
-    object_moved: np.ndarray | None = None
+    object_moved: np.ndarray
 
 
 def _check_frames(ranges, angles, poses, t, session):

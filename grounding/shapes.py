@@ -189,9 +189,9 @@ def _thinned(points: np.ndarray, weights: np.ndarray, radius: float) -> np.ndarr
     """
     if len(points) < 3:
         return points
-    n = len(points)
-    own = np.arange(n)
     for _ in range(_THIN_PASSES):
+        n = len(points)
+        own = np.arange(n)
         pairs = cKDTree(points).query_pairs(radius, output_type="ndarray")
         i = np.concatenate((pairs[:, 0], pairs[:, 1], own))
         j = np.concatenate((pairs[:, 1], pairs[:, 0], own))
@@ -220,7 +220,7 @@ def _thinned(points: np.ndarray, weights: np.ndarray, radius: float) -> np.ndarr
         held = np.bincount(i, minlength=n) >= 3  # fewer: no surface to move onto
         if held.sum() < 3:
             break  # too few points left for any surface: keep this pass's points
-        points, weights, n, own = points[held], weights[held], int(held.sum()), own[: held.sum()]
+        points, weights = points[held], weights[held]
     return points
 
 

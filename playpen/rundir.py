@@ -29,7 +29,14 @@ from grounding.store import perception_arrays, perception_from_arrays
 from playpen.config import Config, ConfigError, from_mapping, to_toml
 from playpen.errors import BadInput, DamagedRunFile
 
-__all__ = ["EXPLORATION_KEYS", "PERCEPTION_SCHEMA", "TRACE_KEYS", "TRACE_SCHEMA", "RunDir"]
+__all__ = [
+    "EXPLORATION_KEYS",
+    "PERCEPTION_SCHEMA",
+    "TRACE_KEYS",
+    "TRACE_SCHEMA",
+    "RunDir",
+    "true_robot_pose",
+]
 
 TRACE_SCHEMA = 3
 PERCEPTION_SCHEMA = 1
@@ -52,6 +59,12 @@ EXPLORATION_KEYS = (
 is the truth), and grounding adds ``perceived_move``."""
 TRACE_KEYS = (*EXPLORATION_KEYS, *FEATURES, "object_track", "object_class")
 """What ``trace.npz`` holds: the exploration and, per feature, its grounded values."""
+
+
+def true_robot_pose(trace: Mapping[str, np.ndarray]) -> np.ndarray:
+    """The simulator's robot pose per frame: ``truth_robot_pose``, or for a trace made
+    before it was kept (when the robot's pose was always the simulator's) ``robot_pose``."""
+    return trace["truth_robot_pose"] if "truth_robot_pose" in trace else trace["robot_pose"]
 
 
 class RunDir:

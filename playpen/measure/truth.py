@@ -8,12 +8,12 @@ circle at the laser's height). Grounding is measured against it.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
 from playpen.config import Config
+from playpen.rundir import true_robot_pose
 from sim.specs import BoxSpec
 
 __all__ = ["ObjectTruth", "object_truth", "true_robot_pose"]
@@ -70,12 +70,6 @@ def _ray_circle(ox, oy, dx, dy, radius):
     with np.errstate(invalid="ignore"):
         t = -b - np.sqrt(disc)
     return np.where((disc >= 0) & (t > 0), t, np.inf)
-
-
-def true_robot_pose(trace: Mapping[str, np.ndarray]) -> np.ndarray:
-    """The simulator's robot pose per frame: ``truth_robot_pose``, or for a trace made
-    before it was kept (when the robot's pose was always the simulator's) ``robot_pose``."""
-    return trace["truth_robot_pose"] if "truth_robot_pose" in trace else trace["robot_pose"]
 
 
 def object_truth(config: Config, trace: dict[str, np.ndarray]) -> ObjectTruth:

@@ -21,6 +21,7 @@ import numpy as np
 from grounding.features import FEATURES
 from learner.thresholds import Threshold
 from playpen.config import Config
+from playpen.rundir import true_robot_pose
 
 __all__ = ["draw_exploration", "draw_thresholds"]
 
@@ -78,9 +79,7 @@ def draw_exploration(trace: Mapping[str, np.ndarray], config: Config, handle: IO
     for ax, episode in zip(axes.flat, episodes, strict=False):
         rows_of = trace["episode"] == episode
         ax.add_patch(plt.Circle((0, 0), radius, fill=False, color="0.5", linewidth=1))
-        # the true path, as the objects' (a trace from before 2026-12-16 holds only the truth)
-        truth = trace["truth_robot_pose"] if "truth_robot_pose" in trace else trace["robot_pose"]
-        robot = truth[rows_of]
+        robot = true_robot_pose(trace)[rows_of]  # the true path, as the objects'
         ax.plot(robot[:, 0], robot[:, 1], color="C0", linewidth=0.6, alpha=0.8, label="robot")
         ids = trace["object_id"][rows_of]
         truth = trace["truth_object_pose"][rows_of]

@@ -106,6 +106,5 @@ def grounding_arrays(grounded: TraceGrounding) -> dict[str, np.ndarray]:
     arrays = {name: grounded.features[name] for name in FEATURES}
     arrays["object_track"] = grounded.object_track
     arrays["object_class"] = grounded.object_class
-    if grounded.object_moved is not None:
-        arrays["perceived_move"] = grounded.object_moved
+    arrays["perceived_move"] = grounded.object_moved
     return arrays
