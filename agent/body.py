@@ -62,14 +62,18 @@ class Perception:
 @dataclass(frozen=True)
 class Percept:
     """One frame as the robot perceives it: the time (s), its pose, the laser's ranges
-    and the grounded features by name (empty without :class:`Perception`), and its
-    pose by dead reckoning from the wheel encoders (:mod:`agent.odometry`)."""
+    and the grounded features by name (empty without :class:`Perception`), its
+    pose by dead reckoning from the wheel encoders (:mod:`agent.odometry`), the
+    object's track (-1: not seen, or no perception) and whether the robot saw the
+    object moved by a hand (its track broke where no motion explains it)."""
 
     time: float
     pose: Pose2D
     ranges: np.ndarray
     features: Mapping[str, tuple[float, ...]]
     odometry: Pose2D | None = None
+    object_track: int = -1
+    object_moved: bool = False
 
 
 @dataclass(frozen=True)
@@ -220,11 +224,13 @@ class Body:
         if self.localiser is not None:
             pose = Pose2D(*self.localiser.step(ranges, odometry))
         features: Mapping[str, tuple[float, ...]] = {}
+        track, moved = -1, False
         if self.grounder is not None:
-            features = self.grounder.step(ranges, np.asarray(pose), self.seconds).features
+            frame = self.grounder.step(ranges, np.asarray(pose), self.seconds)
+            features, track, moved = frame.features, frame.track, frame.moved
         if self._film_every and self.frame % self._film_every == 0:
             self.film.append(world.render_top())
-        self.percept = Percept(self.seconds, pose, ranges, features, odometry)
+        self.percept = Percept(self.seconds, pose, ranges, features, odometry, track, moved)
         sensed = Sensed(self.percept, Truth(true, object_id, object_pose, self._moved))
         for watcher in self._watchers:
             watcher(sensed)

@@ -72,9 +72,10 @@ def evaluation_episode(
 
     ``rngs``: laser noise, the experimenter's hand, the executive's random
     commands, grounding, the wheel encoders' errors. The arrays:
-    each feature by name, ``motor``,
-    ``hand_moved``, ``episode``, ``robot_pose`` (as the robot perceived it),
-    ``truth_robot_pose`` and ``truth_object_pose`` (the simulator's, for
+    each feature by name, ``motor``, ``hand_moved`` (the experimenter's flag,
+    for records), ``perceived_move`` (the robot saw the object moved by a hand),
+    ``object_track`` (-1: not seen), ``episode``, ``robot_pose`` (as the robot
+    perceived it), ``truth_robot_pose`` and ``truth_object_pose`` (the simulator's, for
     records only), ``decided`` (a command was chosen at this
     frame) and ``ran`` (the target's own context held, so its command was
     chosen), meaningful where ``decided``.
@@ -137,6 +138,8 @@ class EpisodeArrays:
         self.truth_robot_pose = np.zeros((n, 3))
         self.truth = np.full((n, 3), np.nan)
         self.hand_moved = np.zeros(n, dtype=bool)
+        self.perceived_move = np.zeros(n, dtype=bool)
+        self.object_track = np.full(n, -1, dtype=np.int32)
         self.decided = np.zeros(n, dtype=bool)
         self.ran = np.zeros(n, dtype=bool)
 
@@ -149,6 +152,8 @@ class EpisodeArrays:
         for name, value in sensed.percept.features.items():
             self.features[name][k] = value
         self.hand_moved[k] = sensed.truth.hand_moved
+        self.perceived_move[k] = sensed.percept.object_moved
+        self.object_track[k] = sensed.percept.object_track
 
     def upto(self, k: int) -> dict[str, np.ndarray]:
         """Frames ``0 .. k - 1``, by name (views, not copies)."""
@@ -159,6 +164,8 @@ class EpisodeArrays:
             "truth_robot_pose": self.truth_robot_pose[:k],
             "truth_object_pose": self.truth[:k],
             "hand_moved": self.hand_moved[:k],
+            "perceived_move": self.perceived_move[:k],
+            "object_track": self.object_track[:k],
             "episode": np.zeros(k, dtype=np.int32),
             "decided": self.decided[:k],
             "ran": self.ran[:k],

@@ -8,6 +8,11 @@ lifting the object to a new place, a long time out of view, a new episode)
 starts a new track, so no change is ever measured across it. The grounder
 also splits a track when the object's shape model stops fitting where it was
 (see ``Grounder``), which catches a hand move to a nearby place.
+
+The robot sees a hand's move only when it sees the object again: the move
+happened somewhere in the frames since it last saw it. :func:`moved_spans`
+marks all of them, so a change is measured across none (the object lifted
+out of view mid-step is no failure of whatever the robot was doing).
 """
 
 from __future__ import annotations
@@ -16,7 +21,7 @@ import math
 
 import numpy as np
 
-__all__ = ["Tracker"]
+__all__ = ["Tracker", "moved_spans"]
 
 
 class Tracker:
@@ -68,3 +73,27 @@ class Tracker:
         self._current = self._next
         self._next += 1
         return self._current
+
+
+def moved_spans(moved: np.ndarray, seen: np.ndarray, session: np.ndarray) -> np.ndarray:
+    """Per frame, whether a hand may have moved the object then, as the robot perceives it.
+
+    ``moved[k]``: the object was seen moved at frame ``k`` (:attr:`Tracker.jumped`);
+    ``seen[k]``: it was seen at all. Each such frame marks itself and every
+    frame since the object was last seen in the same ``session`` (or since the
+    session began).
+    """
+    moved = np.asarray(moved, dtype=bool)
+    seen = np.asarray(seen, dtype=bool)
+    session = np.asarray(session)
+    n = len(moved)
+    spans = np.zeros(n, dtype=bool)
+    start = 0  # the first frame after the last sighting in this session
+    for k in range(n):
+        if k and session[k] != session[k - 1]:
+            start = k
+        if moved[k]:
+            spans[start : k + 1] = True
+        if seen[k]:
+            start = k + 1
+    return spans

@@ -29,6 +29,12 @@ within one significant change of it show the change at least this often
 (``learner.edges``): back-chaining starts a law at the edge of its context,
 so the edge must work. 0.8 is evaluation's bar; 0 keeps the conjunction's
 bounds as they are.
+
+``interventions``: which frames no change may be measured across, because the
+experimenter's hand moved the object then. ``"seen"``: the frames where the robot
+saw the object turn up where no motion could have taken it (grounding's
+``perceived_move``); ``"told"``: the experimenter's own flag ``hand_moved``, which
+the robot could not know (the ablation).
 """
 
 from __future__ import annotations
@@ -40,10 +46,14 @@ from spec.fields import Interval, OneOf, PositiveFloat, PositiveInt, check_field
 
 _Share = Annotated[float, Interval(ge=0, lt=1)]  # a share in [0, 1)
 
-__all__ = ["STEP_RULES", "LearnSpec", "StepNotFixed"]
+__all__ = ["INTERVENTIONS", "STEP_RULES", "LearnSpec", "StepNotFixed"]
 
 STEP_RULES = ("data", "fixed")
 """Where the learner's step comes from: chosen from the trace, or ``step_seconds``."""
+
+INTERVENTIONS = ("seen", "told")
+"""Where the frames an experimenter's hand disturbed come from: the robot's own
+perception of the object jumping (``perceived_move``), or the experimenter's flag."""
 
 
 class StepNotFixed(ValueError):
@@ -67,6 +77,7 @@ class LearnSpec:
     max_atoms: PositiveInt = 6
     lost_is_failure: bool = True
     edge_precision: _Share = 0.8
+    interventions: Annotated[str, OneOf(INTERVENTIONS)] = "told"
 
     def at(self, step_seconds: float) -> LearnSpec:
         """This spec with its step fixed at ``step_seconds``."""

@@ -21,6 +21,7 @@ import numpy as np
 
 from agent.specs import MOTORS
 from grounding.features import ANGULAR, FEATURES
+from grounding.tracking import moved_spans
 from learner.errors import LearnerError
 from learner.laws import ControlLaw
 from learner.mine import mine_laws
@@ -31,7 +32,7 @@ from playpen.errors import BadInput, DamagedRunFile
 from playpen.records import write_laws, write_step
 from playpen.rundir import RunDir
 
-__all__ = ["Learned", "learn_run", "learner_trace", "perceived_features"]
+__all__ = ["Learned", "disturbed", "learn_run", "learner_trace", "perceived_features"]
 
 
 @dataclass(frozen=True)
@@ -50,20 +51,41 @@ def perceived_features(trace: dict[str, np.ndarray]) -> tuple[str, ...]:
     return tuple(name for name in FEATURES if name not in never)
 
 
+def disturbed(config: Config, trace: dict[str, np.ndarray]) -> np.ndarray:
+    """The frames of ``trace`` the experimenter's hand disturbed, by ``learn.interventions``:
+    as the robot saw it (each ``perceived_move`` and the frames since the object was
+    last seen, :func:`grounding.tracking.moved_spans`) or as the experimenter told
+    (``hand_moved``).
+
+    A trace grounded before the robot saw moves has no ``perceived_move``: a
+    :class:`KeyError` naming the key and the way out.
+    """
+    if config.learn.interventions == "told":
+        return np.asarray(trace["hand_moved"], dtype=bool)
+    for key in ("perceived_move", "object_track"):
+        if key not in trace:
+            raise KeyError(
+                f'{key} (learn.interventions = "seen" needs the moves the robot saw; '
+                'ground the run again, or set learn.interventions = "told")'
+            )
+    return moved_spans(trace["perceived_move"], trace["object_track"] >= 0, trace["episode"])
+
+
 def learner_trace(
     config: Config, trace: dict[str, np.ndarray], features: tuple[str, ...] | None = None
 ) -> FeatureTrace:
     """The learner's view of a grounded trace (of ``features``, default all).
 
-    ``trace`` needs each feature by name, ``motor``, ``hand_moved`` and
-    ``episode``: an exploration's trace or an evaluation episode's arrays.
+    ``trace`` needs each feature by name, ``motor``, ``episode`` and the frames
+    to skip (:func:`disturbed`): an exploration's trace or an evaluation
+    episode's arrays.
     """
     names = tuple(FEATURES) if features is None else features
     return FeatureTrace(
         features={name: trace[name] for name in names},
         motors={name: trace["motor"][:, i] for i, name in enumerate(MOTORS)},
         rate_hz=config.rate_hz,
-        skip=trace["hand_moved"],
+        skip=disturbed(config, trace),
         session=trace["episode"],
         angular=ANGULAR & set(names),
     )
@@ -78,6 +100,8 @@ def learn_run(run: RunDir) -> Learned:
     absent = tuple(name for name in FEATURES if name not in present)
     try:
         trace = learner_trace(config, arrays, present)
+    except KeyError as err:
+        raise BadInput(f"{run.file(run.TRACE)}: no {err.args[0]}") from None
     except LearnerError as err:
         raise DamagedRunFile(f"{run.file(run.TRACE)}: {err}") from err
     try:

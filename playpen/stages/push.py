@@ -34,6 +34,7 @@ from playpen.config import Config
 from playpen.errors import BadInput, PlanningFailed
 from playpen.records import accepted_laws, learned_config, write_push
 from playpen.rundir import RunDir
+from playpen.stages.learn import disturbed
 
 __all__ = [
     "check_planned",
@@ -61,13 +62,14 @@ def parse_point(text: str, what: str, allow_yaw: bool = False) -> Goal:
     return Goal(values[0], values[1], yaw)
 
 
-def contact_distance(trace: dict[str, np.ndarray], law: ControlLaw) -> float:
-    """Median robot-to-object centre distance in the trace's frames where ``law``'s context held."""
+def contact_distance(config: Config, trace: dict[str, np.ndarray], law: ControlLaw) -> float:
+    """Median robot-to-object centre distance in the trace's frames where ``law``'s context
+    held, but those the experimenter's hand disturbed (:func:`disturbed`)."""
     held = np.ones(len(trace["robot-position"]), dtype=bool)
     for atom in law.context:
         held &= atom.holds(np.asarray(trace[atom.variable])[:, 0])
     gap = np.linalg.norm(trace["object-position"] - trace["robot-position"], axis=1)
-    held &= np.isfinite(gap) & ~np.asarray(trace["hand_moved"], dtype=bool)
+    held &= np.isfinite(gap) & ~disturbed(config, trace)
     if not held.any():
         raise BadInput(f"law {law.id!r}: its context never held in the exploration trace")
     return float(np.median(gap[held]))
@@ -82,7 +84,7 @@ def run_pose_domain(run: RunDir, config: Config, laws: Sequence[ControlLaw]) -> 
             "(see the run's evaluation.json)"
         )
     arrays = run.read_trace()
-    contact = contact_distance(arrays, push)
+    contact = contact_distance(config, arrays, push)
     try:
         return pose_domain(laws, pose_geometry(config.plan, config.world.playpen_radius, contact))
     except PlannerError as err:
