@@ -13,7 +13,11 @@ pose, the scan, the grounded features), which is all a policy may decide
 from, and the :class:`Truth` (the simulator's poses and the experimenter's
 hand), which is kept for records and for judging. :meth:`Body.act` holds a
 command for one frame: it is sent when it differs from the last, the
-physics steps one frame, and the experimenter looks at the playpen.
+physics steps one frame, the world's faults (``spec.faults``,
+:mod:`sim.faults`; none by default) strike or end, and the experimenter looks
+at the playpen. A fault is never told to the robot: it shows only in what the
+robot senses (a scan with rays dropped, a wheel that slips, a body that does
+not move, an object that is not where it was or not as it was).
 
 The robot's pose in the percept is, with ``pose_source = "estimate"``, its
 own: dead-reckoned from its wheel encoders (:mod:`agent.odometry`, also in
@@ -42,6 +46,7 @@ from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
 from sim.encoders import Encoders
 from sim.experimenter import Experimenter
+from sim.faults import Faults
 from sim.types import Command, Pose2D
 from sim.world import World
 
@@ -64,8 +69,9 @@ class Percept:
     """One frame as the robot perceives it: the time (s), its pose, the laser's ranges
     and the grounded features by name (empty without :class:`Perception`), its
     pose by dead reckoning from the wheel encoders (:mod:`agent.odometry`), the
-    object's track (-1: not seen, or no perception) and whether the robot saw the
-    object moved by a hand (its track broke where no motion explains it)."""
+    object's track (-1: not seen, or no perception) and whether the robot saw now
+    that the object was moved by a hand, ``object_moved_ago`` frames ago (its track
+    broke where no motion explains it, :class:`~grounding.grounder.FrameGrounding`)."""
 
     time: float
     pose: Pose2D
@@ -74,6 +80,7 @@ class Percept:
     odometry: Pose2D | None = None
     object_track: int = -1
     object_moved: bool = False
+    object_moved_ago: int = 0
 
 
 @dataclass(frozen=True)
@@ -104,7 +111,8 @@ class Body:
     experimenter's placements (the robot is set down at once);
     ``grounding_rng`` the noise of grounding's pose features; ``odometry_rng``, when
     given, the wheel encoders' errors (``robot.odometry``; without it they count
-    exactly). ``film_every``:
+    exactly); ``faults_rng`` the faults the world injects (``spec.faults``; needed
+    only when one can strike). ``film_every``:
     keep a picture from above every that many frames (:attr:`film`).
     """
 
@@ -117,6 +125,7 @@ class Body:
         grounding_rng: np.random.Generator | None = None,
         film_every: int | None = None,
         odometry_rng: np.random.Generator | None = None,
+        faults_rng: np.random.Generator | None = None,
     ) -> None:
         self.spec = spec
         self.world = World(spec.world, spec.robot, spec.laser, spec.objects, noise_rng)
@@ -138,6 +147,7 @@ class Body:
             self.experimenter = Experimenter(self.world, spec.experimenter, hand_rng)
             self.experimenter.set_robot_down()
         self.encoders = Encoders(self.world, spec.robot.odometry, odometry_rng)
+        self.faults = Faults(self.world, spec.faults, spec.experimenter, spec.rate_hz, faults_rng)
         self._background = None
         if perception is not None and spec.pose_source == "estimate":
             surface = perception.grid.surface(spec.localise.min_hits)
@@ -190,6 +200,7 @@ class Body:
             self.world.park_object(other)
         self.world.place_object(name, pose)
         self.world.reset_robot(robot)
+        self.faults.restart()
         self._set_down(robot)
         self._placed = name
 
@@ -218,19 +229,20 @@ class Body:
         true = world.robot_pose()
         object_id = self._object_id()
         object_pose = world.object_pose(world.object_names[object_id]) if object_id >= 0 else None
-        ranges = world.scan(true)
+        ranges = self.faults.corrupt(world.scan(true))
         odometry = self.odometry.update(self.encoders.read())
         pose = true
         if self.localiser is not None:
             pose = Pose2D(*self.localiser.step(ranges, odometry))
         features: Mapping[str, tuple[float, ...]] = {}
-        track, moved = -1, False
+        track, moved, ago = -1, False, 0
         if self.grounder is not None:
             frame = self.grounder.step(ranges, np.asarray(pose), self.seconds)
-            features, track, moved = frame.features, frame.track, frame.moved
+            features, track = frame.features, frame.track
+            moved, ago = frame.moved, frame.moved_ago
         if self._film_every and self.frame % self._film_every == 0:
             self.film.append(world.render_top())
-        self.percept = Percept(self.seconds, pose, ranges, features, odometry, track, moved)
+        self.percept = Percept(self.seconds, pose, ranges, features, odometry, track, moved, ago)
         sensed = Sensed(self.percept, Truth(true, object_id, object_pose, self._moved))
         for watcher in self._watchers:
             watcher(sensed)
@@ -243,7 +255,18 @@ class Body:
             self._last = command
         self.world.step(self._steps)
         self.frame += 1
-        self._moved = self.experimenter.tend() if self.experimenter is not None else False
+        struck = self.faults.tick(self._floor_object())
+        tended = self.experimenter.tend() if self.experimenter is not None else False
+        self._moved = struck or tended
+
+    def inject(self, kind: str) -> None:
+        """Strike a fault of ``kind`` now (:class:`~sim.faults.Faults`); it shows from the
+        next frame on."""
+        self._moved |= self.faults.strike(kind, self._floor_object())
+
+    def _floor_object(self) -> str | None:
+        index = self._object_id()
+        return None if index < 0 else self.world.object_names[index]
 
     def _object_id(self) -> int:
         if self.experimenter is not None:

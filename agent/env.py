@@ -5,7 +5,10 @@ action: ``[drive, turn]`` within the robot's limits. There is no task, so the
 reward is always 0 and an episode ends only by truncation after
 ``max_seconds``. ``info`` carries what an experimenter or a test may need:
 ``hand_moved``, ``object_id``, the true ``object_pose`` (NaN when none) and
-the true ``robot_pose``. ``pose_source="estimate"`` makes the observed pose
+the true ``robot_pose``, and ``faults``, what the world's faults did so far
+this episode (``(seconds, kind, detail)`` each). ``faults`` (a
+:class:`~sim.specs.FaultSpec`) makes faults strike at random; :meth:`PlaypenEnv.inject`
+strikes one now. ``pose_source="estimate"`` makes the observed pose
 the robot's own (dead reckoning localised against the background, see
 :mod:`agent.body`); the default ``"truth"`` observes the simulator's.
 The experimenter cycles through its objects, one per reset.
@@ -13,8 +16,8 @@ The experimenter cycles through its objects, one per reset.
 The env runs on the same body as exploration, evaluation and pushes: a
 step is :meth:`Body.act` then :meth:`Body.sense`, so the Gymnasium checker
 checks the code that runs the experiments. Each reset spawns the body's
-laser-noise and experimenter generators from the env's ``np_random``, and
-the wheel encoders' from the laser's.
+laser-noise and experimenter generators from the env's ``np_random``, the
+wheel encoders' from the laser's and the faults' from the experimenter's.
 """
 
 from __future__ import annotations
@@ -28,6 +31,7 @@ from agent.body import Body, Sensed
 from agent.specs import BodySpec
 from sim.specs import (
     ExperimenterSpec,
+    FaultSpec,
     LaserSpec,
     ObjectsSpec,
     RobotSpec,
@@ -55,6 +59,7 @@ class PlaypenEnv(gym.Env):
         max_seconds: float = 300.0,
         render_mode: str | None = None,
         pose_source: str = "truth",
+        faults: FaultSpec | None = None,
     ) -> None:
         self._specs = (
             world or WorldSpec(),
@@ -72,7 +77,8 @@ class PlaypenEnv(gym.Env):
         self.metadata = {**self.metadata, "render_fps": rate_hz}
         self._rate_hz = rate_hz
         self._pose_source = pose_source
-        BodySpec(*self._specs, rate_hz=rate_hz, pose_source=pose_source)  # checks it
+        self._faults = faults or FaultSpec()
+        self._body_spec()  # checks it
         self._max_frames = max(1, round(max_seconds * rate_hz))
         world_spec, robot_spec, laser_spec, _, _ = self._specs
         half = world_spec.room_size / 2
@@ -99,8 +105,14 @@ class PlaypenEnv(gym.Env):
         self.close()
         noise_rng, hand_rng = self.np_random.spawn(2)
         (odometry_rng,) = noise_rng.spawn(1)  # spawning draws nothing: the laser's noise as before
-        spec = BodySpec(*self._specs, rate_hz=self._rate_hz, pose_source=self._pose_source)
-        self._body = Body(spec, noise_rng, hand_rng, odometry_rng=odometry_rng)
+        (faults_rng,) = hand_rng.spawn(1)
+        self._body = Body(
+            self._body_spec(),
+            noise_rng,
+            hand_rng,
+            odometry_rng=odometry_rng,
+            faults_rng=faults_rng,
+        )
         objects = self._specs[-1].objects
         self._body.present(objects[self._resets % len(objects)])
         self._resets += 1
@@ -118,6 +130,21 @@ class PlaypenEnv(gym.Env):
         truncated = self._frame >= self._max_frames
         observation, info = self._sense()
         return observation, 0.0, False, truncated, info
+
+    def inject(self, kind: str) -> None:
+        """Strike a fault of ``kind`` (one of :data:`sim.specs.FAULT_KINDS`) now; it shows
+        from the next step on."""
+        if self._body is None:
+            raise RuntimeError("call reset() before inject()")
+        self._body.inject(kind)
+
+    def _body_spec(self) -> BodySpec:
+        return BodySpec(
+            *self._specs,
+            rate_hz=self._rate_hz,
+            pose_source=self._pose_source,
+            faults=self._faults,
+        )
 
     def render(self) -> np.ndarray | None:
         if self.render_mode != "rgb_array" or self._body is None:
@@ -143,5 +170,6 @@ class PlaypenEnv(gym.Env):
             "object_id": truth.object_id,
             "object_pose": pose,
             "robot_pose": np.asarray(truth.robot),
+            "faults": [(e.seconds, e.kind, e.detail) for e in self._body.faults.events],
         }
         return observation, info

@@ -71,7 +71,7 @@ def evaluation_episode(
     """Run law ``target`` among ``laws`` for one episode; its per-frame arrays.
 
     ``rngs``: laser noise, the experimenter's hand, the executive's random
-    commands, grounding, the wheel encoders' errors. The arrays:
+    commands, grounding, the wheel encoders' errors, the faults. The arrays:
     each feature by name, ``motor``, ``hand_moved`` (the experimenter's flag,
     for records), ``perceived_move`` (the robot saw the object moved by a hand),
     ``object_track`` (-1: not seen), ``episode``, ``robot_pose`` (as the robot
@@ -80,7 +80,7 @@ def evaluation_episode(
     frame) and ``ran`` (the target's own context held, so its command was
     chosen), meaningful where ``decided``.
     """
-    noise_rng, hand_rng, choice_rng, grounding_rng, odometry_rng = rngs
+    noise_rng, hand_rng, choice_rng, grounding_rng, odometry_rng, faults_rng = rngs
     n = schedule.frames
     turn = max(schedule.turn, 1)
     names = spec.experimenter.objects
@@ -89,7 +89,13 @@ def evaluation_episode(
     stop = n
     runner = LawRunner(laws, motors, schedule.decide_every, choice_rng, chaining)
     with Body(
-        spec, noise_rng, hand_rng, perception, grounding_rng, odometry_rng=odometry_rng
+        spec,
+        noise_rng,
+        hand_rng,
+        perception,
+        grounding_rng,
+        odometry_rng=odometry_rng,
+        faults_rng=faults_rng,
     ) as body:
         # the policy only homes here (inside, the runner chooses): it draws nothing
         policy = ExplorationPolicy(
@@ -152,7 +158,8 @@ class EpisodeArrays:
         for name, value in sensed.percept.features.items():
             self.features[name][k] = value
         self.hand_moved[k] = sensed.truth.hand_moved
-        self.perceived_move[k] = sensed.percept.object_moved
+        if sensed.percept.object_moved:  # seen now, dated back to when it showed
+            self.perceived_move[k - sensed.percept.object_moved_ago] = True
         self.object_track[k] = sensed.percept.object_track
 
     def upto(self, k: int) -> dict[str, np.ndarray]:

@@ -35,7 +35,7 @@ def explore_episode(
     """``frames`` frames of babbling with ``object_name`` in the playpen.
 
     ``rngs``: the laser's noise, the experimenter's hand, the policy's choices,
-    the wheel encoders' errors.
+    the wheel encoders' errors, the faults.
     Returns per-frame ``ranges``, ``robot_pose`` (the pose the robot
     perceived: ``pose_source``), ``odometry_pose`` (dead reckoning from the
     wheel encoders), ``truth_robot_pose`` (the simulator's), ``motor``, ``hand_moved``,
@@ -43,7 +43,7 @@ def explore_episode(
     plus the laser's ``angles`` and the world's ``object_names``.
     ``progress`` is called with a number of frames just done.
     """
-    noise_rng, hand_rng, policy_rng, odometry_rng = rngs
+    noise_rng, hand_rng, policy_rng, odometry_rng, faults_rng = rngs
     ranges = np.empty((frames, spec.laser.rays), dtype=np.float32)
     robot_pose = np.empty((frames, 3))
     odometry_pose = np.empty((frames, 3))
@@ -52,7 +52,9 @@ def explore_episode(
     hand_moved = np.zeros(frames, dtype=bool)
     object_id = np.empty(frames, dtype=np.int8)
     truth = np.full((frames, 3), np.nan)
-    with Body(spec, noise_rng, hand_rng=hand_rng, odometry_rng=odometry_rng) as body:
+    with Body(
+        spec, noise_rng, hand_rng=hand_rng, odometry_rng=odometry_rng, faults_rng=faults_rng
+    ) as body:
         body.present(object_name)
         policy = ExplorationPolicy(
             motors, hold_frames, spec.world.playpen_radius, spec.rate_hz, policy_rng

@@ -8,13 +8,18 @@ plans in the pose domain (:mod:`planner.pose`) and runs the plan step by step
 (:mod:`agent.monitor`): a step runs the law its action came from through the
 :class:`~agent.runner.LawRunner`, and ends when its effect is observed or
 after ``plan.step_budget`` learner steps. When the state after a step is not
-the one the plan expected, the robot replans from what it observes. The push
-ends when the robot sees the object in the goal cell (within half a cell's
-diagonal of the goal: 7 cm for 10 cm cells, a margin for its perception inside
-``plan.tolerance``; or within the tolerance, if that is tighter), when the
-planner finds no plan, after ``plan.max_replans`` replans, or after
-``plan.max_seconds`` of simulated time. Success is judged on the simulator's
-truth: the object's final distance from the goal within ``plan.tolerance``.
+the one the plan expected, the robot replans from what it observes; a step
+also ends at once when the robot sees the object moved (its track broke
+where no motion explains it: the old sightings are forgotten) or has not
+recognised it for ``plan.lost_seconds``. The push ends when the robot sees
+the object in the goal cell (within half a cell's diagonal of the goal: 7 cm
+for 10 cm cells, a margin for its perception inside ``plan.tolerance``; or
+within the tolerance, if that is tighter), when the planner finds no plan,
+after ``plan.max_replans`` replans, after ``plan.max_seconds`` of simulated
+time, or when the robot has seen the object for ``plan.lost_seconds``
+without recognising it (:class:`Ending` names each). Success is judged on
+the simulator's truth: the object's final distance from the goal within
+``plan.tolerance``.
 
 The greedy baseline (``greedy=True``) runs the push law with no planner, as
 the paper's robot would, and stops when the robot sees the object within the
@@ -23,6 +28,7 @@ same aim as a planned push.
 
 from __future__ import annotations
 
+import enum
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -39,10 +45,11 @@ from planner.executive import PAPER, Chaining
 from planner.lattice import PUSH_LAW, TURN_LAWS, PoseGeometry
 from planner.pose import PoseDomain
 from planner.solve import Status
+from sim.faults import FaultEvent
 from sim.placements import point_in_disc
 from sim.types import Command, Pose2D
 
-__all__ = ["Goal", "PushResult", "check_request", "pose_geometry", "push_episode"]
+__all__ = ["Ending", "Goal", "PushResult", "check_request", "pose_geometry", "push_episode"]
 
 _SETTLE_FRAMES = 5
 _SIGHTINGS = 5  # object sightings the estimate is the median of
@@ -58,10 +65,31 @@ class Goal:
     yaw: float | None = None
 
 
+class Ending(enum.Enum):
+    """How a push ended (its record's ``ending``)."""
+
+    REACHED = "reached"
+    """The robot saw the object within its aim of the goal."""
+    IN_CELL = "in cell"
+    """The object is in the goal cell, so no plan has a step, but not within the aim."""
+    NO_PLAN = "no plan"
+    """The planner found no plan from the state the robot observed (``status`` says why)."""
+    REPLANS = "gave up"
+    """More than ``plan.max_replans`` replans."""
+    LOST = "lost"
+    """The robot saw the object for ``plan.lost_seconds`` without recognising it."""
+    UNSEEN = "unseen"
+    """The robot looked around and never saw the object."""
+    OUT_OF_TIME = "out of time"
+    """``plan.max_seconds`` of simulated time passed."""
+
+
 @dataclass(frozen=True)
 class PushResult:
     """What a push did: the figures of its record (``push-<n>.json``, ``demo-<object>.json``)
-    and, when filmed, the pictures from above (not part of the record)."""
+    and, when filmed, the pictures from above (not part of the record). ``ending``
+    (:class:`Ending`) says how it ended, ``status`` how its last planning ended;
+    ``faults``: what the world's faults did during it (none unless configured)."""
 
     object: str
     goal: tuple[float, float]
@@ -75,6 +103,8 @@ class PushResult:
     planner_seconds: tuple[float, ...]
     status: str
     message: str = ""
+    ending: str = ""
+    faults: tuple[FaultEvent, ...] = ()
     frames: tuple[np.ndarray, ...] = field(default=(), repr=False, compare=False)
 
 
@@ -116,18 +146,32 @@ def _free_place(
 class _Belief:
     """Where the robot believes the object is: the median of its last few sightings
     (the object stands still unless pushed; the median rides out a misrecognised
-    frame), kept while the object is out of view."""
+    frame), kept while the object is out of view. When the robot sees the object
+    moved (its track broke where no motion explains it) the old sightings are
+    forgotten and ``moves`` counts one more. ``unrecognised`` is how long (s) the
+    robot has seen the object since it last recognised it (gave it a position),
+    not counting the time it was out of view."""
 
-    def __init__(self) -> None:
+    def __init__(self, rate_hz: float) -> None:
         self.object: tuple[float, float] | None = None
+        self.moves = 0
+        self.unrecognised = 0.0
+        self._frame = 1.0 / rate_hz
         self._sightings: list[tuple[float, ...]] = []
 
     def __call__(self, sensed: Sensed) -> None:
-        position = sensed.percept.features.get("object-position")
+        percept = sensed.percept
+        if percept.object_moved:
+            self.moves += 1
+            self._sightings = []
+        position = percept.features.get("object-position")
         if position is not None and all(math.isfinite(v) for v in position):
             self._sightings = [*self._sightings[-(_SIGHTINGS - 1) :], position[:2]]
             x, y = np.median(np.asarray(self._sightings, dtype=float), axis=0)
             self.object = (float(x), float(y))
+            self.unrecognised = 0.0
+        elif percept.object_track >= 0:
+            self.unrecognised += self._frame
 
     def within(self, goal: Goal, tolerance: float) -> bool:
         """Whether the object is believed within ``tolerance`` of ``goal``."""
@@ -155,7 +199,7 @@ def push_episode(
     compiled from them (see the module docstring).
 
     ``rngs``: placements, laser noise, the executive's random commands,
-    grounding, the wheel encoders' errors. ``start``: the
+    grounding, the wheel encoders' errors, the faults. ``start``: the
     object's (else a seeded free place in the playpen,
     ``experimenter.place_margin`` inside its edge); ``robot_start``: the
     robot's (else a seeded free place clear of the object).
@@ -163,7 +207,7 @@ def push_episode(
     check_request(spec, object_name, goal)
     geometry = domain.geometry
     floor = geometry.floor
-    place_rng, noise_rng, choice_rng, grounding_rng, odometry_rng = rngs
+    place_rng, noise_rng, choice_rng, grounding_rng, odometry_rng, faults_rng = rngs
     if start is None:
         start = _free_place(place_rng, floor - spec.experimenter.place_margin, None, 0.0)
     elif math.hypot(*start) > floor:
@@ -187,7 +231,7 @@ def push_episode(
     planner_seconds: list[float] = []
     replans = 0
     status, message = Status.SOLVED, ""
-    belief = _Belief()
+    belief = _Belief(spec.rate_hz)
     with Body(
         spec,
         noise_rng,
@@ -195,6 +239,7 @@ def push_episode(
         grounding_rng=grounding_rng,
         film_every=film_every,
         odometry_rng=odometry_rng,
+        faults_rng=faults_rng,
     ) as body:
         body.stage(object_name, Pose2D(start[0], start[1], yaw), robot_start)
         body.watch(belief)
@@ -204,7 +249,17 @@ def push_episode(
             body.sense()
 
         def run_law(law: str, done: Callable[[], bool]) -> bool:
-            return runner.run(body, law, done, budget, limit)
+            # a step ends early when the robot sees the object moved, or cannot
+            # recognise it any more: the state is not what its plan expects
+            moves = belief.moves
+
+            def over() -> bool:
+                return done() or belief.moves != moves or lost()
+
+            return runner.run(body, law, over, budget, limit)
+
+        def lost() -> bool:
+            return belief.unrecognised >= plan.lost_seconds
 
         # look around (the first turning law) until the object is in view
         turning = next(law for law in laws if law.id in TURN_LAWS.values())
@@ -224,22 +279,25 @@ def push_episode(
         def reached() -> bool:
             return belief.within(goal, aim)
 
+        ending: Ending | None = None
         if greedy:
-            while body.frame < limit and not reached():
+            while body.frame < limit and not reached() and not lost():
                 run_law(PUSH_LAW, reached)
         else:
-            while body.frame < limit and not reached():
+            while body.frame < limit and not reached() and not lost():
                 if belief.object is None:
                     status, message = Status.ERROR, "the robot has not seen the object"
+                    ending = Ending.UNSEEN
                     break
                 state = view.state()
                 result = plan_from(domain, state, target, plan)
                 planner_seconds.append(result.seconds)
                 if not result.solved:
-                    status, message = result.status, result.message
+                    status, message, ending = result.status, result.message, Ending.NO_PLAN
                     break
                 if not result.steps:
                     message = "the object is in the goal cell but not within the tolerance"
+                    ending = Ending.IN_CELL
                     break
                 if not first_plan:
                     first_plan = tuple(str(s) for s in result.steps)
@@ -249,14 +307,26 @@ def push_episode(
                 replans += 1
                 if replans > plan.max_replans:
                     message = f"gave up after {plan.max_replans} replans"
+                    ending = Ending.REPLANS
                     break
+        if ending is None:
+            if reached():
+                ending = Ending.REACHED
+            elif lost():
+                ending = Ending.LOST
+                message = (
+                    f"seen for {belief.unrecognised:.0f} s but not recognised: no shape "
+                    "model fits the object (knocked over?)"
+                )
+            else:
+                ending = Ending.OUT_OF_TIME
         truth = body.world.object_pose(object_name)
         final_error = math.dist((truth.x, truth.y), target)
         sim_seconds = body.seconds
         film = tuple(body.film)
-        out_of_time = body.frame >= limit
+        faults = tuple(body.faults.events)
     success = final_error <= plan.tolerance
-    if not success and not message and out_of_time:
+    if not success and not message and ending is Ending.OUT_OF_TIME:
         message = f"out of time after {plan.max_seconds:g} s"
     return PushResult(
         object=object_name,
@@ -274,5 +344,7 @@ def push_episode(
         planner_seconds=tuple(planner_seconds),
         status=status.value,
         message=message,
+        ending=ending.value,
+        faults=faults,
         frames=film,
     )

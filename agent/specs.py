@@ -12,7 +12,14 @@ from typing import Annotated
 from grounding.specs import POSE_SOURCES, LocaliseSpec
 from planner.engines import PLANNERS
 from planner.executive import PAPER, Chaining
-from sim.specs import ExperimenterSpec, LaserSpec, ObjectsSpec, RobotSpec, WorldSpec
+from sim.specs import (
+    ExperimenterSpec,
+    FaultSpec,
+    LaserSpec,
+    ObjectsSpec,
+    RobotSpec,
+    WorldSpec,
+)
 from spec.fields import (
     Fraction,
     NonEmpty,
@@ -157,7 +164,9 @@ class PlanSpec:
     (``fast-downward`` or ``pyperplan``, which is only fit for small
     problems), ``timeout`` its limit per plan (s). A plan step runs its law
     for at most ``step_budget`` learner steps; a push ends after
-    ``max_seconds`` of simulated time or ``max_replans`` replans.
+    ``max_seconds`` of simulated time or ``max_replans`` replans, or when the
+    robot has seen the object for ``lost_seconds`` without once recognising
+    it (no shape model fits: knocked over, say).
 
     ``last_stretch`` and ``memory``: how the executive back-chains while it
     carries out a plan step (as :class:`EvaluateSpec`'s, which judge the
@@ -174,6 +183,7 @@ class PlanSpec:
     step_budget: PositiveInt = 8
     max_seconds: PositiveFloat = 240.0
     max_replans: NonNegativeInt = 60
+    lost_seconds: PositiveFloat = 10.0
     last_stretch: bool = False
     memory: bool = False
 
@@ -188,9 +198,10 @@ class PlanSpec:
 
 @dataclass(frozen=True)
 class BodySpec:
-    """The world the robot lives in, the rate at which it senses and acts (Hz), and
+    """The world the robot lives in, the rate at which it senses and acts (Hz),
     where its pose comes from (``pose_source``: ``"estimate"``, localised as
-    ``localise`` says; ``"truth"``, the simulator's)."""
+    ``localise`` says; ``"truth"``, the simulator's) and the faults the world
+    injects (none by default)."""
 
     world: WorldSpec
     robot: RobotSpec
@@ -200,6 +211,7 @@ class BodySpec:
     rate_hz: PositiveFloat
     localise: LocaliseSpec = field(default_factory=LocaliseSpec)
     pose_source: Annotated[str, OneOf(POSE_SOURCES)] = "truth"
+    faults: FaultSpec = field(default_factory=FaultSpec)
 
     def __post_init__(self) -> None:
         check_fields(self)

@@ -26,13 +26,14 @@ class Stream(IntEnum):
 
     EXPLORE = 0
     """Exploration episode ``e``: laser noise, the experimenter's hand, the babbling, the
-    wheel encoders."""
+    wheel encoders, the faults."""
     GROUND = 1
     """Grounding of exploration episode ``e``: the robot-pose feature noise."""
     EVALUATE = 2
     """Evaluation of law ``i`` (its ``r``-th refinement: key ``(i, r)``)."""
     PUSH = 3
-    """Push ``n`` of a run: placements, laser noise, the executive, grounding."""
+    """Push ``n`` of a run: placements, laser noise, the executive, grounding, the wheel
+    encoders, the faults."""
     DEMO = 5
     """The start and goal of ``playpen run``'s push demo of object ``i``."""
 

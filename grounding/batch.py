@@ -153,7 +153,9 @@ def ground_frames(
         )
         for name, value in frame.features.items():
             features[name][k] = value
-        track[k], cls[k], moved[k] = frame.track, frame.object_class, frame.moved
+        track[k], cls[k] = frame.track, frame.object_class
+        if frame.moved:
+            moved[k - frame.moved_ago] = True  # seen now, dated back to the jump
     return TraceGrounding(
         features=features,
         object_track=track,

@@ -51,16 +51,23 @@ _TRAILING_EVERY = 5
 @dataclass(frozen=True)
 class FrameGrounding:
     """One frame's features (name to tuple), its track and recognised class (-1: none),
-    and whether the object was *seen moved*: its track broke here because it turned up
-    where no motion could have taken it (an experimenter's hand, as the robot perceives
-    it). A track split because the shape model stopped fitting is not counted: on seed
-    0 that added 58 moves and caught no hand move the jumps missed."""
+    and whether the object was *seen moved*, ``moved_ago`` frames before this one (0:
+    now). A move is seen when the object's track broke because it turned up where no
+    motion could have taken it, and the model it was last recognised by no longer
+    fits where it was (an experimenter's hand, as the robot perceives it). A jump
+    the old model still explains is the same object seen from another side; an
+    object never recognised has no place to be moved from; and an image of fewer
+    than ``move_min_rays`` rays is too little to tell, so the move is decided at the
+    first image after the jump that has them, and dated back to the jump. A track
+    split because the shape model stopped fitting is not counted: on seed 0 that
+    added 58 moves and caught no hand move the jumps missed."""
 
     features: dict[str, tuple[float, ...]]
     track: int = -1
     object_class: int = -1
     rays: int = 0
     moved: bool = False
+    moved_ago: int = 0
 
 
 class Grounder:
@@ -91,6 +98,11 @@ class Grounder:
         self._pinned: list[bool] = []  # per model: its pose has been pinned down in this track
         self._checked: tuple[int, tuple[float, float, float] | None, Fit] | None = None
         self._frames = 0  # frames of the current track
+        self._session = 0
+        self._count = 0  # frames interpreted
+        # after a jump: the model and pose the object was last recognised by, and the
+        # frame of the jump, until an image large enough says whether it is still there
+        self._pending: tuple[int, tuple[float, float, float], int] | None = None
         self._points = 0  # image points of the current track
 
     def step(
@@ -117,8 +129,17 @@ class Grounder:
     def interpret(
         self, image: ObjectImage | None, pose: np.ndarray, t: float, session: int = 0
     ) -> FrameGrounding:
-        """The features of a frame whose object image (or None) is already found."""
+        """The features of a frame whose object image (or None) is already found.
+
+        An image beside a ray that returned nothing where the background has a
+        wall within reach (``blanked``: a laser dropout) is a failure: the
+        frame's object features are NaN and the tracker does not see it, rather
+        than a part be measured as the whole.
+        """
         features = self._robot_features(pose)
+        self._count += 1
+        if image is not None and image.blanked:
+            image = None
         track = self._tracker.update(t, session, None if image is None else image.points.mean(0))
         if image is None:
             features.update({name: (math.nan,) * dim for name, dim in OBJECT_FEATURES.items()})
@@ -127,7 +148,19 @@ class Grounder:
         features["mean-index"] = (float(self.angles[image.first : image.last + 1].mean()),)
         features["min-distance"] = (self._min_distance(image.ranges),)
         new_track = track != self._track
-        moved = self._tracker.jumped
+        # a jump may be the same object seen from another side: it was moved only if
+        # the model it was recognised by no longer fits where it was, decided at the
+        # first image with move_min_rays rays (see FrameGrounding)
+        if session != self._session:
+            self._session, self._pending = session, None
+        known = self._class >= 0 and self._held is not None
+        if self._tracker.jumped and self._pending is None and known:
+            self._pending = (self._class, self._held, self._count)
+        moved, ago = False, 0
+        if self._pending is not None and image.rays >= self.spec.move_min_rays:
+            (index, held, jumped), self._pending = self._pending, None
+            moved = self._register_at(image, index, held).inliers < self.spec.match_inliers
+            ago = self._count - jumped if moved else 0
         if not new_track and self._lost(image):
             track = self._tracker.split()
             new_track = True
@@ -142,6 +175,7 @@ class Grounder:
                 object_class=self._class,
                 rays=image.rays,
                 moved=moved,
+                moved_ago=ago,
             )
         model = self.models[self._class]
         cut = image.first == 0 or image.last == len(self.angles) - 1
@@ -155,6 +189,7 @@ class Grounder:
                 object_class=self._class,
                 rays=image.rays,
                 moved=moved,
+                moved_ago=ago,
             )
         centre = transform(model.centre[None, :], fit.pose)[0]
         features["object-position"] = (float(centre[0]), float(centre[1]))
@@ -163,7 +198,12 @@ class Grounder:
         else:
             features["object-heading"] = (math.cos(fit.theta), math.sin(fit.theta))
         return FrameGrounding(
-            features=features, track=track, object_class=self._class, rays=image.rays, moved=moved
+            features=features,
+            track=track,
+            object_class=self._class,
+            rays=image.rays,
+            moved=moved,
+            moved_ago=ago,
         )
 
     def _robot_features(self, pose: np.ndarray) -> dict[str, tuple[float, ...]]:
@@ -218,18 +258,22 @@ class Grounder:
         """
         if self._class < 0 or self._held is None:
             return False
-        model = self.models[self._class]
-        fit = register(
+        fit = self._register_at(image, self._class, self._held)
+        self._checked = (self._class, self._held, fit)
+        return fit.inliers < self.spec.match_inliers
+
+    def _register_at(self, image: ObjectImage, index: int, pose: tuple[float, float, float]) -> Fit:
+        """Model ``index`` registered to the image from ``pose``, within the track's reach."""
+        model = self.models[index]
+        return register(
             image.points,
             model.points,
             model.normals,
-            self._held,
+            pose,
             self.spec.track_iterations,
             self.spec.max_pair,
             reach=self.spec.track_reach,
         )
-        self._checked = (self._class, self._held, fit)
-        return fit.inliers < self.spec.match_inliers
 
     def _fit(self, image: ObjectImage, pose: np.ndarray, new_track: bool) -> Fit | None:
         """Register every model; the track's class is the one with least evidence against it.

@@ -90,6 +90,16 @@ class OccupancyGrid:
         inside = (row >= 0) & (row < rows) & (col >= 0) & (col < cols)
         return np.where(inside, row, 0), np.where(inside, col, 0), inside
 
+    def blocks(self, start: np.ndarray, heading: float, reach: float) -> bool:
+        """Whether a ray from map point ``start`` along ``heading`` meets, within ``reach``,
+        a cell the background was hit in and never seen vacant: a ray there that
+        returned nothing was dropped, not sent into empty space."""
+        steps = np.arange(0.5 * self.cell, reach, 0.5 * self.cell)
+        points = start[None, :2] + steps[:, None] * np.array([np.cos(heading), np.sin(heading)])
+        row, col, inside = self.cells_of(points)
+        static = (self.hits[row, col] > 0) & ~self.vacant_cells[row, col]
+        return bool((inside & static).any())
+
     def vacant(self, points: np.ndarray) -> np.ndarray:
         """True for each map point that lies in space seen vacant (off the grid: False)."""
         row, col, inside = self.cells_of(points)

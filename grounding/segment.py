@@ -26,12 +26,20 @@ __all__ = ["ObjectImage", "find_objects", "object_of_interest"]
 
 @dataclass(frozen=True, eq=False)
 class ObjectImage:
-    """The rays ``first .. last`` (inclusive) of one scan that see one object."""
+    """The rays ``first .. last`` (inclusive) of one scan that see one object.
+
+    ``blanked``: a ray beside the image returned nothing (or is missing) where
+    the background grid has a wall within the laser's reach
+    (:meth:`OccupancyGrid.blocks`). That is a laser dropout, and the image may
+    be cut short by it: grounding takes such a frame as a failure rather than
+    measure a part of the object as the whole.
+    """
 
     first: int
     last: int
     ranges: np.ndarray  # of the rays first..last, as measured
     points: np.ndarray  # their returns in the map frame, n x 2, from ranges smoothed
+    blanked: bool = False
 
     @property
     def rays(self) -> int:
@@ -72,12 +80,15 @@ def find_objects(
         if last - first + 1 < min_rays:
             continue
         r = ranges[first : last + 1]
+        beside = [i for i in (first - 1, last + 1) if 0 <= i < len(hit) and not hit[i]]
+        blanked = any(grid.blocks(pose, pose[2] + angles[i], max_range) for i in beside)
         images.append(
             ObjectImage(
                 first=int(first),
                 last=int(last),
                 ranges=r,
                 points=to_map(_running_mean(r, smooth), angles[first : last + 1], pose),
+                blanked=bool(blanked),
             )
         )
     return images

@@ -61,7 +61,10 @@ class GroundingSpec:
     the first or the last ray) gives the object's pose only when it has at
     least ``min_cut_rays`` rays: a smaller cut-off part does not pin the centre.
     Tracking: a new track starts after ``max_gap`` seconds unseen, or when the
-    image's centroid moves more than ``max_speed * dt + jump_tolerance``.
+    image's centroid moves more than ``max_speed * dt + jump_tolerance``. Such
+    a jump is taken for a hand's move (``perceived_move``) only in an image of
+    at least ``move_min_rays`` rays (a few stray returns are no object moved)
+    that the track's last model does not fit where it was.
     Shape models: points kept on a ``voxel`` grid, registered by ICP of at most
     ``icp_iterations`` iterations. A track's model joins a known object's model
     when their registration residual is below ``match_residual``. With
@@ -92,6 +95,7 @@ class GroundingSpec:
     max_gap: PositiveFloat = 0.5
     max_speed: PositiveFloat = 0.3
     jump_tolerance: NonNegativeFloat = 0.04
+    move_min_rays: PositiveInt = 10
     min_distance_window: PositiveInt = 3
     smooth_rays: PositiveInt = 3
     voxel: PositiveFloat = 0.01

@@ -10,9 +10,10 @@ also splits a track when the object's shape model stops fitting where it was
 (see ``Grounder``), which catches a hand move to a nearby place.
 
 The robot sees a hand's move only when it sees the object again: the move
-happened somewhere in the frames since it last saw it. :func:`moved_spans`
-marks all of them, so a change is measured across none (the object lifted
-out of view mid-step is no failure of whatever the robot was doing).
+happened somewhere in the frames since it last saw it where it was.
+:func:`moved_spans` marks all of them, so a change is measured across none
+(the object lifted out of view mid-step is no failure of whatever the robot
+was doing).
 """
 
 from __future__ import annotations
@@ -78,10 +79,10 @@ class Tracker:
 def moved_spans(moved: np.ndarray, seen: np.ndarray, session: np.ndarray) -> np.ndarray:
     """Per frame, whether a hand may have moved the object then, as the robot perceives it.
 
-    ``moved[k]``: the object was seen moved at frame ``k`` (:attr:`Tracker.jumped`);
-    ``seen[k]``: it was seen at all. Each such frame marks itself and every
-    frame since the object was last seen in the same ``session`` (or since the
-    session began).
+    ``moved[k]``: the robot saw the object moved, dated to frame ``k``, the jump
+    (:class:`~grounding.grounder.FrameGrounding`); ``seen[k]``: it was seen at
+    all. Each such frame marks itself and every frame since the object was last
+    seen in the same ``session`` (or since the session began).
     """
     moved = np.asarray(moved, dtype=bool)
     seen = np.asarray(seen, dtype=bool)

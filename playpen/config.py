@@ -32,6 +32,7 @@ from learner.specs import LearnSpec
 from playpen.errors import ConfigError
 from sim.specs import (
     ExperimenterSpec,
+    FaultSpec,
     LaserSpec,
     ObjectsSpec,
     RobotSpec,
@@ -71,6 +72,7 @@ class Config:
     learn: LearnSpec = field(default_factory=LearnSpec)
     evaluate: EvaluateSpec = field(default_factory=EvaluateSpec)
     plan: PlanSpec = field(default_factory=PlanSpec)
+    faults: FaultSpec = field(default_factory=FaultSpec)
 
     def __post_init__(self) -> None:
         check_fields(self)
@@ -104,6 +106,7 @@ class Config:
             self.rate_hz,
             self.grounding.localise,
             self.grounding.pose_source,
+            self.faults,
         )
 
     @property

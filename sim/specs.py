@@ -18,15 +18,18 @@ from spec.fields import (
     Interval,
     NonEmpty,
     NonNegativeFloat,
+    NonNegativeInt,
     PositiveFloat,
     PositiveInt,
     check_fields,
 )
 
 __all__ = [
+    "FAULT_KINDS",
     "BoxSpec",
     "CylinderSpec",
     "ExperimenterSpec",
+    "FaultSpec",
     "LaserSpec",
     "ObjectsSpec",
     "OdometrySpec",
@@ -230,6 +233,53 @@ class ExperimenterSpec:
 
     def __post_init__(self) -> None:
         check_fields(self)
+
+
+_Share = Annotated[float, Interval(gt=0, le=1)]
+
+
+@dataclass(frozen=True)
+class FaultSpec:
+    """Faults the world injects (the config's ``faults`` section); all off by default.
+
+    Each kind strikes at random, ``*_per_minute`` times a simulated minute on
+    average (a Poisson process over frames), and never while it is already on;
+    ``max_strikes`` > 0 caps the strikes of each kind per episode.
+
+    - *dropout*: for ``dropout_seconds`` a block of ``dropout_share`` of the
+      laser's rays (1: the whole scan) reads ``max_range``, no return.
+    - *slip*: for ``slip_seconds`` one wheel (either, at random) grips the
+      floor with friction ``slip_friction`` only, so it spins and slides.
+    - *wedge*: for ``wedge_seconds`` the robot is held fast where it stands, as
+      if wedged against a wall: its wheels turn, it goes nowhere.
+    - *knock*: the object on the floor is knocked over onto its side.
+    - *move*: the object on the floor is lifted to another free place, as by a
+      hand, mid-task.
+    """
+
+    dropout_per_minute: NonNegativeFloat = 0.0
+    dropout_seconds: PositiveFloat = 1.0
+    dropout_share: _Share = 0.25
+    slip_per_minute: NonNegativeFloat = 0.0
+    slip_seconds: PositiveFloat = 3.0
+    slip_friction: NonNegativeFloat = 0.02
+    wedge_per_minute: NonNegativeFloat = 0.0
+    wedge_seconds: PositiveFloat = 3.0
+    knock_per_minute: NonNegativeFloat = 0.0
+    move_per_minute: NonNegativeFloat = 0.0
+    max_strikes: NonNegativeInt = 0
+
+    def __post_init__(self) -> None:
+        check_fields(self)
+
+    @property
+    def any(self) -> bool:
+        """Whether any fault can strike."""
+        return any(getattr(self, f"{kind}_per_minute") > 0 for kind in FAULT_KINDS)
+
+
+FAULT_KINDS = ("dropout", "slip", "wedge", "knock", "move")
+"""The kinds of fault :class:`FaultSpec` can inject, in the order they are drawn."""
 
 
 def check_scene(

@@ -62,6 +62,7 @@ class World:
         self._ray_start = _RAY_START
         self._half_track_over_r = robot.track / 2 / robot.wheel_radius
         self._command = Command(0.0, 0.0)
+        self._hold: int | None = None
 
     # --- life cycle -------------------------------------------------------
 
@@ -119,7 +120,9 @@ class World:
     # --- robot ------------------------------------------------------------
 
     def reset_robot(self, pose: Pose2D) -> None:
-        """Put the robot, at rest, at ``pose`` (a set-up step, not a motion)."""
+        """Put the robot, at rest, at ``pose`` (a set-up step, not a motion); a hold on it
+        is let go."""
+        self.hold_robot(False)
         quat = pb.getQuaternionFromEuler((0, 0, pose.yaw))
         c = self._client
         body = self._robot.body
@@ -166,6 +169,36 @@ class World:
         """The robot's true planar pose."""
         return self._pose_of(self._robot.body)
 
+    def set_wheel_grip(self, wheel: int, friction: float | None) -> None:
+        """Wheel ``wheel``'s (0 left, 1 right) friction with the floor: ``friction``, or the
+        robot's own (``robot.wheel_friction``) with None (a slipping wheel, and after)."""
+        grip = self.robot_spec.wheel_friction if friction is None else friction
+        joint = (self._robot.left_wheel, self._robot.right_wheel)[wheel]
+        pb.changeDynamics(
+            self._robot.body, joint, lateralFriction=grip, physicsClientId=self._client
+        )
+
+    def hold_robot(self, held: bool) -> None:
+        """Hold the robot's body fast where it stands (wedged), or let it go."""
+        c = self._client
+        if held and self._hold is None:
+            (x, y, z), quat = pb.getBasePositionAndOrientation(self._robot.body, physicsClientId=c)
+            self._hold = pb.createConstraint(
+                self._robot.body,
+                -1,
+                -1,
+                -1,
+                pb.JOINT_FIXED,
+                (0, 0, 0),
+                (0, 0, 0),
+                (x, y, z),
+                childFrameOrientation=quat,
+                physicsClientId=c,
+            )
+        elif not held and self._hold is not None:
+            pb.removeConstraint(self._hold, physicsClientId=c)
+            self._hold = None
+
     # --- objects ----------------------------------------------------------
 
     @property
@@ -182,6 +215,17 @@ class World:
         pb.resetBasePositionAndOrientation(
             body, (pose.x, pose.y, spec.height / 2), quat, physicsClientId=c
         )
+        pb.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=c)
+
+    def knock_over(self, name: str) -> None:
+        """Lay object ``name`` on its side where it stands (its own x axis stays level)."""
+        spec = self.objects_spec.get(name)
+        pose = self.object_pose(name)
+        rest = getattr(spec, "radius", None) or spec.width / 2  # the side it comes to lie on
+        quat = pb.getQuaternionFromEuler((math.pi / 2, 0, pose.yaw))
+        c = self._client
+        body = self._objects[name]
+        pb.resetBasePositionAndOrientation(body, (pose.x, pose.y, rest), quat, physicsClientId=c)
         pb.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=c)
 
     def park_object(self, name: str) -> None:

@@ -26,7 +26,16 @@ def test_a_percept_holds_nothing_of_the_simulators_truth():
     # what a policy may decide from, and what is kept for records, are two types
     seen = {f.name for f in dataclasses.fields(Percept)}
     true = {f.name for f in dataclasses.fields(Truth)}
-    assert seen == {"time", "pose", "ranges", "features", "odometry", "object_track", "object_moved"}
+    assert seen == {
+        "time",
+        "pose",
+        "ranges",
+        "features",
+        "odometry",
+        "object_track",
+        "object_moved",
+        "object_moved_ago",
+    }
     assert not seen & true
     assert {"hand_moved", "object_pose"} <= true
 

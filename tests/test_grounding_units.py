@@ -16,7 +16,7 @@ from grounding.scans import check_scans, returns_mask, to_map
 from grounding.segment import find_objects, object_of_interest
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
-from grounding.tracking import Tracker
+from grounding.tracking import Tracker, moved_spans
 from spec.fields import BadField
 
 ANGLES = np.radians(np.arange(180) - 89.5)
@@ -117,6 +117,33 @@ def test_missing_rays_never_join_an_object(room_grid):
     scan[middle] = np.nan
     parts = find_objects(scan, ANGLES, pose, room_grid, 4.0, 0.08, 3)
     assert all(not (p.first <= middle <= p.last) for p in parts)
+
+
+def test_an_image_beside_a_dropped_ray_is_blanked_only_where_a_wall_should_answer(room_grid):
+    pose = np.array([-0.5, 0.0, 0.0])
+    scan = _room_scan(pose, disc=(0.3, 0.1, 0.14))
+    whole = find_objects(scan, ANGLES, pose, room_grid, 4.0, 0.08, 3)[0]
+    assert not whole.blanked
+    dropped = scan.copy()
+    dropped[whole.last + 1 : whole.last + 20] = 4.0  # the laser's dropout: no return
+    assert find_objects(dropped, ANGLES, pose, room_grid, 4.0, 0.08, 3)[0].blanked
+    # the wall there lies beyond a laser of 1.5 m: no return beside the image is expected
+    short = np.where(scan > 1.5, 1.5, scan)
+    assert not find_objects(short, ANGLES, pose, room_grid, 1.5, 0.08, 3)[0].blanked
+
+
+def test_a_seen_move_marks_every_frame_since_the_object_was_last_seen():
+    seen = np.array([1, 1, 0, 0, 1, 1, 0, 1, 1, 1], dtype=bool)
+    moved = np.zeros(10, dtype=bool)
+    moved[4] = True  # seen again elsewhere after two frames out of view
+    session = np.zeros(10, dtype=int)
+    assert moved_spans(moved, seen, session).tolist() == [0, 0, 1, 1, 1, 0, 0, 0, 0, 0]
+    moved[8] = True  # a jump between two frames in view marks that frame alone
+    assert np.flatnonzero(moved_spans(moved, seen, session)).tolist() == [2, 3, 4, 8]
+    session[7:] = 1  # a new session starts afresh
+    moved[:] = False
+    moved[7] = True
+    assert np.flatnonzero(moved_spans(moved, seen, session)).tolist() == [7]
 
 
 def test_two_objects_apart_in_range_are_two_images(room_grid):

@@ -14,6 +14,7 @@ from agent.push import Goal
 from playpen.config import apply_overrides
 from playpen.measure.pose import pose_error
 from playpen.stages.explore import explore_rngs
+from playpen.stages.learn import disturbed
 from playpen.stages.push import push_in_run
 from sim.world import World
 
@@ -67,3 +68,20 @@ def test_what_the_robot_decides_with_never_reads_the_simulators_poses(
     error = pose_error(arrays["robot_pose"], arrays["truth_robot_pose"])
     assert error.position_p95_m < 0.03
     assert push.sim_seconds > 0
+
+
+def test_with_interventions_seen_the_learner_never_reads_the_experimenters_flag(default_run):
+    config, trace, _ = default_run
+    arrays = dict(trace)
+    seen = apply_overrides(config, ['learn.interventions="seen"'])
+    told = apply_overrides(config, ['learn.interventions="told"'])
+    skip = disturbed(seen, arrays)
+    # every hand move is seen (at the object's next sighting), so the frames it
+    # disturbed are skipped, whatever the flag says
+    assert skip.sum() >= arrays["hand_moved"].sum()
+    scrambled = {**arrays, "hand_moved": np.random.default_rng(0).random(len(skip)) < 0.5}
+    assert np.array_equal(disturbed(seen, scrambled), skip)
+    assert not np.array_equal(disturbed(told, scrambled), disturbed(told, arrays))
+    old = {k: v for k, v in arrays.items() if k != "perceived_move"}
+    with pytest.raises(KeyError, match="ground the run again"):
+        disturbed(seen, old)

@@ -3,8 +3,9 @@ says it moved the object (benchmarks and tests only).
 
 The flag ``hand_moved`` is the experimenter's; ``perceived_move`` is the robot's
 (:class:`grounding.grounder.FrameGrounding`: the object's track broke where no
-motion explains it). The robot can only see a move when it next sees the object,
-so each hand move is judged at the first sighting after it, and only when the
+motion explains it, and its model no longer fits where it was; the flag is dated
+to the jump). The robot can only see a move when it next sees the object, so
+each hand move is judged at the first sighting after it, and only when the
 object was seen before it in the same episode (a first placement has nothing to
 be compared with).
 """

@@ -47,10 +47,11 @@ _POSE_FEATURES = frozenset({"object-position", "object-heading"})
 
 
 def law_rngs(seed: int, index: int, attempt: int = 0) -> tuple[np.random.Generator, ...]:
-    """The (laser noise, experimenter, executive, grounding) generators of law ``index``
+    """The (laser noise, experimenter, executive, grounding, wheel encoders, faults)
+    generators of law ``index``
     (``attempt`` > 0: the episode of its ``attempt``-th refinement)."""
     key = (index,) if attempt == 0 else (index, attempt)
-    return generators(seed, Stream.EVALUATE, *key, count=5)
+    return generators(seed, Stream.EVALUATE, *key, count=6)
 
 
 def law_episode(

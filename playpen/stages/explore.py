@@ -32,11 +32,12 @@ Progress = Callable[[int], None]
 
 
 def explore_rngs(seed: int, episode: int) -> tuple[np.random.Generator, ...]:
-    """The (laser noise, experimenter, policy, wheel encoders) generators of one episode.
+    """The (laser noise, experimenter, policy, wheel encoders, faults) generators of one
+    episode.
 
     Spawned children do not depend on how many are spawned, so the first three
-    are those of the runs made before the encoders drew."""
-    return generators(seed, Stream.EXPLORE, episode, count=4)
+    are those of the runs made before the encoders and the faults drew."""
+    return generators(seed, Stream.EXPLORE, episode, count=5)
 
 
 def run_episode(

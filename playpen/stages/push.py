@@ -121,7 +121,7 @@ def push_in_run(
             decide_every,
             object_name,
             goal,
-            generators(config.seed, Stream.PUSH, index, count=5),
+            generators(config.seed, Stream.PUSH, index, count=6),
             start=start,
             greedy=greedy,
             film_every=film_every,
