@@ -10,14 +10,14 @@ plans in the pose domain (:mod:`planner.pose`) and runs the plan step by step
 after ``plan.step_budget`` learner steps. When the state after a step is not
 the one the plan expected, the robot replans from what it observes; a step
 also ends at once when the robot sees the object moved (its track broke
-where no motion explains it: the old sightings are forgotten) or has not
-recognised it for ``plan.lost_seconds``. The push ends when the robot sees
+where no motion explains it: the old sightings are forgotten) or has, for
+``plan.lost_seconds``, neither recognised it nor seen it where it believes it
+is. The push ends when the robot sees
 the object in the goal cell (within half a cell's diagonal of the goal: 7 cm
 for 10 cm cells, a margin for its perception inside ``plan.tolerance``; or
 within the tolerance, if that is tighter), when the planner finds no plan,
 after ``plan.max_replans`` replans, after ``plan.max_seconds`` of simulated
-time, or when the robot has seen the object for ``plan.lost_seconds``
-without recognising it (:class:`Ending` names each). Success is judged on
+time, or when it is lost so (:class:`Ending` names each). Success is judged on
 the simulator's truth: the object's final distance from the goal within
 ``plan.tolerance``.
 
@@ -47,12 +47,14 @@ from planner.pose import PoseDomain
 from planner.solve import Status
 from sim.faults import FaultEvent
 from sim.placements import point_in_disc
-from sim.types import Command, Pose2D
+from sim.specs import LaserSpec
+from sim.types import Command, Pose2D, wrap_angle
 
 __all__ = ["Ending", "Goal", "PushResult", "check_request", "pose_geometry", "push_episode"]
 
 _SETTLE_FRAMES = 5
 _SIGHTINGS = 5  # object sightings the estimate is the median of
+_VIEW_MARGIN = math.radians(15)  # the believed object is looked at this far inside the view
 _PLACE_TRIES = 200
 
 
@@ -77,7 +79,8 @@ class Ending(enum.Enum):
     REPLANS = "gave up"
     """More than ``plan.max_replans`` replans."""
     LOST = "lost"
-    """The robot saw the object for ``plan.lost_seconds`` without recognising it."""
+    """For ``plan.lost_seconds`` the robot neither recognised the object nor saw it
+    where it believed it was."""
     UNSEEN = "unseen"
     """The robot looked around and never saw the object."""
     OUT_OF_TIME = "out of time"
@@ -148,16 +151,27 @@ class _Belief:
     (the object stands still unless pushed; the median rides out a misrecognised
     frame), kept while the object is out of view. When the robot sees the object
     moved (its track broke where no motion explains it) the old sightings are
-    forgotten and ``moves`` counts one more. ``unrecognised`` is how long (s) the
-    robot has seen the object since it last recognised it (gave it a position),
-    not counting the time it was out of view."""
+    forgotten and ``moves`` counts one more. ``unrecognised`` is how long (s),
+    since the robot last recognised the object (gave it a position), it has seen
+    the object without recognising it, or has looked where it believes the object
+    is (well inside the laser's field of view and reach) and seen nothing."""
 
-    def __init__(self, rate_hz: float) -> None:
+    def __init__(self, rate_hz: float, laser: LaserSpec) -> None:
         self.object: tuple[float, float] | None = None
         self.moves = 0
         self.unrecognised = 0.0
         self._frame = 1.0 / rate_hz
+        self._half_view = math.radians(laser.fov_deg) / 2 - _VIEW_MARGIN
+        self._reach = laser.max_range
         self._sightings: list[tuple[float, ...]] = []
+
+    def _in_view(self, pose: Pose2D) -> bool:
+        """Whether the believed object lies well inside the laser's view from ``pose``."""
+        if self.object is None:
+            return False
+        dx, dy = self.object[0] - pose.x, self.object[1] - pose.y
+        bearing = wrap_angle(math.atan2(dy, dx) - pose.yaw)
+        return abs(bearing) <= self._half_view and math.hypot(dx, dy) < self._reach
 
     def __call__(self, sensed: Sensed) -> None:
         percept = sensed.percept
@@ -170,7 +184,7 @@ class _Belief:
             x, y = np.median(np.asarray(self._sightings, dtype=float), axis=0)
             self.object = (float(x), float(y))
             self.unrecognised = 0.0
-        elif percept.object_track >= 0:
+        elif percept.object_track >= 0 or self._in_view(percept.pose):
             self.unrecognised += self._frame
 
     def within(self, goal: Goal, tolerance: float) -> bool:
@@ -231,7 +245,7 @@ def push_episode(
     planner_seconds: list[float] = []
     replans = 0
     status, message = Status.SOLVED, ""
-    belief = _Belief(spec.rate_hz)
+    belief = _Belief(spec.rate_hz, spec.laser)
     with Body(
         spec,
         noise_rng,
@@ -261,14 +275,17 @@ def push_episode(
         def lost() -> bool:
             return belief.unrecognised >= plan.lost_seconds
 
-        # look around (the first turning law) until the object is in view
+        # look around (the first turning law) until the object is in view, for one
+        # whole turn and a learner step at most
         turning = next(law for law in laws if law.id in TURN_LAWS.values())
         turn_rate = abs(dict(turning.command).get("turn", 0.0)) or 0.3
-        look = math.ceil(2 * math.pi / turn_rate * spec.rate_hz / decide_every) + 1
-        for _ in range(look):
-            if belief.object is not None:
-                break
-            run_law(turning.id, lambda: belief.object is not None)
+        look_until = body.frame + math.ceil(2 * math.pi / turn_rate * spec.rate_hz) + decide_every
+
+        def looked() -> bool:
+            return belief.object is not None or body.frame >= look_until
+
+        while not looked():
+            run_law(turning.id, looked)
         view = View(domain, body, belief, target, by_id[PUSH_LAW])
 
         # the robot stops when it sees the object in the goal cell (within half the
@@ -315,8 +332,8 @@ def push_episode(
             elif lost():
                 ending = Ending.LOST
                 message = (
-                    f"seen for {belief.unrecognised:.0f} s but not recognised: no shape "
-                    "model fits the object (knocked over?)"
+                    f"for {belief.unrecognised:.0f} s the object was neither recognised "
+                    "nor where the robot believed it (knocked over, or moved out of view?)"
                 )
             else:
                 ending = Ending.OUT_OF_TIME

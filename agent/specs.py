@@ -164,9 +164,9 @@ class PlanSpec:
     (``fast-downward`` or ``pyperplan``, which is only fit for small
     problems), ``timeout`` its limit per plan (s). A plan step runs its law
     for at most ``step_budget`` learner steps; a push ends after
-    ``max_seconds`` of simulated time or ``max_replans`` replans, or when the
-    robot has seen the object for ``lost_seconds`` without once recognising
-    it (no shape model fits: knocked over, say).
+    ``max_seconds`` of simulated time or ``max_replans`` replans, or when for
+    ``lost_seconds`` the robot has neither recognised the object nor seen it
+    where it believes it is (knocked over, say).
 
     ``last_stretch`` and ``memory``: how the executive back-chains while it
     carries out a plan step (as :class:`EvaluateSpec`'s, which judge the

@@ -271,6 +271,14 @@ def exploration_section(trace: Mapping[str, np.ndarray], config: Config) -> str:
     """The exploration, from above, episode by episode."""
     moved = np.asarray(trace["hand_moved"], dtype=bool)
     placements = int(np.count_nonzero(moved[1:] & ~moved[:-1]) + moved[0])
+    if config.learn.interventions == "seen" and "perceived_move" in trace:
+        seen = int(np.count_nonzero(trace["perceived_move"]))
+        skipped = (
+            f"the robot saw the object moved {seen} times, and the frames of each "
+            "move it saw are left out of learning"
+        )
+    else:
+        skipped = "frames it did are left out of learning, as the experimenter says"
     return "\n".join(
         [
             "## The exploration",
@@ -278,9 +286,9 @@ def exploration_section(trace: Mapping[str, np.ndarray], config: Config) -> str:
             f"{config.explore.episodes} episodes of {config.explore.minutes:g} simulated "
             f"minutes, {len(trace['t'])} frames at {config.rate_hz:g} Hz; the robot babbles "
             f"a command from its motor set every {config.explore.hold_seconds:g} s, and the "
-            f"experimenter's hand moved an object {placements} times (frames it did are left "
-            "out of learning). Paths are the simulator's truth; the dots are where the robot "
-            "perceived the object, which is all it knew.",
+            f"experimenter's hand moved an object {placements} times ({skipped}). Paths are "
+            "the simulator's truth; the dots are where the robot perceived the object, which "
+            "is all it knew.",
             "",
             "![the exploration from above, episode by episode](exploration.png)",
             "",
