@@ -11,9 +11,9 @@ also splits a track when the object's shape model stops fitting where it was
 
 The robot sees a hand's move only when it sees the object again: the move
 happened somewhere in the frames since it last saw it where it was.
-:func:`moved_spans` marks all of them, so a change is measured across none
-(the object lifted out of view mid-step is no failure of whatever the robot
-was doing).
+:func:`moved_spans` marks where the object vanished and where it turned up
+again, so no change is measured across the move (the object lifted out of
+view mid-step is no failure of whatever the robot was doing).
 """
 
 from __future__ import annotations
@@ -81,8 +81,11 @@ def moved_spans(moved: np.ndarray, seen: np.ndarray, session: np.ndarray) -> np.
 
     ``moved[k]``: the robot saw the object moved, dated to frame ``k``, the jump
     (:class:`~grounding.grounder.FrameGrounding`); ``seen[k]``: it was seen at
-    all. Each such frame marks itself and every frame since the object was last
-    seen in the same ``session`` (or since the session began).
+    all. Each such frame marks itself and the first frame after the object was
+    last seen in the same ``session``, where it vanished. That is enough: a
+    change measured over a step that crosses neither starts or ends with the
+    object out of view, where its features are failures anyway, and the robot's
+    own features are the hand's doing in none of them.
     """
     moved = np.asarray(moved, dtype=bool)
     seen = np.asarray(seen, dtype=bool)
@@ -94,7 +97,7 @@ def moved_spans(moved: np.ndarray, seen: np.ndarray, session: np.ndarray) -> np.
         if k and session[k] != session[k - 1]:
             start = k
         if moved[k]:
-            spans[start : k + 1] = True
+            spans[start] = spans[k] = True
         if seen[k]:
             start = k + 1
     return spans

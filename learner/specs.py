@@ -77,7 +77,7 @@ class LearnSpec:
     max_atoms: PositiveInt = 6
     lost_is_failure: bool = True
     edge_precision: _Share = 0.8
-    interventions: Annotated[str, OneOf(INTERVENTIONS)] = "told"
+    interventions: Annotated[str, OneOf(INTERVENTIONS)] = "seen"
 
     def at(self, step_seconds: float) -> LearnSpec:
         """This spec with its step fixed at ``step_seconds``."""

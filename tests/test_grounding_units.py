@@ -132,14 +132,14 @@ def test_an_image_beside_a_dropped_ray_is_blanked_only_where_a_wall_should_answe
     assert not find_objects(short, ANGLES, pose, room_grid, 1.5, 0.08, 3)[0].blanked
 
 
-def test_a_seen_move_marks_every_frame_since_the_object_was_last_seen():
+def test_a_seen_move_marks_where_the_object_vanished_and_where_it_turned_up():
     seen = np.array([1, 1, 0, 0, 1, 1, 0, 1, 1, 1], dtype=bool)
     moved = np.zeros(10, dtype=bool)
     moved[4] = True  # seen again elsewhere after two frames out of view
     session = np.zeros(10, dtype=int)
-    assert moved_spans(moved, seen, session).tolist() == [0, 0, 1, 1, 1, 0, 0, 0, 0, 0]
+    assert moved_spans(moved, seen, session).tolist() == [0, 0, 1, 0, 1, 0, 0, 0, 0, 0]
     moved[8] = True  # a jump between two frames in view marks that frame alone
-    assert np.flatnonzero(moved_spans(moved, seen, session)).tolist() == [2, 3, 4, 8]
+    assert np.flatnonzero(moved_spans(moved, seen, session)).tolist() == [2, 4, 8]
     session[7:] = 1  # a new session starts afresh
     moved[:] = False
     moved[7] = True
