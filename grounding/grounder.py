@@ -94,6 +94,7 @@ class Grounder:
         self._poses: list[tuple[float, float, float] | None] = []
         self._evidence = np.zeros(0)
         self._since_seed = np.zeros(0, dtype=int)
+        self._last_score = np.zeros(0)  # per model: its last registration's score
         self._held: tuple[float, float, float] | None = None  # last good pose of the track
         self._pinned: list[bool] = []  # per model: its pose has been pinned down in this track
         self._checked: tuple[int, tuple[float, float, float] | None, Fit] | None = None
@@ -296,6 +297,7 @@ class Grounder:
             self._pinned = [False] * count
             self._evidence = np.zeros(count)
             self._since_seed = np.full(count, spec.reseed_frames)
+            self._last_score = np.full(count, spec.max_pair)
             self._frames = 0
             self._points = 0
         fits: list[Fit | None] = [None] * count
@@ -305,8 +307,9 @@ class Grounder:
             fit = None
             start = self._poses[index]
             if self._trailing(index, leader):
-                # far behind the leader: registered only every few frames, charged its mean
-                self._evidence[index] *= 1 + len(image.points) / self._points
+                # far behind the leader: registered only every few frames, charged as it
+                # last fitted (not its mean, which would keep an early miss for good)
+                self._evidence[index] += self._last_score[index] * len(image.points)
                 continue
             if checked is not None and checked[0] == index and checked[1] == start:
                 fit = checked[2]  # registered already, by _lost
@@ -338,6 +341,7 @@ class Grounder:
             self._poses[index] = None if fit is None else fit.pose
             fits[index] = fit
             score = spec.max_pair if fit is None else fit.score
+            self._last_score[index] = score
             self._evidence[index] += score * len(image.points)
         self._frames += 1
         self._points += len(image.points)
