@@ -36,6 +36,8 @@ def _episode(n: int, step: int, ran_every: int, works: float, rng) -> dict[str, 
         motor[start : start + step] = motor[start]
     episode["motor"] = np.column_stack((np.zeros(n), -0.3 * motor))
     episode["hand_moved"] = np.zeros(n, dtype=bool)
+    episode["perceived_move"] = np.zeros(n, dtype=bool)
+    episode["object_track"] = np.zeros(n, dtype=np.int32)
     episode["episode"] = np.zeros(n, dtype=np.int32)
     episode["decided"] = decided
     episode["ran"] = ran

@@ -143,3 +143,48 @@ def test_the_env_injects_faults_and_reports_them():
             env.inject("meteor")
     finally:
         env.close()
+
+
+def _faulty_push(default_evaluated, faults: FaultSpec):
+    from agent.push import Goal
+    from playpen.records import push_record
+    from playpen.stages.push import push_in_run
+
+    run, config, *_ = default_evaluated
+    config = dataclasses.replace(config, faults=faults)
+    result = push_in_run(run, config, "can", Goal(0.25, 0.2), index=11, start=(-0.2, -0.1))
+    return result, push_record(result)
+
+
+def test_the_robot_sees_a_hand_move_the_object_and_a_push_records_it(default_evaluated):
+    from agent.body import Perception
+
+    run, config, *_ = default_evaluated
+    grid, models = run.read_perception()
+    perception = Perception(grid, tuple(models), config.grounding)
+    with Body(
+        config.body,
+        np.random.default_rng(0),
+        perception=perception,
+        grounding_rng=np.random.default_rng(1),
+        faults_rng=np.random.default_rng(2),
+    ) as body:
+        body.stage("can", Pose2D(0.3, 0.0, 0.0), Pose2D(-0.3, 0.0, 0.0))
+        before = _drive(body, 20, Command(0, 0))
+        assert not any(s.percept.object_moved for s in before)
+        body.inject("move")
+        # turn until the robot has seen the can where the hand put it
+        after = _drive(body, 220, Command(0.0, 0.3))
+        assert any(s.percept.object_moved for s in after)
+    result, record = _faulty_push(default_evaluated, FaultSpec(move_per_minute=6.0, max_strikes=1))
+    assert [e.kind for e in result.faults] == ["move"]
+    assert record["faults"][0]["kind"] == "move"
+
+
+def test_a_push_whose_object_is_knocked_over_ends_lost_not_out_of_time(default_evaluated):
+    result, _ = _faulty_push(default_evaluated, FaultSpec(knock_per_minute=6.0, max_strikes=1))
+    (event,) = result.faults
+    assert event.kind == "knock"
+    assert result.ending in {"lost", "unseen"}
+    assert result.sim_seconds < event.seconds + 40  # it gives up soon, not at 240 s
+    assert "neither recognised" in result.message or "not seen" in result.message
