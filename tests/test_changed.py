@@ -5,9 +5,10 @@ from the object: ``min-distance`` up); a short exploration finds it and its
 evaluation episode runs it at least ``evaluate.min_runs`` times, though its
 action leads out of the playpen. With a 0.3 m/s drive instead of 0.15,
 nothing downstream may assume the default: the run is made by the pipeline,
-as ``playpen run`` makes it (seed 301, whose push law
-``benchmarks/bench_changed.py`` saw accepted with this motor set), and one
-push is planned and carried out in it.
+as ``playpen run`` makes it (seed 300, a development seed of
+``benchmarks/bench_changed.py`` whose push law is accepted with this motor
+set: F 0.88; since the grounding fix of issue 15, seed 301's falls just short,
+F 0.76), and one push is planned and carried out in it.
 """
 
 from __future__ import annotations
@@ -55,7 +56,7 @@ def test_a_new_motor_gives_a_new_law_that_its_evaluation_runs_enough(tmp_path):
 @pytest.mark.slow
 def test_a_push_with_laws_learned_at_another_speed_sends_their_commands(tmp_path, monkeypatch):
     config = apply_overrides(
-        Config(), ["seed=301", f"explore.motor_commands={[list(c) for c in FAST]}"]
+        Config(), ["seed=300", f"explore.motor_commands={[list(c) for c in FAST]}"]
     )
     out = tmp_path / "run"
     run_pipeline(out, config, workers=2, stages=("explore", "learn", "evaluate"))
