@@ -167,37 +167,19 @@ class Grounder:
             new_track = True
         fit = self._fit(image, pose, new_track=new_track)
         self._track = track
-        if fit is None:
-            features["object-position"] = (math.nan, math.nan)
-            features["object-heading"] = (math.nan, math.nan)
-            return FrameGrounding(
-                features=features,
-                track=track,
-                object_class=self._class,
-                rays=image.rays,
-                moved=moved,
-                moved_ago=ago,
-            )
-        model = self.models[self._class]
         cut = image.first == 0 or image.last == len(self.angles) - 1
-        if cut and image.rays < self.spec.min_cut_rays:
-            # the field of view cuts the image: the little seen no longer pins the centre
+        # the field of view cuts the image: the little seen no longer pins the centre
+        if fit is None or (cut and image.rays < self.spec.min_cut_rays):
             features["object-position"] = (math.nan, math.nan)
-            features["object-heading"] = (math.nan, math.nan)
-            return FrameGrounding(
-                features=features,
-                track=track,
-                object_class=self._class,
-                rays=image.rays,
-                moved=moved,
-                moved_ago=ago,
-            )
-        centre = transform(model.centre[None, :], fit.pose)[0]
-        features["object-position"] = (float(centre[0]), float(centre[1]))
-        if model.symmetric:
             features["object-heading"] = (math.nan, math.nan)
         else:
-            features["object-heading"] = (math.cos(fit.theta), math.sin(fit.theta))
+            model = self.models[self._class]
+            centre = transform(model.centre[None, :], fit.pose)[0]
+            features["object-position"] = (float(centre[0]), float(centre[1]))
+            if model.symmetric:
+                features["object-heading"] = (math.nan, math.nan)
+            else:
+                features["object-heading"] = (math.cos(fit.theta), math.sin(fit.theta))
         return FrameGrounding(
             features=features,
             track=track,
