@@ -108,7 +108,9 @@ def test_the_report_and_graph_are_written(evaluated):
     text = path.read_text()
     assert "## Candidate laws and their evaluation" in text
     table = text.split("## Candidate laws and their evaluation")[1].split("\n## ")[0]
-    assert table.count("\n| `") == len(laws)  # one table row per candidate
+    # one table row per candidate, and one more for each refined law's first evaluation
+    refined = sum(r.first is not None for r in results)
+    assert table.count("\n| `") == len(laws) + refined
     assert "<table>" in page.read_text()
     for name in RunDir.GRAPH:
         assert run.file(name).stat().st_size > 0
