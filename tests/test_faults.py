@@ -188,3 +188,31 @@ def test_a_push_whose_object_is_knocked_over_ends_lost_not_out_of_time(default_e
     assert result.ending in {"lost", "unseen"}
     assert result.sim_seconds < event.seconds + 40  # it gives up soon, not at 240 s
     assert "neither recognised" in result.message or "not seen" in result.message
+
+
+def test_a_short_run_with_every_fault_striking_often_runs_through(tmp_path):
+    from playpen.pipeline import run_pipeline
+    from playpen.records import read_evaluation, read_laws
+    from playpen.rundir import RunDir
+
+    often = [f"faults.{kind}_per_minute=20.0" for kind in ("dropout", "slip", "wedge", "knock")]
+    config = apply_overrides(
+        Config(),
+        [
+            "explore.episodes=2",
+            "explore.minutes=1.0",
+            "evaluate.max_minutes=0.5",
+            "evaluate.turn_seconds=15.0",
+            *often,
+            "faults.move_per_minute=20.0",
+        ],
+    )
+    out = tmp_path / "run"
+    run_pipeline(out, config, workers=2, stages=("explore", "learn", "evaluate", "export"))
+    run = RunDir(out)
+    trace = run.read_trace()
+    assert trace["hand_moved"].sum() > 2  # the knocks and moves, put right by the experimenter
+    assert np.isfinite(trace["robot-position"]).all()
+    laws = read_laws(run)
+    assert laws  # the robot's turning laws, at least, come through the faults
+    assert set(read_evaluation(run)) == {law.id for law in laws}
