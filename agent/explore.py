@@ -17,6 +17,7 @@ import numpy as np
 from agent.body import Body
 from agent.specs import BodySpec
 from sim.policies import ExplorationPolicy
+from sim.specs import FAULT_KINDS
 
 __all__ = ["explore_episode"]
 
@@ -40,7 +41,9 @@ def explore_episode(
     perceived: ``pose_source``), ``odometry_pose`` (dead reckoning from the
     wheel encoders), ``truth_robot_pose`` (the simulator's), ``motor``, ``hand_moved``,
     ``object_id`` and ``truth_object_pose`` (NaN while no object is down),
-    plus the laser's ``angles`` and the world's ``object_names``.
+    ``fault_struck`` (0, or 1 + the index in :data:`sim.specs.FAULT_KINDS` of a
+    fault that struck as the frame's command was held; records only), plus the
+    laser's ``angles`` and the world's ``object_names``.
     ``progress`` is called with a number of frames just done.
     """
     noise_rng, hand_rng, policy_rng, odometry_rng, faults_rng = rngs
@@ -52,6 +55,7 @@ def explore_episode(
     hand_moved = np.zeros(frames, dtype=bool)
     object_id = np.empty(frames, dtype=np.int8)
     truth = np.full((frames, 3), np.nan)
+    struck = np.zeros(frames, dtype=np.int8)
     with Body(
         spec, noise_rng, hand_rng=hand_rng, odometry_rng=odometry_rng, faults_rng=faults_rng
     ) as body:
@@ -72,7 +76,10 @@ def explore_episode(
                 truth[k] = true.object_pose
             command = policy.act(percept.pose)
             motor[k] = command
+            events = len(body.faults.events)
             body.act(command)
+            if len(body.faults.events) > events:
+                struck[k] = 1 + FAULT_KINDS.index(body.faults.events[events].kind)
             if progress is not None and (k + 1) % _REPORT_EVERY == 0:
                 progress(_REPORT_EVERY)
         angles = body.world.angles.copy()
@@ -90,4 +97,5 @@ def explore_episode(
         "object_id": object_id,
         "object_names": object_names,
         "truth_object_pose": truth,
+        "fault_struck": struck,
     }

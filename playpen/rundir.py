@@ -55,8 +55,9 @@ EXPLORATION_KEYS = (
     "truth_object_pose",
 )
 """What an exploration records, at least. Explorations from 2026-12-16 on also record
-``odometry_pose`` and ``truth_robot_pose`` (older ones lack them: their ``robot_pose``
-is the truth), and grounding adds ``perceived_move``."""
+``odometry_pose``, ``truth_robot_pose`` (older ones lack them: their ``robot_pose``
+is the truth) and ``fault_struck`` (which fault struck at each frame, if any), and
+grounding adds ``perceived_move``."""
 TRACE_KEYS = (*EXPLORATION_KEYS, *FEATURES, "object_track", "object_class")
 """What ``trace.npz`` holds: the exploration and, per feature, its grounded values."""
 

@@ -12,7 +12,7 @@ from agent.body import Body
 from agent.env import PlaypenEnv
 from playpen.config import Config, ConfigError, apply_overrides
 from sim.faults import Faults
-from sim.specs import FaultSpec
+from sim.specs import FAULT_KINDS, FaultSpec
 from sim.types import Command, Pose2D
 
 NO_FAULTS = FaultSpec()
@@ -212,6 +212,11 @@ def test_a_short_run_with_every_fault_striking_often_runs_through(tmp_path):
     run = RunDir(out)
     trace = run.read_trace()
     assert trace["hand_moved"].sum() > 2  # the knocks and moves, put right by the experimenter
+    struck = trace["fault_struck"]
+    assert set(np.unique(struck[struck > 0])) <= set(range(1, len(FAULT_KINDS) + 1))
+    knocks = np.flatnonzero(struck[:-1] == 1 + FAULT_KINDS.index("knock"))
+    assert len(knocks)
+    assert trace["hand_moved"][knocks + 1].all()  # the experimenter sets it upright at once
     assert np.isfinite(trace["robot-position"]).all()
     laws = read_laws(run)
     assert laws  # the robot's turning laws, at least, come through the faults

@@ -27,6 +27,7 @@ from playpen.report.findings import paper_findings
 from playpen.rundir import RunDir
 from playpen.timings import read_timings
 from playpen.verdicts import LawEvaluation
+from sim.specs import FAULT_KINDS
 
 __all__ = [
     "config_section",
@@ -279,6 +280,11 @@ def exploration_section(trace: Mapping[str, np.ndarray], config: Config) -> str:
         )
     else:
         skipped = "frames it did are left out of learning, as the experimenter says"
+    struck = np.asarray(trace.get("fault_struck", np.zeros(0)))
+    if struck.any():
+        kinds = [FAULT_KINDS[int(i) - 1] for i in struck[struck > 0]]
+        counts = ", ".join(f"{kind} {kinds.count(kind)}" for kind in FAULT_KINDS if kind in kinds)
+        skipped += f"; faults struck ({counts})"
     return "\n".join(
         [
             "## The exploration",

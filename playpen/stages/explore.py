@@ -81,8 +81,8 @@ def _read_kept(config: Config, keep: Path, episode: int) -> dict[str, np.ndarray
             part = {key: data[key] for key in data.files}
     except (OSError, ValueError, EOFError):
         return None  # a torn file: run the episode again
-    if len(part.get("t", ())) != config.frames_per_episode:
-        return None
+    if len(part.get("t", ())) != config.frames_per_episode or "fault_struck" not in part:
+        return None  # cut short, or kept before faults were recorded: run it again
     return part
 
 
