@@ -90,14 +90,12 @@ def moved_spans(moved: np.ndarray, seen: np.ndarray, session: np.ndarray) -> np.
     moved = np.asarray(moved, dtype=bool)
     seen = np.asarray(seen, dtype=bool)
     session = np.asarray(session)
-    n = len(moved)
-    spans = np.zeros(n, dtype=bool)
-    start = 0  # the first frame after the last sighting in this session
-    for k in range(n):
-        if k and session[k] != session[k - 1]:
-            start = k
-        if moved[k]:
-            spans[start] = spans[k] = True
-        if seen[k]:
-            start = k + 1
+    frames = np.arange(len(moved))
+    begins = np.ones(len(moved), dtype=bool)
+    begins[1:] = session[1:] != session[:-1]
+    # per frame: the session's first frame, and the frame after the last sighting before it
+    first = np.maximum.accumulate(np.where(begins, frames, 0))
+    after_seen = np.concatenate(([0], np.maximum.accumulate(np.where(seen, frames, -1))[:-1] + 1))
+    spans = moved.copy()
+    spans[np.maximum(first, after_seen)[moved]] = True
     return spans

@@ -51,6 +51,7 @@ class Faults:
             raise ValueError("faults: expected a generator when a fault can strike")
         self._world = world
         self._spec = spec
+        self._striking = spec.any  # whether any kind strikes at random (read every frame)
         self._experimenter = experimenter
         self._rate = rate_hz
         self._rng = rng
@@ -60,11 +61,6 @@ class Faults:
         self._rays: slice | None = None
         self._wheel = 0
         self.events: list[FaultEvent] = []
-
-    @property
-    def active(self) -> tuple[str, ...]:
-        """The lasting faults on now."""
-        return tuple(kind for kind, until in self._until.items() if until > self._frame)
 
     def restart(self) -> None:
         """A new episode: every lasting fault ends, and the strikes count from zero."""
@@ -81,7 +77,7 @@ class Faults:
         for kind in ("dropout", "slip", "wedge"):
             if self._until[kind] == self._frame:
                 self._end(kind)
-        if not self._spec.any:
+        if not self._striking:
             return False
         moved = False
         for kind in FAULT_KINDS:
