@@ -23,7 +23,11 @@ The robot's pose in the percept is, with ``pose_source = "estimate"``, its
 own: dead-reckoned from its wheel encoders (:mod:`agent.odometry`, also in
 the percept) from where it was set down, and localised against the
 background (:mod:`grounding.localise`: against the learned grid's surface
-when the body is given perception, else mapping as it goes). With
+when the body is given perception, else mapping as it goes). Where it was set
+down it is told, as an operator tells a localiser: exactly when it maps as it
+goes (that pose is its map's frame), roughly when it has a map (errors of sd
+``localise.start_error`` and ``start_heading_error``, drawn with the
+encoders' generator), and it then finds itself on the map. With
 ``"truth"`` it is the simulator's (the pose noise of grounding's features is
 then the only error on it). The truth is in :class:`Truth` either way.
 """
@@ -110,8 +114,9 @@ class Body:
     ``noise_rng`` draws the laser's noise; ``hand_rng``, when given, the
     experimenter's placements (the robot is set down at once);
     ``grounding_rng`` the noise of grounding's pose features; ``odometry_rng``, when
-    given, the wheel encoders' errors (``robot.odometry``; without it they count
-    exactly); ``faults_rng`` the faults the world injects (``spec.faults``; needed
+    given, the wheel encoders' errors (``robot.odometry``) and the error of the
+    set-down pose the robot is told when it has a map (without it both are
+    exact); ``faults_rng`` the faults the world injects (``spec.faults``; needed
     only when one can strike). ``film_every``:
     keep a picture from above every that many frames (:attr:`film`).
     """
@@ -147,6 +152,7 @@ class Body:
             self.experimenter = Experimenter(self.world, spec.experimenter, hand_rng)
             self.experimenter.set_robot_down()
         self.encoders = Encoders(self.world, spec.robot.odometry, odometry_rng)
+        self._told_rng = odometry_rng
         self.faults = Faults(self.world, spec.faults, spec.experimenter, spec.rate_hz, faults_rng)
         self._background = None
         if perception is not None and spec.pose_source == "estimate":
@@ -205,17 +211,33 @@ class Body:
         self._placed = name
 
     def _set_down(self, pose: Pose2D) -> None:
-        """The robot was set down at ``pose``: what it knows of where it is starts there."""
+        """The robot was set down at ``pose``: what it knows of where it is starts where
+        it is told it is (see the module docstring)."""
         self.encoders.restart()
-        self.odometry = Odometry(self.spec.robot, pose)
+        error = self._start_error()
+        told = pose
+        if error is not None and self._told_rng is not None:
+            dx, dy = self._told_rng.normal(0.0, error[0], 2)
+            turn = float(self._told_rng.normal(0.0, error[1]))
+            told = Pose2D(pose.x + float(dx), pose.y + float(dy), pose.yaw + turn)
+        self.odometry = Odometry(self.spec.robot, told)
         if self.spec.pose_source == "estimate":
             self.localiser = Localiser(
                 self.world.angles,
                 self.spec.laser.max_range,
                 self.spec.localise,
-                pose,
+                told,
                 self._background,
+                error,
             )
+
+    def _start_error(self) -> tuple[float, float] | None:
+        """The sd of the told set-down pose's error (m, rad); None when it is exact (no
+        map to find itself on, or the simulator's pose used)."""
+        spec = self.spec.localise
+        if self._background is None or self.spec.pose_source != "estimate":
+            return None
+        return spec.start_error, spec.start_heading_error
 
     def watch(self, watcher: Callable[[Sensed], None]) -> None:
         """Call ``watcher`` with every frame sensed from now on (a belief kept over time)."""

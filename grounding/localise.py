@@ -36,9 +36,16 @@ than ``near`` enters it too, and is not taken out when it moves (the
 registration's ``max_pair`` and inlier share carry it). With a map learned
 before (the grid's static surface), the pose is only registered.
 
-The start pose is given: where the robot was set down. (A square room looks
-the same from four sides, so a scan alone could not tell which wall is
-which.) Everything here takes plain arrays, like the rest of grounding.
+**Where it starts.** The robot is told where it was set down, as an
+operator gives a localiser its initial pose: a square room looks the same
+from four sides, so a scan alone could not tell which wall is which. Without
+a map that pose is the frame the map is built in, and is taken as told. With
+a map the word may be rough (``start_error`` and ``start_heading_error``, the
+sd of its error, set by the body): until a scan registers, each frame's
+prediction is searched around, ICP run from a grid of poses two sd either
+way of it (``_SEARCH_STEPS`` a side, in position and in heading), and the
+registration that pairs the most points, and pins the pose down, is taken.
+Everything here takes plain arrays, like the rest of grounding.
 """
 
 from __future__ import annotations
@@ -59,6 +66,8 @@ __all__ = ["BackgroundMap", "Localiser", "localise_episode", "map_points"]
 Pose = tuple[float, float, float]
 
 _FIRST_FRAMES = 100  # the young map: every scan is added, and it is rebuilt often
+_SEARCH_STEPS = 5  # poses tried a side (per axis and in heading) around a rough start
+_SEARCH_SD = 2.0  # how far either way the search reaches, in sd of the start's error
 _KEY = 1_000_003
 
 
@@ -128,8 +137,10 @@ def map_points(
 class Localiser:
     """Localises one episode frame by frame (see the module docstring).
 
-    ``start``: the pose of the first frame (where the robot was set down);
-    ``known``: a map learned before, or None to build one along the way.
+    ``start``: the pose of the first frame (where the robot was told it was set
+    down); ``known``: a map learned before, or None to build one along the way;
+    ``start_error``: with a map, the sd of the told pose's error (m, rad), to
+    search around until a scan registers (None: the told pose is right).
     """
 
     def __init__(
@@ -139,6 +150,7 @@ class Localiser:
         spec: LocaliseSpec,
         start: Pose,
         known: BackgroundMap | None = None,
+        start_error: tuple[float, float] | None = None,
     ) -> None:
         self.angles = np.asarray(angles, dtype=float)
         self.max_range = max_range
@@ -149,6 +161,8 @@ class Localiser:
         self._cells = None if known is not None else _Cells(spec.cell)
         self._odometry: np.ndarray | None = None
         self._frame = 0
+        self._search = _search_offsets(start_error) if known is not None else None
+        self.found = self._search is None  # whether the robot has found itself on the map
 
     def step(self, ranges: np.ndarray, odometry) -> Pose:
         """The pose at this frame: the scan ``ranges``, the dead-reckoned ``odometry``."""
@@ -160,9 +174,12 @@ class Localiser:
         local = _local(np.asarray(ranges, dtype=float), self.angles, self.max_range, spec.near)
         self.registered = False
         if self._map is not None and len(local):
-            fitted, inliers, constraint = _register(local, self.pose, self._map, spec)
+            if self.found:
+                fitted, inliers, constraint = _register(local, self.pose, self._map, spec)
+            else:
+                fitted, inliers, constraint = self._searched(local)
             if inliers >= spec.min_inliers * len(local) and constraint >= spec.min_constraint:
-                self.pose, self.registered = fitted, True
+                self.pose, self.registered, self.found = fitted, True, True
         k, self._frame = self._frame, self._frame + 1
         if self._cells is not None:
             young = k < _FIRST_FRAMES
@@ -174,6 +191,32 @@ class Localiser:
                     self._map = BackgroundMap.build(points, spec)
         return self.pose
 
+    def _searched(self, local: np.ndarray) -> tuple[Pose, int, float]:
+        """The best registration from the search's poses around the prediction: the most
+        points paired among those that pin the pose down (else among all)."""
+        best: tuple[tuple[bool, int], tuple[Pose, int, float]] | None = None
+        x, y, yaw = self.pose
+        for dx, dy, dyaw in self._search:
+            fit = _register(local, (x + dx, y + dy, yaw + dyaw), self._map, self.spec)
+            key = (fit[2] >= self.spec.min_constraint, fit[1])
+            if best is None or key > best[0]:
+                best = (key, fit)
+        return best[1]
+
+
+def _search_offsets(start_error: tuple[float, float] | None) -> np.ndarray | None:
+    """The offsets (dx, dy, dyaw) searched around a rough start, the nearest first
+    (so that of equal registrations the one nearest the word wins); None when the
+    start is told exactly."""
+    if start_error is None or (start_error[0] <= 0 and start_error[1] <= 0):
+        return None
+    steps = np.linspace(-_SEARCH_SD, _SEARCH_SD, _SEARCH_STEPS)
+    position = steps * start_error[0] if start_error[0] > 0 else np.zeros(1)
+    heading = steps * start_error[1] if start_error[1] > 0 else np.zeros(1)
+    grid = np.array([(dx, dy, dh) for dx in position for dy in position for dh in heading])
+    sd = np.array([max(start_error[0], 1e-9)] * 2 + [max(start_error[1], 1e-9)])
+    return grid[np.argsort(((grid / sd) ** 2).sum(axis=1), kind="stable")]
+
 
 def localise_episode(
     ranges: np.ndarray,
@@ -183,11 +226,12 @@ def localise_episode(
     max_range: float,
     spec: LocaliseSpec,
     known: BackgroundMap | None = None,
+    start_error: tuple[float, float] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """The pose of every frame of one recorded episode, and whether its scan was
     registered (:class:`Localiser` over its frames). ``odometry``: the
     dead-reckoned poses (frames x 3)."""
-    localiser = Localiser(angles, max_range, spec, start, known)
+    localiser = Localiser(angles, max_range, spec, start, known, start_error)
     poses = np.empty((len(ranges), 3))
     registered = np.zeros(len(ranges), dtype=bool)
     for k, (scan, odo) in enumerate(zip(ranges, odometry, strict=True)):

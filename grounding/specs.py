@@ -29,7 +29,11 @@ class LocaliseSpec:
     point-to-line ICP, pairs within ``max_pair``; it counts with at least
     ``min_inliers`` of the points paired and a constraint of at least
     ``min_constraint``. Returns nearer the laser than ``near`` are left out
-    (twice the default robot's radius: an object it pushes).
+    (twice the default robot's radius: an object it pushes). Set down where a
+    map is known, the robot is told its pose with errors of sd
+    ``start_error`` (m, each axis) and ``start_heading_error`` (rad), and
+    searches around it (a hand's placing, "about here, facing so": 5 cm and
+    5 degrees); where it builds its map, the told pose is its frame and exact.
     """
 
     cell: PositiveFloat = 0.05
@@ -42,6 +46,8 @@ class LocaliseSpec:
     min_inliers: PositiveFloat = 0.5
     min_constraint: PositiveFloat = 0.05
     near: NonNegativeFloat = 0.4
+    start_error: NonNegativeFloat = 0.05
+    start_heading_error: NonNegativeFloat = 0.087
 
     def __post_init__(self) -> None:
         check_fields(self)
@@ -120,7 +126,7 @@ class GroundingSpec:
     noise_z: PositiveFloat = 3.29
     thin_radius: NonNegativeFloat = 0.0
     localise: LocaliseSpec = field(default_factory=LocaliseSpec)
-    pose_source: Annotated[str, OneOf(POSE_SOURCES)] = "truth"
+    pose_source: Annotated[str, OneOf(POSE_SOURCES)] = "estimate"
 
     def __post_init__(self) -> None:
         check_fields(self)

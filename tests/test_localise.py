@@ -87,3 +87,23 @@ def test_localisation_settings_are_checked():
 
     with pytest.raises(BadField, match="max_pair"):
         LocaliseSpec(max_pair=0.0)
+
+
+def test_told_roughly_where_it_starts_the_robot_finds_itself_on_a_known_map():
+    truth, _ = _drive(800, seed=7)
+    scans = _scans(truth, np.random.default_rng(8), disc_ahead=False)
+    spec = LocaliseSpec()
+    known = BackgroundMap.build(map_points(scans[::5], ANGLES, truth[::5], 4.0, spec), spec)
+    later, later_odometry = _drive(2, seed=9)
+    first = _scans(later, np.random.default_rng(10), disc_ahead=False)[:1]
+    error = (spec.start_error, spec.start_heading_error)
+    rng = np.random.default_rng(11)
+    found = {"searched": 0, "trusted": 0}
+    for _ in range(20):  # told twice the default word's error off, in random directions
+        told = later[0] + 2 * rng.normal(0.0, 1.0, 3) * (error[0], error[0], error[1])
+        odometry = later_odometry[:1] - later_odometry[0] + told
+        for way, sd in (("searched", error), ("trusted", None)):
+            pose, _ = localise_episode(first, ANGLES, odometry, tuple(told), 4.0, spec, known, sd)
+            found[way] += pose_error(pose, later[:1]).position_max_m < 0.01
+    assert found["searched"] >= 18
+    assert found["trusted"] <= 15  # ICP from the word alone often settles short of it
