@@ -8,9 +8,10 @@ reward is always 0 and an episode ends only by truncation after
 the true ``robot_pose``, and ``faults``, what the world's faults did so far
 this episode (``(seconds, kind, detail)`` each). ``faults`` (a
 :class:`~sim.specs.FaultSpec`) makes faults strike at random; :meth:`PlaypenEnv.inject`
-strikes one now. ``pose_source="estimate"`` makes the observed pose
-the robot's own (dead reckoning localised against the background, see
-:mod:`agent.body`); the default ``"truth"`` observes the simulator's.
+strikes one now. The observed pose is the robot's own (``pose_source=
+"estimate"``, the default as in the config: dead reckoning from where it was
+set down, localised against the background it maps as it goes, see
+:mod:`agent.body`); ``"truth"`` observes the simulator's.
 The experimenter cycles through its objects, one per reset.
 
 The env runs on the same body as exploration, evaluation and pushes: a
@@ -58,7 +59,7 @@ class PlaypenEnv(gym.Env):
         rate_hz: float = 10.0,
         max_seconds: float = 300.0,
         render_mode: str | None = None,
-        pose_source: str = "truth",
+        pose_source: str = "estimate",
         faults: FaultSpec | None = None,
     ) -> None:
         self._specs = (

@@ -11,6 +11,10 @@ success rates. Pushes run in a process pool.
 
     .venv/bin/python benchmarks/bench_push.py --run runs/default
     .venv/bin/python benchmarks/bench_push.py          # makes the default run first (~4 min)
+    .venv/bin/python benchmarks/bench_push.py --run runs/default --set grounding.pose_source=truth
+
+``--set`` changes the run's config for the pushes only (the laws stay the
+run's): the same laws pushed with the simulator's pose, say, as an ablation.
 
 Aims (issue 6): at least 90 % success with the planner, planner time under
 1 s per plan.
@@ -32,7 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from agent.push import Goal
-from playpen.config import Config
+from playpen.config import Config, apply_overrides
 from playpen.pipeline import run_pipeline
 from playpen.records import push_record
 from playpen.rundir import RunDir
@@ -65,10 +69,10 @@ def tasks(config: Config, objects: list[str], count: int) -> list[tuple[str, int
     return found
 
 
-def one(args: tuple[str, str, int, tuple, tuple, bool]) -> dict:
-    path, name, index, start, goal, greedy = args
+def one(args: tuple[str, str, int, tuple, tuple, bool, tuple[str, ...]]) -> dict:
+    path, name, index, start, goal, greedy, overrides = args
     run = RunDir(path)
-    config = run.read_config()
+    config = apply_overrides(run.read_config(), list(overrides))
     began = time.perf_counter()
     result = push_in_run(run, config, name, Goal(*goal), index, start=start, greedy=greedy)
     record = push_record(result)
@@ -85,6 +89,9 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--no-greedy", action="store_true", help="skip the greedy baseline")
     parser.add_argument("--out", type=Path, help="write every push record here (JSON)")
+    parser.add_argument(
+        "--set", dest="overrides", action="append", default=[], help="a config override"
+    )
     args = parser.parse_args()
     if args.run is None:
         folder = Path(tempfile.mkdtemp(prefix="bench-push-")) / "run"
@@ -92,9 +99,9 @@ def main() -> None:
         run = make_default_run(folder, args.workers)
     else:
         run = RunDir(args.run)
-    config = run.read_config()
+    config = apply_overrides(run.read_config(), args.overrides)
     jobs = [
-        (str(run.path), name, index, start, goal, greedy)
+        (str(run.path), name, index, start, goal, greedy, tuple(args.overrides))
         for greedy in ((False,) if args.no_greedy else (False, True))
         for name, index, start, goal in tasks(config, args.objects, args.goals)
     ]
@@ -106,7 +113,10 @@ def main() -> None:
     if args.out:
         args.out.write_text(json.dumps(records, indent=1) + "\n")
     rates = {}
-    print(f"run {run.path} (seed {config.seed}), {args.goals} goals per object, wall {wall:.0f} s")
+    print(
+        f"run {run.path} (seed {config.seed}), {args.goals} goals per object, "
+        f"pose {config.grounding.pose_source}, wall {wall:.0f} s"
+    )
     header = "policy   object  success  median sim s (reached)  median replans  plan s median / max"
     print(header)
     for greedy in (False, True):

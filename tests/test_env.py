@@ -47,8 +47,8 @@ def test_resets_cycle_the_objects():
         env.close()
 
 
-def test_the_observed_pose_can_be_the_robots_own():
-    env = PlaypenEnv(max_seconds=20.0, pose_source="estimate")
+def test_the_observed_pose_is_the_robots_own():
+    env = PlaypenEnv(max_seconds=20.0)
     observation, info = env.reset(seed=3)
     seen, true = [], []
     for _ in range(150):
