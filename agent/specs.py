@@ -210,7 +210,7 @@ class BodySpec:
     experimenter: ExperimenterSpec
     rate_hz: PositiveFloat
     localise: LocaliseSpec = field(default_factory=LocaliseSpec)
-    pose_source: Annotated[str, OneOf(POSE_SOURCES)] = "truth"
+    pose_source: Annotated[str, OneOf(POSE_SOURCES)] = "estimate"
     faults: FaultSpec = field(default_factory=FaultSpec)
 
     def __post_init__(self) -> None:

@@ -120,7 +120,7 @@ class GroundingSpec:
     noise_z: PositiveFloat = 3.29
     thin_radius: NonNegativeFloat = 0.0
     localise: LocaliseSpec = field(default_factory=LocaliseSpec)
-    pose_source: Annotated[str, OneOf(POSE_SOURCES)] = "truth"
+    pose_source: Annotated[str, OneOf(POSE_SOURCES)] = "estimate"
 
     def __post_init__(self) -> None:
         check_fields(self)
