@@ -25,7 +25,7 @@ import numpy as np
 from grounding.features import FEATURES
 from grounding.grounder import Grounder
 from grounding.library import build_library, track_model
-from grounding.noise import follow_noise
+from grounding.noise import follow_noise, surface_radius
 from grounding.occupancy import OccupancyGrid
 from grounding.scans import check_scans
 from grounding.shapes import ShapeModel
@@ -121,7 +121,7 @@ def learn_perception(
     tracks = [by_track[key] for key in sorted(by_track)]
     built = list(mapper(_track_model, [(frames, spec) for frames in tracks]))
     compare = replace(configured, thin_radius=spec.thin_radius) if spec.thin_radius > 0 else spec
-    return grid, build_library(built, spec, compare)
+    return grid, build_library(built, spec, compare, surface_radius(spec, grid.range_noise))
 
 
 def ground_frames(

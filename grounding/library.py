@@ -22,6 +22,9 @@ Built from a recorded trace in two steps (Modayil & Kuipers 2006, in outline):
    alone are mirror images of each other, and one can be laid over the other
    with most points agreeing; such a match says nothing, and merging it
    would stretch the short face to the long one's length.
+3. The finished classes are *thinned*, drawn onto the surface their points
+   scatter about, so that no model fits images better for being thick with
+   the noise (:func:`build_library`, ``surface``).
 
 A class is one object's shape model; how many there are comes from the data.
 """
@@ -168,7 +171,10 @@ def _overlap(model: ShapeModel, known: ShapeModel, spec: GroundingSpec) -> tuple
 
 
 def build_library(
-    built: Sequence[ShapeModel | None], spec: GroundingSpec, compare: GroundingSpec | None = None
+    built: Sequence[ShapeModel | None],
+    spec: GroundingSpec,
+    compare: GroundingSpec | None = None,
+    surface: float = 0.0,
 ) -> list[ShapeModel]:
     """Shape models of the objects seen, one per class, from each track's model
     (:func:`track_model`; None for a track that gave none), in track order.
@@ -177,7 +183,20 @@ def build_library(
     Models thinned onto their surfaces (``spec.thin_radius``) are as precise
     as images of the default laser, so they are compared at the configured
     thresholds rather than at the noise's floors, which would merge a can
-    with a box."""
+    with a box.
+
+    ``surface``: the radius the finished classes are thinned at
+    (:func:`grounding.noise.surface_radius`; 0: as built). The grounder
+    tells classes apart by each image point's distance to the nearest model
+    point, and a model that keeps its noise band (the default laser's, about
+    4 cm across) has a point near almost any point within it: a box corner
+    made thicker by a slipped registration fitted a short arc of the can
+    better than the can's own model (mean 4.3 against 4.9 mm on seed 0), and
+    whole classes of corners came to hold the can. Drawn onto their
+    surfaces, every model is a curve, an image's distance to it is its noise
+    plus its misfit, and the can fits its own model at 3-4 mm against 7-10
+    mm for the box's. Track models are compared with one another as built,
+    bands both."""
     compare = spec if compare is None else compare
     models = [m for m in built if m is not None and m.views >= spec.model_min_views]
     models.sort(key=lambda m: -len(m.points))
@@ -208,4 +227,5 @@ def build_library(
     for known in classes:
         if known.views >= _CONSENSUS_FROM:
             known.require_support(2)
+        known.thin_onto_surface(surface)
     return classes

@@ -32,7 +32,7 @@ import numpy as np
 from grounding.scans import returns_mask
 from grounding.specs import GroundingSpec
 
-__all__ = ["follow_noise", "guard_cells", "point_noise", "range_noise"]
+__all__ = ["follow_noise", "guard_cells", "point_noise", "range_noise", "surface_radius"]
 
 _MAD_TO_SD = 1.4826  # a normal variable's standard deviation per median absolute deviation
 
@@ -56,6 +56,19 @@ def range_noise(ranges: np.ndarray, max_range: float) -> float:
 def point_noise(noise: float, spec: GroundingSpec) -> float:
     """The noise of an image point: its range is a running mean over ``smooth_rays`` rays."""
     return noise / math.sqrt(spec.smooth_rays)
+
+
+def surface_radius(spec: GroundingSpec, noise: float) -> float:
+    """The radius a finished class model is thinned at: ``z p``, the half-width of
+    the band a surface's image points scatter over (:func:`point_noise`, ``z =
+    spec.noise_z``), or ``spec.thin_radius`` if larger; 0.0 without noise.
+
+    On the default laser that is 1.96 cm: the band is about 4 cm across, and
+    a 1 cm voxel's mean keeps it (:mod:`grounding.shapes`).
+    """
+    if noise <= 0:
+        return spec.thin_radius
+    return max(spec.thin_radius, spec.noise_z * point_noise(noise, spec))
 
 
 def guard_cells(noise: float, cell: float, z: float) -> int:

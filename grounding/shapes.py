@@ -14,7 +14,13 @@ A noisy laser's points scatter across a band wider than a voxel, and voxel
 means keep the band: such a model is *thinned* (``thin`` > 0, set from the
 measured noise by :func:`grounding.noise.follow_noise`), each voxel mean
 moved onto a parabola fitted to its neighbours, where the points are
-densest, so a can's arc is a circle again and a box's faces lines.
+densest, so a can's arc is a circle again and a box's faces lines. The
+default laser's band (about 4 cm across, against 1 cm voxels) is kept in
+the track models, which grow by tests tuned to it, but a finished class
+model is thinned all the same (:meth:`ShapeModel.thin_onto_surface`): the
+grounder tells classes apart by how near an image's points lie to each
+model's points, and a model thick with its band has a point near almost
+anything within it (see :func:`grounding.library.build_library`).
 """
 
 from __future__ import annotations
@@ -80,6 +86,17 @@ class ShapeModel:
         """
         self.consensus = views
         self._cache = {}
+
+    def thin_onto_surface(self, radius: float) -> None:
+        """From now on draw the points onto the surface they scatter about, within
+        ``radius`` (see :func:`_thinned`); a model thinned already keeps the larger.
+
+        What the model has gathered is unchanged; only the points it reports
+        (and its normals, circle and centre) are those of the surface.
+        """
+        if radius > self.thin:
+            self.thin = radius
+            self._cache = {}
 
     # --- its state, for storing ----------------------------------------
 
