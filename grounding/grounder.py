@@ -46,6 +46,9 @@ __all__ = ["FrameGrounding", "Grounder"]
 _SETTLE_FRAMES = 10
 _TRAILING_RATIO = 2.0
 _TRAILING_EVERY = 5
+# A model whose seek failed is sought again, before reseed_frames, once the image has
+# _RESEEK_GROWTH times the points it was last sought on (Grounder._may_seek).
+_RESEEK_GROWTH = 2.0
 
 
 @dataclass(frozen=True)
@@ -95,6 +98,7 @@ class Grounder:
         self._evidence = np.zeros(0)
         self._since_seed = np.zeros(0, dtype=int)
         self._last_score = np.zeros(0)  # per model: its last registration's score
+        self._sought = np.zeros(0)  # per model: the points of the image it was last sought on
         self._held: tuple[float, float, float] | None = None  # last good pose of the track
         self._pinned: list[bool] = []  # per model: its pose has been pinned down in this track
         self._checked: tuple[int, tuple[float, float, float] | None, Fit] | None = None
@@ -217,6 +221,23 @@ class Grounder:
             return False
         return bool(self._evidence[index] > _TRAILING_RATIO * self._evidence[leader])
 
+    def _may_seek(self, index: int, points: int) -> bool:
+        """Whether model ``index``, whose fit failed, may be sought afresh on an image of
+        ``points`` points: ``reseed_frames`` frames after it last was, or sooner once the
+        image has ``_RESEEK_GROWTH`` times the points it was last sought on.
+
+        A seek that failed on a sliver at a track's start says little (a few
+        points fit any model, or none), yet until the model is sought again it
+        is charged ``max_pair`` per point. On seed 0 the can's round model,
+        missed on a 3-ray image, was charged so for ten frames, and then took
+        25 frames of better fits to overtake a box corner's model. An image
+        grows from a sliver to its full size in a few doublings, so this adds
+        a few seeks per track; a model lost on a full image waits as before.
+        """
+        if self._since_seed[index] >= self.spec.reseed_frames:
+            return True
+        return bool(points >= _RESEEK_GROWTH * self._sought[index])
+
     def _pins(self, image: ObjectImage, model: ShapeModel, fit: Fit, pose: np.ndarray) -> bool:
         """Whether ``fit`` pins the model's pose down: the image shows surfaces in two
         directions, and fits better than its own mirror image does.
@@ -265,7 +286,8 @@ class Grounder:
         image point's distance to the model (capped at ``max_pair``). Each model
         is registered from its own previous pose; a model whose fit fails is
         sought afresh (from a ring of headings) at most every
-        ``reseed_frames`` frames; a model far behind the leader of a settled
+        ``reseed_frames`` frames, or sooner once the image has grown
+        (:meth:`_may_seek`); a model far behind the leader of a settled
         track is registered only every few frames. A pose is reported only once it has been pinned
         down in the track, by an image showing surfaces in two directions
         (``min_constraint``) or by a round model: a single flat face, sought
@@ -280,6 +302,7 @@ class Grounder:
             self._evidence = np.zeros(count)
             self._since_seed = np.full(count, spec.reseed_frames)
             self._last_score = np.full(count, spec.max_pair)
+            self._sought = np.zeros(count)
             self._frames = 0
             self._points = 0
         fits: list[Fit | None] = [None] * count
@@ -309,8 +332,9 @@ class Grounder:
                 )
                 if fit.inliers < spec.match_inliers:
                     fit = None
-            if fit is None and self._since_seed[index] >= spec.reseed_frames:
+            if fit is None and self._may_seek(index, len(image.points)):
                 self._since_seed[index] = 0
+                self._sought[index] = len(image.points)
                 found = recognise(image.points, [model], spec, viewpoint=pose[:2])
                 fit = None if found is None else found[1]
                 # one flat face sought from scratch fits anywhere along the model's faces
