@@ -11,7 +11,11 @@ when that fit fails. An image no model explains still has its image
 features; its pose features are failures. So has an image the field of view
 cuts (it reaches the first or the last ray) to fewer than ``min_cut_rays``
 rays: the part in view no longer pins the object's centre, which then jumps
-by tens of centimetres.
+by tens of centimetres. And so has every image of a track until the track
+has shown one of at least ``class_min_rays`` rays, and it names no class
+till then: every model fits a few points about as well (on seed 3, 21 of
+the 204 frames of a small round class were slivers of the box at its
+tracks' starts).
 
 The thresholds bound to the range noise follow the noise the grid measured
 (:func:`grounding.noise.follow_noise`; on the default laser they are as
@@ -53,7 +57,8 @@ _RESEEK_GROWTH = 2.0
 
 @dataclass(frozen=True)
 class FrameGrounding:
-    """One frame's features (name to tuple), its track and recognised class (-1: none),
+    """One frame's features (name to tuple), its track and recognised class (-1: none, or
+    not named yet: see ``class_min_rays``),
     and whether the object was *seen moved*, ``moved_ago`` frames before this one (0:
     now). A move is seen when the object's track broke because it turned up where no
     motion could have taken it, and the model it was last recognised by no longer
@@ -109,6 +114,7 @@ class Grounder:
         # frame of the jump, until an image large enough says whether it is still there
         self._pending: tuple[int, tuple[float, float, float], int] | None = None
         self._points = 0  # image points of the current track
+        self._widest = 0  # rays of the current track's largest image
 
     def step(
         self, ranges: np.ndarray, pose: np.ndarray, t: float, session: int = 0
@@ -171,9 +177,10 @@ class Grounder:
             new_track = True
         fit = self._fit(image, pose, new_track=new_track)
         self._track = track
+        named = self._class if self._widest >= self.spec.class_min_rays else -1
         cut = image.first == 0 or image.last == len(self.angles) - 1
         # the field of view cuts the image: the little seen no longer pins the centre
-        if fit is None or (cut and image.rays < self.spec.min_cut_rays):
+        if fit is None or named < 0 or (cut and image.rays < self.spec.min_cut_rays):
             features["object-position"] = (math.nan, math.nan)
             features["object-heading"] = (math.nan, math.nan)
         else:
@@ -187,7 +194,7 @@ class Grounder:
         return FrameGrounding(
             features=features,
             track=track,
-            object_class=self._class,
+            object_class=named,
             rays=image.rays,
             moved=moved,
             moved_ago=ago,
@@ -245,8 +252,12 @@ class Grounder:
         A box corner seen alone fits the mirror-image corner of a box model with
         most points agreeing, at a pose that is wrong by a face's length; its
         mirror image then fits better still. Such a pose is not reported.
+
+        "Two directions" is read from the normals of the class model, which is
+        thinned onto its surface, so they are the surface's (``pin_constraint``,
+        below ``min_constraint``, which is read against noisy normals).
         """
-        if fit.constraint < self.spec.min_constraint:
+        if fit.constraint < self.spec.pin_constraint:
             return False
         mirrored = image.points.copy()
         mirrored[:, 0] = 2 * mirrored[:, 0].mean() - mirrored[:, 0]
@@ -290,7 +301,7 @@ class Grounder:
         (:meth:`_may_seek`); a model far behind the leader of a settled
         track is registered only every few frames. A pose is reported only once it has been pinned
         down in the track, by an image showing surfaces in two directions
-        (``min_constraint``) or by a round model: a single flat face, sought
+        (``pin_constraint``) or by a round model: a single flat face, sought
         from scratch, fits anywhere along the model's faces.
         """
         spec = self.spec
@@ -305,6 +316,7 @@ class Grounder:
             self._sought = np.zeros(count)
             self._frames = 0
             self._points = 0
+            self._widest = 0
         fits: list[Fit | None] = [None] * count
         checked, self._checked = self._checked, None
         leader = self._class
@@ -351,6 +363,7 @@ class Grounder:
             self._evidence[index] += score * len(image.points)
         self._frames += 1
         self._points += len(image.points)
+        self._widest = max(self._widest, image.rays)
         if count == 0:
             self._class = -1
             return None

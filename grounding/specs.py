@@ -64,7 +64,20 @@ class GroundingSpec:
     image's centroid moves more than ``max_speed * dt + jump_tolerance``. Such
     a jump is taken for a hand's move (``perceived_move``) only in an image of
     at least ``move_min_rays`` rays (a few stray returns are no object moved)
-    that the track's last model does not fit where it was.
+    that the track's last model does not fit where it was. A track names its
+    class (and gives the pose its model reads) only once it has shown an
+    image of at least ``class_min_rays`` rays: a few points fit every model
+    about as well, and the class named on them is a near tie's draw.
+    A pose is reported once an image has pinned it down in the track: its
+    fit's constraint (the smallest over the largest eigenvalue of the scatter
+    of the normals it pairs with, :class:`grounding.icp.Fit`) is at least
+    ``pin_constraint``. The class models it is read against are thinned
+    onto their surfaces (:func:`grounding.library.build_library`), so a flat
+    face reads near 0 and a corner the share of its points on the shorter
+    face; ``min_constraint``, which images and track models are held to,
+    reads noisy normals (a model's noise band, an image's own points), and
+    held to it the thinned models pinned the box on a fifth to a third
+    fewer frames.
     Shape models: points kept on a ``voxel`` grid, registered by ICP of at most
     ``icp_iterations`` iterations. A track's model joins a known object's model
     when their registration residual is below ``match_residual``. With
@@ -96,6 +109,7 @@ class GroundingSpec:
     max_speed: PositiveFloat = 0.3
     jump_tolerance: NonNegativeFloat = 0.04
     move_min_rays: PositiveInt = 10
+    class_min_rays: PositiveInt = 10
     min_distance_window: PositiveInt = 3
     smooth_rays: PositiveInt = 3
     voxel: PositiveFloat = 0.01
@@ -112,6 +126,7 @@ class GroundingSpec:
     grow_residual: PositiveFloat = 0.008
     grow_inliers: PositiveFloat = 0.9
     min_constraint: PositiveFloat = 0.15
+    pin_constraint: PositiveFloat = 0.05
     circle_tolerance: PositiveFloat = 0.01
     new_model_rays: PositiveInt = 15
     model_min_views: PositiveInt = 20
