@@ -11,7 +11,11 @@ when that fit fails. An image no model explains still has its image
 features; its pose features are failures. So has an image the field of view
 cuts (it reaches the first or the last ray) to fewer than ``min_cut_rays``
 rays: the part in view no longer pins the object's centre, which then jumps
-by tens of centimetres.
+by tens of centimetres. And so has every image of a track until the track
+has shown one of at least ``class_min_rays`` rays, and it names no class
+till then: every model fits a few points about as well (on seed 3, 21 of
+the 204 frames of a small round class were slivers of the box at its
+tracks' starts).
 
 The thresholds bound to the range noise follow the noise the grid measured
 (:func:`grounding.noise.follow_noise`; on the default laser they are as
@@ -46,11 +50,15 @@ __all__ = ["FrameGrounding", "Grounder"]
 _SETTLE_FRAMES = 10
 _TRAILING_RATIO = 2.0
 _TRAILING_EVERY = 5
+# A model whose seek failed is sought again, before reseed_frames, once the image has
+# _RESEEK_GROWTH times the points it was last sought on (Grounder._may_seek).
+_RESEEK_GROWTH = 2.0
 
 
 @dataclass(frozen=True)
 class FrameGrounding:
-    """One frame's features (name to tuple), its track and recognised class (-1: none),
+    """One frame's features (name to tuple), its track and recognised class (-1: none, or
+    not named yet: see ``class_min_rays``),
     and whether the object was *seen moved*, ``moved_ago`` frames before this one (0:
     now). A move is seen when the object's track broke because it turned up where no
     motion could have taken it, and the model it was last recognised by no longer
@@ -95,6 +103,7 @@ class Grounder:
         self._evidence = np.zeros(0)
         self._since_seed = np.zeros(0, dtype=int)
         self._last_score = np.zeros(0)  # per model: its last registration's score
+        self._sought = np.zeros(0)  # per model: the points of the image it was last sought on
         self._held: tuple[float, float, float] | None = None  # last good pose of the track
         self._pinned: list[bool] = []  # per model: its pose has been pinned down in this track
         self._checked: tuple[int, tuple[float, float, float] | None, Fit] | None = None
@@ -105,6 +114,7 @@ class Grounder:
         # frame of the jump, until an image large enough says whether it is still there
         self._pending: tuple[int, tuple[float, float, float], int] | None = None
         self._points = 0  # image points of the current track
+        self._widest = 0  # rays of the current track's largest image
 
     def step(
         self, ranges: np.ndarray, pose: np.ndarray, t: float, session: int = 0
@@ -167,9 +177,10 @@ class Grounder:
             new_track = True
         fit = self._fit(image, pose, new_track=new_track)
         self._track = track
+        named = self._class if self._widest >= self.spec.class_min_rays else -1
         cut = image.first == 0 or image.last == len(self.angles) - 1
         # the field of view cuts the image: the little seen no longer pins the centre
-        if fit is None or (cut and image.rays < self.spec.min_cut_rays):
+        if fit is None or named < 0 or (cut and image.rays < self.spec.min_cut_rays):
             features["object-position"] = (math.nan, math.nan)
             features["object-heading"] = (math.nan, math.nan)
         else:
@@ -183,7 +194,7 @@ class Grounder:
         return FrameGrounding(
             features=features,
             track=track,
-            object_class=self._class,
+            object_class=named,
             rays=image.rays,
             moved=moved,
             moved_ago=ago,
@@ -217,6 +228,23 @@ class Grounder:
             return False
         return bool(self._evidence[index] > _TRAILING_RATIO * self._evidence[leader])
 
+    def _may_seek(self, index: int, points: int) -> bool:
+        """Whether model ``index``, whose fit failed, may be sought afresh on an image of
+        ``points`` points: ``reseed_frames`` frames after it last was, or sooner once the
+        image has ``_RESEEK_GROWTH`` times the points it was last sought on.
+
+        A seek that failed on a sliver at a track's start says little (a few
+        points fit any model, or none), yet until the model is sought again it
+        is charged ``max_pair`` per point. On seed 0 the can's round model,
+        missed on a 3-ray image, was charged so for ten frames, and then took
+        25 frames of better fits to overtake a box corner's model. An image
+        grows from a sliver to its full size in a few doublings, so this adds
+        a few seeks per track; a model lost on a full image waits as before.
+        """
+        if self._since_seed[index] >= self.spec.reseed_frames:
+            return True
+        return bool(points >= _RESEEK_GROWTH * self._sought[index])
+
     def _pins(self, image: ObjectImage, model: ShapeModel, fit: Fit, pose: np.ndarray) -> bool:
         """Whether ``fit`` pins the model's pose down: the image shows surfaces in two
         directions, and fits better than its own mirror image does.
@@ -224,8 +252,12 @@ class Grounder:
         A box corner seen alone fits the mirror-image corner of a box model with
         most points agreeing, at a pose that is wrong by a face's length; its
         mirror image then fits better still. Such a pose is not reported.
+
+        "Two directions" is read from the normals of the class model, which is
+        thinned onto its surface, so they are the surface's (``pin_constraint``,
+        below ``min_constraint``, which is read against noisy normals).
         """
-        if fit.constraint < self.spec.min_constraint:
+        if fit.constraint < self.spec.pin_constraint:
             return False
         mirrored = image.points.copy()
         mirrored[:, 0] = 2 * mirrored[:, 0].mean() - mirrored[:, 0]
@@ -265,10 +297,11 @@ class Grounder:
         image point's distance to the model (capped at ``max_pair``). Each model
         is registered from its own previous pose; a model whose fit fails is
         sought afresh (from a ring of headings) at most every
-        ``reseed_frames`` frames; a model far behind the leader of a settled
+        ``reseed_frames`` frames, or sooner once the image has grown
+        (:meth:`_may_seek`); a model far behind the leader of a settled
         track is registered only every few frames. A pose is reported only once it has been pinned
         down in the track, by an image showing surfaces in two directions
-        (``min_constraint``) or by a round model: a single flat face, sought
+        (``pin_constraint``) or by a round model: a single flat face, sought
         from scratch, fits anywhere along the model's faces.
         """
         spec = self.spec
@@ -280,8 +313,10 @@ class Grounder:
             self._evidence = np.zeros(count)
             self._since_seed = np.full(count, spec.reseed_frames)
             self._last_score = np.full(count, spec.max_pair)
+            self._sought = np.zeros(count)
             self._frames = 0
             self._points = 0
+            self._widest = 0
         fits: list[Fit | None] = [None] * count
         checked, self._checked = self._checked, None
         leader = self._class
@@ -309,8 +344,9 @@ class Grounder:
                 )
                 if fit.inliers < spec.match_inliers:
                     fit = None
-            if fit is None and self._since_seed[index] >= spec.reseed_frames:
+            if fit is None and self._may_seek(index, len(image.points)):
                 self._since_seed[index] = 0
+                self._sought[index] = len(image.points)
                 found = recognise(image.points, [model], spec, viewpoint=pose[:2])
                 fit = None if found is None else found[1]
                 # one flat face sought from scratch fits anywhere along the model's faces
@@ -327,6 +363,7 @@ class Grounder:
             self._evidence[index] += score * len(image.points)
         self._frames += 1
         self._points += len(image.points)
+        self._widest = max(self._widest, image.rays)
         if count == 0:
             self._class = -1
             return None
