@@ -16,7 +16,10 @@ significant change of the bound (``width``: the variable's own threshold of
 significant change), widened inward to the ``min_examples`` nearest the
 bound where it holds fewer: a bound at the sparse rim of the data is judged
 by the examples nearest it, not waved through. Only when the whole context
-holds fewer than ``min_examples`` is there too little to say. Bounds are
+holds fewer than ``min_examples`` is there too little to say; and where no
+band of at least ``min_examples`` passes, the bound stays where the F-measure
+put it (shrinking it to the last few examples, where the data ends, would
+keep a sliver that works no better), and the evaluation judges it. Bounds are
 tightened one at a time, in the order they were chosen, each among the
 examples the other atoms keep.
 
@@ -62,8 +65,13 @@ def _edge(
     # ... or, where that holds too few, the ``least`` examples nearest the bound
     bottom = np.maximum(np.minimum(bottom, top - math.ceil(least)), 0)
     count = top - bottom
+    if x.size < least:
+        return atom.threshold  # the whole context holds too few to say
     share = (cumulative[top] - cumulative[bottom]) / count
-    good = (count < least) | (share >= bar)
+    # a candidate with fewer than ``least`` examples at or inside it has too few to
+    # judge its band by: it cannot be chosen (else a context with no working edge
+    # would shrink to its last ``least`` examples, where the data ends)
+    good = (count >= least) & (share >= bar)
     # candidates from the bound inward; the last of equal values stands for them all
     last = np.concatenate((x[1:] != x[:-1], [True]))
     passing = np.flatnonzero(good & last)

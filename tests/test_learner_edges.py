@@ -93,3 +93,19 @@ def test_relearning_keeps_the_law_s_label_and_weighs_whole_steps():
     doubled = join_examples([(ex, 2)])
     assert doubled.count == 2 * ex.count
     assert np.array_equal(doubled.deltas["x"][::2], ex.deltas["x"], equal_nan=True)
+
+
+def test_a_context_whose_edge_never_works_keeps_its_bound_rather_than_shrinking_to_the_rim():
+    from learner.conjunction import Atom
+    from learner.edges import tighten_edges
+
+    rng = np.random.default_rng(3)
+    x = rng.uniform(0.0, 2.0, 3000)
+    works = rng.uniform(size=x.size) < 0.5  # half the time, wherever it is run from
+    atom = Atom("x", "<=", 1.5)
+    (kept,) = tighten_edges((atom,), {"x": x}, works, np.ones(x.size, bool), {"x": 0.2}, 0.8, 70)
+    assert kept.threshold == atom.threshold  # no band passes: there is nowhere better
+    few = x <= 1.5
+    few[np.flatnonzero(few)[50:]] = False  # a context of 50 examples: too few to judge
+    (alone,) = tighten_edges((atom,), {"x": x}, works, few, {"x": 0.2}, 0.8, 70)
+    assert alone.threshold == atom.threshold
