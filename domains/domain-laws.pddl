@@ -44,7 +44,7 @@
   :effect (and (not (mean-index-in ?src)) (mean-index-in ?dst)))
  (:action min-distance-down
   :parameters ( ?src_0 - min-distance-region ?dst_0 - min-distance-region ?in-mean-index - mean-index-region)
-  :precondition (and (min-distance-in ?src_0) (min-distance-down-to ?src_0 ?dst_0) (mean-index-in ?in-mean-index) (min-distance-from-1 ?src_0) (mean-index-below-4 ?in-mean-index) (mean-index-from-3 ?in-mean-index))
+  :precondition (and (min-distance-in ?src_0) (min-distance-down-to ?src_0 ?dst_0) (mean-index-in ?in-mean-index) (min-distance-from-1 ?src_0) (mean-index-from-3 ?in-mean-index) (mean-index-below-4 ?in-mean-index))
   :effect (and (not (min-distance-in ?src_0)) (min-distance-in ?dst_0)))
  (:action object-position-direction-robot-heading
   :parameters ( ?in-mean-index - mean-index-region ?in-min-distance - min-distance-region)

@@ -3,7 +3,7 @@
 ; action push: law object-position:direction[robot-heading]
 ; action turn-down: law robot-heading-angle:down
 ; action turn-up: law robot-heading-angle:up
-; cells of 0.1 m; contact at 0.340 m (the push law's context, measured); floor radius 0.6 m
+; cells of 0.1 m; contact at 0.344 m (the push law's context, measured); floor radius 0.6 m
 (define (problem playpen-pose-problem)
  (:domain playpen-pose-domain)
  (:objects
@@ -128,6 +128,7 @@
               (on-floor k-m11 k-m3)
               (on-floor k-m11 k-m2)
               (on-floor k-m11 k-m1)
+              (on-floor k-m10 k-m8)
               (on-floor k-m10 k-m7)
               (on-floor k-m10 k-m6)
               (on-floor k-m10 k-m5)
@@ -137,6 +138,7 @@
               (on-floor k-m10 k-m1)
               (on-floor k-m10 k-p0)
               (on-floor k-m10 k-p1)
+              (on-floor k-m10 k-p2)
               (on-floor k-m9 k-m9)
               (on-floor k-m9 k-m8)
               (on-floor k-m9 k-m7)
@@ -165,6 +167,7 @@
               (on-floor k-m8 k-p2)
               (on-floor k-m8 k-p3)
               (on-floor k-m8 k-p4)
+              (on-floor k-m7 k-m11)
               (on-floor k-m7 k-m10)
               (on-floor k-m7 k-m9)
               (on-floor k-m7 k-m8)
@@ -180,6 +183,7 @@
               (on-floor k-m7 k-p2)
               (on-floor k-m7 k-p3)
               (on-floor k-m7 k-p4)
+              (on-floor k-m7 k-p5)
               (on-floor k-m6 k-m11)
               (on-floor k-m6 k-m10)
               (on-floor k-m6 k-m9)
@@ -343,6 +347,7 @@
               (on-floor k-p2 k-p3)
               (on-floor k-p2 k-p4)
               (on-floor k-p2 k-p5)
+              (on-floor k-p3 k-m11)
               (on-floor k-p3 k-m10)
               (on-floor k-p3 k-m9)
               (on-floor k-p3 k-m8)
@@ -358,6 +363,7 @@
               (on-floor k-p3 k-p2)
               (on-floor k-p3 k-p3)
               (on-floor k-p3 k-p4)
+              (on-floor k-p3 k-p5)
               (on-floor k-p4 k-m10)
               (on-floor k-p4 k-m9)
               (on-floor k-p4 k-m8)
@@ -386,6 +392,7 @@
               (on-floor k-p5 k-p1)
               (on-floor k-p5 k-p2)
               (on-floor k-p5 k-p3)
+              (on-floor k-p6 k-m8)
               (on-floor k-p6 k-m7)
               (on-floor k-p6 k-m6)
               (on-floor k-p6 k-m5)
@@ -395,6 +402,7 @@
               (on-floor k-p6 k-m1)
               (on-floor k-p6 k-p0)
               (on-floor k-p6 k-p1)
+              (on-floor k-p6 k-p2)
               (on-floor k-p7 k-m5)
               (on-floor k-p7 k-m4)
               (on-floor k-p7 k-m3)

@@ -3,7 +3,7 @@
 ; action push: law object-position:direction[robot-heading]
 ; action turn-down: law robot-heading-angle:down
 ; action turn-up: law robot-heading-angle:up
-; cells of 0.1 m; contact at 0.340 m (the push law's context, measured); floor radius 0.6 m
+; cells of 0.1 m; contact at 0.344 m (the push law's context, measured); floor radius 0.6 m
 (define (problem playpen-pose-problem)
  (:domain playpen-pose-domain)
  (:objects
@@ -128,6 +128,7 @@
               (on-floor k-m12 k-p1)
               (on-floor k-m12 k-p2)
               (on-floor k-m12 k-p3)
+              (on-floor k-m11 k-m4)
               (on-floor k-m11 k-m3)
               (on-floor k-m11 k-m2)
               (on-floor k-m11 k-m1)
@@ -137,6 +138,7 @@
               (on-floor k-m11 k-p3)
               (on-floor k-m11 k-p4)
               (on-floor k-m11 k-p5)
+              (on-floor k-m11 k-p6)
               (on-floor k-m10 k-m5)
               (on-floor k-m10 k-m4)
               (on-floor k-m10 k-m3)
@@ -165,6 +167,7 @@
               (on-floor k-m9 k-p6)
               (on-floor k-m9 k-p7)
               (on-floor k-m9 k-p8)
+              (on-floor k-m8 k-m7)
               (on-floor k-m8 k-m6)
               (on-floor k-m8 k-m5)
               (on-floor k-m8 k-m4)
@@ -180,6 +183,7 @@
               (on-floor k-m8 k-p6)
               (on-floor k-m8 k-p7)
               (on-floor k-m8 k-p8)
+              (on-floor k-m8 k-p9)
               (on-floor k-m7 k-m7)
               (on-floor k-m7 k-m6)
               (on-floor k-m7 k-m5)
@@ -343,6 +347,7 @@
               (on-floor k-p1 k-p7)
               (on-floor k-p1 k-p8)
               (on-floor k-p1 k-p9)
+              (on-floor k-p2 k-m7)
               (on-floor k-p2 k-m6)
               (on-floor k-p2 k-m5)
               (on-floor k-p2 k-m4)
@@ -358,6 +363,7 @@
               (on-floor k-p2 k-p6)
               (on-floor k-p2 k-p7)
               (on-floor k-p2 k-p8)
+              (on-floor k-p2 k-p9)
               (on-floor k-p3 k-m6)
               (on-floor k-p3 k-m5)
               (on-floor k-p3 k-m4)
@@ -386,6 +392,7 @@
               (on-floor k-p4 k-p5)
               (on-floor k-p4 k-p6)
               (on-floor k-p4 k-p7)
+              (on-floor k-p5 k-m4)
               (on-floor k-p5 k-m3)
               (on-floor k-p5 k-m2)
               (on-floor k-p5 k-m1)
@@ -395,6 +402,7 @@
               (on-floor k-p5 k-p3)
               (on-floor k-p5 k-p4)
               (on-floor k-p5 k-p5)
+              (on-floor k-p5 k-p6)
               (on-floor k-p6 k-m1)
               (on-floor k-p6 k-p0)
               (on-floor k-p6 k-p1)
