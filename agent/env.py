@@ -30,6 +30,7 @@ import numpy as np
 
 from agent.body import Body, Sensed
 from agent.specs import BodySpec
+from grounding.specs import DEFAULT_POSE_SOURCE
 from sim.specs import (
     ExperimenterSpec,
     FaultSpec,
@@ -59,7 +60,7 @@ class PlaypenEnv(gym.Env):
         rate_hz: float = 10.0,
         max_seconds: float = 300.0,
         render_mode: str | None = None,
-        pose_source: str = "estimate",
+        pose_source: str = DEFAULT_POSE_SOURCE,
         faults: FaultSpec | None = None,
     ) -> None:
         self._specs = (

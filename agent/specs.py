@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Annotated
 
-from grounding.specs import POSE_SOURCES, LocaliseSpec
+from grounding.specs import DEFAULT_POSE_SOURCE, POSE_SOURCES, LocaliseSpec
 from planner.engines import PLANNERS
 from planner.executive import PAPER, Chaining
 from sim.specs import (
@@ -210,7 +210,7 @@ class BodySpec:
     experimenter: ExperimenterSpec
     rate_hz: PositiveFloat
     localise: LocaliseSpec = field(default_factory=LocaliseSpec)
-    pose_source: Annotated[str, OneOf(POSE_SOURCES)] = "estimate"
+    pose_source: Annotated[str, OneOf(POSE_SOURCES)] = DEFAULT_POSE_SOURCE
     faults: FaultSpec = field(default_factory=FaultSpec)
 
     def __post_init__(self) -> None:

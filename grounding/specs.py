@@ -12,10 +12,12 @@ from typing import Annotated
 
 from spec.fields import NonNegativeFloat, OneOf, PositiveFloat, PositiveInt, check_fields
 
-__all__ = ["POSE_SOURCES", "GroundingSpec", "LocaliseSpec"]
+__all__ = ["DEFAULT_POSE_SOURCE", "POSE_SOURCES", "GroundingSpec", "LocaliseSpec"]
 
 POSE_SOURCES = ("truth", "estimate")
 """Where the robot's pose comes from: the simulator's, or the robot's own estimate."""
+DEFAULT_POSE_SOURCE = "estimate"
+"""The robot's own pose, unless a config says otherwise (``"truth"``: the ablation)."""
 
 
 @dataclass(frozen=True)
@@ -141,7 +143,7 @@ class GroundingSpec:
     noise_z: PositiveFloat = 3.29
     thin_radius: NonNegativeFloat = 0.0
     localise: LocaliseSpec = field(default_factory=LocaliseSpec)
-    pose_source: Annotated[str, OneOf(POSE_SOURCES)] = "estimate"
+    pose_source: Annotated[str, OneOf(POSE_SOURCES)] = DEFAULT_POSE_SOURCE
 
     def __post_init__(self) -> None:
         check_fields(self)
