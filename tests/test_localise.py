@@ -69,11 +69,16 @@ def test_an_object_pushed_along_in_front_is_left_out_of_the_registration():
     assert pose_error(left_out, truth).position_p95_m < 0.01
 
 
-def test_a_known_map_localises_a_new_episode_from_where_it_starts():
+def _known_map(spec: LocaliseSpec) -> BackgroundMap:
+    """The room's map, from every fifth scan of an earlier wander at its true poses."""
     truth, _ = _drive(800, seed=7)
     scans = _scans(truth, np.random.default_rng(8), disc_ahead=False)
+    return BackgroundMap.build(map_points(scans[::5], ANGLES, truth[::5], 4.0, spec), spec)
+
+
+def test_a_known_map_localises_a_new_episode_from_where_it_starts():
     spec = LocaliseSpec()
-    known = BackgroundMap.build(map_points(scans[::5], ANGLES, truth[::5], 4.0, spec), spec)
+    known = _known_map(spec)
     later, later_odometry = _drive(600, seed=9)
     later_scans = _scans(later, np.random.default_rng(10), disc_ahead=False)
     poses, _ = localise_episode(
@@ -90,10 +95,8 @@ def test_localisation_settings_are_checked():
 
 
 def test_told_roughly_where_it_starts_the_robot_finds_itself_on_a_known_map():
-    truth, _ = _drive(800, seed=7)
-    scans = _scans(truth, np.random.default_rng(8), disc_ahead=False)
     spec = LocaliseSpec()
-    known = BackgroundMap.build(map_points(scans[::5], ANGLES, truth[::5], 4.0, spec), spec)
+    known = _known_map(spec)
     later, later_odometry = _drive(2, seed=9)
     first = _scans(later, np.random.default_rng(10), disc_ahead=False)[:1]
     error = (spec.start_error, spec.start_heading_error)
