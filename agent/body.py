@@ -233,11 +233,10 @@ class Body:
 
     def _start_error(self) -> tuple[float, float] | None:
         """The sd of the told set-down pose's error (m, rad); None when it is exact (no
-        map to find itself on, or the simulator's pose used)."""
-        spec = self.spec.localise
-        if self._background is None or self.spec.pose_source != "estimate":
+        map to find itself on: there is one only with perception and the estimate)."""
+        if self._background is None:
             return None
-        return spec.start_error, spec.start_heading_error
+        return self.spec.localise.start_error, self.spec.localise.start_heading_error
 
     def watch(self, watcher: Callable[[Sensed], None]) -> None:
         """Call ``watcher`` with every frame sensed from now on (a belief kept over time)."""

@@ -210,12 +210,12 @@ def _search_offsets(start_error: tuple[float, float] | None) -> np.ndarray | Non
     start is told exactly."""
     if start_error is None or (start_error[0] <= 0 and start_error[1] <= 0):
         return None
-    steps = np.linspace(-_SEARCH_SD, _SEARCH_SD, _SEARCH_STEPS)
-    position = steps * start_error[0] if start_error[0] > 0 else np.zeros(1)
-    heading = steps * start_error[1] if start_error[1] > 0 else np.zeros(1)
+    steps = np.linspace(-_SEARCH_SD, _SEARCH_SD, _SEARCH_STEPS)  # in sd
+    position = steps if start_error[0] > 0 else np.zeros(1)
+    heading = steps if start_error[1] > 0 else np.zeros(1)
     grid = np.array([(dx, dy, dh) for dx in position for dy in position for dh in heading])
-    sd = np.array([max(start_error[0], 1e-9)] * 2 + [max(start_error[1], 1e-9)])
-    return grid[np.argsort(((grid / sd) ** 2).sum(axis=1), kind="stable")]
+    nearest_first = grid[np.argsort((grid**2).sum(axis=1), kind="stable")]
+    return nearest_first * (start_error[0], start_error[0], start_error[1])
 
 
 def localise_episode(

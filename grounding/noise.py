@@ -61,7 +61,7 @@ def point_noise(noise: float, spec: GroundingSpec) -> float:
 def surface_radius(spec: GroundingSpec, noise: float) -> float:
     """The radius a finished class model is thinned at: ``z p``, the half-width of
     the band a surface's image points scatter over (:func:`point_noise`, ``z =
-    spec.noise_z``), or ``spec.thin_radius`` if larger; 0.0 without noise.
+    spec.noise_z``), or ``spec.thin_radius`` if larger (and alone without noise).
 
     On the default laser that is 1.96 cm: the band is about 4 cm across, and
     a 1 cm voxel's mean keeps it (:mod:`grounding.shapes`).

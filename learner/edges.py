@@ -57,16 +57,14 @@ def _edge(
     x, hits = x[order], positive[order].astype(np.int64)
     inside = x <= limit
     x, hits = x[inside], hits[inside]
-    if x.size == 0:
-        return atom.threshold
+    if x.size < max(least, 1):
+        return atom.threshold  # the whole context holds too few to say
     cumulative = np.concatenate(([0], np.cumsum(hits)))
     top = np.arange(1, x.size + 1)  # band of candidate j: x in (x[j] - width, x[j]] ...
     bottom = np.searchsorted(x, x - width, side="right")
     # ... or, where that holds too few, the ``least`` examples nearest the bound
     bottom = np.maximum(np.minimum(bottom, top - math.ceil(least)), 0)
     count = top - bottom
-    if x.size < least:
-        return atom.threshold  # the whole context holds too few to say
     share = (cumulative[top] - cumulative[bottom]) / count
     # a candidate with fewer than ``least`` examples at or inside it has too few to
     # judge its band by: it cannot be chosen (else a context with no working edge

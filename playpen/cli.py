@@ -14,7 +14,7 @@ from typing import Annotated
 
 import typer
 
-from playpen import pipeline
+from playpen import pipeline, pushes
 from playpen.config import Config, apply_overrides, load_config, replace, to_toml
 from playpen.display import Display
 from playpen.errors import BadInput, PlaypenError
@@ -189,7 +189,7 @@ def push_command(
     overrides = [] if tolerance is None else [f"plan.tolerance={tolerance!r}"]
     overrides += [] if planner is None else [f"plan.planner={planner}"]
     config = apply_overrides(config, overrides)
-    result, path = pipeline.push(
+    result, path = pushes.push(
         folder,
         object_name,
         target,

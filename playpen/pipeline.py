@@ -10,7 +10,8 @@ skipped when its outputs are newer than its inputs (and the run's config is
 this one), and one process pool, whose workers import every stage's modules
 as they start, serves every stage. Each stage is also a function of its own
 here, which ``playpen <stage>``, the tests and the benchmarks call, so the
-stages are wired together in this one place.
+stages are wired together in this one place (the pushes, ``playpen push``
+and the demos, in :mod:`playpen.pushes`).
 
 What the pipeline has to say goes through a :class:`~playpen.display.Display`:
 the command line's prints lines and draws progress bars, ``QUIET`` says
@@ -23,16 +24,16 @@ import shutil
 import time
 from collections.abc import Sequence
 from concurrent.futures import Executor
-from dataclasses import dataclass
 from pathlib import Path
 
-from agent.push import Goal, PushResult
+from agent.push import Goal
 from learner.laws import ControlLaw
 from planner.dependency import atom_text
 from playpen.config import Config, config_diff
 from playpen.display import QUIET, Display
 from playpen.errors import BadInput
 from playpen.pool import worker_pool
+from playpen.pushes import push_demos
 from playpen.records import (
     final_laws,
     learned_config,
@@ -40,30 +41,24 @@ from playpen.records import (
     read_evaluation,
     read_laws,
 )
-from playpen.report.animation import GIF_EVERY, write_gif
 from playpen.report.write import write_graph, write_report
 from playpen.rundir import RunDir
-from playpen.stages.demos import run_demo
 from playpen.stages.evaluate import evaluate_run
 from playpen.stages.explore import run_exploration
 from playpen.stages.export import DEFAULT_GOAL, export_run
 from playpen.stages.ground import ground_exploration, grounding_arrays
 from playpen.stages.learn import Learned, learn_run
-from playpen.stages.push import check_planned, push_run
 from playpen.timings import record_timings
 from playpen.verdicts import LawEvaluation, evaluation_line
 
 __all__ = [
     "STAGES",
-    "Demo",
     "evaluate",
     "evaluated",
     "explore",
     "export",
     "graph",
     "learn",
-    "push",
-    "push_demos",
     "report",
     "run_pipeline",
 ]
@@ -228,92 +223,6 @@ def report(run: RunDir, display: Display = QUIET) -> tuple[Path, Path]:
     for path in paths:
         display.say(f"wrote {path}")
     return paths
-
-
-def push(
-    run: RunDir,
-    object_name: str,
-    goal: Goal,
-    start: tuple[float, float] | None = None,
-    config: Config | None = None,
-    gif: Path | None = None,
-) -> tuple[PushResult, Path]:
-    """One push in ``run`` (``playpen push``): ``push-<n>.json``, and the animation at
-    ``gif`` when given. A ``gif`` that cannot be written is refused before anything
-    is simulated; a push that found no first plan is PlanningFailed, after its
-    record (and animation) are written."""
-    if gif is not None and (gif.is_dir() or (gif.parent.exists() and not gif.parent.is_dir())):
-        raise BadInput(f"--gif {gif}: expected a file in a folder")
-    result, record = push_run(
-        run, object_name, goal, start, config, None if gif is None else GIF_EVERY
-    )
-    if gif is not None:
-        try:
-            write_gif(gif, result, config or run.read_config())
-        except OSError as err:
-            raise BadInput(
-                f"--gif {gif}: cannot be written ({err.strerror}); the record is in {record}"
-            ) from err
-    check_planned(result, goal, record)
-    return result, record
-
-
-@dataclass(frozen=True)
-class Demo:
-    """What a push demo did, and where its files are."""
-
-    object: str
-    success: bool
-    final_error: float
-    sim_seconds: float
-    replans: int
-    record: Path
-    gif: Path
-
-
-def _demo(folder: Path, config: Config, object_name: str) -> Demo:
-    run = RunDir(folder)
-    result, record = run_demo(run, config, object_name, film_every=GIF_EVERY)
-    gif = write_gif(run.file(RunDir.demo(object_name, ".gif")), result, config)
-    return Demo(
-        object_name,
-        result.success,
-        result.final_error,
-        result.sim_seconds,
-        result.replans,
-        record,
-        gif,
-    )
-
-
-def push_demos(
-    run: RunDir,
-    workers: int = 1,
-    names: Sequence[str] | None = None,
-    pool: Executor | None = None,
-    display: Display = QUIET,
-) -> list[Demo]:
-    """The push demos of ``names`` (default every object), side by side in ``workers``
-    processes (or ``pool``); BadInput when the run has nothing to push with."""
-    reason = no_pose_reason(run)
-    if reason:
-        raise BadInput(reason)
-    config = run.read_config()
-    names = list(config.objects.names if names is None else names)
-    with worker_pool(min(workers, len(names)), pool) as executor:
-        if executor is None:
-            demos = [_demo(run.path, config, name) for name in names]
-        else:
-            futures = [executor.submit(_demo, run.path, config, name) for name in names]
-            demos = [future.result() for future in futures]
-    for demo in demos:
-        verdict = "reached" if demo.success else "did not reach"
-        display.say(
-            f"demo: the {demo.object} {verdict} its goal (error {demo.final_error:.3f} m, "
-            f"{demo.sim_seconds:.0f} simulated s, {demo.replans} replans); "
-            f"wrote {demo.record} and {demo.gif}"
-        )
-    return demos
 
 
 def stale(run: RunDir, outputs: Sequence[str], inputs: Sequence[str]) -> bool:

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from playpen.pipeline import push_demos
+from playpen.pushes import push_demos
 from playpen.records import read_laws
 from playpen.report.write import feature_thresholds, write_report
 from playpen.rundir import RunDir
