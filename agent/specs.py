@@ -96,9 +96,10 @@ class EvaluateSpec:
     ``refine_rounds``: a law that is discarded is learned again from the
     exploration plus its own evaluation episodes (the experience of running
     it, which holds the failures the exploration had too few of); when that
-    changes the law (an atom added or dropped, or a threshold moved by more
-    than its feature's eps), the changed law is evaluated in a fresh episode
-    and that episode decides. 0: no second chance.
+    changes the law (an atom added or dropped, a threshold moved by more than
+    its feature's eps, or a context that leaves out at least ``refine_share``
+    of the runs the law was judged on), the changed law is evaluated in a
+    fresh episode and that episode decides. 0: no second chance.
 
     ``last_stretch`` and ``memory``: how the executive back-chains in
     evaluation episodes (:class:`planner.executive.Chaining`; a push has its
@@ -124,6 +125,7 @@ class EvaluateSpec:
     min_f_measure: Fraction = 0.8
     min_applicability: Fraction = 0.05
     refine_rounds: NonNegativeInt = 1
+    refine_share: Fraction = 0.1
     last_stretch: bool = True
     memory: bool = True
 

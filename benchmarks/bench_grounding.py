@@ -37,6 +37,7 @@ from playpen.measure.pose import pose_error
 from playpen.measure.truth import true_robot_pose
 from playpen.pipeline import run_pipeline
 from playpen.rundir import RunDir
+from playpen.stages.ground import exploration_poses
 
 
 def online_step_times(config: Config, trace: dict, run: RunDir) -> np.ndarray:
@@ -122,8 +123,18 @@ def main() -> None:
                 f"  robot pose as the robot localised it: position median "
                 f"{own.position_median_m * 100:.1f} cm, p95 {own.position_p95_m * 100:.1f} cm, "
                 f"max {own.position_max_m * 100:.1f} cm; heading p95 {own.heading_p95_deg:.2f} "
-                f"deg, max {own.heading_max_deg:.2f} deg"
+                f"deg, max {own.heading_max_deg:.2f} deg; jitter {own.jitter_median_m * 1e3:.1f} mm"
             )
+            if config.grounding.localise.smooth:
+                smooth = pose_error(exploration_poses(config, trace), truth)
+                print(
+                    f"  robot pose smoothed for learning: position median "
+                    f"{smooth.position_median_m * 100:.1f} cm, p95 "
+                    f"{smooth.position_p95_m * 100:.1f} cm, max "
+                    f"{smooth.position_max_m * 100:.1f} cm; heading p95 "
+                    f"{smooth.heading_p95_deg:.2f} deg; jitter "
+                    f"{smooth.jitter_median_m * 1e3:.1f} mm"
+                )
         if "odometry_pose" in trace:
             odo = pose_error(trace["odometry_pose"], truth)
             print(

@@ -36,6 +36,10 @@ class LocaliseSpec:
     ``start_error`` (m, each axis) and ``start_heading_error`` (rad), and
     searches around it (a hand's placing, "about here, facing so": 5 cm and
     5 degrees); where it builds its map, the told pose is its frame and exact.
+    With ``smooth``, a recorded episode's poses are smoothed before it is
+    grounded for learning (:mod:`grounding.smoothing`: each pose read from the
+    registrations on both sides of it, joined by the odometry); acting, the
+    robot has only the frames so far.
     """
 
     cell: PositiveFloat = 0.05
@@ -50,6 +54,7 @@ class LocaliseSpec:
     near: NonNegativeFloat = 0.4
     start_error: NonNegativeFloat = 0.05
     start_heading_error: NonNegativeFloat = 0.087
+    smooth: bool = True
 
     def __post_init__(self) -> None:
         check_fields(self)

@@ -7,10 +7,11 @@ import pytest
 
 from grounding.features import FEATURES
 from learner.conjunction import Atom
+from learner.deltas import Examples
 from learner.laws import ControlLaw
 from learner.specs import LearnSpec
 from playpen.config import Config
-from playpen.stages.episode import _reads_object_pose, is_new_law
+from playpen.stages.episode import _reads_object_pose, is_new_law, left_out_share
 from playpen.stages.evaluate import evaluation_order
 from playpen.stages.judgement import count
 from tests.support import hand_law
@@ -102,6 +103,43 @@ def test_a_refinement_is_a_new_law_only_when_it_changes_more_than_noise():
     assert not is_new_law(old, nudged, eps)
     assert is_new_law(old, moved, eps)
     assert is_new_law(old, bound, eps)
+
+
+def _runs(mean_index: np.ndarray, min_distance: np.ndarray) -> Examples:
+    n = len(mean_index)
+    return Examples(
+        start=np.arange(n),
+        features={"mean-index": mean_index[:, None], "min-distance": min_distance[:, None]},
+        motors={},
+        deltas={},
+        step_frames=7,
+        lost={},
+    )
+
+
+def test_a_tighter_bound_where_the_runs_crowd_is_counted_by_the_runs_it_leaves_out():
+    """A bound moved by less than eps is the same law by its thresholds, but not when
+    a third of the law's runs lie between the old bound and the new (back-chaining
+    stops the turning laws as soon as the context holds, so runs crowd at the bound)."""
+    old = _law("o", "direction[h]", [Atom("mean-index", "<=", 0.96)], epsilon_prime=0.3)
+    new = _law("o", "direction[h]", [Atom("mean-index", "<=", 0.88)], epsilon_prime=0.3)
+    assert not is_new_law(old, new, {"mean-index": 0.175})
+    crowded = _runs(np.r_[np.linspace(0.0, 0.8, 60), np.full(30, 0.93)], np.full(90, 0.1))
+    spread = _runs(np.r_[np.linspace(0.0, 0.8, 87), np.full(3, 0.93)], np.full(90, 0.1))
+    assert left_out_share(new, [crowded]) == pytest.approx(30 / 90)
+    assert left_out_share(new, [spread]) == pytest.approx(3 / 90)
+    assert left_out_share(new, [crowded, spread]) == pytest.approx(33 / 180)
+    assert left_out_share(new, []) == 0.0
+    # a context variable not perceived at a run keeps the law from running there
+    unseen = _runs(np.full(10, np.nan), np.full(10, 0.1))
+    assert left_out_share(new, [unseen]) == 1.0
+    both = _law(
+        "o",
+        "direction[h]",
+        [Atom("mean-index", "<=", 0.88), Atom("min-distance", "<=", 0.05)],
+        epsilon_prime=0.3,
+    )
+    assert left_out_share(both, [spread]) == 1.0
 
 
 def test_laws_that_call_none_are_evaluated_first_and_cycles_together():

@@ -15,7 +15,8 @@ Law ``i`` draws from the evaluation stream (:class:`agent.streams.Stream`),
 ``(2, i, r)``: laser noise, the experimenter, the executive, grounding.
 
 :func:`refine` learns a discarded law again from the exploration and its own
-evaluation episodes; :func:`is_new_law` says whether that gave another law.
+evaluation episodes; :func:`is_new_law` and :func:`left_out_share` say whether
+that gave another law.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ from agent.evaluation import EvaluationSchedule, evaluation_episode
 from agent.streams import Stream, generators
 from grounding.occupancy import OccupancyGrid
 from grounding.shapes import ShapeModel
-from learner.deltas import examples, join_examples, select
+from learner.deltas import Examples, examples, join_examples, select
 from learner.evidence import Counts, Judgement, judge
 from learner.laws import ControlLaw
 from learner.mine import change_thresholds, relearn_law
@@ -38,7 +39,7 @@ from playpen.stages.judgement import count
 from playpen.stages.learn import learner_trace, perceived_features
 from playpen.verdicts import LawEvaluation
 
-__all__ = ["CHECK_EVERY", "is_new_law", "law_episode", "law_rngs", "refine"]
+__all__ = ["CHECK_EVERY", "is_new_law", "law_episode", "law_rngs", "left_out_share", "refine"]
 
 CHECK_EVERY = 5
 """Decisions between two looks at the evidence (3.5 simulated seconds at the default step)."""
@@ -149,9 +150,15 @@ def refine(
 ) -> ControlLaw | None:
     """``law`` learned again from the exploration and ``episodes`` (its own evaluation
     episodes), for the same change measured the same way (its eps and eps':
-    :func:`learner.mine.relearn_law`), or None when that yields no law or no new law
-    (:func:`is_new_law`: the same atoms, each threshold moved by at most its
-    feature's eps, the same command).
+    :func:`learner.mine.relearn_law`), or None when that yields no law or no new law.
+
+    The law learned again is new when :func:`is_new_law` says so (an atom added
+    or dropped, a threshold moved by more than its feature's eps, another
+    command), or when it would not have run on at least
+    ``evaluate.refine_share`` of the runs ``law`` was judged on
+    (:func:`left_out_share`): a bound moved by less than eps matters when the
+    law's runs crowd at it, as they do where back-chaining brings the robot
+    into the context (the turning laws stop as soon as the context holds).
 
     The exploration's steps start every frame, so ``step / stride`` of its
     examples make one step; an episode's examples are its decisions, each a
@@ -161,17 +168,44 @@ def refine(
     step, stride = config.learn.frames(config.rate_hz)
     trace = learner_trace(config, exploration, perceived_features(exploration))
     parts = [(examples(trace, step, stride), 1)]
+    runs = []
     for episode in episodes:
         seen = perceived_features(episode)
         if law.property not in seen:
             continue
         ex = examples(learner_trace(config, episode, seen), step, stride=1)
-        parts.append((select(ex, episode["decided"][ex.start]), step // stride))
+        decided = select(ex, episode["decided"][ex.start])
+        parts.append((decided, step // stride))
+        runs.append(select(decided, episode["ran"][decided.start]))
     found = relearn_law(join_examples(parts), law, step / stride, config.learn)
     if found is None:
         return None
     scale = {name: t.value for name, t in change_thresholds(trace, config.learn).items()}
-    return found if is_new_law(law, found, scale) else None
+    if is_new_law(law, found, scale):
+        return found
+    share = left_out_share(found, runs)
+    return found if share >= config.evaluate.refine_share else None
+
+
+def left_out_share(law: ControlLaw, runs: Sequence[Examples]) -> float:
+    """The share of ``runs`` (examples at which another law ran) outside ``law``'s
+    context: where it would not have run (0 with no runs). A context variable
+    not perceived at a run leaves the run out, as it would keep the law from
+    running."""
+    total = sum(part.count for part in runs)
+    if total == 0:
+        return 0.0
+    inside = 0
+    for part in runs:
+        held = np.ones(part.count, dtype=bool)
+        for atom in law.context:
+            values = part.features.get(atom.variable)
+            if values is None:
+                held[:] = False
+                break
+            held &= atom.holds(np.asarray(values, dtype=float).reshape(part.count, -1)[:, 0])
+        inside += int(held.sum())
+    return 1.0 - inside / total
 
 
 def is_new_law(old: ControlLaw, new: ControlLaw, epsilon: Mapping[str, float]) -> bool:

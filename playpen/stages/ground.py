@@ -8,6 +8,12 @@ name (frames x dim), plus ``object_track``, ``object_class`` and ``perceived_mov
 noise of episode ``e`` draws from the run's grounding stream,
 ``SeedSequence(seed, spawn_key=(1, e))``, so episodes can be grounded in
 parallel once the grid and library are learned.
+
+The poses grounding reads are :func:`exploration_poses`: with the robot's own
+estimate (``grounding.pose_source = "estimate"``) and
+``grounding.localise.smooth``, the trace's poses as the robot localised them
+frame by frame, smoothed over each episode with its odometry
+(:mod:`grounding.smoothing`); otherwise the trace's ``robot_pose`` as it is.
 """
 
 from __future__ import annotations
@@ -19,10 +25,19 @@ import numpy as np
 from agent.streams import Stream, generator
 from grounding.batch import TraceGrounding, ground_frames, learn_perception
 from grounding.features import FEATURES
+from grounding.smoothing import smooth_poses
 from playpen.config import Config
 from playpen.pool import worker_pool
 
-__all__ = ["ground_exploration", "grounding_arrays"]
+__all__ = ["exploration_poses", "ground_exploration", "grounding_arrays"]
+
+
+def exploration_poses(config: Config, trace: dict[str, np.ndarray]) -> np.ndarray:
+    """The robot's pose per frame as grounding reads it (see the module docstring)."""
+    spec = config.grounding
+    if spec.pose_source == "estimate" and spec.localise.smooth and "odometry_pose" in trace:
+        return smooth_poses(trace["robot_pose"], trace["odometry_pose"], trace["episode"])
+    return np.asarray(trace["robot_pose"], dtype=float)
 
 
 def _ground_episode(args) -> TraceGrounding:
@@ -58,6 +73,7 @@ def ground_exploration(
     """
     episodes = list(dict.fromkeys(int(e) for e in trace["episode"]))
     workers = max(1, min(workers, len(episodes)))
+    trace = {**trace, "robot_pose": exploration_poses(config, trace)}
     with worker_pool(workers, pool) as executor:
         mapper = map if executor is None else executor.map
         grid, models = learn_perception(
