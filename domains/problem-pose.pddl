@@ -3,7 +3,7 @@
 ; action push: law object-position:direction[robot-heading]
 ; action turn-down: law robot-heading-angle:down
 ; action turn-up: law robot-heading-angle:up
-; cells of 0.1 m; contact at 0.344 m (the push law's context, measured); floor radius 0.6 m
+; cells of 0.1 m; contact at 0.350 m (the push law's context, measured); floor radius 0.6 m
 (define (problem playpen-pose-problem)
  (:domain playpen-pose-domain)
  (:objects
@@ -123,11 +123,13 @@
               (heading-step s7 d-p1 d-m1)
               (contact-x k-m2 s7)
               (contact-y k-p2 s7)
+              (on-floor k-m12 k-m2)
               (on-floor k-m12 k-m1)
               (on-floor k-m12 k-p0)
               (on-floor k-m12 k-p1)
               (on-floor k-m12 k-p2)
               (on-floor k-m12 k-p3)
+              (on-floor k-m12 k-p4)
               (on-floor k-m11 k-m4)
               (on-floor k-m11 k-m3)
               (on-floor k-m11 k-m2)
@@ -201,6 +203,7 @@
               (on-floor k-m7 k-p7)
               (on-floor k-m7 k-p8)
               (on-floor k-m7 k-p9)
+              (on-floor k-m6 k-m8)
               (on-floor k-m6 k-m7)
               (on-floor k-m6 k-m6)
               (on-floor k-m6 k-m5)
@@ -218,6 +221,7 @@
               (on-floor k-m6 k-p7)
               (on-floor k-m6 k-p8)
               (on-floor k-m6 k-p9)
+              (on-floor k-m6 k-p10)
               (on-floor k-m5 k-m8)
               (on-floor k-m5 k-m7)
               (on-floor k-m5 k-m6)
@@ -313,6 +317,7 @@
               (on-floor k-m1 k-p8)
               (on-floor k-m1 k-p9)
               (on-floor k-m1 k-p10)
+              (on-floor k-p0 k-m8)
               (on-floor k-p0 k-m7)
               (on-floor k-p0 k-m6)
               (on-floor k-p0 k-m5)
@@ -330,6 +335,7 @@
               (on-floor k-p0 k-p7)
               (on-floor k-p0 k-p8)
               (on-floor k-p0 k-p9)
+              (on-floor k-p0 k-p10)
               (on-floor k-p1 k-m7)
               (on-floor k-p1 k-m6)
               (on-floor k-p1 k-m5)
@@ -403,11 +409,13 @@
               (on-floor k-p5 k-p4)
               (on-floor k-p5 k-p5)
               (on-floor k-p5 k-p6)
+              (on-floor k-p6 k-m2)
               (on-floor k-p6 k-m1)
               (on-floor k-p6 k-p0)
               (on-floor k-p6 k-p1)
               (on-floor k-p6 k-p2)
               (on-floor k-p6 k-p3)
+              (on-floor k-p6 k-p4)
               (free k-m7 k-m2)
               (free k-m7 k-m1)
               (free k-m7 k-p0)

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from playpen.measure.accuracy import grounding_accuracy
+from playpen.stages.ground import exploration_poses
 
 
 @pytest.fixture(scope="module")
@@ -86,11 +87,15 @@ def test_failures_are_nan_in_every_component(grounded):
 
 
 def test_robot_features_follow_the_pose(grounded):
-    _, trace, _, _ = grounded
-    assert np.allclose(trace["robot-position"], trace["robot_pose"][:, :2])
+    """The robot's features are the pose grounding read: the trace's own poses,
+    smoothed over each episode (``exploration_poses``), not the simulator's."""
+    config, trace, _, _ = grounded
+    pose = exploration_poses(config, trace)
+    assert np.allclose(trace["robot-position"], pose[:, :2])
     heading = trace["robot-heading"]
     assert np.allclose(np.hypot(heading[:, 0], heading[:, 1]), 1.0)
-    assert np.allclose(np.arctan2(heading[:, 1], heading[:, 0]), trace["robot_pose"][:, 2])
+    assert np.allclose(np.arctan2(heading[:, 1], heading[:, 0]), pose[:, 2])
+    assert not np.allclose(pose, trace["truth_robot_pose"])
 
 
 def test_the_stored_grid_and_library_ground_online_as_the_batch_did(default_run):
@@ -102,9 +107,10 @@ def test_the_stored_grid_and_library_ground_online_as_the_batch_did(default_run)
     grounder = Grounder(
         grid, trace["angles"], config.laser.max_range, config.grounding, models, rng
     )
+    pose = exploration_poses(config, trace)  # the poses the batch read
     frames = range(600)  # the first minute of the first episode, frame by frame
     for k in frames:
-        frame = grounder.step(trace["ranges"][k], trace["robot_pose"][k], float(trace["t"][k]))
+        frame = grounder.step(trace["ranges"][k], pose[k], float(trace["t"][k]))
         for name, value in frame.features.items():
             np.testing.assert_array_equal(
                 np.asarray(value), trace[name][k], err_msg=f"{name} @ {k}"
