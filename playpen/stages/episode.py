@@ -188,10 +188,10 @@ def refine(
 
 
 def left_out_share(law: ControlLaw, runs: Sequence[Examples]) -> float:
-    """The share of ``runs`` (examples at which another law ran) outside ``law``'s
-    context: where it would not have run (0 with no runs). A context variable
-    not perceived at a run leaves the run out, as it would keep the law from
-    running."""
+    """The share of ``runs`` (the examples at which the law judged before ``law`` ran)
+    outside ``law``'s context: where it would not have run (0 with no runs). A
+    context variable not perceived at a run (absent, or NaN) leaves the run out,
+    as it would keep the law from running."""
     total = sum(part.count for part in runs)
     if total == 0:
         return 0.0
@@ -200,10 +200,7 @@ def left_out_share(law: ControlLaw, runs: Sequence[Examples]) -> float:
         held = np.ones(part.count, dtype=bool)
         for atom in law.context:
             values = part.features.get(atom.variable)
-            if values is None:
-                held[:] = False
-                break
-            held &= atom.holds(np.asarray(values, dtype=float).reshape(part.count, -1)[:, 0])
+            held &= False if values is None else atom.holds(values[:, 0])
         inside += int(held.sum())
     return 1.0 - inside / total
 
