@@ -24,7 +24,7 @@ import numpy as np
 
 from grounding.features import FEATURES
 from grounding.grounder import Grounder
-from grounding.library import build_library, track_model
+from grounding.library import build_library, track_models
 from grounding.noise import follow_noise, surface_radius
 from grounding.occupancy import OccupancyGrid
 from grounding.scans import check_scans
@@ -80,9 +80,9 @@ def _session_images(args) -> tuple[int, list[tuple[int, np.ndarray, int]]]:
     return tracker.tracks, found
 
 
-def _track_model(args) -> ShapeModel | None:
+def _track_models(args) -> list[ShapeModel]:
     frames, spec = args
-    return track_model(frames, spec)
+    return track_models(frames, spec)
 
 
 def learn_perception(
@@ -119,7 +119,11 @@ def learn_perception(
             by_track.setdefault(offset + track, []).append((points, rays))
         offset += count
     tracks = [by_track[key] for key in sorted(by_track)]
-    built = list(mapper(_track_model, [(frames, spec) for frames in tracks]))
+    built = [
+        model
+        for models in mapper(_track_models, [(frames, spec) for frames in tracks])
+        for model in models
+    ]
     compare = replace(configured, thin_radius=spec.thin_radius) if spec.thin_radius > 0 else spec
     return grid, build_library(built, spec, compare, surface_radius(spec, grid.range_noise))
 

@@ -9,7 +9,15 @@ Built from a recorded trace in two steps (Modayil & Kuipers 2006, in outline):
    of their points within ``max_pair``, inlier RMS within ``grow_residual``)
    and are themselves well constrained are added. Images of a single flat
    face are registered but never added: along such a face nothing fixes the
-   position, and adding them would smear the model.
+   position, and adding them would smear the model. A track is cut into
+   stretches of ``model_min_views`` added images, each a track model of its
+   own (:func:`track_models`): each image is registered to the model built
+   so far, so a small misfit is built into the model and the next image
+   fits the misfit; along a long track (a box pushed for a minute, seen at
+   close range) this creeps, and one model of the whole track came to be
+   larger than the box. A stretch is as long as the shortest track model
+   trusted, and the class keeps what two stretches agree on (step 2), as it
+   does for two tracks.
 2. *Classes*: track models, largest first, are registered into the classes
    found so far that share their symmetry (round or not, see
    :class:`ShapeModel`), from a ring of initial headings; one that fits a
@@ -41,7 +49,7 @@ from grounding.icp import Fit, estimate_normals, register, transform
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
 
-__all__ = ["build_library", "constraint_of", "recognise", "to_model_frame", "track_model"]
+__all__ = ["build_library", "constraint_of", "recognise", "to_model_frame", "track_models"]
 
 SEEDS = 12  # initial headings tried when matching without a prior pose
 _CONSENSUS_FROM = 3  # a class merged from this many track models keeps what two agree on
@@ -126,8 +134,16 @@ def recognise(
     return index, fit
 
 
-def track_model(frames: Sequence[tuple[np.ndarray, int]], spec: GroundingSpec) -> ShapeModel | None:
-    """The shape model of one track from its images ``(points, rays)`` in time order."""
+def track_models(frames: Sequence[tuple[np.ndarray, int]], spec: GroundingSpec) -> list[ShapeModel]:
+    """The shape models of one track from its images ``(points, rays)`` in time order.
+
+    One model per stretch of ``model_min_views`` added images; a stretch the
+    track ends in before it is complete is returned as it is (and
+    :func:`build_library` leaves it out). Images go on being registered to
+    the stretch's model from the previous pose; when a stretch is complete the
+    next well-constrained image starts the next one.
+    """
+    models: list[ShapeModel] = []
     model: ShapeModel | None = None
     pose: tuple[float, float, float] | None = None
     for points, rays in frames:
@@ -138,6 +154,7 @@ def track_model(frames: Sequence[tuple[np.ndarray, int]], spec: GroundingSpec) -
                     points - origin, spec.voxel, spec.circle_tolerance, spec.thin_radius
                 )
                 pose = (0.0, float(origin[0]), float(origin[1]))
+                models.append(model)
             continue
         fit = register(
             points,
@@ -157,7 +174,9 @@ def track_model(frames: Sequence[tuple[np.ndarray, int]], spec: GroundingSpec) -
             and fit.constraint >= spec.min_constraint
         ):
             model.add(to_model_frame(points, pose))
-    return model
+            if model.views >= spec.model_min_views:
+                model, pose = None, None  # this stretch is complete
+    return models
 
 
 def _overlap(model: ShapeModel, known: ShapeModel, spec: GroundingSpec) -> tuple[float, Fit] | None:
@@ -171,13 +190,13 @@ def _overlap(model: ShapeModel, known: ShapeModel, spec: GroundingSpec) -> tuple
 
 
 def build_library(
-    built: Sequence[ShapeModel | None],
+    built: Sequence[ShapeModel],
     spec: GroundingSpec,
     compare: GroundingSpec | None = None,
     surface: float = 0.0,
 ) -> list[ShapeModel]:
     """Shape models of the objects seen, one per class, from each track's model
-    (:func:`track_model`; None for a track that gave none), in track order.
+    (:func:`track_models`, a track's stretches one after another), in track order.
 
     ``compare``: the thresholds two models are compared at (default ``spec``).
     Models thinned onto their surfaces (``spec.thin_radius``) are as precise
@@ -198,7 +217,7 @@ def build_library(
     mm for the box's. Track models are compared with one another as built,
     bands both."""
     compare = spec if compare is None else compare
-    models = [m for m in built if m is not None and m.views >= spec.model_min_views]
+    models = [m for m in built if m.views >= spec.model_min_views]
     models.sort(key=lambda m: -len(m.points))
     classes: list[ShapeModel] = []
     for model in models:
