@@ -93,7 +93,10 @@ class GroundingSpec:
     fewer frames.
     Shape models: points kept on a ``voxel`` grid, registered by ICP of at most
     ``icp_iterations`` iterations. A track's model joins a known object's model
-    when their registration residual is below ``match_residual``. With
+    when their registration residual is below ``match_residual``. A track
+    model is a stretch of ``model_min_views`` added images: a longer track
+    gives one per stretch, and a shorter one (a stretch cut short) joins no
+    class (:func:`grounding.library.track_models`). With
     ``thin_radius`` > 0 a model's points are drawn onto the surface they
     scatter about (a local parabola through the neighbours within that
     radius), so a noisy laser's models are as thin as the default's (0: not

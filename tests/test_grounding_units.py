@@ -10,6 +10,7 @@ from scipy.spatial import cKDTree
 
 from grounding.errors import BadScan
 from grounding.icp import estimate_normals, register, transform
+from grounding.library import build_library, track_models
 from grounding.noise import follow_noise, guard_cells, range_noise
 from grounding.occupancy import OccupancyGrid
 from grounding.scans import check_scans, returns_mask, to_map
@@ -374,3 +375,34 @@ def test_a_noisier_laser_keeps_a_wider_guard_before_the_walls(room_grid):
     views = zip(ranges, hit, poses, strict=True)
     points = np.vstack([to_map(r[h], ANGLES[h], p) for r, h, p in views])
     assert not grid.vacant(points).any()
+
+
+def _corner_views(count: int, seed: int) -> list[tuple[np.ndarray, int]]:
+    """Images of a 0.36 x 0.28 m box's corner from an eye wandering in front of it."""
+    rng = np.random.default_rng(seed)
+    outline = _rectangle(0.36, 0.28, 0.01)
+    on_end = np.isclose(np.abs(outline[:, 0]), 0.18, atol=0.006)
+    normals = np.where(
+        on_end[:, None],
+        np.c_[np.sign(outline[:, 0]), np.zeros(len(outline))],
+        np.c_[np.zeros(len(outline)), np.sign(outline[:, 1])],
+    )
+    c, s = math.cos(0.3), math.sin(0.3)
+    frames = []
+    for k in range(count):
+        phi = 0.75 + 0.5 * math.sin(0.4 * k)  # always between the two faces' normals
+        eye = 1.2 * np.array([math.cos(phi), math.sin(phi)])
+        seen = outline[((eye - outline) * normals).sum(axis=1) > 0]
+        points = seen @ np.array([[c, s], [-s, c]]) + [1.0, 0.5]
+        points = points + rng.normal(0.0, 0.002, points.shape)
+        frames.append((points, len(points)))
+    return frames
+
+
+def test_a_long_track_gives_a_model_per_stretch_and_the_class_joins_the_complete_ones():
+    spec = GroundingSpec()
+    models = track_models(_corner_views(50, seed=0), spec)
+    assert [m.views for m in models] == [20, 20, 10]
+    library = build_library(models, spec)
+    assert len(library) == 1
+    assert library[0].views == 2  # the two complete stretches; the last is too short
