@@ -288,6 +288,7 @@ class Grounder:
             self.spec.track_iterations,
             self.spec.max_pair,
             reach=self.spec.track_reach,
+            hold=self.spec.pin_constraint,
         )
 
     def _fit(self, image: ObjectImage, pose: np.ndarray, new_track: bool) -> Fit | None:
@@ -341,6 +342,7 @@ class Grounder:
                     spec.track_iterations,
                     spec.max_pair,
                     reach=spec.track_reach,
+                    hold=spec.pin_constraint,
                 )
                 if fit.inliers < spec.match_inliers:
                     fit = None

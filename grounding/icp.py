@@ -3,9 +3,10 @@
 The model is a point set with unit normals. Each iteration pairs every scan
 point with its nearest model point, drops pairs farther apart than a pairing
 distance, and solves the linearised point-to-line least squares problem for
-a small rotation and translation (damped, so a direction the scan does not
-constrain, such as sliding along a single flat face, stays where the initial
-guess put it). Poses are ``(theta, tx, ty)`` taking model coordinates to map
+a small rotation and translation (damped; and, when asked to ``hold``, with
+the translation kept across the faces when the pairs pin nothing along
+them, so that sliding along a single flat face stays where the initial
+guess put it, see :func:`register`). Poses are ``(theta, tx, ty)`` taking model coordinates to map
 coordinates: ``p_map = R(theta) p_model + t``.
 
 The iterations run in one function compiled by numba (:func:`_iterate`):
@@ -97,11 +98,22 @@ def register(
     iterations: int,
     max_pair: float,
     reach: float | None = None,
+    hold: float = 0.0,
 ) -> Fit:
     """Register ``scan`` (map frame) to ``model`` (model frame), starting from ``init``.
 
     Pairs are sought within ``reach`` (default ``max_pair``), which sets how far
     off the initial guess may be; the fit is judged within ``max_pair``.
+
+    ``hold``: in an iteration whose pairs' normals pin the position less than
+    this (their scatter's eigenvalue ratio, as :attr:`Fit.constraint`), the
+    translation moves only across the faces, along the normals' main
+    direction, and keeps its component along them from the initial guess.
+    Damping alone does not hold it there: a face seen alone with the corner
+    of the next face in reach pairs one or two points with that face, and
+    those few pairs, not the face, then set the position along the face
+    (the box read 3-7 cm off from one frame to the next while it stood
+    still). 0: no hold.
     """
     reach = max_pair if reach is None else reach
     points = np.ascontiguousarray(scan, dtype=float)
@@ -120,6 +132,7 @@ def register(
         float(max_pair),
         float(reach),
         _DAMPING,
+        float(hold),
     )
     g0, g1, g2, score, near, squares, e00, e01, e11 = out
     if near > 0:
@@ -159,10 +172,10 @@ def _nearest(x: float, y: float, model: np.ndarray, bound: float) -> tuple[int, 
 
 
 @njit(cache=True)
-def _iterate(scan, model, normals, g0, g1, g2, iterations, max_pair, reach, damping):
+def _iterate(scan, model, normals, g0, g1, g2, iterations, max_pair, reach, damping, hold):
     """The ICP iterations from the map-to-model transform (g0, g1, g2), then the fit's
     figures: (g0, g1, g2, score, inliers, sum of inliers' squared distances, and the
-    inliers' normal scatter e00, e01, e11)."""
+    inliers' normal scatter e00, e01, e11). ``hold``: see :func:`register`."""
     n = scan.shape[0]
     reach2 = reach * reach
     for _ in range(iterations):
@@ -191,7 +204,16 @@ def _iterate(scan, model, normals, g0, g1, g2, iterations, max_pair, reach, damp
             b2 -= n1 * residual
         if k < 3:
             break
-        s0, s1, s2 = _solve3(a00, a01, a02, a11, a12, a22, b0, b1, b2, damping * k)
+        mean, spread = (a11 + a22) / 2, math.hypot((a11 - a22) / 2, a12)
+        if hold > 0.0 and spread > 0.0 and (mean - spread) < hold * (mean + spread):
+            # the pairs pin the position only across the faces: move along their main normal
+            v0, v1 = _main_axis(a11, a12, a22, mean + spread)
+            s0, u = _solve2(
+                a00, a01 * v0 + a02 * v1, mean + spread, b0, b1 * v0 + b2 * v1, damping * k
+            )
+            s1, s2 = u * v0, u * v1
+        else:
+            s0, s1, s2 = _solve3(a00, a01, a02, a11, a12, a22, b0, b1, b2, damping * k)
         g0, g1, g2 = _compose((s0, s1, s2), (g0, g1, g2))
         if abs(s0) < 1e-4 and math.hypot(s1, s2) < 1e-4:
             break
@@ -214,6 +236,32 @@ def _iterate(scan, model, normals, g0, g1, g2, iterations, max_pair, reach, damp
             e01 += n0 * n1
             e11 += n1 * n1
     return g0, g1, g2, score / n, near, squares, e00, e01, e11
+
+
+@njit(cache=True)
+def _main_axis(a11: float, a12: float, a22: float, high: float) -> tuple[float, float]:
+    """The unit eigenvector of [[a11, a12], [a12, a22]] for its eigenvalue ``high``."""
+    if abs(a12) > 1e-12:
+        v0, v1 = a12, high - a11
+    elif a11 >= a22:
+        v0, v1 = 1.0, 0.0
+    else:
+        v0, v1 = 0.0, 1.0
+    norm = math.hypot(v0, v1)
+    return v0 / norm, v1 / norm
+
+
+@njit(cache=True)
+def _solve2(
+    a00: float, a01: float, a11: float, b0: float, b1: float, damping: float
+) -> tuple[float, float]:
+    """Solve the damped symmetric 2 x 2 system."""
+    a00 += damping
+    a11 += damping
+    det = a00 * a11 - a01 * a01
+    if det == 0.0:
+        return (0.0, 0.0)
+    return ((a11 * b0 - a01 * b1) / det, (a00 * b1 - a01 * b0) / det)
 
 
 @njit(cache=True)

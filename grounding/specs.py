@@ -84,13 +84,16 @@ class GroundingSpec:
     A pose is reported once an image has pinned it down in the track: its
     fit's constraint (the smallest over the largest eigenvalue of the scatter
     of the normals it pairs with, :class:`grounding.icp.Fit`) is at least
-    ``pin_constraint``. The class models it is read against are thinned
-    onto their surfaces (:func:`grounding.library.build_library`), so a flat
-    face reads near 0 and a corner the share of its points on the shorter
-    face; ``min_constraint``, which images and track models are held to,
-    reads noisy normals (a model's noise band, an image's own points), and
-    held to it the thinned models pinned the box on a fifth to a third
-    fewer frames.
+    ``pin_constraint``; while a track is followed, an image that pins it
+    less moves the pose only across the faces it shows
+    (:func:`grounding.icp.register`'s ``hold``). The class models it is
+    read against are thinned onto their surfaces
+    (:func:`grounding.library.build_library`), so a flat face reads near 0
+    and a corner the share of its points on the shorter face;
+    ``min_constraint``, which images and track models are held to, reads
+    noisy normals (a model's noise band, an image's own points), and held
+    to it the thinned models pinned the box on a fifth to a third fewer
+    frames.
     Shape models: points kept on a ``voxel`` grid, registered by ICP of at most
     ``icp_iterations`` iterations. A track's model joins a known object's model
     when their registration residual is below ``match_residual``. A track

@@ -406,3 +406,18 @@ def test_a_long_track_gives_a_model_per_stretch_and_the_class_joins_the_complete
     library = build_library(models, spec)
     assert len(library) == 1
     assert library[0].views == 2  # the two complete stretches; the last is too short
+
+
+def test_a_face_seen_alone_does_not_slide_along_the_model_with_a_few_corner_returns():
+    xs, ys = np.arange(0.0, 0.36, 0.005), np.arange(0.005, 0.28, 0.005)
+    model = np.vstack([np.c_[xs, np.zeros_like(xs)], np.c_[np.zeros_like(ys), ys]])
+    normals = np.vstack([np.tile([0.0, 1.0], (len(xs), 1)), np.tile([1.0, 0.0], (len(ys), 1))])
+    rng = np.random.default_rng(0)
+    face = np.c_[np.linspace(0.04, 0.30, 40), rng.normal(0.0, 0.002, 40)]
+    corner = np.array([[0.012, 0.012], [0.013, 0.02]])  # two returns off the other face
+    scan = np.vstack([face, corner])
+    free = register(scan, model, normals, (0.0, 0.0, 0.0), 20, 0.02)
+    held = register(scan, model, normals, (0.0, 0.0, 0.0), 20, 0.02, hold=0.05)
+    assert abs(free.tx) > 0.01  # the two returns drag the whole face along
+    assert abs(held.tx) < 1e-3
+    assert abs(held.ty) < 0.003
