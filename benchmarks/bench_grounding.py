@@ -97,7 +97,8 @@ def main() -> None:
         for name in acc.position_median_m:
             print(
                 f"  object-position {name}: median {acc.position_median_m[name] * 100:.1f} cm, "
-                f"p90 {acc.position_p90_m[name] * 100:.1f} cm; object-heading median "
+                f"p90 {acc.position_p90_m[name] * 100:.1f} cm; standing still, frame to "
+                f"frame p99 {acc.still_jump_p99_m[name] * 100:.1f} cm; object-heading median "
                 f"{acc.heading_median_deg[name]:.1f} deg"
             )
         print(

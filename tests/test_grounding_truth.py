@@ -40,6 +40,13 @@ def test_object_position_median_error_is_at_most_3cm(grounded):
     assert acc.position_median_m["can"] <= 0.03
 
 
+def test_a_standing_object_is_read_steadily_from_frame_to_frame(grounded):
+    *_, acc = grounded
+    # a box read sliding along its face moved 4-8 cm (p99) between frames while it stood
+    assert acc.still_jump_p99_m["bin"] <= 0.03
+    assert acc.still_jump_p99_m["can"] <= 0.03
+
+
 def test_the_bins_heading_is_within_10_degrees(grounded):
     *_, acc = grounded
     assert acc.heading_median_deg["bin"] <= 10.0

@@ -38,6 +38,7 @@ class GroundingAccuracy:
     min_distance_within_2cm: float
     position_median_m: dict[str, float]
     position_p90_m: dict[str, float]
+    still_jump_p99_m: dict[str, float]
     heading_median_deg: dict[str, float]
     failure_rate: dict[str, float]
     recognition: float
@@ -71,6 +72,30 @@ def _hand_moves_joined(track: np.ndarray, hand_moved: np.ndarray, episode: np.nd
     return joined
 
 
+def _still_jumps(trace: dict[str, np.ndarray], names: list[str]) -> dict[str, float]:
+    """Per object, the 99th percentile of how far its reported position moves from one
+    frame to the next while it stands still (its true position moves under 2 mm;
+    both frames reported, of one episode): a reading that slides along a face
+    shows here, where the median error hides it."""
+    position = trace["object-position"]
+    truth = trace["truth_object_pose"][:, :2]
+    oid, episode = trace["object_id"], trace["episode"]
+    now, before = np.arange(1, len(oid)), np.arange(len(oid) - 1)
+    steady = (
+        np.isfinite(position[now, 0])
+        & np.isfinite(position[before, 0])
+        & (episode[now] == episode[before])
+        & (oid[now] == oid[before])
+        & (np.hypot(*(truth[now] - truth[before]).T) < 0.002)
+    )
+    jumps = np.hypot(*(position[now] - position[before]).T)
+    out = {}
+    for index, name in enumerate(names):
+        sel = steady & (oid[now] == index)
+        out[name] = float(np.quantile(jumps[sel], 0.99)) if sel.any() else math.nan
+    return out
+
+
 def grounding_accuracy(
     config: Config,
     trace: dict[str, np.ndarray],
@@ -92,6 +117,7 @@ def grounding_accuracy(
     cls = trace["object_class"]
     mapping = _class_map(cls, oid)
     pos_median, pos_p90, head_median = {}, {}, {}
+    still = _still_jumps(trace, names)
     for index, name in enumerate(names):
         sel = (oid == index) & np.isfinite(position[:, 0])
         err = np.hypot(*(position[sel] - trace["truth_object_pose"][sel, :2]).T)
@@ -131,6 +157,7 @@ def grounding_accuracy(
         min_distance_within_2cm=float((e_dist <= 0.02).mean()),
         position_median_m=pos_median,
         position_p90_m=pos_p90,
+        still_jump_p99_m=still,
         heading_median_deg=head_median,
         failure_rate=failure,
         recognition=float((predicted[judged] == oid[judged]).mean()),
