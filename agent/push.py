@@ -282,7 +282,9 @@ def push_episode(
         look_until = body.frame + math.ceil(2 * math.pi / turn_rate * spec.rate_hz) + decide_every
 
         def looked() -> bool:
-            return belief.object is not None or body.frame >= look_until
+            # lost() too: a step ends at once when the robot has seen the object and
+            # not recognised it for plan.lost_seconds, so looking on would never end
+            return belief.object is not None or body.frame >= look_until or lost()
 
         while not looked():
             run_law(turning.id, looked)
