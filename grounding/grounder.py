@@ -334,16 +334,7 @@ class Grounder:
                 if fit.inliers < spec.match_inliers:
                     fit = None
             elif start is not None:
-                fit = register(
-                    image.points,
-                    model.points,
-                    model.normals,
-                    start,
-                    spec.track_iterations,
-                    spec.max_pair,
-                    reach=spec.track_reach,
-                    hold=spec.pin_constraint,
-                )
+                fit = self._register_at(image, index, start)
                 if fit.inliers < spec.match_inliers:
                     fit = None
             if fit is None and self._may_seek(index, len(image.points)):

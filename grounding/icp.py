@@ -6,8 +6,8 @@ distance, and solves the linearised point-to-line least squares problem for
 a small rotation and translation (damped; and, when asked to ``hold``, with
 the translation kept across the faces when the pairs pin nothing along
 them, so that sliding along a single flat face stays where the initial
-guess put it, see :func:`register`). Poses are ``(theta, tx, ty)`` taking model coordinates to map
-coordinates: ``p_map = R(theta) p_model + t``.
+guess put it, see :func:`register`). Poses are ``(theta, tx, ty)`` taking
+model coordinates to map coordinates: ``p_map = R(theta) p_model + t``.
 
 The iterations run in one function compiled by numba (:func:`_iterate`):
 registration is most of grounding's time, and with ~50 scan points and a
@@ -137,9 +137,7 @@ def register(
     g0, g1, g2, score, near, squares, e00, e01, e11 = out
     if near > 0:
         rms = math.sqrt(squares / near)
-        # eigenvalues of the inliers' normal scatter [[e00, e01], [e01, e11]]
-        mean, spread = (e00 + e11) / 2, math.hypot((e00 - e11) / 2, e01)
-        low, high = mean - spread, mean + spread
+        low, high = _eigenvalues(e00, e01, e11)  # of the inliers' normal scatter
         constraint = max(low, 0.0) / high if high > 0 else 0.0
     else:
         rms, constraint = math.inf, 0.0
@@ -204,13 +202,11 @@ def _iterate(scan, model, normals, g0, g1, g2, iterations, max_pair, reach, damp
             b2 -= n1 * residual
         if k < 3:
             break
-        mean, spread = (a11 + a22) / 2, math.hypot((a11 - a22) / 2, a12)
-        if hold > 0.0 and spread > 0.0 and (mean - spread) < hold * (mean + spread):
+        low, high = _eigenvalues(a11, a12, a22)  # of the pairs' normal scatter
+        if hold > 0.0 and low < high and low < hold * high:
             # the pairs pin the position only across the faces: move along their main normal
-            v0, v1 = _main_axis(a11, a12, a22, mean + spread)
-            s0, u = _solve2(
-                a00, a01 * v0 + a02 * v1, mean + spread, b0, b1 * v0 + b2 * v1, damping * k
-            )
+            v0, v1 = _main_axis(a11, a12, a22, high)
+            s0, u = _solve2(a00, a01 * v0 + a02 * v1, high, b0, b1 * v0 + b2 * v1, damping * k)
             s1, s2 = u * v0, u * v1
         else:
             s0, s1, s2 = _solve3(a00, a01, a02, a11, a12, a22, b0, b1, b2, damping * k)
@@ -236,6 +232,13 @@ def _iterate(scan, model, normals, g0, g1, g2, iterations, max_pair, reach, damp
             e01 += n0 * n1
             e11 += n1 * n1
     return g0, g1, g2, score / n, near, squares, e00, e01, e11
+
+
+@njit(cache=True)
+def _eigenvalues(a: float, b: float, c: float) -> tuple[float, float]:
+    """The eigenvalues (low, high) of the symmetric matrix [[a, b], [b, c]]."""
+    mean, spread = (a + c) / 2, math.hypot((a - c) / 2, b)
+    return mean - spread, mean + spread
 
 
 @njit(cache=True)

@@ -1,4 +1,7 @@
-"""Grounding's pieces on hand-made data: scans, grid, images, tracks, ICP, shapes."""
+"""Grounding's pieces on hand-made data: scans, grid, images, tracks, noise.
+
+Registration and shape models: ``tests/test_shape_models.py``.
+"""
 
 from __future__ import annotations
 
@@ -6,34 +9,17 @@ import math
 
 import numpy as np
 import pytest
-from scipy.spatial import cKDTree
 
 from grounding.errors import BadScan
-from grounding.icp import estimate_normals, register, transform
-from grounding.library import build_library, track_models
 from grounding.noise import follow_noise, guard_cells, range_noise
 from grounding.occupancy import OccupancyGrid
 from grounding.scans import check_scans, returns_mask, to_map
 from grounding.segment import find_objects, object_of_interest
-from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
 from grounding.tracking import Tracker, moved_spans
 from spec.fields import BadField
 
 ANGLES = np.radians(np.arange(180) - 89.5)
-
-
-def _rectangle(length: float, width: float, step: float = 0.005) -> np.ndarray:
-    xs = np.arange(-length / 2, length / 2, step)
-    ys = np.arange(-width / 2, width / 2, step)
-    return np.vstack(
-        [
-            np.c_[xs, np.full_like(xs, -width / 2)],
-            np.c_[xs, np.full_like(xs, width / 2)],
-            np.c_[np.full_like(ys, -length / 2), ys],
-            np.c_[np.full_like(ys, length / 2), ys],
-        ]
-    )
 
 
 def _room_scan(pose: np.ndarray, half: float = 2.0, disc: tuple | None = None) -> np.ndarray:
@@ -173,128 +159,6 @@ def test_tracks_continue_with_motion_and_split_on_jumps_gaps_and_sessions():
     assert d != c
 
 
-# --- registration and shapes ------------------------------------------------
-
-
-def test_icp_recovers_a_known_pose_from_a_partial_noisy_view():
-    model = _rectangle(0.36, 0.28)
-    tree = cKDTree(model)
-    normals = estimate_normals(model, tree)
-    seen = model[(model[:, 1] < -0.13) | (model[:, 0] > 0.17)]  # two faces
-    truth = (0.4, 1.0, -0.5)
-    scan = transform(seen, truth) + np.random.default_rng(1).normal(0, 0.004, seen.shape)
-    fit = register(scan, model, normals, (0.3, 0.96, -0.46), 30, 0.02, reach=0.1)
-    assert fit.theta == pytest.approx(truth[0], abs=0.01)
-    assert (fit.tx, fit.ty) == pytest.approx(truth[1:], abs=0.005)
-    assert fit.inliers > 0.95
-    assert fit.constraint > 0.15
-
-
-def test_a_single_face_does_not_constrain_the_position():
-    model = _rectangle(0.36, 0.28)
-    tree = cKDTree(model)
-    face = model[model[:, 1] < -0.13]
-    fit = register(face, model, estimate_normals(model, tree), (0, 0, 0), 5, 0.02)
-    assert fit.constraint < 0.05
-
-
-def test_points_on_a_circle_make_a_round_model_with_its_centre():
-    angle = np.linspace(-2.0, 1.0, 60)  # an arc, as a scan shows it
-    arc = np.c_[0.1 + 0.14 * np.cos(angle), -0.2 + 0.14 * np.sin(angle)]
-    model = ShapeModel(arc, voxel=0.01, circle_tolerance=0.01)
-    assert model.symmetric
-    assert model.centre == pytest.approx([0.1, -0.2], abs=0.005)
-
-
-def test_two_faces_of_a_box_give_the_box_centre_and_no_symmetry():
-    corner = _rectangle(0.36, 0.28)
-    corner = corner[(corner[:, 1] > 0.13) | (corner[:, 0] > 0.17)]
-    c, s = math.cos(0.5), math.sin(0.5)
-    placed = corner @ np.array([[c, s], [-s, c]]) + [0.3, 0.2]
-    model = ShapeModel(placed, voxel=0.01, circle_tolerance=0.01)
-    assert not model.symmetric
-    assert model.centre == pytest.approx([0.3, 0.2], abs=0.01)
-
-
-def test_grounding_parameters_are_checked():
-    with pytest.raises(BadField, match="cell"):
-        GroundingSpec(cell=0.0)
-    with pytest.raises(BadField, match="min_rays"):
-        GroundingSpec(min_rays=0)
-
-
-def test_robot_pose_features_get_the_configured_noise(room_grid):
-    from grounding.grounder import Grounder
-
-    pose = np.array([0.2, -0.1, 0.7])
-    scan = _room_scan(pose)
-    quiet = Grounder(room_grid, ANGLES, 4.0, GroundingSpec(), [], np.random.default_rng(0))
-    frame = quiet.step(scan, pose, 0.0)
-    assert frame.features["robot-position"] == pytest.approx((0.2, -0.1))
-    assert math.atan2(*frame.features["robot-heading"][::-1]) == pytest.approx(0.7)
-    assert np.isnan(frame.features["mean-index"]).all()  # nothing in the room
-    spec = GroundingSpec(position_noise=0.01, heading_noise=0.02)
-    noisy = Grounder(room_grid, ANGLES, 4.0, spec, [], np.random.default_rng(0))
-    offsets = np.array(
-        [noisy.step(scan, pose, 0.1 * k).features["robot-position"] for k in range(400)]
-    )
-    assert np.std(offsets[:, 0]) == pytest.approx(0.01, rel=0.2)
-    assert np.mean(offsets[:, 0]) == pytest.approx(0.2, abs=0.003)
-
-
-def test_a_class_model_keeps_what_two_of_its_views_agree_on():
-    face = np.c_[np.linspace(-0.18, 0.18, 37), np.zeros(37)]
-    stretched = np.c_[np.linspace(-0.18, 0.30, 49), np.zeros(49)]  # one view slid along
-    model = ShapeModel(face, voxel=0.01, circle_tolerance=0.01)
-    model.add(face + np.array([0.0, 0.001]))
-    model.add(stretched)
-    assert model.points[:, 0].max() > 0.29
-    model.require_support(2)
-    assert model.points[:, 0].max() < 0.19
-
-
-def _noisy_views(outline: np.ndarray, noise: float, views: int, seed: int) -> np.ndarray:
-    """``views`` copies of ``outline`` with Gaussian noise ``noise`` on every point."""
-    rng = np.random.default_rng(seed)
-    return np.vstack([outline + rng.normal(0, noise, outline.shape) for _ in range(views)])
-
-
-def test_a_thinned_model_draws_a_noisy_arc_back_onto_its_circle():
-    angle = np.linspace(-2.0, 1.0, 60)
-    arc = np.c_[0.14 * np.cos(angle), 0.14 * np.sin(angle)]
-    points = _noisy_views(arc, 0.017, 30, seed=1)  # an image point's noise at 3 cm laser noise
-    thick = ShapeModel(points, voxel=0.018, circle_tolerance=0.01)
-    thin = ShapeModel(points, voxel=0.018, circle_tolerance=0.01, thin=0.058)
-
-    def off_circle(model: ShapeModel) -> float:
-        return float(np.sqrt(np.mean((np.hypot(*model.points.T) - 0.14) ** 2)))
-
-    assert off_circle(thick) > 0.02  # voxel means keep the noise band's width
-    assert off_circle(thin) < 0.006
-    assert not thick.symmetric
-    assert thin.symmetric
-    assert thin.circle[2] == pytest.approx(0.14, abs=0.005)
-    assert thin.centre == pytest.approx([0.0, 0.0], abs=0.005)
-
-
-def test_a_thinned_box_keeps_its_faces_and_drops_a_stray_return():
-    corner = _rectangle(0.36, 0.28, step=0.01)
-    corner = corner[(corner[:, 1] > 0.13) | (corner[:, 0] > 0.17)]
-    points = np.vstack((_noisy_views(corner, 0.017, 30, seed=2), [[0.6, 0.6]]))
-    thick = ShapeModel(points, voxel=0.018, circle_tolerance=0.01)
-    model = ShapeModel(points, voxel=0.018, circle_tolerance=0.01, thin=0.058)
-    assert not model.symmetric
-    # the box's centre, from the faces' extents: a thick band moves it by the band's width
-    assert np.hypot(*thick.centre) > 0.04
-    assert np.hypot(*model.centre) < 0.025
-    assert np.hypot(*model.points.T).max() < 0.4  # the stray point has no surface
-    sparse = ShapeModel(points[::400], voxel=0.018, circle_tolerance=0.01, thin=0.02)
-    assert len(sparse.points) >= 3  # too sparse to thin: kept, not emptied
-    again = ShapeModel.from_state(model.state())
-    assert again.thin == model.thin
-    assert again.points == pytest.approx(model.points)
-
-
 def test_a_track_that_breaks_where_no_motion_could_take_it_is_a_seen_move():
     tracker = Tracker(max_speed=0.3, jump_tolerance=0.04, max_gap=0.5)
     tracker.update(0.0, 0, np.array([0.0, 0.0]))
@@ -325,6 +189,35 @@ def test_seen_moves_are_scored_against_the_experimenters_flag():
     assert (found.hand_moves, found.seen, found.perceived, found.explained) == (1, 1, 2, 1)
     assert found.recall == 1.0
     assert found.precision == 0.5
+
+
+# --- parameters and the robot's features ---------------------------------
+
+
+def test_grounding_parameters_are_checked():
+    with pytest.raises(BadField, match="cell"):
+        GroundingSpec(cell=0.0)
+    with pytest.raises(BadField, match="min_rays"):
+        GroundingSpec(min_rays=0)
+
+
+def test_robot_pose_features_get_the_configured_noise(room_grid):
+    from grounding.grounder import Grounder
+
+    pose = np.array([0.2, -0.1, 0.7])
+    scan = _room_scan(pose)
+    quiet = Grounder(room_grid, ANGLES, 4.0, GroundingSpec(), [], np.random.default_rng(0))
+    frame = quiet.step(scan, pose, 0.0)
+    assert frame.features["robot-position"] == pytest.approx((0.2, -0.1))
+    assert math.atan2(*frame.features["robot-heading"][::-1]) == pytest.approx(0.7)
+    assert np.isnan(frame.features["mean-index"]).all()  # nothing in the room
+    spec = GroundingSpec(position_noise=0.01, heading_noise=0.02)
+    noisy = Grounder(room_grid, ANGLES, 4.0, spec, [], np.random.default_rng(0))
+    offsets = np.array(
+        [noisy.step(scan, pose, 0.1 * k).features["robot-position"] for k in range(400)]
+    )
+    assert np.std(offsets[:, 0]) == pytest.approx(0.01, rel=0.2)
+    assert np.mean(offsets[:, 0]) == pytest.approx(0.2, abs=0.003)
 
 
 # --- range noise ------------------------------------------------------------
@@ -375,49 +268,3 @@ def test_a_noisier_laser_keeps_a_wider_guard_before_the_walls(room_grid):
     views = zip(ranges, hit, poses, strict=True)
     points = np.vstack([to_map(r[h], ANGLES[h], p) for r, h, p in views])
     assert not grid.vacant(points).any()
-
-
-def _corner_views(count: int, seed: int) -> list[tuple[np.ndarray, int]]:
-    """Images of a 0.36 x 0.28 m box's corner from an eye wandering in front of it."""
-    rng = np.random.default_rng(seed)
-    outline = _rectangle(0.36, 0.28, 0.01)
-    on_end = np.isclose(np.abs(outline[:, 0]), 0.18, atol=0.006)
-    normals = np.where(
-        on_end[:, None],
-        np.c_[np.sign(outline[:, 0]), np.zeros(len(outline))],
-        np.c_[np.zeros(len(outline)), np.sign(outline[:, 1])],
-    )
-    c, s = math.cos(0.3), math.sin(0.3)
-    frames = []
-    for k in range(count):
-        phi = 0.75 + 0.5 * math.sin(0.4 * k)  # always between the two faces' normals
-        eye = 1.2 * np.array([math.cos(phi), math.sin(phi)])
-        seen = outline[((eye - outline) * normals).sum(axis=1) > 0]
-        points = seen @ np.array([[c, s], [-s, c]]) + [1.0, 0.5]
-        points = points + rng.normal(0.0, 0.002, points.shape)
-        frames.append((points, len(points)))
-    return frames
-
-
-def test_a_long_track_gives_a_model_per_stretch_and_the_class_joins_the_complete_ones():
-    spec = GroundingSpec()
-    models = track_models(_corner_views(50, seed=0), spec)
-    assert [m.views for m in models] == [20, 20, 10]
-    library = build_library(models, spec)
-    assert len(library) == 1
-    assert library[0].views == 2  # the two complete stretches; the last is too short
-
-
-def test_a_face_seen_alone_does_not_slide_along_the_model_with_a_few_corner_returns():
-    xs, ys = np.arange(0.0, 0.36, 0.005), np.arange(0.005, 0.28, 0.005)
-    model = np.vstack([np.c_[xs, np.zeros_like(xs)], np.c_[np.zeros_like(ys), ys]])
-    normals = np.vstack([np.tile([0.0, 1.0], (len(xs), 1)), np.tile([1.0, 0.0], (len(ys), 1))])
-    rng = np.random.default_rng(0)
-    face = np.c_[np.linspace(0.04, 0.30, 40), rng.normal(0.0, 0.002, 40)]
-    corner = np.array([[0.012, 0.012], [0.013, 0.02]])  # two returns off the other face
-    scan = np.vstack([face, corner])
-    free = register(scan, model, normals, (0.0, 0.0, 0.0), 20, 0.02)
-    held = register(scan, model, normals, (0.0, 0.0, 0.0), 20, 0.02, hold=0.05)
-    assert abs(free.tx) > 0.01  # the two returns drag the whole face along
-    assert abs(held.tx) < 1e-3
-    assert abs(held.ty) < 0.003
