@@ -190,6 +190,21 @@ def test_a_push_whose_object_is_knocked_over_ends_lost_not_out_of_time(default_e
     assert "neither recognised" in result.message or "not seen" in result.message
 
 
+def test_a_push_whose_object_is_seen_and_never_recognised_ends_lost(default_evaluated, monkeypatch):
+    # with no shape model the can is seen (tracked) but never recognised: looking around
+    # for it must end when the robot gives it up, not spin on without a frame
+    from agent.push import Goal
+    from playpen.stages.push import push_in_run
+
+    run, config, *_ = default_evaluated
+    grid, _ = run.read_perception()
+    monkeypatch.setattr(run, "read_perception", lambda: (grid, []))
+    result = push_in_run(run, config, "can", Goal(0.25, 0.2), index=11, start=(-0.2, -0.1))
+    assert result.ending == "lost"
+    assert result.sim_seconds < config.plan.lost_seconds + 10
+    assert "neither recognised" in result.message
+
+
 def test_a_short_run_with_every_fault_striking_often_runs_through(tmp_path):
     from playpen.pipeline import run_pipeline
     from playpen.records import read_evaluation, read_laws
