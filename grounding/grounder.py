@@ -15,7 +15,11 @@ by tens of centimetres. And so has every image of a track until the track
 has shown one of at least ``class_min_rays`` rays, and it names no class
 till then: every model fits a few points about as well (on seed 3, 21 of
 the 204 frames of a small round class were slivers of the box at its
-tracks' starts).
+tracks' starts). And so has the frame at which a track's class changes: each
+class model has its own centre, so across the change the pose moves by the
+two models' difference, which the learner would read as the object moving
+(with 3 cm range noise, seed 300: 200 of the 296 changes of a standing
+object over a learner step that were larger than its threshold came so).
 
 The thresholds bound to the range noise follow the noise the grid measured
 (:func:`grounding.noise.follow_noise`; on the default laser they are as
@@ -115,6 +119,7 @@ class Grounder:
         self._pending: tuple[int, tuple[float, float, float], int] | None = None
         self._points = 0  # image points of the current track
         self._widest = 0  # rays of the current track's largest image
+        self._named = -1  # the class the track was named by at its last frame
 
     def step(
         self, ranges: np.ndarray, pose: np.ndarray, t: float, session: int = 0
@@ -154,7 +159,7 @@ class Grounder:
         track = self._tracker.update(t, session, None if image is None else image.points.mean(0))
         if image is None:
             features.update({name: (math.nan,) * dim for name, dim in OBJECT_FEATURES.items()})
-            self._track = -1
+            self._track, self._named = -1, -1
             return FrameGrounding(features=features)
         features["mean-index"] = (float(self.angles[image.first : image.last + 1].mean()),)
         features["min-distance"] = (self._min_distance(image.ranges),)
@@ -178,9 +183,13 @@ class Grounder:
         fit = self._fit(image, pose, new_track=new_track)
         self._track = track
         named = self._class if self._widest >= self.spec.class_min_rays else -1
+        # the track renamed: this frame's pose is read in another model's frame, so a
+        # change across it would be the two models' difference, not the object's motion
+        renamed = not new_track and named >= 0 and self._named >= 0 and named != self._named
+        self._named = named
         cut = image.first == 0 or image.last == len(self.angles) - 1
         # the field of view cuts the image: the little seen no longer pins the centre
-        if fit is None or named < 0 or (cut and image.rays < self.spec.min_cut_rays):
+        if fit is None or named < 0 or renamed or (cut and image.rays < self.spec.min_cut_rays):
             features["object-position"] = (math.nan, math.nan)
             features["object-heading"] = (math.nan, math.nan)
         else:

@@ -122,3 +122,17 @@ def test_the_stored_grid_and_library_ground_online_as_the_batch_did(default_run)
             np.testing.assert_array_equal(
                 np.asarray(value), trace[name][k], err_msg=f"{name} @ {k}"
             )
+
+
+def test_no_pose_is_read_at_the_frame_a_track_changes_its_class(default_run):
+    # each class model has its own centre: across a change of class the pose would move
+    # by the two models' difference, a change of object-position the object never made
+    _, trace, _ = default_run
+    cls, track = trace["object_class"], trace["object_track"]
+    renamed = np.zeros(len(cls), dtype=bool)
+    renamed[1:] = (
+        (cls[1:] != cls[:-1]) & (track[1:] == track[:-1]) & (cls[1:] >= 0) & (cls[:-1] >= 0)
+    )
+    assert renamed.any()  # the default run has such frames (95 on seed 0)
+    assert np.isnan(trace["object-position"][renamed]).all()
+    assert np.isnan(trace["object-heading"][renamed]).all()
