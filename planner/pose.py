@@ -14,29 +14,39 @@ ground problem small (a move names two offsets and a sector, not the
 object's cell as well) and makes "the robot is in contact behind the
 object" one static fact per sector.
 
-Actions, each from one accepted law (:attr:`PoseDomain.law_of`):
+Actions, each from one accepted law (:attr:`PoseDomain.law_of`), each with
+at most four parameters:
 
-- ``move`` from ``robot-position direction[robot-heading]`` (the
-  self-model's drive law): the robot's offset moves one cell along its
-  heading's sector, between offsets that are not inside the object.
-- ``turn-up`` / ``turn-down`` from ``robot-heading-angle`` ``up`` / ``down``:
-  the heading moves one sector counter-clockwise / clockwise.
-- ``push`` from ``object-position direction[robot-heading]``: the object
-  moves one cell along the robot's sector, the robot with it (its offset
-  does not change). Its preconditions are the law's context translated into
-  cell relations: ``min-distance <= theta`` becomes "the robot's offset is the
-  contact offset of its sector", the offset of length ``contact`` straight
-  behind the object, where ``contact`` is the robot-to-object centre
-  distance at which the law's context holds (:class:`PoseGeometry`; the
-  application measures it from the run, per object); ``mean-index`` bounds
-  must admit the object dead ahead, which the contact offset puts it at.
-  An atom the domain cannot translate is refused with its name.
+- ``move(o1, o2, s)`` from ``robot-position direction[robot-heading]`` (the
+  self-model's drive law): facing sector ``s``, the robot's offset moves
+  from ``o1`` to ``o2``, the next offset along ``s`` (static
+  ``offset-next(o1, s, o2)``, listed only between offsets not inside the
+  object).
+- ``turn-up(s1, s2)`` / ``turn-down(s1, s2)`` from ``robot-heading-angle`` ``up``
+  / ``down``: the heading moves one sector counter-clockwise / clockwise
+  (static ``sector-next``).
+- ``push(o, c1, c2, s)`` from ``object-position direction[robot-heading]``:
+  the object moves from cell ``c1`` to the next cell along the robot's
+  sector ``s`` (static ``cell-next(c1, s, c2)``), the robot with it (its
+  offset does not change). Its preconditions are the law's context
+  translated into cell relations: ``min-distance <= theta`` becomes "the
+  robot stands at offset ``o``, the contact offset of its sector" (static
+  ``contact(o, s)``), the offset of length ``contact`` straight behind the
+  object, where ``contact`` is the robot-to-object centre distance at which
+  the law's context holds (:class:`PoseGeometry`; the application measures
+  it from the run, per object); ``mean-index`` bounds must admit the object
+  dead ahead, which the contact offset puts it at. An atom the domain
+  cannot translate is refused with its name.
 
-Everything is lifted: the domain has no constants, and the cells, offsets,
-sectors and the static relations between them (``cell-step``,
-``sum``, ``heading-step``, ``contact-x``/``contact-y``, ``free``,
-``on-floor``, ``sector-next``) are the problem's. Neither
-domain uses negative preconditions (pyperplan has none).
+Everything is lifted: the domain has no constants. The cells, offsets and
+sectors are the problem's objects, and their adjacency is static facts, one
+per cell (or offset) and sector, so the ground actions grow linearly with
+the cells: ``move`` one per offset and sector, ``push`` one per cell and
+sector. (An earlier model named cells by two coordinates and steps by a
+coordinate sum: its ``move`` had seven parameters, and pyperplan, which
+grounds every combination of parameter values, did not finish grounding it
+in two minutes.) Neither domain uses negative preconditions (pyperplan has
+none).
 
 The lattice itself (sectors, offsets, the abstract state and its nominal
 successors) and the ids of the laws the actions come from are in
@@ -163,38 +173,40 @@ class PoseDomain:
         offsets = self.offsets(reach)
         if start.offset not in offsets:
             offsets.append(start.offset)
-        span = max(abs(v) for point in (*cells, *offsets, start.cell) for v in point) + 1
+        free = set(offsets)  # where a move may end
         problem = _PoseProblem(name)
         for fluent in self.fluents.values():
             problem.add_fluent(fluent, default_initial_value=False)
         for action in self.actions:
             problem.add_action(action)
-        coord = {
-            v: Object(_coord_name("k", v), self.types["coord"]) for v in range(-span, span + 1)
+        floor = {c: Object(_cell_name("c", c), self.types["cell"]) for c in cells}
+        place = dict(floor)
+        if start.cell not in place:  # off the floor: it may be pushed back on
+            place[start.cell] = Object(_cell_name("c", start.cell), self.types["cell"])
+        contacts = [self.geometry.contact_offset(s) for s in range(SECTORS)]
+        stand = {
+            o: Object(_cell_name("o", o), self.types["offset"])
+            for o in sorted({*offsets, *contacts})
         }
-        delta = {v: Object(_coord_name("d", v), self.types["delta"]) for v in (-1, 0, 1)}
         sector = [Object(f"s{s}", self.types["sector"]) for s in range(SECTORS)]
-        problem.add_objects([*coord.values(), *delta.values(), *sector])
+        problem.add_objects([*place.values(), *stand.values(), *sector])
         f = self.fluents
         init = problem.set_initial_value
-        for v, here in coord.items():
-            for d, by in delta.items():
-                if v + d in coord:
-                    init(f["sum"](here, by, coord[v + d]), True)
         for s, (dx, dy) in enumerate(DIRECTIONS):
             init(f["sector-next"](sector[s], sector[(s + 1) % SECTORS]), True)
-            init(f["heading-step"](sector[s], delta[dx], delta[dy]), True)
-            ox, oy = self.geometry.contact_offset(s)
-            init(f["contact-x"](coord[ox], sector[s]), True)
-            init(f["contact-y"](coord[oy], sector[s]), True)
-        for i, j in cells:
-            init(f["on-floor"](coord[i], coord[j]), True)
-        for i, j in sorted(offsets):
-            init(f["free"](coord[i], coord[j]), True)
-        init(f["object-at"](coord[start.cell[0]], coord[start.cell[1]]), True)
-        init(f["robot-at"](coord[start.offset[0]], coord[start.offset[1]]), True)
+            init(f["contact"](stand[contacts[s]], sector[s]), True)
+            for (i, j), here in place.items():
+                there = floor.get((i + dx, j + dy))
+                if there is not None:
+                    init(f["cell-next"](here, sector[s], there), True)
+            for (i, j), here in stand.items():
+                there = stand.get((i + dx, j + dy))
+                if there is not None and (i + dx, j + dy) in free:
+                    init(f["offset-next"](here, sector[s], there), True)
+        init(f["object-at"](place[start.cell]), True)
+        init(f["robot-at"](stand[start.offset]), True)
         init(f["facing"](sector[start.sector]), True)
-        problem.add_goal(f["object-at"](coord[0], coord[0]))
+        problem.add_goal(f["object-at"](floor[(0, 0)]))
         return problem
 
 
@@ -211,9 +223,15 @@ class _PoseProblem(Problem):
             self._kind_once = super().kind
         return self._kind_once
 
+    @property
+    def initial_values(self):  # type: ignore[override]
+        # the facts set true: every fluent defaults to false, and listing each false
+        # grounding (unified-planning's way) is the cells squared times the sectors
+        return self.explicit_initial_values
 
-def _coord_name(prefix: str, v: int) -> str:
-    return f"{prefix}-m{-v}" if v < 0 else f"{prefix}-p{v}"
+
+def _cell_name(prefix: str, cell: Cell) -> str:
+    return prefix + "".join(f"-m{-v}" if v < 0 else f"-p{v}" for v in cell)
 
 
 def _law(laws: Sequence[ControlLaw], law_id: str) -> ControlLaw | None:
@@ -287,82 +305,52 @@ def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomai
     law; a missing one is a :class:`PlannerError` that names it.
     """
     push, move, turns = _needed_laws(laws)
-    coord, delta, sector = UserType("coord"), UserType("delta"), UserType("sector")
+    cell, offset, sector = UserType("cell"), UserType("offset"), UserType("sector")
     f = {
-        "object-at": Fluent("object-at", BoolType(), x=coord, y=coord),
-        "robot-at": Fluent("robot-at", BoolType(), x=coord, y=coord),
+        "object-at": Fluent("object-at", BoolType(), c=cell),
+        "robot-at": Fluent("robot-at", BoolType(), o=offset),
         "facing": Fluent("facing", BoolType(), s=sector),
-        "sum": Fluent("sum", BoolType(), a=coord, d=delta, b=coord),
-        "heading-step": Fluent("heading-step", BoolType(), s=sector, dx=delta, dy=delta),
-        "sector-next": Fluent("sector-next", BoolType(), a=sector, b=sector),
-        "contact-x": Fluent("contact-x", BoolType(), x=coord, s=sector),
-        "contact-y": Fluent("contact-y", BoolType(), y=coord, s=sector),
-        "free": Fluent("free", BoolType(), x=coord, y=coord),
-        "on-floor": Fluent("on-floor", BoolType(), x=coord, y=coord),
+        "cell-next": Fluent("cell-next", BoolType(), c1=cell, s=sector, c2=cell),
+        "offset-next": Fluent("offset-next", BoolType(), o1=offset, s=sector, o2=offset),
+        "contact": Fluent("contact", BoolType(), o=offset, s=sector),
+        "sector-next": Fluent("sector-next", BoolType(), s1=sector, s2=sector),
     }
     actions: list[InstantaneousAction] = []
     law_of: dict[str, str] = {}
 
-    def stepping(action: InstantaneousAction, x1, y1, x2, y2):
-        s, dx, dy = (action.parameter(n) for n in ("s", "dx", "dy"))
-        return [
-            f["facing"](s),
-            f["heading-step"](s, dx, dy),
-            f["sum"](x1, dx, x2),
-            f["sum"](y1, dy, y2),
-        ]
-
-    step = InstantaneousAction(
-        "move", x1=coord, y1=coord, x2=coord, y2=coord, s=sector, dx=delta, dy=delta
-    )
-    x1, y1, x2, y2 = (step.parameter(n) for n in ("x1", "y1", "x2", "y2"))
-    step.add_precondition(
-        And(f["robot-at"](x1, y1), *stepping(step, x1, y1, x2, y2), f["free"](x2, y2))
-    )
-    step.add_effect(f["robot-at"](x1, y1), False)
-    step.add_effect(f["robot-at"](x2, y2), True)
+    step = InstantaneousAction("move", o1=offset, o2=offset, s=sector)
+    o1, o2, s = step.parameters
+    step.add_precondition(And(f["robot-at"](o1), f["facing"](s), f["offset-next"](o1, s, o2)))
+    step.add_effect(f["robot-at"](o1), False)
+    step.add_effect(f["robot-at"](o2), True)
     actions.append(step)
     law_of["move"] = move.id
 
     for name, law in turns.items():
         if law is None:
             continue
-        turn = InstantaneousAction(name, a=sector, b=sector)
-        a, b = turn.parameters
-        link = f["sector-next"](a, b) if name == "turn-up" else f["sector-next"](b, a)
-        turn.add_precondition(And(f["facing"](a), link))
-        turn.add_effect(f["facing"](a), False)
-        turn.add_effect(f["facing"](b), True)
+        turn = InstantaneousAction(name, s1=sector, s2=sector)
+        s1, s2 = turn.parameters
+        link = f["sector-next"](s1, s2) if name == "turn-up" else f["sector-next"](s2, s1)
+        turn.add_precondition(And(f["facing"](s1), link))
+        turn.add_effect(f["facing"](s1), False)
+        turn.add_effect(f["facing"](s2), True)
         actions.append(turn)
         law_of[name] = law.id
 
-    shove = InstantaneousAction(
-        "push",
-        rx=coord,
-        ry=coord,
-        x1=coord,
-        y1=coord,
-        x2=coord,
-        y2=coord,
-        s=sector,
-        dx=delta,
-        dy=delta,
-    )
-    rx, ry, x1, y1, x2, y2, s = (
-        shove.parameter(n) for n in ("rx", "ry", "x1", "y1", "x2", "y2", "s")
-    )
+    shove = InstantaneousAction("push", o=offset, c1=cell, c2=cell, s=sector)
+    o, c1, c2, s = shove.parameters
     shove.add_precondition(
         And(
-            f["robot-at"](rx, ry),
-            f["contact-x"](rx, s),
-            f["contact-y"](ry, s),
-            f["object-at"](x1, y1),
-            *stepping(shove, x1, y1, x2, y2),
-            f["on-floor"](x2, y2),
+            f["robot-at"](o),
+            f["contact"](o, s),
+            f["facing"](s),
+            f["object-at"](c1),
+            f["cell-next"](c1, s, c2),
         )
     )
-    shove.add_effect(f["object-at"](x1, y1), False)
-    shove.add_effect(f["object-at"](x2, y2), True)
+    shove.add_effect(f["object-at"](c1), False)
+    shove.add_effect(f["object-at"](c2), True)
     actions.append(shove)
     law_of["push"] = push.id
     return PoseDomain(
@@ -370,5 +358,5 @@ def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomai
         law_of=law_of,
         actions=tuple(actions),
         fluents=f,
-        types={"coord": coord, "delta": delta, "sector": sector},
+        types={"cell": cell, "offset": offset, "sector": sector},
     )

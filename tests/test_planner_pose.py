@@ -50,19 +50,36 @@ def test_each_action_comes_from_its_law_and_the_push_keeps_its_context():
     text = PDDLWriter(problem).get_domain()
     push = _action(text, "push")
     # min-distance <= theta became: the robot stands at its sector's contact offset
-    assert "(contact-x ?rx ?s)" in push
-    assert "(contact-y ?ry ?s)" in push
+    assert "(robot-at ?o)" in push
+    assert "(contact ?o ?s)" in push
     assert "(facing ?s)" in push
-    assert "(heading-step ?s ?dx ?dy)" in push
-    assert "(not (object-at ?x1 ?y1))" in push
-    assert "(object-at ?x2 ?y2)" in push
-    assert "robot-at ?rx ?ry)" in push
+    assert "(cell-next ?c1 ?s ?c2)" in push
+    assert "(not (object-at ?c1))" in push
+    assert "(object-at ?c2)" in push
     assert "(not (robot-at" not in push  # the robot goes along
     move = _action(text, "move")
-    assert "(free ?x2 ?y2)" in move
-    assert "(not (robot-at ?x1 ?y1))" in move
-    assert "(sector-next ?a_0 ?b_0)" in _action(text, "turn-up")
-    assert "(sector-next ?b_0 ?a_0)" in _action(text, "turn-down")
+    assert "(offset-next ?o1 ?s ?o2)" in move
+    assert "(not (robot-at ?o1))" in move
+    assert "(sector-next ?s1 ?s2)" in _action(text, "turn-up")
+    assert "(sector-next ?s2 ?s1)" in _action(text, "turn-down")
+
+
+def test_every_action_has_at_most_four_parameters_and_ground_actions_grow_with_the_cells():
+    domain = pose_domain(LAWS, GEOMETRY)
+    assert max(len(a.parameters) for a in domain.actions) <= 4
+    start = PoseState((-3, 0), (-6, 0), 0)
+    counts = []
+    for floor in (0.4, 0.8):
+        wide = pose_domain(LAWS, PoseGeometry(cell=0.1, contact=0.34, reach=0.6, floor=floor))
+        problem = wide.problem(start, (0.0, 0.0))
+        cells = len(wide.cells((0.0, 0.0), margin=0.34))
+        facts = problem.explicit_initial_values
+        steps = sum(1 for f in facts if f.fluent().name == "cell-next")
+        counts.append((cells, steps))
+        assert steps <= 8 * cells  # one push per cell and sector at most
+    (few, few_steps), (many, many_steps) = counts
+    assert many > 2 * few
+    assert many_steps / many == pytest.approx(few_steps / few, rel=0.25)
 
 
 def test_the_contact_offset_is_derived_from_the_contact_distance():
