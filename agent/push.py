@@ -50,7 +50,15 @@ from sim.placements import point_in_disc
 from sim.specs import LaserSpec
 from sim.types import Command, Pose2D, wrap_angle
 
-__all__ = ["Ending", "Goal", "PushResult", "check_request", "pose_geometry", "push_episode"]
+__all__ = [
+    "JUDGED_AT",
+    "Ending",
+    "Goal",
+    "PushResult",
+    "check_request",
+    "pose_geometry",
+    "push_episode",
+]
 
 _SETTLE_FRAMES = 5
 _SIGHTINGS = 5  # object sightings the estimate is the median of
@@ -92,7 +100,10 @@ class PushResult:
     """What a push did: the figures of its record (``push-<n>.json``, ``demo-<object>.json``)
     and, when filmed, the pictures from above (not part of the record). ``ending``
     (:class:`Ending`) says how it ended, ``status`` how its last planning ended;
-    ``faults``: what the world's faults did during it (none unless configured)."""
+    ``faults``: what the world's faults did during it (none unless configured);
+    ``within``: whether the object ended within each of :data:`JUDGED_AT` of the goal
+    (keys in metres, as text: ``"0.05"``, ``"0.10"``), whatever ``plan.tolerance`` the
+    push stopped at."""
 
     object: str
     goal: tuple[float, float]
@@ -108,7 +119,13 @@ class PushResult:
     message: str = ""
     ending: str = ""
     faults: tuple[FaultEvent, ...] = ()
+    within: dict[str, bool] = field(default_factory=dict, hash=False)
     frames: tuple[np.ndarray, ...] = field(default=(), repr=False, compare=False)
+
+
+JUDGED_AT = (0.05, 0.10)
+"""The tolerances (m) every push is judged at besides its own: 5 cm, as the Fetch push
+task of Gymnasium-Robotics judges success, and 10 cm, ``plan.tolerance``'s default."""
 
 
 def pose_geometry(plan: PlanSpec, playpen_radius: float, contact: float) -> PoseGeometry:
@@ -345,6 +362,7 @@ def push_episode(
         film = tuple(body.film)
         faults = tuple(body.faults.events)
     success = final_error <= plan.tolerance
+    within = {f"{t:.2f}": final_error <= t for t in JUDGED_AT}
     if not success and not message and ending is Ending.OUT_OF_TIME:
         message = f"out of time after {plan.max_seconds:g} s"
     return PushResult(
@@ -365,5 +383,6 @@ def push_episode(
         message=message,
         ending=ending.value,
         faults=faults,
+        within=within,
         frames=film,
     )

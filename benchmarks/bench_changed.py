@@ -11,7 +11,8 @@ earlier run's output: a robot that can only turn right cannot lower
 ``mean-index`` by turning (objects only ever move left in its view); a faster
 drive travels further in a learner step, so the drive law's command and the
 threshold of significant change of ``robot-position`` grow with it; a wider
-robot touches the object further from its centre; a narrower laser sees
+robot touches the object further from its centre (the push law's contact bound
+between its radius and a step's travel beyond); a narrower laser sees
 bearings only within its field of view; with a noisier laser the object's
 pose, registered from image points that average only a few ranges, is
 noisier, so its threshold of significant change is larger than the same
@@ -31,8 +32,8 @@ learner's step); the default seeds, 310-314, were fresh for the figures of
 2026-12-16 (docs/architecture.md, "Changed experiments"), the thinned shape
 models included: a change tuned on them needs other fresh seeds
 (``--seeds``) for its claim. The noisy laser's ``min-distance`` expectation
-was rewritten twice after seeing runs (the docs say how and why), so its
-claim rests on the fresh seeds 320-324.
+was rewritten twice after seeing runs, and the wider robot's once (the docs say
+how and why), so their claims rest on the fresh seeds 320-324.
 """
 
 from __future__ import annotations
@@ -109,13 +110,17 @@ def _eps_follows_the_speed(run: Outcome, _: Outcome | None) -> bool:
 
 
 def _contact_at_the_body(run: Outcome, _: Outcome | None) -> bool:
-    """The push law's min-distance bound is within 5 cm of the robot's radius: the laser
-    sits at the robot's centre, and the object touches the body's edge."""
+    """The push law's min-distance bound lies between the robot's radius and the radius
+    plus one learner step's travel at its fastest drive: the laser sits at the robot's
+    centre, so the object touches the body at min-distance = radius, and a step begun
+    farther than a step's travel from touching cannot push it."""
     law = run.laws.get(PUSH_LAW)
     if law is None:
         return False
     bounds = [a.threshold for a in law.context if a.variable == "min-distance" and a.op == "<="]
-    return bool(bounds) and abs(bounds[0] - run.config.robot.radius) <= 0.05
+    radius = run.config.robot.radius
+    fastest = max(drive for drive, _ in run.config.explore.motor_commands)
+    return bool(bounds) and radius <= bounds[0] <= radius + fastest * _step(run.config)
 
 
 def _bearings_in_view(run: Outcome, _: Outcome | None) -> bool:

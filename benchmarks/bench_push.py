@@ -5,7 +5,8 @@ least 0.25 m from the object's seeded start): the push with the pose-domain
 planner (``playpen push``), and, on the same start and goal, the paper's
 executive alone (the push law run by back-chaining until the object happens
 to be within the tolerance, with the same time budget). Prints the success
-rate (final error within ``plan.tolerance``, 0.10 m), the median simulated
+rate (final error within ``plan.tolerance``, 0.10 m), the share within 5 cm
+and 10 cm (``agent.push.JUDGED_AT``: the Fetch push task's 5 cm), the median simulated
 time to the goal, replans, planner time per plan, and the ratio of the two
 success rates. Pushes run in a process pool.
 
@@ -35,7 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
-from agent.push import Goal
+from agent.push import JUDGED_AT, Goal
 from playpen.config import Config, apply_overrides
 from playpen.pipeline import run_pipeline
 from playpen.records import push_record
@@ -117,7 +118,10 @@ def main() -> None:
         f"run {run.path} (seed {config.seed}), {args.goals} goals per object, "
         f"pose {config.grounding.pose_source}, wall {wall:.0f} s"
     )
-    header = "policy   object  success  median sim s (reached)  median replans  plan s median / max"
+    header = (
+        "policy   object  success  within 5 / 10 cm  median sim s (reached)  median replans  "
+        "plan s median / max"
+    )
     print(header)
     for greedy in (False, True):
         for name in args.objects:
@@ -132,14 +136,23 @@ def main() -> None:
             plans = [s for r in mine for s in r["planner_seconds"]]
             plan = f"{statistics.median(plans):.2f} / {max(plans):.2f}" if plans else "-"
             policy = "greedy" if greedy else "planner"
+            near = [sum(r["final_error"] <= t for r in mine) / len(mine) for t in JUDGED_AT]
             print(
-                f"{policy:8s} {name:6s}  {rate:6.0%}   {sim:10.1f}              "
-                f"{replans:6.0f}          {plan}"
+                f"{policy:8s} {name:6s}  {rate:6.0%}   {near[0]:6.0%} / {near[1]:4.0%}   "
+                f"{sim:10.1f}              {replans:6.0f}          {plan}"
             )
     for greedy in (False, True):
         mine = [r for r in records if r["greedy"] == greedy]
         if mine:
             rates[(greedy, "all")] = sum(r["success"] for r in mine) / len(mine)
+    for greedy in (False, True):
+        mine = [r for r in records if r["greedy"] == greedy]
+        if mine:
+            judged = ", ".join(
+                f"{sum(r['final_error'] <= t for r in mine) / len(mine):.0%} within {t * 100:g} cm"
+                for t in JUDGED_AT
+            )
+            print(f"{'greedy' if greedy else 'planner'}: {judged}")
     planner_rate = rates.get((False, "all"), float("nan"))
     greedy_rate = rates.get((True, "all"), float("nan"))
     print(f"success: planner {planner_rate:.0%} (aim >= 90 %), greedy executive {greedy_rate:.0%}")

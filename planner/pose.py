@@ -58,7 +58,6 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any
 
 from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
 from unified_planning.shortcuts import And, BoolType, UserType
@@ -66,6 +65,7 @@ from unified_planning.shortcuts import And, BoolType, UserType
 from learner.laws import ControlLaw
 from planner.dependency import atom_text
 from planner.errors import PlannerError
+from planner.facts import FactsProblem
 from planner.lattice import (
     DIRECTIONS,
     MOVE_LAW,
@@ -174,7 +174,7 @@ class PoseDomain:
         if start.offset not in offsets:
             offsets.append(start.offset)
         free = set(offsets)  # where a move may end
-        problem = _PoseProblem(name)
+        problem = FactsProblem(name)
         for fluent in self.fluents.values():
             problem.add_fluent(fluent, default_initial_value=False)
         for action in self.actions:
@@ -208,26 +208,6 @@ class PoseDomain:
         init(f["facing"](sector[start.sector]), True)
         problem.add_goal(f["object-at"](floor[(0, 0)]))
         return problem
-
-
-class _PoseProblem(Problem):
-    """A problem that works out its kind once: unified-planning recomputes it on
-    every access (a dozen per solve, a quarter of the time on a full playpen).
-    A pose problem is not changed after :meth:`PoseDomain.problem` builds it."""
-
-    _kind_once: Any = None
-
-    @property
-    def kind(self):  # type: ignore[override]
-        if self._kind_once is None:
-            self._kind_once = super().kind
-        return self._kind_once
-
-    @property
-    def initial_values(self):  # type: ignore[override]
-        # the facts set true: every fluent defaults to false, and listing each false
-        # grounding (unified-planning's way) is the cells squared times the sectors
-        return self.explicit_initial_values
 
 
 def _cell_name(prefix: str, cell: Cell) -> str:

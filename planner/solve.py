@@ -9,7 +9,8 @@ invalid plan is an error. Fast Downward enforces the timeout itself;
 pyperplan cannot, so it runs in a child process, on the problem written to
 PDDL and read back, and the child is stopped when the time is up (its steps
 then carry the PDDL names, which are the problem's own when they are valid
-PDDL identifiers).
+PDDL identifiers; every fluent of a problem read from PDDL defaults to false, so
+the child hands it on as its true facts, :func:`planner.facts.facts_only`).
 
 >>> from unified_planning.shortcuts import BoolType, Fluent, InstantaneousAction, Problem
 >>> done = Fluent("done", BoolType())
@@ -41,6 +42,7 @@ from unified_planning.shortcuts import OneshotPlanner, PlanValidator, get_enviro
 
 from planner.engines import PLANNERS
 from planner.errors import PlannerError
+from planner.facts import facts_only
 
 __all__ = ["PlanResult", "PlanStep", "Status", "solve"]
 
@@ -123,7 +125,7 @@ def _solve_here(problem: Problem, planner: str, timeout: float | None) -> tuple[
 
 def _child(domain: str, task: str, planner: str, conn) -> None:
     try:
-        problem = PDDLReader().parse_problem_string(domain, task)
+        problem = facts_only(PDDLReader().parse_problem_string(domain, task))
         status, steps, message = _solve_here(problem, planner, None)
         conn.send((status.value, steps, message))
     except Exception as err:  # reported to the parent as an error status

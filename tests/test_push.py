@@ -70,6 +70,11 @@ def test_a_short_push_reaches_its_goal_and_is_recorded(default_evaluated, tmp_pa
     record = json.loads(records[-1].read_text())
     assert record["success"]
     assert record["final_error"] <= 0.10
+    # judged at 5 cm (the Fetch push task's) and 10 cm, whatever tolerance it stopped at
+    assert record["within"] == {
+        "0.05": record["final_error"] <= 0.05,
+        "0.10": record["final_error"] <= 0.10,
+    }
     assert record["goal"] == [0.1, 0.05]
     assert record["plan"]
     assert any(step["action"] == "push" for step in record["steps"])

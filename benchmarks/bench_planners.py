@@ -1,0 +1,92 @@
+"""Planners on the exported domains: pyperplan's command line, and both planners through
+unified-planning, on every problem in ``domains/`` (or ``--domains DIR``).
+
+For each problem file: the wall time and plan length of ``pyperplan -s gbf -H hff``
+run as a reader would run it (a fresh process, the files as exported), and of Fast
+Downward and pyperplan through unified-planning (the PDDL read back, solved and
+the plan validated, as ``planner.solve.solve`` does; the problem read is handed to
+them as its true facts, ``planner.facts.facts_only``: read as it is, unified-planning
+lists every false grounding first, 20-30 s a problem here). The baseline, measured in
+the same run, is Fast Downward's time on the same problem; the ratio is
+pyperplan's command line against it.
+
+    .venv/bin/python benchmarks/bench_planners.py
+    .venv/bin/python benchmarks/bench_planners.py --timeout 300 --domains runs/default
+
+Aim (issue 16): pyperplan's command line solves the default run's exported pose
+and law problems in under 10 s each.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from unified_planning.io import PDDLReader
+
+from planner.facts import facts_only
+from planner.solve import solve
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def pyperplan_cli(domain: Path, problem: Path, timeout: float) -> tuple[float, int | None]:
+    """Wall seconds and plan length (None: no plan in time) of pyperplan's command line."""
+    exe = shutil.which("pyperplan", path=str(Path(sys.executable).parent)) or "pyperplan"
+    with tempfile.TemporaryDirectory(prefix="bench-planners-") as scratch:
+        # pyperplan writes its plan beside the problem: work on copies
+        d, p = Path(scratch) / domain.name, Path(scratch) / problem.name
+        d.write_text(domain.read_text())
+        p.write_text(problem.read_text())
+        start = time.perf_counter()
+        try:
+            subprocess.run(
+                [exe, "-s", "gbf", "-H", "hff", str(d), str(p)],
+                check=True,
+                capture_output=True,
+                timeout=timeout,
+            )
+        except subprocess.TimeoutExpired:
+            return time.perf_counter() - start, None
+        seconds = time.perf_counter() - start
+        plan = p.with_name(p.name + ".soln")
+        length = len([line for line in plan.read_text().splitlines() if line.strip()])
+        return seconds, length
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--domains", type=Path, default=ROOT / "domains")
+    parser.add_argument("--timeout", type=float, default=120.0, help="s per planner and problem")
+    args = parser.parse_args()
+    problems = sorted(args.domains.glob("problem-*.pddl"))
+    if not problems:
+        sys.exit(f"--domains: no problem-*.pddl in {args.domains}")
+    print(f"{'problem':28s} {'pyperplan CLI':>16s} {'FD (up)':>14s} {'pyperplan (up)':>16s} ratio")
+    for problem in problems:
+        kind = "laws" if problem.name.startswith("problem-laws") else "pose"
+        domain = args.domains / f"domain-{kind}.pddl"
+        cli_s, cli_n = pyperplan_cli(domain, problem, args.timeout)
+        parsed = facts_only(PDDLReader().parse_problem(str(domain), str(problem)))
+        fd = solve(parsed, "fast-downward", args.timeout)
+        pp = solve(parsed, "pyperplan", args.timeout)
+
+        def cell(seconds: float, length: int | None) -> str:
+            return f"{seconds:6.2f} s {'-' if length is None else length:>4}"
+
+        print(
+            f"{problem.name:28s} {cell(cli_s, cli_n):>16s} "
+            f"{cell(fd.seconds, len(fd.steps) if fd.solved else None):>14s} "
+            f"{cell(pp.seconds, len(pp.steps) if pp.solved else None):>16s} "
+            f"{cli_s / fd.seconds:5.1f}"
+        )
+    print("(seconds and plan length; ratio: pyperplan's command line against Fast Downward)")
+
+
+if __name__ == "__main__":
+    main()
