@@ -92,3 +92,17 @@ def test_fast_downward_runs_outside_the_working_directory(tmp_path, monkeypatch)
     assert seen
     assert all(Path(where).resolve() != tmp_path.resolve() for where in seen)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_problem_read_as_its_true_facts_plans_the_same_and_refuses_a_true_default():
+    from planner.facts import facts_only
+
+    problem = _corridor(5, 4)
+    facts = facts_only(problem)
+    assert set(facts.initial_values) == set(problem.explicit_initial_values)
+    assert len(problem.initial_values) > len(facts.initial_values)  # every false grounding
+    assert solve(facts).steps == solve(problem).steps
+    lit = Fluent("lit", BoolType())
+    problem.add_fluent(lit, default_initial_value=True)
+    with pytest.raises(PlannerError, match="fluent 'lit' does not default to false"):
+        facts_only(problem)
