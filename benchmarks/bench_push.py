@@ -82,6 +82,11 @@ def one(args: tuple[str, str, int, tuple, tuple, bool, tuple[str, ...]]) -> dict
     return record
 
 
+def _within(records: list[dict], tolerance: float) -> float:
+    """The share of push ``records`` that ended within ``tolerance`` (m) of their goal."""
+    return sum(r["final_error"] <= tolerance for r in records) / len(records)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--run", type=Path, help="an evaluated run (default: make one)")
@@ -136,7 +141,7 @@ def main() -> None:
             plans = [s for r in mine for s in r["planner_seconds"]]
             plan = f"{statistics.median(plans):.2f} / {max(plans):.2f}" if plans else "-"
             policy = "greedy" if greedy else "planner"
-            near = [sum(r["final_error"] <= t for r in mine) / len(mine) for t in JUDGED_AT]
+            near = [_within(mine, t) for t in JUDGED_AT]
             print(
                 f"{policy:8s} {name:6s}  {rate:6.0%}   {near[0]:6.0%} / {near[1]:4.0%}   "
                 f"{sim:10.1f}              {replans:6.0f}          {plan}"
@@ -145,13 +150,7 @@ def main() -> None:
         mine = [r for r in records if r["greedy"] == greedy]
         if mine:
             rates[(greedy, "all")] = sum(r["success"] for r in mine) / len(mine)
-    for greedy in (False, True):
-        mine = [r for r in records if r["greedy"] == greedy]
-        if mine:
-            judged = ", ".join(
-                f"{sum(r['final_error'] <= t for r in mine) / len(mine):.0%} within {t * 100:g} cm"
-                for t in JUDGED_AT
-            )
+            judged = ", ".join(f"{_within(mine, t):.0%} within {t * 100:g} cm" for t in JUDGED_AT)
             print(f"{'greedy' if greedy else 'planner'}: {judged}")
     planner_rate = rates.get((False, "all"), float("nan"))
     greedy_rate = rates.get((True, "all"), float("nan"))

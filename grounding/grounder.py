@@ -159,7 +159,7 @@ class Grounder:
         track = self._tracker.update(t, session, None if image is None else image.points.mean(0))
         if image is None:
             features.update({name: (math.nan,) * dim for name, dim in OBJECT_FEATURES.items()})
-            self._track, self._named = -1, -1
+            self._track = -1  # the next image opens a track: its name starts afresh
             return FrameGrounding(features=features)
         features["mean-index"] = (float(self.angles[image.first : image.last + 1].mean()),)
         features["min-distance"] = (self._min_distance(image.ranges),)

@@ -200,9 +200,8 @@ class PoseDomain:
                 if there is not None:
                     init(f["cell-next"](here, sector[s], there), True)
             for (i, j), here in stand.items():
-                there = stand.get((i + dx, j + dy))
-                if there is not None and (i + dx, j + dy) in free:
-                    init(f["offset-next"](here, sector[s], there), True)
+                if (i + dx, j + dy) in free:
+                    init(f["offset-next"](here, sector[s], stand[(i + dx, j + dy)]), True)
         init(f["object-at"](place[start.cell]), True)
         init(f["robot-at"](stand[start.offset]), True)
         init(f["facing"](sector[start.sector]), True)
