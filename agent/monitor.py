@@ -19,15 +19,13 @@ from typing import Protocol
 import numpy as np
 
 from agent.body import Body
-from agent.specs import PlanSpec
 from learner.laws import ControlLaw
-from planner.errors import PlannerError
 from planner.lattice import DIRECTIONS, SECTORS, PoseState
 from planner.pose import PoseDomain
-from planner.solve import PlanResult, PlanStep, Status, solve
+from planner.solve import PlanStep
 from sim.types import wrap_angle
 
-__all__ = ["StepOutcome", "View", "execute", "plan_from"]
+__all__ = ["StepOutcome", "View", "execute"]
 
 _SLACK = 0.75  # cells (or sectors) off the plan's state before a step counts as deviated
 _CENTRED = 0.3  # a turn ends this near (in sectors) its sector's centre
@@ -133,17 +131,6 @@ class View:
 
 def _gap(a: Sequence[float], b: Sequence[float]) -> float:
     return max(abs(a[0] - b[0]), abs(a[1] - b[1]))
-
-
-def plan_from(
-    domain: PoseDomain, state: PoseState, target: tuple[float, float], plan: PlanSpec
-) -> PlanResult:
-    """A plan from ``state`` to the object in ``target``'s cell, with the config's planner."""
-    try:
-        problem = domain.problem(state, target)
-    except PlannerError as err:
-        return PlanResult(Status.UNSOLVABLE, plan.planner, message=str(err))
-    return solve(problem, plan.planner, plan.timeout)
 
 
 def execute(

@@ -37,13 +37,14 @@ import numpy as np
 
 from agent.body import Body, Perception, Sensed
 from agent.errors import BadRequest
-from agent.monitor import StepOutcome, View, execute, plan_from
+from agent.monitor import StepOutcome, View, execute
 from agent.runner import LawRunner
 from agent.specs import BodySpec, PlanSpec
 from learner.laws import ControlLaw
 from planner.executive import PAPER, Chaining
 from planner.lattice import PUSH_LAW, TURN_LAWS, PoseGeometry
 from planner.pose import PoseDomain
+from planner.replan import Replanner
 from planner.solve import Status
 from sim.faults import FaultEvent
 from sim.placements import point_in_disc
@@ -260,6 +261,7 @@ def push_episode(
     steps: list[StepOutcome] = []
     first_plan: tuple[str, ...] = ()
     planner_seconds: list[float] = []
+    planner = Replanner(domain, plan.planner, plan.timeout)
     replans = 0
     status, message = Status.SOLVED, ""
     belief = _Belief(spec.rate_hz, spec.laser)
@@ -326,7 +328,7 @@ def push_episode(
                     ending = Ending.UNSEEN
                     break
                 state = view.state()
-                result = plan_from(domain, state, target, plan)
+                result = planner.plan(state, target)
                 planner_seconds.append(result.seconds)
                 if not result.solved:
                     status, message, ending = result.status, result.message, Ending.NO_PLAN

@@ -78,7 +78,25 @@ from planner.lattice import (
     sector_of,
 )
 
-__all__ = ["PoseDomain", "pose_domain", "pose_domain_refusal"]
+__all__ = ["Atom", "PoseDomain", "PoseFacts", "pose_domain", "pose_domain_refusal"]
+
+
+Atom = tuple[str, ...]
+"""A ground atom by names: the fluent's, then its arguments'."""
+
+
+@dataclass(frozen=True)
+class PoseFacts:
+    """One pose problem by names: its objects (name, type), its static facts, the
+    facts of its start state (the object's cell, the robot's offset, its sector) and
+    its goal. Two problems with the same objects and static facts differ only in
+    where they start, which is what lets a planner reuse one's translation for the
+    other (:mod:`planner.replan`)."""
+
+    objects: tuple[tuple[str, str], ...]
+    static: tuple[Atom, ...]
+    state: tuple[Atom, ...]
+    goal: tuple[Atom, ...]
 
 
 @dataclass(frozen=True, eq=False)
@@ -152,15 +170,14 @@ class PoseDomain:
             if math.hypot(i, j) * c <= reach and self.geometry.allowed((i, j))
         ]
 
-    def problem(
-        self, start: PoseState, goal: tuple[float, float], name: str = "pose-problem"
-    ) -> Problem:
-        """The problem of pushing the object from ``start`` into the goal cell.
+    def facts(self, start: PoseState, goal: tuple[float, float]) -> PoseFacts:
+        """The problem of pushing the object from ``start`` into the goal cell, as names.
 
         The goal cell must be on the floor (:class:`PlannerError` otherwise).
         The object's cells reach a contact distance beyond the floor's edge,
         so that an object bumped just off it can be pushed back; from farther
-        off it the problem is unsolvable.
+        off it the problem is unsolvable. The robot's offsets reach
+        ``geometry.reach``, or one cell beyond the start when that is farther.
         """
         cells = self.cells(goal, margin=self.geometry.contact)
         if (0, 0) not in self.cells(goal):
@@ -174,38 +191,61 @@ class PoseDomain:
         if start.offset not in offsets:
             offsets.append(start.offset)
         free = set(offsets)  # where a move may end
+        place = {cell: _cell_name("c", cell) for cell in cells}
+        floor = dict(place)
+        if start.cell not in place:  # off the floor: it may be pushed back on
+            place[start.cell] = _cell_name("c", start.cell)
+        contacts = [self.geometry.contact_offset(s) for s in range(SECTORS)]
+        stand = {o: _cell_name("o", o) for o in sorted({*offsets, *contacts})}
+        sector = [f"s{s}" for s in range(SECTORS)]
+        static: list[tuple[str, ...]] = []
+        for s, (dx, dy) in enumerate(DIRECTIONS):
+            static.append(("sector-next", sector[s], sector[(s + 1) % SECTORS]))
+            static.append(("contact", stand[contacts[s]], sector[s]))
+            for (i, j), here in place.items():
+                there = floor.get((i + dx, j + dy))
+                if there is not None:
+                    static.append(("cell-next", here, sector[s], there))
+            for (i, j), here in stand.items():
+                if (i + dx, j + dy) in free:
+                    static.append(("offset-next", here, sector[s], stand[(i + dx, j + dy)]))
+        objects = (
+            *((name, "cell") for name in place.values()),
+            *((name, "offset") for name in stand.values()),
+            *((name, "sector") for name in sector),
+        )
+        return PoseFacts(
+            objects=objects,
+            static=tuple(static),
+            state=(
+                ("object-at", place[start.cell]),
+                ("robot-at", stand[start.offset]),
+                ("facing", sector[start.sector]),
+            ),
+            goal=(("object-at", floor[(0, 0)]),),
+        )
+
+    def problem(
+        self, start: PoseState, goal: tuple[float, float], name: str = "pose-problem"
+    ) -> Problem:
+        """The problem of pushing the object from ``start`` into the goal cell
+        (:meth:`facts`, as a unified-planning problem)."""
+        return self.problem_of(self.facts(start, goal), name)
+
+    def problem_of(self, facts: PoseFacts, name: str = "pose-problem") -> Problem:
+        """The unified-planning problem of ``facts``."""
         problem = FactsProblem(name)
         for fluent in self.fluents.values():
             problem.add_fluent(fluent, default_initial_value=False)
         for action in self.actions:
             problem.add_action(action)
-        floor = {c: Object(_cell_name("c", c), self.types["cell"]) for c in cells}
-        place = dict(floor)
-        if start.cell not in place:  # off the floor: it may be pushed back on
-            place[start.cell] = Object(_cell_name("c", start.cell), self.types["cell"])
-        contacts = [self.geometry.contact_offset(s) for s in range(SECTORS)]
-        stand = {
-            o: Object(_cell_name("o", o), self.types["offset"])
-            for o in sorted({*offsets, *contacts})
-        }
-        sector = [Object(f"s{s}", self.types["sector"]) for s in range(SECTORS)]
-        problem.add_objects([*place.values(), *stand.values(), *sector])
+        objects = {n: Object(n, self.types[kind]) for n, kind in facts.objects}
+        problem.add_objects(list(objects.values()))
         f = self.fluents
-        init = problem.set_initial_value
-        for s, (dx, dy) in enumerate(DIRECTIONS):
-            init(f["sector-next"](sector[s], sector[(s + 1) % SECTORS]), True)
-            init(f["contact"](stand[contacts[s]], sector[s]), True)
-            for (i, j), here in place.items():
-                there = floor.get((i + dx, j + dy))
-                if there is not None:
-                    init(f["cell-next"](here, sector[s], there), True)
-            for (i, j), here in stand.items():
-                if (i + dx, j + dy) in free:
-                    init(f["offset-next"](here, sector[s], stand[(i + dx, j + dy)]), True)
-        init(f["object-at"](place[start.cell]), True)
-        init(f["robot-at"](stand[start.offset]), True)
-        init(f["facing"](sector[start.sector]), True)
-        problem.add_goal(f["object-at"](floor[(0, 0)]))
+        for fluent, *args in (*facts.static, *facts.state):
+            problem.set_initial_value(f[fluent](*(objects[a] for a in args)), True)
+        for fluent, *args in facts.goal:
+            problem.add_goal(f[fluent](*(objects[a] for a in args)))
         return problem
 
 

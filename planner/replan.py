@@ -1,0 +1,102 @@
+"""Plans for one push: Fast Downward's translation made once, searched from every replan.
+
+A push replans whenever a step ends somewhere the plan did not expect, a
+dozen times in a typical push, and every problem of one push names the same
+cells, offsets and sectors with the same static facts: only the start
+differs (:class:`planner.pose.PoseFacts`). :class:`Replanner` keeps the
+translated task (:mod:`planner.downward`) of each set of objects and static
+facts it has met, and for a new start only rewrites the task's initial
+state and searches; a start the kept task cannot begin at (the translator
+dropped one of its facts as unreachable) is translated afresh. Each plan is
+checked by replaying it on the problem's facts (:mod:`planner.replay`).
+
+The first plan of a push costs what unified-planning's Fast Downward costs
+(build and write the problem, translate, search), about 0.35 s on a default
+run's pose problem; each replan costs the search and the check, about
+0.03 s. The search is the one unified-planning runs (``lama-first``), so a
+plan is the one it would find on the translated task.
+``benchmarks/bench_push.py`` prints the planner's time per plan.
+
+``planner = "pyperplan"`` solves each problem through
+:func:`planner.solve.solve`, as before: pyperplan has no translation to keep.
+"""
+
+from __future__ import annotations
+
+import time
+
+from unified_planning.io import PDDLWriter
+
+from planner.downward import Fact, SasTask, search, translate
+from planner.errors import PlannerError
+from planner.lattice import PoseState
+from planner.pose import PoseDomain, PoseFacts
+from planner.replay import replay, schemas_of
+from planner.solve import PlanResult, PlanStep, Status, solve
+
+__all__ = ["Replanner"]
+
+_STATUS = {
+    "solved": Status.SOLVED,
+    "unsolvable": Status.UNSOLVABLE,
+    "timeout": Status.TIMEOUT,
+    "error": Status.ERROR,
+}
+
+
+class Replanner:
+    """Plans from state after state in one pose ``domain`` (module docstring).
+
+    ``translations`` counts the tasks translated so far, ``reused`` the plans
+    searched on a task translated before.
+    """
+
+    def __init__(self, domain: PoseDomain, planner: str = "fast-downward", timeout: float = 10.0):
+        self.domain = domain
+        self.planner = planner
+        self.timeout = timeout
+        self.translations = 0
+        self.reused = 0
+        self._schemas = schemas_of(domain.actions)
+        self._tasks: dict[tuple, SasTask] = {}
+
+    def plan(self, start: PoseState, goal: tuple[float, float]) -> PlanResult:
+        """A plan from ``start`` to the object in ``goal``'s cell."""
+        began = time.perf_counter()
+        try:
+            facts = self.domain.facts(start, goal)
+        except PlannerError as err:
+            return PlanResult(Status.UNSOLVABLE, self.planner, message=str(err))
+        if self.planner != "fast-downward":
+            return solve(self.domain.problem_of(facts), self.planner, self.timeout)
+        status, steps, message = self._fast_downward(facts)
+        return PlanResult(status, self.planner, steps, time.perf_counter() - began, message)
+
+    def _fast_downward(self, facts: PoseFacts) -> tuple[Status, tuple[PlanStep, ...], str]:
+        key = (facts.objects, facts.static, facts.goal)
+        start: frozenset[Fact] = frozenset(facts.state)
+        deadline = time.perf_counter() + self.timeout
+        task = self._tasks.get(key)
+        text = None if task is None else task.starting_at(start)
+        if text is None:
+            problem = self.domain.problem_of(facts)
+            writer = PDDLWriter(problem)
+            found = translate(writer.get_domain(), writer.get_problem(), start, self.timeout)
+            self.translations += 1
+            if isinstance(found, str):
+                status = Status.TIMEOUT if found == "timeout" else Status.ERROR
+                return status, (), "" if status is Status.TIMEOUT else found
+            self._tasks[key] = found
+            text = found.starting_at(start)
+            if text is None:
+                return Status.ERROR, (), "the translated task cannot start where it was made"
+        else:
+            self.reused += 1
+        outcome = search(text, max(deadline - time.perf_counter(), 0.01))
+        status = _STATUS[outcome.status]
+        if status is not Status.SOLVED:
+            return status, (), outcome.message
+        failed = replay(self._schemas, (*facts.static, *facts.state), outcome.steps, facts.goal)
+        if failed is not None:
+            return Status.ERROR, (), f"the planner's plan does not replay: {failed}"
+        return Status.SOLVED, tuple(PlanStep(name, args) for name, args in outcome.steps), ""
