@@ -17,8 +17,10 @@ success rates. Pushes run in a process pool.
 ``--set`` changes the run's config for the pushes only (the laws stay the
 run's): the same laws pushed with the simulator's pose, say, as an ablation.
 
-Aims (issue 6): at least 90 % success with the planner, planner time under
-1 s per plan.
+Aims: at least 90 % success with the planner (issue 6); planner time per plan
+(build, solve, check) median <= 0.1 s and max <= 0.5 s (issue 16), printed
+for all plans, for the first plan of each push (which translates the task)
+and for the replans (which reuse it: :mod:`planner.replan`).
 """
 
 from __future__ import annotations
@@ -159,13 +161,23 @@ def main() -> None:
         print(f"ratio planner / greedy success: {planner_rate / greedy_rate:.1f}x")
     else:
         print("ratio planner / greedy success: greedy reached no goal")
-    plans = [s for r in records if not r["greedy"] for s in r["planner_seconds"]]
+    planned = [r["planner_seconds"] for r in records if not r["greedy"]]
+    plans = [s for seconds in planned for s in seconds]
     if plans:
-        share = sum(s < 1.0 for s in plans) / len(plans)
         print(
-            f"planner time per plan: median {statistics.median(plans):.2f} s, "
-            f"{share:.0%} under 1 s (aim: under 1 s), {len(plans)} plans"
+            f"planner time per plan (build, solve, check): {_spread(plans)}, {len(plans)} plans "
+            "(aim: median <= 0.1 s, max <= 0.5 s)"
         )
+        print(f"  first plans of a push: {_spread([s[0] for s in planned if s])}")
+        print(f"  replans: {_spread([x for s in planned for x in s[1:]])}")
+
+
+def _spread(seconds: list[float]) -> str:
+    """Median, 90th percentile and maximum of ``seconds``, for a line of the summary."""
+    if not seconds:
+        return "none"
+    p90 = float(np.quantile(seconds, 0.9))
+    return f"median {statistics.median(seconds):.3f} s, p90 {p90:.3f} s, max {max(seconds):.3f} s"
 
 
 if __name__ == "__main__":
