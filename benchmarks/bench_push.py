@@ -156,10 +156,11 @@ def main() -> None:
             print(f"{'greedy' if greedy else 'planner'}: {judged}")
     planner_rate = rates.get((False, "all"), float("nan"))
     greedy_rate = rates.get((True, "all"), float("nan"))
-    print(f"success: planner {planner_rate:.0%} (aim >= 90 %), greedy executive {greedy_rate:.0%}")
+    greedy_text = "not run" if math.isnan(greedy_rate) else f"{greedy_rate:.0%}"
+    print(f"success: planner {planner_rate:.0%} (aim >= 90 %), greedy executive {greedy_text}")
     if greedy_rate > 0:
         print(f"ratio planner / greedy success: {planner_rate / greedy_rate:.1f}x")
-    else:
+    elif greedy_rate == 0:
         print("ratio planner / greedy success: greedy reached no goal")
     planned = [r["planner_seconds"] for r in records if not r["greedy"]]
     plans = [s for seconds in planned for s in seconds]

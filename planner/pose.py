@@ -170,14 +170,15 @@ class PoseDomain:
             if math.hypot(i, j) * c <= reach and self.geometry.allowed((i, j))
         ]
 
-    def facts(self, start: PoseState, goal: tuple[float, float]) -> PoseFacts:
+    def facts(self, start: PoseState, goal: tuple[float, float], reach: float = 0.0) -> PoseFacts:
         """The problem of pushing the object from ``start`` into the goal cell, as names.
 
         The goal cell must be on the floor (:class:`PlannerError` otherwise).
         The object's cells reach a contact distance beyond the floor's edge,
         so that an object bumped just off it can be pushed back; from farther
         off it the problem is unsolvable. The robot's offsets reach
-        ``geometry.reach``, or one cell beyond the start when that is farther.
+        ``geometry.reach``, or one cell beyond the start, or ``reach`` (m),
+        whichever is farthest.
         """
         cells = self.cells(goal, margin=self.geometry.contact)
         if (0, 0) not in self.cells(goal):
@@ -185,9 +186,7 @@ class PoseDomain:
                 f"goal: ({goal[0]:g}, {goal[1]:g}) is off the floor "
                 f"(radius {self.geometry.floor} m)"
             )
-        c = self.geometry.cell
-        reach = max(self.geometry.reach, math.hypot(*start.offset) * c + c)
-        offsets = self.offsets(reach)
+        offsets = self.offsets(self.reach_of(start, reach))
         if start.offset not in offsets:
             offsets.append(start.offset)
         free = set(offsets)  # where a move may end
@@ -224,6 +223,12 @@ class PoseDomain:
             ),
             goal=(("object-at", floor[(0, 0)]),),
         )
+
+    def reach_of(self, start: PoseState, reach: float = 0.0) -> float:
+        """How far the offsets of a problem from ``start`` reach (m): ``geometry.reach``,
+        one cell beyond the start's offset, or ``reach``, whichever is farthest."""
+        c = self.geometry.cell
+        return max(self.geometry.reach, math.hypot(*start.offset) * c + c, reach)
 
     def problem(
         self, start: PoseState, goal: tuple[float, float], name: str = "pose-problem"

@@ -7,8 +7,13 @@ differs (:class:`planner.pose.PoseFacts`). :class:`Replanner` keeps the
 translated task (:mod:`planner.downward`) of each set of objects and static
 facts it has met, and for a new start only rewrites the task's initial
 state and searches; a start the kept task cannot begin at (the translator
-dropped one of its facts as unreachable) is translated afresh. Each plan is
-checked by replaying it on the problem's facts (:mod:`planner.replay`).
+dropped one of its facts as unreachable) is translated afresh. So that
+replans name the same offsets, the robot's offsets of every problem of a
+goal reach as far as the farthest start of that goal so far (the first
+plan's, from wherever the robot stood, is usually the farthest): a replan
+from nearer the object is planned with room to spare rather than on a
+smaller floor of its own. Each plan is checked by replaying it on the
+problem's facts (:mod:`planner.replay`).
 
 The first plan of a push costs what unified-planning's Fast Downward costs
 (build and write the problem, translate, search), about 0.35 s on a default
@@ -59,12 +64,20 @@ class Replanner:
         self.reused = 0
         self._schemas = schemas_of(domain.actions)
         self._tasks: dict[tuple, SasTask] = {}
+        self._reach: dict[tuple[float, float], float] = {}  # per goal: the farthest so far
 
     def plan(self, start: PoseState, goal: tuple[float, float]) -> PlanResult:
         """A plan from ``start`` to the object in ``goal``'s cell."""
         began = time.perf_counter()
         try:
-            facts = self.domain.facts(start, goal)
+            if self.planner != "fast-downward":
+                facts = self.domain.facts(start, goal)
+            else:
+                # the offsets reach as far as any start of this goal's so far did, so a
+                # replan from nearer the object names the same offsets as the first plan
+                reach = self.domain.reach_of(start, self._reach.get(goal, 0.0))
+                self._reach[goal] = reach
+                facts = self.domain.facts(start, goal, reach)
         except PlannerError as err:
             return PlanResult(Status.UNSOLVABLE, self.planner, message=str(err))
         if self.planner != "fast-downward":

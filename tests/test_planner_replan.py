@@ -1,0 +1,141 @@
+"""Replanning on a kept translation: the same plans as a fresh solve, checked by a replay
+that agrees with unified-planning's validator."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from unified_planning.engines import ValidationResultStatus
+from unified_planning.io import PDDLWriter
+from unified_planning.plans import ActionInstance, SequentialPlan
+from unified_planning.shortcuts import (
+    BoolType,
+    Fluent,
+    InstantaneousAction,
+    Object,
+    PlanValidator,
+    Problem,
+    UserType,
+)
+
+from planner.downward import search, translate
+from planner.lattice import PoseState
+from planner.pose import pose_domain
+from planner.replan import Replanner
+from planner.replay import replay, schemas_of
+from planner.solve import Status, solve
+from tests.test_planner_pose import GEOMETRY, LAWS
+
+GOAL = (0.1, -0.1)
+
+
+def _starts(domain, count: int, seed: int) -> list[PoseState]:
+    """Seeded starts with the robot within the domain's reach (one set of objects)."""
+    rng = np.random.default_rng(seed)
+    cells = domain.cells(GOAL)
+    offsets = domain.offsets(domain.geometry.reach - domain.geometry.cell)
+    return [
+        PoseState(
+            cells[int(rng.integers(len(cells)))],
+            offsets[int(rng.integers(len(offsets)))],
+            int(rng.integers(8)),
+        )
+        for _ in range(count)
+    ]
+
+
+def _validate(problem, steps) -> ValidationResultStatus:
+    actions = {a.name: a for a in problem.actions}
+    plan = SequentialPlan(
+        [ActionInstance(actions[s.action], [problem.object(a) for a in s.arguments]) for s in steps]
+    )
+    with PlanValidator(problem_kind=problem.kind) as validator:
+        return validator.validate(problem, plan).status
+
+
+def test_replans_reuse_one_translation_and_find_the_plans_a_fresh_solve_finds():
+    domain = pose_domain(LAWS, GEOMETRY)
+    planner = Replanner(domain)
+    starts = _starts(domain, 4, seed=3)
+    for start in starts:
+        kept = planner.plan(start, GOAL)
+        fresh = solve(domain.problem(start, GOAL))
+        assert kept.status is Status.SOLVED
+        assert fresh.status is Status.SOLVED
+        assert len(kept.steps) == len(fresh.steps)
+        assert _validate(domain.problem(start, GOAL), kept.steps) is ValidationResultStatus.VALID
+    assert planner.translations == 1
+    assert planner.reused == len(starts) - 1
+
+
+def test_a_start_the_kept_task_dropped_is_translated_afresh():
+    # one-way streets: from a, b is reachable, but nothing leads back to a
+    place = UserType("place")
+    at = Fluent("at", BoolType(), p=place)
+    road = Fluent("road", BoolType(), a=place, b=place)
+    go = InstantaneousAction("go", a=place, b=place)
+    a, b = go.parameters
+    go.add_precondition(at(a))
+    go.add_precondition(road(a, b))
+    go.add_effect(at(a), False)
+    go.add_effect(at(b), True)
+    problem = Problem("streets")
+    problem.add_fluent(at, default_initial_value=False)
+    problem.add_fluent(road, default_initial_value=False)
+    problem.add_action(go)
+    x, y, z = (Object(n, place) for n in "xyz")
+    problem.add_objects([x, y, z])
+    problem.set_initial_value(road(x, y), True)
+    problem.set_initial_value(road(y, z), True)
+    problem.set_initial_value(at(y), True)
+    problem.add_goal(at(z))
+    writer = PDDLWriter(problem)
+    task = translate(writer.get_domain(), writer.get_problem(), frozenset({("at", "y")}), 10.0)
+    assert not isinstance(task, str)
+    assert task.starting_at(frozenset({("at", "y")})) is not None
+    assert task.starting_at(frozenset({("at", "x")})) is None  # x is not reachable from y
+    outcome = search(task.starting_at(frozenset({("at", "y")})), 10.0)
+    assert outcome.status == "solved"
+    assert outcome.steps == (("go", ("y", "z")),)
+
+
+def test_the_replay_agrees_with_unified_plannings_validator():
+    domain = pose_domain(LAWS, GEOMETRY)
+    start = _starts(domain, 1, seed=5)[0]
+    problem = domain.problem(start, GOAL)
+    facts = domain.facts(start, GOAL)
+    steps = Replanner(domain).plan(start, GOAL).steps
+    assert len(steps) >= 3
+    schemas = schemas_of(domain.actions)
+
+    def replayed(plan) -> str | None:
+        return replay(
+            schemas,
+            (*facts.static, *facts.state),
+            [(s.action, s.arguments) for s in plan],
+            facts.goal,
+        )
+
+    assert replayed(steps) is None
+    assert _validate(problem, steps) is ValidationResultStatus.VALID
+    broken = [steps[1:], steps[:-1], (steps[1], steps[0], *steps[2:])]
+    for plan in broken:
+        if list(plan) == list(steps):
+            continue
+        assert replayed(plan) is not None
+        assert _validate(problem, plan) is ValidationResultStatus.INVALID
+
+
+def test_a_goal_off_the_floor_is_unsolvable_with_the_reason():
+    domain = pose_domain(LAWS, GEOMETRY)
+    result = Replanner(domain).plan(PoseState((0, 0), (-4, 0), 0), (5.0, 0.0))
+    assert result.status is Status.UNSOLVABLE
+    assert "off the floor" in result.message
+
+
+@pytest.mark.parametrize("planner", ["fast-downward", "pyperplan"])
+def test_both_planners_plan_through_the_replanner(planner):
+    small = pose_domain(LAWS, GEOMETRY.__class__(cell=0.1, contact=0.1, reach=0.2, floor=0.1))
+    result = Replanner(small, planner).plan(PoseState((-1, 0), (-2, 0), 0), (0.0, 0.0))
+    assert result.status is Status.SOLVED
+    assert [s.action for s in result.steps][-1] == "push"
