@@ -1,29 +1,28 @@
-"""Plans for one push: Fast Downward's translation made once, searched from every replan.
+"""Plans for one push: its task grounded once, searched by Fast Downward from every replan.
 
 A push replans whenever a step ends somewhere the plan did not expect, a
 dozen times in a typical push, and every problem of one push names the same
 cells, offsets and sectors with the same static facts: only the start
 differs (:class:`planner.pose.PoseFacts`). :class:`Replanner` keeps the
-translated task (:mod:`planner.downward`) of each set of objects and static
-facts it has met, and for a new start only rewrites the task's initial
-state and searches; a start the kept task cannot begin at (the translator
-dropped one of its facts as unreachable) is translated afresh. So that
-replans name the same offsets, the robot's offsets of every problem of a
-goal reach as far as the farthest start of that goal so far (the first
-plan's, from wherever the robot stood, is usually the farthest): a replan
-from nearer the object is planned with room to spare rather than on a
-smaller floor of its own. Each plan is checked by replaying it on the
-problem's facts (:mod:`planner.replay`).
+finite-domain task of each set of objects and static facts it has met, and
+for a new start only rewrites the task's initial state
+(:meth:`planner.downward.SasTask.starting_at`) and runs Fast Downward's
+search on it (:func:`planner.downward.search`, the ``lama-first`` search
+unified-planning runs). The task is grounded here (:mod:`planner.sas`,
+about 0.03 s) or, for a problem not of the form that needs, or with
+``translator=True``, by Fast Downward's translator (about 0.26 s idle,
+0.4-0.9 s with the machine busy pushing in two processes); a start the kept
+task cannot begin at is grounded afresh. So that replans name the same
+offsets, the robot's offsets of every problem of a goal reach as far as the
+farthest start of that goal so far (the first plan's, from wherever the
+robot stood, is usually the farthest): a replan from nearer the object is
+planned with room to spare rather than on a smaller floor of its own. Each
+plan is checked by replaying it on the problem's facts
+(:mod:`planner.replay`).
 
-The first plan of a push costs what unified-planning's Fast Downward costs
-(build and write the problem, translate, search), about 0.35 s on a default
-run's pose problem; each replan costs the search and the check, about
-0.03 s. The search is the one unified-planning runs (``lama-first``), so a
-plan is the one it would find on the translated task.
-``benchmarks/bench_push.py`` prints the planner's time per plan.
-
-``planner = "pyperplan"`` solves each problem through
-:func:`planner.solve.solve`, as before: pyperplan has no translation to keep.
+``benchmarks/bench_push.py`` prints the planner's time per plan, first
+plans and replans apart. ``planner = "pyperplan"`` solves each problem
+through :func:`planner.solve.solve`, as before: it has no task to keep.
 """
 
 from __future__ import annotations
@@ -37,6 +36,7 @@ from planner.errors import PlannerError
 from planner.lattice import PoseState
 from planner.pose import PoseDomain, PoseFacts
 from planner.replay import replay, schemas_of
+from planner.sas import sas_task
 from planner.solve import PlanResult, PlanStep, Status, solve
 
 __all__ = ["Replanner"]
@@ -56,8 +56,15 @@ class Replanner:
     searched on a task translated before.
     """
 
-    def __init__(self, domain: PoseDomain, planner: str = "fast-downward", timeout: float = 10.0):
+    def __init__(
+        self,
+        domain: PoseDomain,
+        planner: str = "fast-downward",
+        timeout: float = 10.0,
+        translator: bool = False,
+    ):
         self.domain = domain
+        self.translator = translator
         self.planner = planner
         self.timeout = timeout
         self.translations = 0
@@ -92,9 +99,7 @@ class Replanner:
         task = self._tasks.get(key)
         text = None if task is None else task.starting_at(start)
         if text is None:
-            problem = self.domain.problem_of(facts)
-            writer = PDDLWriter(problem)
-            found = translate(writer.get_domain(), writer.get_problem(), start, self.timeout)
+            found = self._task(facts, start)
             self.translations += 1
             if isinstance(found, str):
                 status = Status.TIMEOUT if found == "timeout" else Status.ERROR
@@ -113,3 +118,15 @@ class Replanner:
         if failed is not None:
             return Status.ERROR, (), f"the planner's plan does not replay: {failed}"
         return Status.SOLVED, tuple(PlanStep(name, args) for name, args in outcome.steps), ""
+
+    def _task(self, facts: PoseFacts, start: frozenset[Fact]) -> SasTask | str:
+        """The SAS task of ``facts``: grounded here (:mod:`planner.sas`), or by Fast
+        Downward's translator when the problem is not of the form that needs
+        (``translator``, or a refusal)."""
+        if not self.translator:
+            try:
+                return sas_task(self._schemas, facts.static, facts.state, facts.goal)
+            except PlannerError:
+                pass
+        writer = PDDLWriter(self.domain.problem_of(facts))
+        return translate(writer.get_domain(), writer.get_problem(), start, self.timeout)

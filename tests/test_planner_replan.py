@@ -19,10 +19,12 @@ from unified_planning.shortcuts import (
 )
 
 from planner.downward import search, translate
+from planner.errors import PlannerError
 from planner.lattice import PoseState
 from planner.pose import pose_domain
 from planner.replan import Replanner
 from planner.replay import replay, schemas_of
+from planner.sas import sas_task
 from planner.solve import Status, solve
 from tests.test_planner_pose import GEOMETRY, LAWS
 
@@ -139,3 +141,24 @@ def test_both_planners_plan_through_the_replanner(planner):
     result = Replanner(small, planner).plan(PoseState((-1, 0), (-2, 0), 0), (0.0, 0.0))
     assert result.status is Status.SOLVED
     assert [s.action for s in result.steps][-1] == "push"
+
+
+def test_the_task_grounded_here_plans_as_long_as_fast_downwards_translation():
+    domain = pose_domain(LAWS, GEOMETRY)
+    for start in _starts(domain, 4, seed=11):
+        here = Replanner(domain).plan(start, GOAL)
+        translated = Replanner(domain, translator=True).plan(start, GOAL)
+        assert here.status is Status.SOLVED
+        assert translated.status is Status.SOLVED
+        assert len(here.steps) == len(translated.steps)
+        assert _validate(domain.problem(start, GOAL), here.steps) is ValidationResultStatus.VALID
+
+
+def test_a_fluent_that_is_not_a_state_variable_is_refused_by_the_grounding():
+    place = UserType("place")
+    seen = Fluent("seen", BoolType(), p=place)
+    look = InstantaneousAction("look", p=place)
+    (p,) = look.parameters
+    look.add_effect(seen(p), True)  # added, never deleted: not one value of a variable
+    with pytest.raises(PlannerError, match="required, deleted and added"):
+        sas_task(schemas_of([look]), [], [("seen", "x")], [("seen", "y")])
