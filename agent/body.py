@@ -68,7 +68,7 @@ class Perception:
     spec: GroundingSpec
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Percept:
     """One frame as the robot perceives it: the time (s), its pose, the laser's ranges
     and the grounded features by name (empty without :class:`Perception`), its
@@ -85,6 +85,31 @@ class Percept:
     object_track: int = -1
     object_moved: bool = False
     object_moved_ago: int = 0
+
+    def __eq__(self, other: object) -> bool:
+        """Field by field, arrays and features compared whole (NaN equal to NaN), so that
+        two frames sensed alike compare equal (Gymnasium's checks compare infos)."""
+        if not isinstance(other, Percept):
+            return NotImplemented
+        same = (self.time, self.pose, self.odometry, self.object_track) == (
+            other.time,
+            other.pose,
+            other.odometry,
+            other.object_track,
+        )
+        return (
+            same
+            and (self.object_moved, self.object_moved_ago)
+            == (other.object_moved, other.object_moved_ago)
+            and np.array_equal(self.ranges, other.ranges, equal_nan=True)
+            and self.features.keys() == other.features.keys()
+            and all(
+                np.array_equal(v, other.features[k], equal_nan=True)
+                for k, v in self.features.items()
+            )
+        )
+
+    __hash__ = None  # type: ignore[assignment]  # it holds arrays
 
 
 @dataclass(frozen=True)

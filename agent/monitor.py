@@ -12,18 +12,18 @@ the state after a step was not the one it expected, within slack.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Generator, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
 
-from agent.body import Body
+from agent.runner import Senses
 from learner.laws import ControlLaw
 from planner.lattice import DIRECTIONS, SECTORS, PoseState
 from planner.pose import PoseDomain
 from planner.solve import PlanStep
-from sim.types import wrap_angle
+from sim.types import Command, wrap_angle
 
 __all__ = ["StepOutcome", "View", "execute"]
 
@@ -54,7 +54,7 @@ class View:
     """The abstract state as the robot reads it off its percepts."""
 
     domain: PoseDomain
-    body: Body
+    body: Senses
     belief: Belief
     target: tuple[float, float]
     push: ControlLaw
@@ -137,12 +137,13 @@ def execute(
     view: View,
     plan: Sequence[PlanStep],
     state: PoseState,
-    run_law: Callable[[str, Callable[[], bool]], bool],
+    run_law: Callable[[str, Callable[[], bool]], Generator[Command, None, bool]],
     steps: list[StepOutcome],
     reached: Callable[[], bool],
-) -> bool:
-    """Run ``plan`` from ``state``, each step's outcome appended to ``steps``; whether it
-    deviated (and needs a new plan)."""
+) -> Generator[Command, None, bool]:
+    """Run ``plan`` from ``state``, each step's outcome appended to ``steps``: yields the
+    commands of its frames (``run_law``'s, :meth:`agent.runner.LawRunner.steps`) and
+    returns whether it deviated (and needs a new plan)."""
     body = view.body
     for step in plan:
         expected = state.after(step.action)
@@ -169,7 +170,7 @@ def execute(
                 return now.offset == expected.offset or along >= (length - 0.25) * cell
             return view.centred(expected.sector)
 
-        done = run_law(law_id, arrived)
+        done = yield from run_law(law_id, arrived)
         fine = view.near(expected)
         outcome = "done" if done and fine else ("deviated" if done else "budget")
         steps.append(

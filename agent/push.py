@@ -24,20 +24,29 @@ the simulator's truth: the object's final distance from the goal within
 The greedy baseline (``greedy=True``) runs the push law with no planner, as
 the paper's robot would, and stops when the robot sees the object within the
 same aim as a planned push.
+
+The robot's side of a push is :class:`PushAgent`, a policy over the push
+task's Gymnasium environment (:class:`agent.pushenv.PushEnv`): it answers each
+frame's observation with a command, reading its features from the frame's
+percept (``info["percepts"]``), and says when it is :attr:`~PushAgent.done`.
+:func:`push_episode` is that agent run on that environment
+(:func:`run_episode`, the loop any other policy runs in too), judged at the
+end on the simulator's truth.
 """
 
 from __future__ import annotations
 
 import enum
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Generator, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import Any, Protocol
 
 import numpy as np
 
-from agent.body import Body, Perception, Sensed
-from agent.errors import BadRequest
+from agent.body import Percept, Perception
 from agent.monitor import StepOutcome, View, execute
+from agent.pushenv import JUDGED_AT, Belief, Goal, PushEnv, check_request
 from agent.runner import LawRunner
 from agent.specs import BodySpec, PlanSpec
 from learner.laws import ControlLaw
@@ -47,33 +56,22 @@ from planner.pose import PoseDomain
 from planner.replan import Replanner
 from planner.solve import Status
 from sim.faults import FaultEvent
-from sim.placements import point_in_disc
 from sim.specs import LaserSpec
-from sim.types import Command, Pose2D, wrap_angle
+from sim.types import Command, Pose2D
 
 __all__ = [
     "JUDGED_AT",
+    "AgentOutcome",
     "Ending",
     "Goal",
+    "Policy",
+    "PushAgent",
     "PushResult",
     "check_request",
     "pose_geometry",
     "push_episode",
+    "run_episode",
 ]
-
-_SETTLE_FRAMES = 5
-_SIGHTINGS = 5  # object sightings the estimate is the median of
-_VIEW_MARGIN = math.radians(15)  # the believed object is looked at this far inside the view
-_PLACE_TRIES = 200
-
-
-@dataclass(frozen=True)
-class Goal:
-    """Where the object should end: ``x``, ``y`` (m), optionally ``yaw`` (rad)."""
-
-    x: float
-    y: float
-    yaw: float | None = None
 
 
 class Ending(enum.Enum):
@@ -124,9 +122,19 @@ class PushResult:
     frames: tuple[np.ndarray, ...] = field(default=(), repr=False, compare=False)
 
 
-JUDGED_AT = (0.05, 0.10)
-"""The tolerances (m) every push is judged at besides its own: 5 cm, as the Fetch push
-task of Gymnasium-Robotics judges success, and 10 cm, ``plan.tolerance``'s default."""
+@dataclass(frozen=True)
+class AgentOutcome:
+    """What :class:`PushAgent` did in an episode: its first plan, every step's outcome,
+    its replans, the planner's seconds per plan, how its last planning ended
+    (``status``, ``message``) and how the push ended (:class:`Ending`)."""
+
+    plan: tuple[str, ...]
+    steps: tuple[StepOutcome, ...]
+    replans: int
+    planner_seconds: tuple[float, ...]
+    status: str
+    message: str
+    ending: Ending
 
 
 def pose_geometry(plan: PlanSpec, playpen_radius: float, contact: float) -> PoseGeometry:
@@ -136,78 +144,240 @@ def pose_geometry(plan: PlanSpec, playpen_radius: float, contact: float) -> Pose
     )
 
 
-def check_request(spec: BodySpec, object_name: str, goal: Goal) -> None:
-    """Refuse, with BadRequest naming why, a push that cannot be asked for."""
-    names = spec.objects.names
-    if object_name not in names:
-        raise BadRequest(f"--object: expected one of {', '.join(names)}, got {object_name!r}")
-    if goal.yaw is not None:
-        raise BadRequest(
-            "--goal: a yaw was given, but no accepted law controls object-heading "
-            "(the pose domain moves the object's position only); give X,Y"
+class Policy(Protocol):
+    """Anything that answers a :class:`PushEnv` observation (and its info) with an action."""
+
+    def __call__(self, observation: Mapping[str, np.ndarray], info: Mapping[str, Any]) -> Any: ...
+
+
+class _Frames:
+    """The agent's view of the frames it was shown: the last one's number and percept,
+    and the simulated time (what :class:`~agent.runner.Senses` asks for)."""
+
+    def __init__(self, rate_hz: float) -> None:
+        self.rate_hz = rate_hz
+        self.frame = -1
+        self.percept: Percept | None = None
+
+    @property
+    def seconds(self) -> float:
+        return self.frame / self.rate_hz
+
+
+class PushAgent:
+    """The planner-and-laws agent (module docstring) as a policy over :class:`PushEnv`.
+
+    ``laws``: the accepted laws; ``domain``: the pose domain compiled from
+    them; ``motors``, ``decide_every``: the motor set and the learner's step in
+    frames; ``rng``: the executive's random commands, a generator or, for an
+    agent that runs many episodes, a function from the episode's number
+    (``info["episode"]``) to its generator (a push stream's third:
+    :func:`agent.pushenv.push_streams`); ``greedy``: the paper's executive
+    alone, running the push law. Call it with each observation and info
+    (:func:`run_episode`); it feeds each frame's percepts to its own
+    :class:`~agent.pushenv.Belief`, and is :attr:`done` once the push ended its
+    way (:attr:`outcome`). A new episode starts at the first call after
+    :meth:`reset`, or when ``info["episode"]`` changes.
+    """
+
+    def __init__(
+        self,
+        laws: Sequence[ControlLaw],
+        domain: PoseDomain,
+        plan: PlanSpec,
+        motors: Sequence[tuple[float, float]],
+        decide_every: int,
+        rate_hz: float,
+        laser: LaserSpec,
+        rng: np.random.Generator | Callable[[int], np.random.Generator],
+        chaining: Chaining = PAPER,
+        greedy: bool = False,
+    ) -> None:
+        self.laws = tuple(laws)
+        self.motors = tuple(motors)
+        self.chaining = chaining
+        self.rng = rng
+        self.domain = domain
+        self.plan = plan
+        self.decide_every = decide_every
+        self.rate_hz = rate_hz
+        self.laser = laser
+        self.greedy = greedy
+        self.limit = round(plan.max_seconds * rate_hz)
+        self.outcome: AgentOutcome | None = None
+        self._agent: Generator[Command, None, AgentOutcome] | None = None
+        self._episode: int | None = None
+
+    @property
+    def done(self) -> bool:
+        """Whether the push ended (the agent sends nothing more)."""
+        return self.outcome is not None
+
+    def reset(self) -> None:
+        """Forget the episode: the next call starts a new one."""
+        self._agent = None
+        self.outcome = None
+
+    def __call__(
+        self, observation: Mapping[str, np.ndarray], info: Mapping[str, Any]
+    ) -> np.ndarray:
+        """The command (drive, turn) for the frame ``observation`` and ``info`` show."""
+        if self._agent is not None and info.get("episode") != self._episode:
+            self.reset()  # a new episode
+        if self.outcome is not None:
+            return np.zeros(2)
+        if self._agent is None:
+            goal = observation["desired_goal"]
+            self._episode = info.get("episode")
+            rng = self.rng if isinstance(self.rng, np.random.Generator) else None
+            if rng is None:
+                rng = self.rng(int(info["episode"]))  # type: ignore[operator]
+            self.runner = LawRunner(self.laws, self.motors, self.decide_every, rng, self.chaining)
+            self._frames = _Frames(self.rate_hz)
+            self._belief = Belief(self.rate_hz, self.laser)
+            self._agent = self._push(Goal(float(goal[0]), float(goal[1])))
+            self._feed(info)
+            step = lambda: next(self._agent)  # noqa: E731
+        else:
+            self._feed(info)
+            step = lambda: self._agent.send(None)  # noqa: E731
+        try:
+            command = step()
+        except StopIteration as stop:
+            self.outcome = stop.value
+            return np.zeros(2)
+        return np.array([command.drive, command.turn], dtype=float)
+
+    def _feed(self, info: Mapping[str, Any]) -> None:
+        if info["frame"] == self._frames.frame:
+            return  # the frame was fed already
+        for percept in info["percepts"]:
+            self._belief.see(percept)
+        self._frames.frame = int(info["frame"])
+        self._frames.percept = info["percepts"][-1]
+
+    def _push(self, goal: Goal) -> Generator[Command, None, AgentOutcome]:
+        """The push, one frame's command at a time (module docstring)."""
+        plan, frames, belief, domain = self.plan, self._frames, self._belief, self.domain
+        by_id = {law.id: law for law in self.laws}
+        budget = plan.step_budget * self.decide_every
+        limit = self.limit
+        target = (goal.x, goal.y)
+        steps: list[StepOutcome] = []
+        first_plan: tuple[str, ...] = ()
+        planner_seconds: list[float] = []
+        planner = Replanner(domain, plan.planner, plan.timeout)
+        replans = 0
+        status, message = Status.SOLVED, ""
+
+        def run_law(law: str, done: Callable[[], bool]) -> Generator[Command, None, bool]:
+            # a step ends early when the robot sees the object moved, or cannot
+            # recognise it any more: the state is not what its plan expects
+            moves = belief.moves
+
+            def over() -> bool:
+                return done() or belief.moves != moves or lost()
+
+            return self.runner.steps(frames, law, over, budget, limit)
+
+        def lost() -> bool:
+            return belief.unrecognised >= plan.lost_seconds
+
+        # look around (the first turning law) until the object is in view, for one
+        # whole turn and a learner step at most
+        turning = next(law for law in self.laws if law.id in TURN_LAWS.values())
+        turn_rate = abs(dict(turning.command).get("turn", 0.0)) or 0.3
+        look_until = (
+            frames.frame + math.ceil(2 * math.pi / turn_rate * self.rate_hz) + self.decide_every
         )
-    floor = spec.world.playpen_radius
-    if math.hypot(goal.x, goal.y) > floor:
-        raise BadRequest(
-            f"--goal: ({goal.x:g}, {goal.y:g}) is outside the reachable floor, "
-            f"the playpen of radius {floor} m around (0, 0)"
+
+        def looked() -> bool:
+            # lost() too: a step ends at once when the robot has seen the object and
+            # not recognised it for plan.lost_seconds, so looking on would never end
+            return belief.object is not None or frames.frame >= look_until or lost()
+
+        while not looked():
+            yield from run_law(turning.id, looked)
+        view = View(domain, frames, belief, target, by_id[PUSH_LAW])
+
+        # the robot stops when it sees the object in the goal cell (within half the
+        # cell's diagonal of the goal, inside the tolerance by the margin of its
+        # perception), or within the tolerance when that is the tighter
+        aim = min(plan.tolerance, domain.geometry.cell * math.sqrt(0.5))
+
+        def reached() -> bool:
+            return belief.within(goal, aim)
+
+        ending: Ending | None = None
+        if self.greedy:
+            while frames.frame < limit and not reached() and not lost():
+                yield from run_law(PUSH_LAW, reached)
+        else:
+            while frames.frame < limit and not reached() and not lost():
+                if belief.object is None:
+                    status, message = Status.ERROR, "the robot has not seen the object"
+                    ending = Ending.UNSEEN
+                    break
+                state = view.state()
+                result = planner.plan(state, target)
+                planner_seconds.append(result.seconds)
+                if not result.solved:
+                    status, message, ending = result.status, result.message, Ending.NO_PLAN
+                    break
+                if not result.steps:
+                    message = "the object is in the goal cell but not within the tolerance"
+                    ending = Ending.IN_CELL
+                    break
+                if not first_plan:
+                    first_plan = tuple(str(s) for s in result.steps)
+                deviated = yield from execute(view, result.steps, state, run_law, steps, reached)
+                if not deviated:
+                    continue
+                replans += 1
+                if replans > plan.max_replans:
+                    message = f"gave up after {plan.max_replans} replans"
+                    ending = Ending.REPLANS
+                    break
+        if ending is None:
+            if reached():
+                ending = Ending.REACHED
+            elif lost():
+                ending = Ending.LOST
+                message = (
+                    f"for {belief.unrecognised:.0f} s the object was neither recognised "
+                    "nor where the robot believed it (knocked over, or moved out of view?)"
+                )
+            else:
+                ending = Ending.OUT_OF_TIME
+        return AgentOutcome(
+            plan=first_plan,
+            steps=tuple(steps),
+            replans=replans,
+            planner_seconds=tuple(planner_seconds),
+            status=status.value,
+            message=message,
+            ending=ending,
         )
 
 
-def _free_place(
-    rng: np.random.Generator, radius: float, keep_off: tuple[float, float] | None, gap: float
-) -> tuple[float, float]:
-    for _ in range(_PLACE_TRIES):
-        x, y = point_in_disc(rng, radius)
-        if keep_off is None or math.hypot(x - keep_off[0], y - keep_off[1]) >= gap:
-            return (x, y)
-    raise BadRequest(f"found no free place within {radius} m in {_PLACE_TRIES} draws")
-
-
-class _Belief:
-    """Where the robot believes the object is: the median of its last few sightings
-    (the object stands still unless pushed; the median rides out a misrecognised
-    frame), kept while the object is out of view. When the robot sees the object
-    moved (its track broke where no motion explains it) the old sightings are
-    forgotten and ``moves`` counts one more. ``unrecognised`` is how long (s),
-    since the robot last recognised the object (gave it a position), it has seen
-    the object without recognising it, or has looked where it believes the object
-    is (well inside the laser's field of view and reach) and seen nothing."""
-
-    def __init__(self, rate_hz: float, laser: LaserSpec) -> None:
-        self.object: tuple[float, float] | None = None
-        self.moves = 0
-        self.unrecognised = 0.0
-        self._frame = 1.0 / rate_hz
-        self._half_view = math.radians(laser.fov_deg) / 2 - _VIEW_MARGIN
-        self._reach = laser.max_range
-        self._sightings: list[tuple[float, ...]] = []
-
-    def _in_view(self, pose: Pose2D) -> bool:
-        """Whether the believed object lies well inside the laser's view from ``pose``."""
-        if self.object is None:
-            return False
-        dx, dy = self.object[0] - pose.x, self.object[1] - pose.y
-        bearing = wrap_angle(math.atan2(dy, dx) - pose.yaw)
-        return abs(bearing) <= self._half_view and math.hypot(dx, dy) < self._reach
-
-    def __call__(self, sensed: Sensed) -> None:
-        percept = sensed.percept
-        if percept.object_moved:
-            self.moves += 1
-            self._sightings = []
-        position = percept.features.get("object-position")
-        if position is not None and all(math.isfinite(v) for v in position):
-            self._sightings = [*self._sightings[-(_SIGHTINGS - 1) :], position[:2]]
-            x, y = np.median(np.asarray(self._sightings, dtype=float), axis=0)
-            self.object = (float(x), float(y))
-            self.unrecognised = 0.0
-        elif percept.object_track >= 0 or self._in_view(percept.pose):
-            self.unrecognised += self._frame
-
-    def within(self, goal: Goal, tolerance: float) -> bool:
-        """Whether the object is believed within ``tolerance`` of ``goal``."""
-        return self.object is not None and math.dist(self.object, (goal.x, goal.y)) <= tolerance
+def run_episode(
+    env: PushEnv,
+    policy: Policy,
+    observation: Mapping[str, np.ndarray],
+    info: Mapping[str, Any],
+) -> Mapping[str, Any]:
+    """Run ``policy`` on ``env`` from a reset's ``observation`` and ``info`` until the
+    episode is truncated, or the policy says it is ``done`` (an attribute a policy may
+    have: :class:`PushAgent` has); the last info. A policy that is not done when the
+    episode is truncated is shown the last frame once more, so that it can finish."""
+    while True:
+        action = policy(observation, info)
+        if getattr(policy, "done", False):
+            return info
+        observation, _, terminated, truncated, info = env.step(action)
+        if terminated or truncated:
+            policy(observation, info)
+            return info
 
 
 def push_episode(
@@ -228,7 +398,8 @@ def push_episode(
     chaining: Chaining = PAPER,
 ) -> PushResult:
     """Push ``object_name`` to ``goal`` with the accepted ``laws`` and the pose ``domain``
-    compiled from them (see the module docstring).
+    compiled from them (see the module docstring): :class:`PushAgent` on
+    :class:`~agent.pushenv.PushEnv`.
 
     ``rngs``: placements, laser noise, the executive's random commands,
     grounding, the wheel encoders' errors, the faults. ``start``: the
@@ -237,153 +408,59 @@ def push_episode(
     robot's (else a seeded free place clear of the object).
     """
     check_request(spec, object_name, goal)
-    geometry = domain.geometry
-    floor = geometry.floor
-    place_rng, noise_rng, choice_rng, grounding_rng, odometry_rng, faults_rng = rngs
-    if start is None:
-        start = _free_place(place_rng, floor - spec.experimenter.place_margin, None, 0.0)
-    elif math.hypot(*start) > floor:
-        raise BadRequest(
-            f"--start: ({start[0]:g}, {start[1]:g}) is outside the playpen "
-            f"(radius {floor} m around (0, 0))"
-        )
-    yaw = place_rng.uniform(-math.pi, math.pi)
-    if robot_start is None:
-        footprint = spec.objects.get(object_name).footprint_radius
-        gap = spec.robot.radius + footprint + spec.experimenter.clearance
-        xy = _free_place(place_rng, floor, start, gap)
-        robot_start = Pose2D(xy[0], xy[1], place_rng.uniform(-math.pi, math.pi))
-    by_id = {law.id: law for law in laws}
-    runner = LawRunner(laws, motors, decide_every, choice_rng, chaining)
-    budget = plan.step_budget * decide_every
-    limit = round(plan.max_seconds * spec.rate_hz)
-    target = (goal.x, goal.y)
-    steps: list[StepOutcome] = []
-    first_plan: tuple[str, ...] = ()
-    planner_seconds: list[float] = []
-    planner = Replanner(domain, plan.planner, plan.timeout)
-    replans = 0
-    status, message = Status.SOLVED, ""
-    belief = _Belief(spec.rate_hz, spec.laser)
-    with Body(
+    env = PushEnv(
         spec,
-        noise_rng,
-        perception=perception,
-        grounding_rng=grounding_rng,
+        perception,
+        object_name,
+        lambda _: rngs,
+        plan.max_seconds,
+        tolerance=plan.tolerance,
         film_every=film_every,
-        odometry_rng=odometry_rng,
-        faults_rng=faults_rng,
-    ) as body:
-        body.stage(object_name, Pose2D(start[0], start[1], yaw), robot_start)
-        body.watch(belief)
-        body.sense()
-        for _ in range(_SETTLE_FRAMES):
-            body.act(Command(0.0, 0.0))
-            body.sense()
-
-        def run_law(law: str, done: Callable[[], bool]) -> bool:
-            # a step ends early when the robot sees the object moved, or cannot
-            # recognise it any more: the state is not what its plan expects
-            moves = belief.moves
-
-            def over() -> bool:
-                return done() or belief.moves != moves or lost()
-
-            return runner.run(body, law, over, budget, limit)
-
-        def lost() -> bool:
-            return belief.unrecognised >= plan.lost_seconds
-
-        # look around (the first turning law) until the object is in view, for one
-        # whole turn and a learner step at most
-        turning = next(law for law in laws if law.id in TURN_LAWS.values())
-        turn_rate = abs(dict(turning.command).get("turn", 0.0)) or 0.3
-        look_until = body.frame + math.ceil(2 * math.pi / turn_rate * spec.rate_hz) + decide_every
-
-        def looked() -> bool:
-            # lost() too: a step ends at once when the robot has seen the object and
-            # not recognised it for plan.lost_seconds, so looking on would never end
-            return belief.object is not None or body.frame >= look_until or lost()
-
-        while not looked():
-            run_law(turning.id, looked)
-        view = View(domain, body, belief, target, by_id[PUSH_LAW])
-
-        # the robot stops when it sees the object in the goal cell (within half the
-        # cell's diagonal of the goal, inside the tolerance by the margin of its
-        # perception), or within the tolerance when that is the tighter
-        aim = min(plan.tolerance, geometry.cell * math.sqrt(0.5))
-
-        def reached() -> bool:
-            return belief.within(goal, aim)
-
-        ending: Ending | None = None
-        if greedy:
-            while body.frame < limit and not reached() and not lost():
-                run_law(PUSH_LAW, reached)
-        else:
-            while body.frame < limit and not reached() and not lost():
-                if belief.object is None:
-                    status, message = Status.ERROR, "the robot has not seen the object"
-                    ending = Ending.UNSEEN
-                    break
-                state = view.state()
-                result = planner.plan(state, target)
-                planner_seconds.append(result.seconds)
-                if not result.solved:
-                    status, message, ending = result.status, result.message, Ending.NO_PLAN
-                    break
-                if not result.steps:
-                    message = "the object is in the goal cell but not within the tolerance"
-                    ending = Ending.IN_CELL
-                    break
-                if not first_plan:
-                    first_plan = tuple(str(s) for s in result.steps)
-                deviated = execute(view, result.steps, state, run_law, steps, reached)
-                if not deviated:
-                    continue
-                replans += 1
-                if replans > plan.max_replans:
-                    message = f"gave up after {plan.max_replans} replans"
-                    ending = Ending.REPLANS
-                    break
-        if ending is None:
-            if reached():
-                ending = Ending.REACHED
-            elif lost():
-                ending = Ending.LOST
-                message = (
-                    f"for {belief.unrecognised:.0f} s the object was neither recognised "
-                    "nor where the robot believed it (knocked over, or moved out of view?)"
-                )
-            else:
-                ending = Ending.OUT_OF_TIME
-        truth = body.world.object_pose(object_name)
-        final_error = math.dist((truth.x, truth.y), target)
-        sim_seconds = body.seconds
-        film = tuple(body.film)
-        faults = tuple(body.faults.events)
+    )
+    agent = PushAgent(
+        laws,
+        domain,
+        plan,
+        motors,
+        decide_every,
+        spec.rate_hz,
+        spec.laser,
+        rngs[2],
+        chaining,
+        greedy,
+    )
+    robot = None if robot_start is None else (robot_start.x, robot_start.y, robot_start.yaw)
+    try:
+        observation, info = env.reset(
+            seed=0, options={"goal": goal, "start": start, "robot": robot}
+        )
+        run_episode(env, agent, observation, info)
+        final_error = env.judge()
+        sim_seconds = env.frame / spec.rate_hz
+        film, faults, started = env.film, env.faults, env.start
+    finally:
+        env.close()
+    outcome = agent.outcome
+    assert outcome is not None
     success = final_error <= plan.tolerance
     within = {f"{t:.2f}": final_error <= t for t in JUDGED_AT}
-    if not success and not message and ending is Ending.OUT_OF_TIME:
+    message = outcome.message
+    if not success and not message and outcome.ending is Ending.OUT_OF_TIME:
         message = f"out of time after {plan.max_seconds:g} s"
     return PushResult(
         object=object_name,
-        goal=target,
-        start={
-            "object": [start[0], start[1], yaw],
-            "robot": [robot_start.x, robot_start.y, robot_start.yaw],
-        },
-        plan=first_plan,
-        steps=tuple(steps),
-        replans=replans,
+        goal=(goal.x, goal.y),
+        start=started,
+        plan=outcome.plan,
+        steps=outcome.steps,
+        replans=outcome.replans,
         final_error=final_error,
         sim_seconds=sim_seconds,
         success=success,
-        planner_seconds=tuple(planner_seconds),
-        status=status.value,
+        planner_seconds=outcome.planner_seconds,
+        status=outcome.status,
         message=message,
-        ending=ending.value,
+        ending=outcome.ending.value,
         faults=faults,
         within=within,
         frames=film,

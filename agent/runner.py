@@ -5,8 +5,10 @@ several frames), so a law is run the way it was learned: the back-chaining
 :class:`~planner.executive.Executive` chooses a command from the frame's
 features, the command is held for ``decide_every`` frames, then the next one
 is chosen. Evaluation episodes and plan execution both run their laws through
-this one loop; :meth:`LawRunner.run` is the plan step's form of it (run one
-law until a condition holds or its budget is spent).
+this one loop; :meth:`LawRunner.steps` is the plan step's form of it (run one
+law until a condition holds or its budget is spent), a generator of commands
+so that the same code runs a body directly (:func:`drive`) or answers an
+environment's observations one frame at a time (:class:`agent.push.PushAgent`).
 
 The motors are named ``drive`` and ``turn`` (:data:`agent.specs.MOTORS`): the
 order of a command's values and of the learner's motor arrays.
@@ -15,17 +17,20 @@ order of a command's values and of the learner's motor arrays.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Generator, Mapping, Sequence
+from typing import Protocol, TypeVar
 
 import numpy as np
 
-from agent.body import Body
+from agent.body import Body, Percept
 from agent.specs import MOTORS
 from learner.laws import ControlLaw
 from planner.executive import PAPER, Chaining, Decision, Executive, feature_value
 from sim.types import Command
 
-__all__ = ["LawRunner"]
+__all__ = ["LawRunner", "Senses", "drive"]
+
+T = TypeVar("T")
 
 
 class LawRunner:
@@ -83,20 +88,53 @@ class LawRunner:
         self._left -= 1
         return self._held, decision
 
-    def run(self, body: Body, law: str, done: Callable[[], bool], budget: int, limit: int) -> bool:
-        """Run ``law`` on ``body`` until ``done()`` (looked at every frame), for at most
-        ``budget`` frames and not beyond the body's frame ``limit``; whether it got done.
-
-        The body must have sensed its present frame; each frame acts, then senses.
-        """
+    def steps(
+        self, senses: Senses, law: str, done: Callable[[], bool], budget: int, limit: int
+    ) -> Generator[Command, None, bool]:
+        """Run ``law`` until ``done()`` (looked at every frame), for at most ``budget``
+        frames and not beyond frame ``limit``: yields the command of each frame, and
+        returns whether it got done. Between two yields the caller acts out the
+        command and senses, so ``senses`` (a :class:`~agent.body.Body`, or an agent's
+        view of an environment's frames) holds the frame the next command is for."""
         self.release()
         used = 0
-        while used < budget and body.frame < limit:
+        while used < budget and senses.frame < limit:
             if done():
                 return True
-            assert body.percept is not None
-            command, _ = self.step(law, body.percept.features)
-            body.act(command)
-            body.sense()
+            assert senses.percept is not None
+            command, _ = self.step(law, senses.percept.features)
+            yield command
             used += 1
         return done()
+
+    def run(self, body: Body, law: str, done: Callable[[], bool], budget: int, limit: int) -> bool:
+        """:meth:`steps` on ``body``: each command acted out, then sensed; whether it got
+        done. The body must have sensed its present frame."""
+        return drive(body, self.steps(body, law, done, budget, limit))
+
+
+class Senses(Protocol):
+    """What a law's run reads of the robot between commands: the frame's number, its
+    percept and the simulated time (a :class:`~agent.body.Body` has them)."""
+
+    @property
+    def frame(self) -> int: ...
+
+    @property
+    def percept(self) -> Percept | None: ...
+
+    @property
+    def seconds(self) -> float: ...
+
+
+def drive(body: Body, commands: Generator[Command, None, T]) -> T:
+    """Act out each command ``commands`` yields on ``body`` (one frame, then sense) until
+    it returns; its return value."""
+    try:
+        command = next(commands)
+        while True:
+            body.act(command)
+            body.sense()
+            command = commands.send(None)
+    except StopIteration as stop:
+        return stop.value

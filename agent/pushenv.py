@@ -1,0 +1,412 @@
+"""The push task as a Gymnasium environment: one object, one goal, the robot's own senses.
+
+:class:`PushEnv` is goal-conditioned in the convention of Gymnasium-Robotics'
+Fetch tasks. An episode puts the robot and one object down (seeded free
+places, or the ``options`` of :meth:`PushEnv.reset`), lets the robot stand
+still for a few frames, and then each :meth:`PushEnv.step` holds one motor
+command, ``(drive m/s, turn rad/s)`` within the body's limits, for one frame
+(``1 / rate_hz`` s) and senses. The observation is a dict:
+
+- ``observation``: what the robot perceives, and nothing of the simulator's
+  truth: its own pose estimate (x, y, cos and sin of its heading), whether
+  it has the object in view (its image found) and recognised (a position
+  read), the object's ``min-distance`` and ``mean-index`` (0 when out of
+  view), and where the robot believes the object is (below);
+- ``achieved_goal``: where the robot believes the object is, the median of
+  its last few sightings, kept while it is out of view (:class:`Belief`);
+  ``+inf`` until it has been recognised once;
+- ``desired_goal``: the goal (x, y).
+
+:meth:`PushEnv.compute_reward` is Fetch's sparse reward, ``-1`` while the
+achieved goal is farther than ``tolerance`` from the desired one, else 0,
+vectorised over leading axes, so hindsight relabelling works on stored
+transitions. ``info["is_success"]`` and ``info["error"]`` are judged on the
+simulator's truth (the object's true distance from the goal within
+``tolerance``), as a benchmark judges, and ``info["within"]`` at each of
+:data:`JUDGED_AT`; ``info["frame"]`` and ``info["episode"]`` number the
+frame and the episode. ``info["percepts"]`` carries the frames' full
+:class:`~agent.body.Percept` (every feature the robot grounded), for agents
+that read more than the observation: the planner-and-laws agent
+(:class:`agent.push.PushAgent`) reads its features from there.
+
+An episode is never *terminated* (the task has no absorbing state, as in
+Fetch); it is *truncated* at ``max_seconds`` of simulated time. Episode
+``k`` (``reset(seed=k)``; without a seed, the one after the last) draws
+from ``streams(k)``: placements, laser noise, grounding, the wheel
+encoders, the faults, and the goal, so an episode is a pure function of the
+experiment's seed and ``k`` (an agent that draws takes its own generator,
+the third of the push stream's: :func:`push_streams`). Each episode has a body of its own (a fresh
+pybullet world), closed at the next reset or :meth:`PushEnv.close`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import numpy as np
+
+from agent.body import Body, Percept, Perception
+from agent.errors import BadRequest
+from agent.specs import BodySpec
+from agent.streams import Stream, generators
+from sim.placements import point_in_disc
+from sim.specs import LaserSpec
+from sim.types import Command, Pose2D, wrap_angle
+
+__all__ = [
+    "JUDGED_AT",
+    "MIN_TRAVEL",
+    "Belief",
+    "Goal",
+    "PushEnv",
+    "check_request",
+    "free_place",
+    "push_streams",
+]
+
+JUDGED_AT = (0.05, 0.10)
+"""The tolerances (m) every push is judged at besides its own: 5 cm, as the Fetch push
+task of Gymnasium-Robotics judges success, and 10 cm, ``plan.tolerance``'s default."""
+MIN_TRAVEL = 0.25
+"""A drawn goal lies at least this far (m) from the object's start."""
+SETTLE_FRAMES = 5
+"""Frames the robot stands still after it is set down, before the first observation."""
+_SIGHTINGS = 5  # object sightings the belief is the median of
+_VIEW_MARGIN = math.radians(15)  # the believed object is looked at this far inside the view
+_PLACE_TRIES = 200
+_OBSERVATION = 10  # robot x, y, cos, sin; in view, recognised; min-distance, mean-index; x, y
+
+
+@dataclass(frozen=True)
+class Goal:
+    """Where the object should end: ``x``, ``y`` (m), optionally ``yaw`` (rad)."""
+
+    x: float
+    y: float
+    yaw: float | None = None
+
+
+def check_request(spec: BodySpec, object_name: str, goal: Goal) -> None:
+    """Refuse, with BadRequest naming why, a push that cannot be asked for."""
+    names = spec.objects.names
+    if object_name not in names:
+        raise BadRequest(f"--object: expected one of {', '.join(names)}, got {object_name!r}")
+    if goal.yaw is not None:
+        raise BadRequest(
+            "--goal: a yaw was given, but no accepted law controls object-heading "
+            "(the pose domain moves the object's position only); give X,Y"
+        )
+    floor = spec.world.playpen_radius
+    if math.hypot(goal.x, goal.y) > floor:
+        raise BadRequest(
+            f"--goal: ({goal.x:g}, {goal.y:g}) is outside the reachable floor, "
+            f"the playpen of radius {floor} m around (0, 0)"
+        )
+
+
+def free_place(
+    rng: np.random.Generator, radius: float, keep_off: tuple[float, float] | None, gap: float
+) -> tuple[float, float]:
+    """A point drawn in the disc of ``radius`` at least ``gap`` from ``keep_off``."""
+    for _ in range(_PLACE_TRIES):
+        x, y = point_in_disc(rng, radius)
+        if keep_off is None or math.hypot(x - keep_off[0], y - keep_off[1]) >= gap:
+            return (x, y)
+    raise BadRequest(f"found no free place within {radius} m in {_PLACE_TRIES} draws")
+
+
+class Belief:
+    """Where the robot believes the object is: the median of its last few sightings
+    (the object stands still unless pushed; the median rides out a misrecognised
+    frame), kept while the object is out of view. When the robot sees the object
+    moved (its track broke where no motion explains it) the old sightings are
+    forgotten and ``moves`` counts one more. ``unrecognised`` is how long (s),
+    since the robot last recognised the object (gave it a position), it has seen
+    the object without recognising it, or has looked where it believes the object
+    is (well inside the laser's field of view and reach) and seen nothing."""
+
+    def __init__(self, rate_hz: float, laser: LaserSpec) -> None:
+        self.object: tuple[float, float] | None = None
+        self.moves = 0
+        self.unrecognised = 0.0
+        self._frame = 1.0 / rate_hz
+        self._half_view = math.radians(laser.fov_deg) / 2 - _VIEW_MARGIN
+        self._reach = laser.max_range
+        self._sightings: list[tuple[float, ...]] = []
+
+    def _in_view(self, pose: Pose2D) -> bool:
+        """Whether the believed object lies well inside the laser's view from ``pose``."""
+        if self.object is None:
+            return False
+        dx, dy = self.object[0] - pose.x, self.object[1] - pose.y
+        bearing = wrap_angle(math.atan2(dy, dx) - pose.yaw)
+        return abs(bearing) <= self._half_view and math.hypot(dx, dy) < self._reach
+
+    def see(self, percept: Percept) -> None:
+        """Take in one frame's percept."""
+        if percept.object_moved:
+            self.moves += 1
+            self._sightings = []
+        position = percept.features.get("object-position")
+        if position is not None and all(math.isfinite(v) for v in position):
+            self._sightings = [*self._sightings[-(_SIGHTINGS - 1) :], position[:2]]
+            x, y = np.median(np.asarray(self._sightings, dtype=float), axis=0)
+            self.object = (float(x), float(y))
+            self.unrecognised = 0.0
+        elif percept.object_track >= 0 or self._in_view(percept.pose):
+            self.unrecognised += self._frame
+
+    def within(self, goal: Goal, tolerance: float) -> bool:
+        """Whether the object is believed within ``tolerance`` of ``goal``."""
+        return self.object is not None and math.dist(self.object, (goal.x, goal.y)) <= tolerance
+
+
+def push_streams(seed: int) -> Callable[[int], tuple[np.random.Generator, ...]]:
+    """Episode ``k``'s generators for an experiment of ``seed``: push ``k``'s stream
+    (:attr:`agent.streams.Stream.PUSH`), its six and a seventh for the goal."""
+
+    def streams(episode: int) -> tuple[np.random.Generator, ...]:
+        return generators(seed, Stream.PUSH, episode, count=7)
+
+    return streams
+
+
+def _value(features: Mapping[str, tuple[float, ...]], name: str) -> float:
+    value = features.get(name, (math.nan,))[0]
+    return float(value) if math.isfinite(value) else math.nan
+
+
+class PushEnv(gym.Env):
+    """Push ``object_name`` to a goal, with the robot's own senses (module docstring).
+
+    ``spec``: the body; ``perception``: what the robot perceives with (its
+    learned grid and shape library); ``streams(k)``: episode ``k``'s
+    generators, in the order of a push's stream (:class:`agent.streams.Stream`:
+    placements, laser noise, the agent's own (not drawn here), grounding, the
+    wheel encoders, the faults) and a seventh for the goal when none is given;
+    ``max_seconds``: the episode's length in simulated time; ``tolerance``:
+    success, and the reward's threshold (m); ``film_every``: keep a picture
+    from above every that many frames (:attr:`film`); ``render_mode``:
+    ``"rgb_array"`` renders the playpen from above.
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(
+        self,
+        spec: BodySpec,
+        perception: Perception,
+        object_name: str,
+        streams: Callable[[int], tuple[np.random.Generator, ...]],
+        max_seconds: float,
+        tolerance: float = JUDGED_AT[0],
+        film_every: int | None = None,
+        render_mode: str | None = None,
+    ) -> None:
+        if object_name not in spec.objects.names:
+            names = ", ".join(spec.objects.names)
+            raise BadRequest(f"--object: expected one of {names}, got {object_name!r}")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise BadRequest(f"render_mode: expected 'rgb_array' or None, got {render_mode!r}")
+        self.body_spec = spec
+        self.perception = perception
+        self.object_name = object_name
+        self.streams = streams
+        self.tolerance = float(tolerance)
+        self.limit = round(max_seconds * spec.rate_hz)
+        self.film_every = film_every
+        self.render_mode = render_mode
+        self.metadata = {**self.metadata, "render_fps": spec.rate_hz}
+        limits = np.array([spec.robot.max_drive, spec.robot.max_turn], dtype=np.float32)
+        self.action_space = gym.spaces.Box(-limits, limits, dtype=np.float32)
+        unbounded = {"low": -np.inf, "high": np.inf, "dtype": np.float64}
+        self.observation_space = gym.spaces.Dict(
+            {
+                "observation": gym.spaces.Box(shape=(_OBSERVATION,), **unbounded),
+                "achieved_goal": gym.spaces.Box(shape=(2,), **unbounded),
+                "desired_goal": gym.spaces.Box(shape=(2,), **unbounded),
+            }
+        )
+        self.body: Body | None = None
+        self.goal: Goal | None = None
+        self.start: dict[str, list[float]] = {}
+        self.belief: Belief | None = None
+        self.episode = -1
+
+    # --- the episode --------------------------------------------------------
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+        """Start episode ``seed`` (else the next one). ``options``: ``goal`` (a
+        :class:`Goal` or (x, y)), ``start`` (the object's (x, y)), ``robot`` (the
+        robot's (x, y, yaw)); each drawn from the episode's streams when absent."""
+        super().reset(seed=seed)
+        self.episode = self.episode + 1 if seed is None else int(seed)
+        options = options or {}
+        spec = self.body_spec
+        rngs = self.streams(self.episode)
+        place_rng, noise_rng, _, grounding_rng, odometry_rng, faults_rng = rngs[:6]
+        floor = spec.world.playpen_radius
+        margin = spec.experimenter.place_margin
+        start = options.get("start")
+        if start is None:
+            start = free_place(place_rng, floor - margin, None, 0.0)
+        elif math.hypot(*start) > floor:
+            raise BadRequest(
+                f"--start: ({start[0]:g}, {start[1]:g}) is outside the playpen "
+                f"(radius {floor} m around (0, 0))"
+            )
+        start = (float(start[0]), float(start[1]))
+        yaw = place_rng.uniform(-math.pi, math.pi)
+        robot = options.get("robot")
+        if robot is None:
+            footprint = spec.objects.get(self.object_name).footprint_radius
+            gap = spec.robot.radius + footprint + spec.experimenter.clearance
+            xy = free_place(place_rng, floor, start, gap)
+            robot = (xy[0], xy[1], place_rng.uniform(-math.pi, math.pi))
+        goal = options.get("goal")
+        if goal is None:
+            if len(rngs) < 7:
+                raise BadRequest("reset: no goal given, and the episode has no goal stream")
+            goal = free_place(rngs[6], floor - margin, start, MIN_TRAVEL)
+        self.goal = goal if isinstance(goal, Goal) else Goal(*goal)
+        check_request(spec, self.object_name, self.goal)
+        self.start = {"object": [start[0], start[1], yaw], "robot": [float(v) for v in robot]}
+        self._close_body()
+        self.body = Body(
+            spec,
+            noise_rng,
+            perception=self.perception,
+            grounding_rng=grounding_rng,
+            film_every=self.film_every,
+            odometry_rng=odometry_rng,
+            faults_rng=faults_rng,
+        )
+        self.body.stage(self.object_name, Pose2D(start[0], start[1], yaw), Pose2D(*robot))
+        self.belief = Belief(spec.rate_hz, spec.laser)
+        percepts = [self._sense()]
+        for _ in range(SETTLE_FRAMES):
+            self.body.act(Command(0.0, 0.0))
+            percepts.append(self._sense())
+        return self._observation(), self._info(percepts)
+
+    def step(
+        self, action: np.ndarray
+    ) -> tuple[dict[str, np.ndarray], float, bool, bool, dict[str, Any]]:
+        """Hold ``action`` (drive m/s, turn rad/s; clipped to the body's limits) one frame."""
+        if self.body is None:
+            raise BadRequest("step: call reset() first")
+        low, high = self.action_space.low, self.action_space.high
+        drive, turn = (float(v) for v in np.clip(np.asarray(action, dtype=float), low, high))
+        self.body.act(Command(drive, turn))
+        percept = self._sense()
+        observation = self._observation()
+        info = self._info([percept])
+        reward = float(
+            self.compute_reward(observation["achieved_goal"], observation["desired_goal"], info)
+        )
+        truncated = self.body.frame >= self.limit
+        return observation, reward, False, truncated, info
+
+    def compute_reward(
+        self, achieved_goal: np.ndarray, desired_goal: np.ndarray, info: Any
+    ) -> np.ndarray:
+        """Fetch's sparse reward: -1 where ``achieved_goal`` lies farther than
+        ``tolerance`` from ``desired_goal`` (last axis: x, y), else 0."""
+        gap = np.linalg.norm(np.asarray(achieved_goal) - np.asarray(desired_goal), axis=-1)
+        return -(gap > self.tolerance).astype(np.float32)
+
+    def render(self) -> np.ndarray | None:
+        """The playpen from above (``render_mode="rgb_array"``), else None."""
+        if self.render_mode != "rgb_array" or self.body is None:
+            return None
+        return self.body.world.render_top()
+
+    def close(self) -> None:
+        """Close the episode's simulator."""
+        self._close_body()
+
+    # --- what the robot sees, and how it is judged ----------------------------
+
+    @property
+    def frame(self) -> int:
+        """Frames since the episode's body was made."""
+        return 0 if self.body is None else self.body.frame
+
+    @property
+    def film(self) -> tuple[np.ndarray, ...]:
+        """The pictures from above kept so far (``film_every``)."""
+        return () if self.body is None else tuple(self.body.film)
+
+    @property
+    def faults(self) -> tuple:
+        """What the world's faults did so far in the episode."""
+        return () if self.body is None else tuple(self.body.faults.events)
+
+    def judge(self) -> float:
+        """The object's true distance from the goal (m): the simulator's, for judging."""
+        assert self.body is not None
+        assert self.goal is not None
+        truth = self.body.world.object_pose(self.object_name)
+        return math.dist((truth.x, truth.y), (self.goal.x, self.goal.y))
+
+    def _sense(self) -> Percept:
+        assert self.body is not None
+        assert self.belief is not None
+        percept = self.body.sense().percept
+        self.belief.see(percept)
+        return percept
+
+    def _observation(self) -> dict[str, np.ndarray]:
+        assert self.body is not None
+        assert self.belief is not None
+        assert self.goal is not None
+        percept = self.body.percept
+        assert percept is not None
+        features = percept.features
+        pose = percept.pose
+        distance, bearing = _value(features, "min-distance"), _value(features, "mean-index")
+        position = features.get("object-position", (math.nan, math.nan))
+        recognised = all(math.isfinite(v) for v in position)
+        believed = self.belief.object
+        achieved = np.full(2, np.inf) if believed is None else np.array(believed, dtype=float)
+        vector = np.array(
+            [
+                pose.x,
+                pose.y,
+                math.cos(pose.yaw),
+                math.sin(pose.yaw),
+                float(math.isfinite(distance)),
+                float(recognised),
+                distance if math.isfinite(distance) else 0.0,
+                bearing if math.isfinite(bearing) else 0.0,
+                *(achieved if believed is not None else (0.0, 0.0)),
+            ],
+            dtype=float,
+        )
+        return {
+            "observation": vector,
+            "achieved_goal": achieved,
+            "desired_goal": np.array([self.goal.x, self.goal.y], dtype=float),
+        }
+
+    def _info(self, percepts: list[Percept]) -> dict[str, Any]:
+        error = self.judge()
+        return {
+            "is_success": float(error <= self.tolerance),
+            "error": error,
+            "within": {f"{t:.2f}": error <= t for t in JUDGED_AT},
+            "percepts": tuple(percepts),
+            "frame": self.frame,
+            "episode": self.episode,
+        }
+
+    def _close_body(self) -> None:
+        if self.body is not None:
+            self.body.close()
+            self.body = None
