@@ -16,6 +16,14 @@ success rates. Pushes run in a process pool.
 
 ``--set`` changes the run's config for the pushes only (the laws stay the
 run's): the same laws pushed with the simulator's pose, say, as an ablation.
+``--policy`` puts another policy on the same goals, through the push task's
+Gymnasium environment (``playpen/Push-v0``, :mod:`playpen.envs`): ``random``
+(uniform commands within the body's limits), or ``module:function``, a
+function from the environment to a policy (observation, info -> action).
+Every push, the planner's too, runs on that environment: the planner and the
+greedy executive are :class:`agent.push.PushAgent` on it.
+
+    .venv/bin/python benchmarks/bench_push.py --run runs/default --policy random
 
 Aims: at least 90 % success with the planner (issue 6); planner time per plan
 (build, solve, check) median <= 0.1 s and max <= 0.5 s (issue 16), printed
@@ -26,6 +34,7 @@ and for the replans (which reuse it: :mod:`planner.replan`).
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import math
 import multiprocessing
@@ -38,8 +47,9 @@ from pathlib import Path
 
 import numpy as np
 
-from agent.push import JUDGED_AT, Goal
+from agent.push import JUDGED_AT, Goal, run_episode
 from playpen.config import Config, apply_overrides
+from playpen.envs import make_push_env
 from playpen.pipeline import run_pipeline
 from playpen.records import push_record
 from playpen.rundir import RunDir
@@ -72,15 +82,67 @@ def tasks(config: Config, objects: list[str], count: int) -> list[tuple[str, int
     return found
 
 
-def one(args: tuple[str, str, int, tuple, tuple, bool, tuple[str, ...]]) -> dict:
-    path, name, index, start, goal, greedy, overrides = args
+def one(args: tuple[str, str, int, tuple, tuple, str, tuple[str, ...]]) -> dict:
+    path, name, index, start, goal, policy, overrides = args
     run = RunDir(path)
     config = apply_overrides(run.read_config(), list(overrides))
     began = time.perf_counter()
-    result = push_in_run(run, config, name, Goal(*goal), index, start=start, greedy=greedy)
-    record = push_record(result)
+    if policy in ("planner", "greedy"):
+        result = push_in_run(
+            run, config, name, Goal(*goal), index, start=start, greedy=policy == "greedy"
+        )
+        record = push_record(result)
+    else:
+        record = other_policy(run, config, name, index, start, goal, policy, overrides)
     record["wall_seconds"] = time.perf_counter() - began
-    record["greedy"] = greedy
+    record["greedy"] = policy == "greedy"
+    record["policy"] = policy
+    return record
+
+
+def random_policy(env):
+    """Uniform random commands within the body's limits, seeded by the episode."""
+    rng = np.random.default_rng(env.unwrapped.episode)
+    space = env.action_space
+    return lambda observation, info: rng.uniform(space.low, space.high)
+
+
+def load_policy(spec: str):
+    """``random``, or a ``module:function`` that makes a policy from an environment."""
+    if spec == "random":
+        return random_policy
+    module, _, attribute = spec.partition(":")
+    if not attribute:
+        raise SystemExit(f"--policy: expected random or module:function, got {spec!r}")
+    return getattr(importlib.import_module(module), attribute)
+
+
+def other_policy(run, config, name, index, start, goal, policy, overrides) -> dict:
+    """One push of ``policy`` on the push task's environment (playpen/Push-v0): the
+    same episode (streams, start, goal) as the planner's push ``index``, judged the same."""
+    env = make_push_env(
+        run.path,
+        name,
+        tolerance=config.plan.tolerance,
+        max_seconds=config.plan.max_seconds,
+        overrides=overrides,
+    )
+    try:
+        observation, info = env.reset(seed=index, options={"start": start, "goal": goal})
+        last = run_episode(env, load_policy(policy)(env), observation, info)
+        record = {
+            "object": name,
+            "goal": list(goal),
+            "start": env.start,
+            "final_error": last["error"],
+            "success": bool(last["error"] <= config.plan.tolerance),
+            "within": last["within"],
+            "sim_seconds": env.frame / config.rate_hz,
+            "replans": 0,
+            "planner_seconds": [],
+        }
+    finally:
+        env.close()
     return record
 
 
@@ -96,6 +158,12 @@ def main() -> None:
     parser.add_argument("--objects", nargs="+", default=["bin", "can"])
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--no-greedy", action="store_true", help="skip the greedy baseline")
+    parser.add_argument(
+        "--policy",
+        action="append",
+        default=[],
+        help="another policy on the same goals: random, or module:function (env -> policy)",
+    )
     parser.add_argument("--out", type=Path, help="write every push record here (JSON)")
     parser.add_argument(
         "--set", dest="overrides", action="append", default=[], help="a config override"
@@ -108,9 +176,12 @@ def main() -> None:
     else:
         run = RunDir(args.run)
     config = apply_overrides(run.read_config(), args.overrides)
+    policies = ["planner", *([] if args.no_greedy else ["greedy"]), *args.policy]
+    for spec in args.policy:
+        load_policy(spec)  # a bad name is refused before anything runs
     jobs = [
-        (str(run.path), name, index, start, goal, greedy, tuple(args.overrides))
-        for greedy in ((False,) if args.no_greedy else (False, True))
+        (str(run.path), name, index, start, goal, policy, tuple(args.overrides))
+        for policy in policies
         for name, index, start, goal in tasks(config, args.objects, args.goals)
     ]
     began = time.perf_counter()
@@ -130,39 +201,36 @@ def main() -> None:
         "plan s median / max"
     )
     print(header)
-    for greedy in (False, True):
+    for policy in policies:
         for name in args.objects:
-            mine = [r for r in records if r["greedy"] == greedy and r["object"] == name]
+            mine = [r for r in records if r["policy"] == policy and r["object"] == name]
             if not mine:
                 continue
             ok = [r for r in mine if r["success"]]
             rate = len(ok) / len(mine)
-            rates[(greedy, name)] = rate
             sim = statistics.median(r["sim_seconds"] for r in ok) if ok else float("nan")
             replans = statistics.median(r["replans"] for r in mine)
             plans = [s for r in mine for s in r["planner_seconds"]]
             plan = f"{statistics.median(plans):.2f} / {max(plans):.2f}" if plans else "-"
-            policy = "greedy" if greedy else "planner"
             near = [_within(mine, t) for t in JUDGED_AT]
             print(
-                f"{policy:8s} {name:6s}  {rate:6.0%}   {near[0]:6.0%} / {near[1]:4.0%}   "
+                f"{policy[:8]:8s} {name:6s}  {rate:6.0%}   {near[0]:6.0%} / {near[1]:4.0%}   "
                 f"{sim:10.1f}              {replans:6.0f}          {plan}"
             )
-    for greedy in (False, True):
-        mine = [r for r in records if r["greedy"] == greedy]
-        if mine:
-            rates[(greedy, "all")] = sum(r["success"] for r in mine) / len(mine)
-            judged = ", ".join(f"{_within(mine, t):.0%} within {t * 100:g} cm" for t in JUDGED_AT)
-            print(f"{'greedy' if greedy else 'planner'}: {judged}")
-    planner_rate = rates.get((False, "all"), float("nan"))
-    greedy_rate = rates.get((True, "all"), float("nan"))
+    for policy in policies:
+        mine = [r for r in records if r["policy"] == policy]
+        rates[policy] = sum(r["success"] for r in mine) / len(mine)
+        judged = ", ".join(f"{_within(mine, t):.0%} within {t * 100:g} cm" for t in JUDGED_AT)
+        print(f"{policy}: {judged}")
+    planner_rate = rates["planner"]
+    greedy_rate = rates.get("greedy", float("nan"))
     greedy_text = "not run" if math.isnan(greedy_rate) else f"{greedy_rate:.0%}"
     print(f"success: planner {planner_rate:.0%} (aim >= 90 %), greedy executive {greedy_text}")
     if greedy_rate > 0:
         print(f"ratio planner / greedy success: {planner_rate / greedy_rate:.1f}x")
     elif greedy_rate == 0:
         print("ratio planner / greedy success: greedy reached no goal")
-    planned = [r["planner_seconds"] for r in records if not r["greedy"]]
+    planned = [r["planner_seconds"] for r in records if r["policy"] == "planner"]
     plans = [s for seconds in planned for s in seconds]
     if plans:
         print(

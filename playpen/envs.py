@@ -24,6 +24,7 @@ and ``benchmarks/bench_push.py --policy`` puts one on the benchmark's goals.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 
 import gymnasium
@@ -31,6 +32,7 @@ import gymnasium
 from agent.body import Perception
 from agent.push import PushAgent
 from agent.pushenv import JUDGED_AT, PushEnv, push_streams
+from playpen.config import apply_overrides
 from playpen.records import accepted_laws, learned_config
 from playpen.rundir import RunDir
 from playpen.stages.push import run_pose_domain
@@ -43,9 +45,10 @@ ENV_ID = "playpen/Push-v0"
 class RunPushEnv(PushEnv):
     """:class:`~agent.pushenv.PushEnv` made from a run, which it keeps (``run``)."""
 
-    def __init__(self, run: RunDir, **kwargs) -> None:
+    def __init__(self, run: RunDir, overrides: tuple[str, ...] = (), **kwargs) -> None:
         super().__init__(**kwargs)
         self.run = run
+        self.overrides = overrides
 
 
 def make_push_env(
@@ -54,10 +57,12 @@ def make_push_env(
     tolerance: float = JUDGED_AT[0],
     max_seconds: float | None = None,
     render_mode: str | None = None,
+    overrides: Sequence[str] = (),
 ) -> RunPushEnv:
-    """The push task of the evaluated ``run`` (module docstring)."""
+    """The push task of the evaluated ``run`` (module docstring); ``overrides``: config
+    changes (``key=value``, as ``--set``) for the episodes, the laws staying the run's."""
     folder = RunDir(Path(run))
-    config = learned_config(folder)
+    config = apply_overrides(learned_config(folder), list(overrides))
     grid, models = folder.read_perception()
     return RunPushEnv(
         folder,
@@ -68,6 +73,7 @@ def make_push_env(
         max_seconds=config.plan.max_seconds if max_seconds is None else max_seconds,
         tolerance=tolerance,
         render_mode=render_mode,
+        overrides=tuple(overrides),
     )
 
 
@@ -79,7 +85,7 @@ def planner_agent(env: gymnasium.Env, greedy: bool = False) -> PushAgent:
     if not isinstance(push_env, RunPushEnv):
         raise TypeError(f"env: expected one made from a run (make_push_env), got {push_env!r}")
     folder = push_env.run
-    config = learned_config(folder)
+    config = apply_overrides(learned_config(folder), list(push_env.overrides))
     laws = accepted_laws(folder)
     domain = run_pose_domain(folder, config, laws)
     streams = push_env.streams

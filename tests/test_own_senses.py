@@ -26,7 +26,7 @@ READERS = {
     ("experimenter.py", "tend"),  # the experimenter is not the robot
     ("experimenter.py", "_try_place"),
 }
-JUDGE = ("push.py", "push_episode")  # a push's success, judged after it ends
+JUDGE = ("pushenv.py", "judge")  # the environment judges a push (info["error"]); the agent never
 
 
 @pytest.fixture

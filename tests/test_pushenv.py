@@ -1,0 +1,87 @@
+"""The push task as a Gymnasium environment: registered, goal-conditioned, checked, and
+the robot's own agent on it pushes as ``playpen push`` does."""
+
+from __future__ import annotations
+
+import warnings
+
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import playpen.envs
+from agent.push import Goal, run_episode
+from playpen.stages.push import push_in_run
+
+
+@pytest.fixture
+def env(default_evaluated):
+    made = gymnasium.make(playpen.envs.ENV_ID, run=default_evaluated[0].path, object_name="can")
+    yield made
+    made.close()
+
+
+def test_the_environment_passes_gymnasiums_checker(default_evaluated):
+    env = playpen.envs.make_push_env(default_evaluated[0].path, "can", max_seconds=5.0)
+    with warnings.catch_warnings():
+        # the positions are unbounded, as in Fetch's spaces: the checker warns of infinities
+        warnings.filterwarnings("ignore", message=".*infinity.*")
+        warnings.filterwarnings("ignore", message=".*symmetric and normalized Box action.*")
+        check_env(env)
+    env.close()
+
+
+def test_observations_are_goal_conditioned_and_the_reward_is_vectorised(env):
+    observation, info = env.reset(seed=3, options={"start": (-0.2, 0.1), "goal": (0.2, -0.1)})
+    assert set(observation) == {"observation", "achieved_goal", "desired_goal"}
+    assert env.observation_space.contains(observation)
+    assert np.array_equal(observation["desired_goal"], [0.2, -0.1])
+    assert 0.0 <= info["is_success"] <= 1.0
+    assert info["error"] == pytest.approx(np.hypot(0.4, 0.2), abs=0.02)  # the object's truth
+    for _ in range(3):
+        observation, reward, terminated, _, info = env.step(env.action_space.sample())
+        assert not terminated
+        assert reward in (-1.0, 0.0)
+    unwrapped = env.unwrapped
+    achieved = np.array([[0.0, 0.0], [0.2, -0.08], [5.0, 5.0]])
+    rewards = unwrapped.compute_reward(achieved, np.array([0.2, -0.1]), None)
+    assert rewards.tolist() == [-1.0, 0.0, -1.0]  # within 5 cm is 0, as in Fetch
+    assert len(info["percepts"]) == 1
+
+
+def test_an_episode_is_the_same_for_the_same_seed_and_another_for_another(env):
+    first, _ = env.reset(seed=11)
+    again, _ = env.reset(seed=11)
+    other, _ = env.reset(seed=12)
+    assert all(np.array_equal(first[k], again[k]) for k in first)
+    assert not np.array_equal(first["desired_goal"], other["desired_goal"])
+
+
+def test_the_planner_agent_on_the_environment_pushes_as_playpen_push_does(default_evaluated, env):
+    run, config, *_ = default_evaluated
+    agent = playpen.envs.planner_agent(env)
+    options = {"start": (-0.15, 0.05), "goal": (0.15, -0.05)}
+    observation, info = env.reset(seed=7, options=options)
+    last = run_episode(env, agent, observation, info)
+    assert agent.done
+    pushed = push_in_run(run, config, "can", Goal(0.15, -0.05), 7, start=(-0.15, 0.05))
+    assert last["error"] == pushed.final_error
+    assert agent.outcome.steps == pushed.steps
+    assert agent.outcome.ending.value == pushed.ending
+
+
+def test_a_random_policy_runs_on_the_same_goals_until_the_episode_is_truncated(
+    default_evaluated,
+):
+    env = playpen.envs.make_push_env(default_evaluated[0].path, "bin", max_seconds=3.0)
+    rng = np.random.default_rng(0)
+    observation, info = env.reset(seed=5)
+
+    def policy(observation, info):
+        return rng.uniform(env.action_space.low, env.action_space.high)
+
+    last = run_episode(env, policy, observation, info)
+    assert env.frame == round(3.0 * 10)
+    assert last["frame"] == env.frame
+    env.close()
