@@ -13,6 +13,14 @@ pyperplan's command line against it.
     .venv/bin/python benchmarks/bench_planners.py
     .venv/bin/python benchmarks/bench_planners.py --timeout 300 --domains runs/default
 
+A second table times the search alone, the task grounded once, as a push
+reuses it between replans (:mod:`planner.replan`): pyperplan's greedy
+best-first search with h_FF *in this process* on the task pyperplan
+grounded, against Fast Downward's search binary (``lama-first``, a process
+of its own) on the task its translator wrote; the ratio is pyperplan's
+against Fast Downward's. This is the measurement behind keeping Fast
+Downward as the push's planner.
+
 Aim (issue 16): pyperplan's command line solves the default run's exported pose
 and law problems in under 10 s each.
 """
@@ -20,6 +28,7 @@ and law problems in under 10 s each.
 from __future__ import annotations
 
 import argparse
+import logging
 import shutil
 import subprocess
 import sys
@@ -27,8 +36,12 @@ import tempfile
 import time
 from pathlib import Path
 
+from pyperplan.heuristics.relaxation import hFFHeuristic
+from pyperplan.planner import _ground, _parse
+from pyperplan.search import greedy_best_first_search
 from unified_planning.io import PDDLReader
 
+from planner.downward import search
 from planner.facts import facts_only
 from planner.solve import solve
 
@@ -86,6 +99,49 @@ def main() -> None:
             f"{cli_s / fd.seconds:5.1f}"
         )
     print("(seconds and plan length; ratio: pyperplan's command line against Fast Downward)")
+    print()
+    print("the search alone, on the task grounded once")
+    print(
+        f"{'problem':28s} {'ground (pyperplan)':>18s} {'search in-process':>18s} "
+        f"{'FD search process':>18s} ratio"
+    )
+    for problem in problems:
+        if problem.name.startswith("problem-laws"):
+            continue
+        domain = args.domains / "domain-pose.pddl"
+        grounded, in_process, length = pyperplan_search(domain, problem)
+        outcome, fd_s = downward_search(domain, problem, args.timeout)
+        fd_n = len(outcome.steps) if outcome.status == "solved" else None
+        print(
+            f"{problem.name:28s} {grounded:16.2f} s {in_process:9.3f} s {length:>6} "
+            f"{fd_s:9.3f} s {'-' if fd_n is None else fd_n:>6} {in_process / fd_s:5.1f}"
+        )
+
+
+def pyperplan_search(domain: Path, problem: Path) -> tuple[float, float, int]:
+    """Seconds to ground ``problem`` with pyperplan, seconds of its greedy best-first
+    search with h_FF on the grounded task (in this process), and the plan's length."""
+    logging.disable(logging.INFO)  # pyperplan logs every phase
+    start = time.perf_counter()
+    task = _ground(_parse(str(domain), str(problem)))
+    grounded = time.perf_counter()
+    plan = greedy_best_first_search(task, hFFHeuristic(task))
+    return grounded - start, time.perf_counter() - grounded, len(plan)
+
+
+def downward_search(domain: Path, problem: Path, timeout: float):
+    """Fast Downward's search (``planner.downward.search``) on the task its translator
+    wrote for ``problem``, and its wall seconds (the translation not counted)."""
+    with tempfile.TemporaryDirectory(prefix="bench-planners-") as scratch:
+        sas = Path(scratch) / "task.sas"
+        command = [sys.executable, "-m", "fast_downward.translate", str(domain), str(problem)]
+        subprocess.run(
+            [*command, "--sas-file", str(sas)], check=True, capture_output=True, cwd=scratch
+        )
+        text = sas.read_text()
+    start = time.perf_counter()
+    outcome = search(text, timeout)
+    return outcome, time.perf_counter() - start
 
 
 if __name__ == "__main__":

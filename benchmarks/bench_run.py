@@ -12,8 +12,9 @@ the simulation alone would need. The ratio says how much the rest costs.
     .venv/bin/python benchmarks/bench_run.py                 # default config, 2 workers
     .venv/bin/python benchmarks/bench_run.py --keep runs/bench --set explore.episodes=4
 
-Aim (issue 7): the whole default experiment in at most 90 s of wall time on
-this 2-core machine.
+Each stage's share is of the command's wall time. Aim: the whole default
+experiment in at most 60 s of wall time on this 2-core machine (issue 16;
+issue 7's was 90 s).
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ from bench_explore import time_bare_loop
 
 from playpen.rundir import RunDir
 
-AIM_SECONDS = 90.0
+AIM_SECONDS = 60.0
 
 
 def simulated_seconds(run: RunDir, rate_hz: float) -> dict[str, float]:
@@ -87,11 +88,12 @@ def main() -> None:
         f"playpen run, default config{' + ' + ', '.join(args.set) if args.set else ''}, "
         f"{args.workers} workers"
     )
-    print(f"{'stage':<12} {'wall s':>8} {'simulated s':>12}")
+    print(f"{'stage':<12} {'wall s':>8} {'share':>6} {'simulated s':>12}")
     for name, seconds in stages.items():
         sim = simulated.get(name)
-        print(f"{name:<12} {seconds:>8.1f} {'' if sim is None else f'{sim:>12.0f}'}")
-    print(f"{'stages':<12} {sum(stages.values()):>8.1f} {sum(simulated.values()):>12.0f}")
+        share = seconds / wall
+        print(f"{name:<12} {seconds:>8.1f} {share:>6.0%} {'' if sim is None else f'{sim:>12.0f}'}")
+    print(f"{'stages':<12} {sum(stages.values()):>8.1f} {'':>6} {sum(simulated.values()):>12.0f}")
     print(f"{'command':<12} {wall:>8.1f}   (with start-up and the summary)")
     floor = per_second * sum(simulated.values()) / args.workers
     print(
@@ -100,6 +102,8 @@ def main() -> None:
         f"workers: {floor:.1f} s"
     )
     print(f"ratio to baseline: {wall / floor:.2f}")
+    demos = stages.get("push demos", 0.0)
+    print(f"push demos: {demos:.1f} s, {demos / wall:.0%} of the command's wall time")
     print(f"aim: <= {AIM_SECONDS:.0f} s: {'met' if wall <= AIM_SECONDS else 'not met'}")
 
 
