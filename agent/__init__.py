@@ -9,8 +9,10 @@ experimenter tending). The :class:`~agent.runner.LawRunner` decides a command
 every learner step through the back-chaining executive and holds it.
 Exploration (:mod:`agent.explore`), evaluation episodes
 (:mod:`agent.evaluation`) and pushes (:mod:`agent.push`) are short policies
-over these, and the Gymnasium environment (:mod:`agent.env`) runs on the
-same body.
+over these. Two Gymnasium environments run on the same body: the bare
+playpen (:mod:`agent.env`) and the push task (:mod:`agent.pushenv`),
+goal-conditioned, on which the push's planner-and-laws agent
+(:class:`agent.push.PushAgent`) is one policy among any.
 
 Layer rule: ``agent`` may import ``sim``, ``grounding``, ``learner`` and
 ``planner``; nothing below imports it, and it imports nothing of the

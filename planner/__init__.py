@@ -7,8 +7,13 @@ every plan validated), ``compile`` (the law domain: regions between the
 laws' thresholds, a law an action), ``lattice`` (the pose domain's cells,
 sectors and states, and the ids of the laws it needs), ``pose`` (the pose
 domain: moves, turns and pushes from the laws), ``engines`` (the planners'
-names).
+names), ``facts`` (a problem handed on as its true facts), ``replan`` (a
+push's task grounded once, by ``sas`` or Fast Downward's translator in
+``downward``, and searched from every replan; each plan checked by
+``replay``).
 
-Layer rule: imports only ``learner`` (the law types) and unified-planning;
-the ``agent`` and ``playpen`` layers above import it.
+Layer rule: imports only ``learner`` (the law types), unified-planning and
+Fast Downward (its translator and search binary, as unified-planning's
+Fast Downward installs them); the ``agent`` and ``playpen`` layers above
+import it.
 """

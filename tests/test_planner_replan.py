@@ -12,9 +12,7 @@ from unified_planning.shortcuts import (
     BoolType,
     Fluent,
     InstantaneousAction,
-    Object,
     PlanValidator,
-    Problem,
     UserType,
 )
 
@@ -27,6 +25,7 @@ from planner.replay import replay, schemas_of
 from planner.sas import sas_task
 from planner.solve import Status, solve
 from tests.test_planner_pose import GEOMETRY, LAWS
+from tests.test_planner_solve import _corridor
 
 GOAL = (0.1, -0.1)
 
@@ -71,34 +70,20 @@ def test_replans_reuse_one_translation_and_find_the_plans_a_fresh_solve_finds():
 
 
 def test_a_start_the_kept_task_dropped_is_translated_afresh():
-    # one-way streets: from a, b is reachable, but nothing leads back to a
-    place = UserType("place")
-    at = Fluent("at", BoolType(), p=place)
-    road = Fluent("road", BoolType(), a=place, b=place)
-    go = InstantaneousAction("go", a=place, b=place)
-    a, b = go.parameters
-    go.add_precondition(at(a))
-    go.add_precondition(road(a, b))
-    go.add_effect(at(a), False)
-    go.add_effect(at(b), True)
-    problem = Problem("streets")
-    problem.add_fluent(at, default_initial_value=False)
-    problem.add_fluent(road, default_initial_value=False)
-    problem.add_action(go)
-    x, y, z = (Object(n, place) for n in "xyz")
-    problem.add_objects([x, y, z])
-    problem.set_initial_value(road(x, y), True)
-    problem.set_initial_value(road(y, z), True)
-    problem.set_initial_value(at(y), True)
-    problem.add_goal(at(z))
+    # a one-way corridor c0 -> c1 -> c2, started from c1: c0 is unreachable
+    problem = _corridor(3, 2)
+    at = problem.fluent("at")
+    problem.set_initial_value(at(problem.object("c0")), False)
+    problem.set_initial_value(at(problem.object("c1")), True)
     writer = PDDLWriter(problem)
-    task = translate(writer.get_domain(), writer.get_problem(), frozenset({("at", "y")}), 10.0)
+    start = frozenset({("at", "c1")})
+    task = translate(writer.get_domain(), writer.get_problem(), start, 10.0)
     assert not isinstance(task, str)
-    assert task.starting_at(frozenset({("at", "y")})) is not None
-    assert task.starting_at(frozenset({("at", "x")})) is None  # x is not reachable from y
-    outcome = search(task.starting_at(frozenset({("at", "y")})), 10.0)
+    assert task.starting_at(start) is not None
+    assert task.starting_at(frozenset({("at", "c0")})) is None  # dropped as unreachable
+    outcome = search(task.starting_at(start), 10.0)
     assert outcome.status == "solved"
-    assert outcome.steps == (("go", ("y", "z")),)
+    assert outcome.steps == (("move", ("c1", "c2")),)
 
 
 def test_the_replay_agrees_with_unified_plannings_validator():
