@@ -75,7 +75,8 @@ class Percept:
     pose by dead reckoning from the wheel encoders (:mod:`agent.odometry`), the
     object's track (-1: not seen, or no perception) and whether the robot saw now
     that the object was moved by a hand, ``object_moved_ago`` frames ago (its track
-    broke where no motion explains it, :class:`~grounding.grounder.FrameGrounding`)."""
+    broke where no motion explains it, :class:`~grounding.grounder.FrameGrounding`), and
+    whether the field of view cuts the object's image (``object_cut``)."""
 
     time: float
     pose: Pose2D
@@ -85,6 +86,7 @@ class Percept:
     object_track: int = -1
     object_moved: bool = False
     object_moved_ago: int = 0
+    object_cut: bool = False
 
     def __eq__(self, other: object) -> bool:
         """Field by field, arrays and features compared whole (NaN equal to NaN), so that
@@ -99,8 +101,8 @@ class Percept:
         )
         return (
             same
-            and (self.object_moved, self.object_moved_ago)
-            == (other.object_moved, other.object_moved_ago)
+            and (self.object_moved, self.object_moved_ago, self.object_cut)
+            == (other.object_moved, other.object_moved_ago, other.object_cut)
             and np.array_equal(self.ranges, other.ranges, equal_nan=True)
             and self.features.keys() == other.features.keys()
             and all(
@@ -281,14 +283,16 @@ class Body:
         if self.localiser is not None:
             pose = Pose2D(*self.localiser.step(ranges, odometry))
         features: Mapping[str, tuple[float, ...]] = {}
-        track, moved, ago = -1, False, 0
+        track, moved, ago, cut = -1, False, 0, False
         if self.grounder is not None:
             frame = self.grounder.step(ranges, np.asarray(pose), self.seconds)
             features, track = frame.features, frame.track
-            moved, ago = frame.moved, frame.moved_ago
+            moved, ago, cut = frame.moved, frame.moved_ago, frame.cut
         if self._film_every and self.frame % self._film_every == 0:
             self.film.append(world.render_top())
-        self.percept = Percept(self.seconds, pose, ranges, features, odometry, track, moved, ago)
+        self.percept = Percept(
+            self.seconds, pose, ranges, features, odometry, track, moved, ago, cut
+        )
         sensed = Sensed(self.percept, Truth(true, object_id, object_pose, self._moved))
         for watcher in self._watchers:
             watcher(sensed)

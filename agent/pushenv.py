@@ -126,8 +126,11 @@ class Belief:
     moved (its track broke where no motion explains it) the old sightings are
     forgotten and ``moves`` counts one more. ``unrecognised`` is how long (s),
     since the robot last recognised the object (gave it a position), it has seen
-    the object without recognising it, or has looked where it believes the object
-    is (well inside the laser's field of view and reach) and seen nothing."""
+    the object whole without recognising it, or has looked where it believes the
+    object is (well inside the laser's field of view and reach) and seen nothing.
+    An image the field of view cuts does not count: beside the object, as a move
+    around it passes, the robot sees a part of one face, which pins no pose (on
+    fresh seed 103, 87 of the 101 frames that ended a bin's push as lost)."""
 
     def __init__(self, rate_hz: float, laser: LaserSpec) -> None:
         self.object: tuple[float, float] | None = None
@@ -157,7 +160,7 @@ class Belief:
             x, y = np.median(np.asarray(self._sightings, dtype=float), axis=0)
             self.object = (float(x), float(y))
             self.unrecognised = 0.0
-        elif percept.object_track >= 0 or self._in_view(percept.pose):
+        elif (percept.object_track >= 0 and not percept.object_cut) or self._in_view(percept.pose):
             self.unrecognised += self._frame
 
     def within(self, goal: Goal, tolerance: float) -> bool:

@@ -72,7 +72,8 @@ class FrameGrounding:
     than ``move_min_rays`` rays is too little to tell, so the move is decided at the
     first image after the jump that has them, and dated back to the jump. A track
     split because the shape model stopped fitting is not counted: on seed 0 that
-    added 58 moves and caught no hand move the jumps missed."""
+    added 58 moves and caught no hand move the jumps missed. ``cut``: the image
+    reaches the first or the last ray of the field of view, which cuts the object."""
 
     features: dict[str, tuple[float, ...]]
     track: int = -1
@@ -80,6 +81,7 @@ class FrameGrounding:
     rays: int = 0
     moved: bool = False
     moved_ago: int = 0
+    cut: bool = False
 
 
 class Grounder:
@@ -207,6 +209,7 @@ class Grounder:
             rays=image.rays,
             moved=moved,
             moved_ago=ago,
+            cut=cut,
         )
 
     def _robot_features(self, pose: np.ndarray) -> dict[str, tuple[float, ...]]:
