@@ -85,3 +85,22 @@ def test_a_random_policy_runs_on_the_same_goals_until_the_episode_is_truncated(
     assert env.frame == round(3.0 * 10)
     assert last["frame"] == env.frame
     env.close()
+
+
+def test_an_image_the_field_of_view_cuts_does_not_count_towards_lost():
+    from agent.body import Percept
+    from agent.pushenv import Belief
+    from sim.specs import LaserSpec
+    from sim.types import Pose2D
+
+    def frame(cut: bool) -> Percept:
+        unread = {"object-position": (float("nan"), float("nan"))}
+        return Percept(0.0, Pose2D(0, 0, 0), np.zeros(3), unread, object_track=2, object_cut=cut)
+
+    belief = Belief(10.0, LaserSpec())
+    for _ in range(10):
+        belief.see(frame(cut=True))
+    assert belief.unrecognised == 0.0  # part of one face beside the robot: no pose, not lost
+    for _ in range(10):
+        belief.see(frame(cut=False))
+    assert belief.unrecognised == pytest.approx(1.0)  # seen whole and not recognised
