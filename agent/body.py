@@ -54,7 +54,12 @@ from sim.faults import Faults
 from sim.types import Command, Pose2D
 from sim.world import World
 
-__all__ = ["Body", "Percept", "Perception", "Sensed", "Truth"]
+__all__ = ["FILM_PIXELS", "Body", "Percept", "Perception", "Sensed", "Truth"]
+
+FILM_PIXELS = 240
+"""The side of a filmed picture (px): 6 mm a pixel over the 1.5 m the camera sees. pybullet's
+software renderer takes time in proportion to the pixels, 13 ms a picture at 240 against
+23 ms at 320, and a push demo's film was most of the demo's wall time."""
 
 
 @dataclass(frozen=True)
@@ -145,7 +150,8 @@ class Body:
     set-down pose the robot is told when it has a map (without it both are
     exact); ``faults_rng`` the faults the world injects (``spec.faults``; needed
     only when one can strike). ``film_every``:
-    keep a picture from above every that many frames (:attr:`film`).
+    keep a picture from above every that many frames (:attr:`film`), of
+    :data:`FILM_PIXELS` a side.
     """
 
     def __init__(
@@ -289,7 +295,7 @@ class Body:
             features, track = frame.features, frame.track
             moved, ago, cut = frame.moved, frame.moved_ago, frame.cut
         if self._film_every and self.frame % self._film_every == 0:
-            self.film.append(world.render_top())
+            self.film.append(world.render_top(FILM_PIXELS, FILM_PIXELS))
         self.percept = Percept(
             self.seconds, pose, ranges, features, odometry, track, moved, ago, cut
         )

@@ -49,7 +49,8 @@ def write_gif(path: Path, result: PushResult, config: Config) -> Path:
         )
         draw.line((gx - 4, gy, gx + 4, gy), fill=(220, 30, 30))
         draw.line((gx, gy - 4, gx, gy + 4), fill=(220, 30, 30))
-        pictures.append(picture.convert("P", palette=Image.Palette.ADAPTIVE))
+        # the fast octree finds a picture's 256 colours in a third of the median cut's time
+        pictures.append(picture.quantize(colors=256, method=Image.Quantize.FASTOCTREE))
     path.parent.mkdir(parents=True, exist_ok=True)
     temp = path.with_name(path.name + ".part")
     pictures[0].save(
