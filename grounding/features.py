@@ -9,11 +9,17 @@
 | ``object-position`` | 2 | centre of the object's shape model in the map frame, m |
 | ``object-heading`` | 2 | unit vector of the shape model's orientation |
 | ``robot-heading-angle`` | 1 | the robot's heading as an angle, rad (wrapped deltas) |
+| ``object-heading-angle`` | 1 | the shape model's orientation as an angle, rad (wrapped deltas) |
 
 A failure is NaN in every component. ``robot-heading-angle`` is the scalar
 form of ``robot-heading`` that the self-model needs (a turning law moves it
-``up`` or ``down``); its changes must be wrapped to [-pi, pi), see
-:data:`ANGULAR`.
+``up`` or ``down``), and ``object-heading-angle`` that of ``object-heading``,
+so that the learner can find laws that turn the object (a push off its centre
+turns a box); it fails with ``object-heading``, for a round model (no heading
+to read) and wherever the pose does. Their changes must be wrapped to
+[-pi, pi), see :data:`ANGULAR`. The angle is in the class model's own frame,
+so only its changes within one class mean anything (the grounder reads no
+pose at the frame a track's class changes).
 """
 
 from __future__ import annotations
@@ -30,9 +36,10 @@ OBJECT_FEATURES: dict[str, int] = {
     "min-distance": 1,
     "object-position": 2,
     "object-heading": 2,
+    "object-heading-angle": 1,
 }
 FEATURES: dict[str, int] = {**ROBOT_FEATURES, **OBJECT_FEATURES}
 """Every feature's name and dimension, in the design's order."""
 
-ANGULAR: frozenset[str] = frozenset({"robot-heading-angle"})
+ANGULAR: frozenset[str] = frozenset({"robot-heading-angle", "object-heading-angle"})
 """Scalar features that are angles: their changes wrap around."""

@@ -194,14 +194,17 @@ class Grounder:
         if fit is None or named < 0 or renamed or (cut and image.rays < self.spec.min_cut_rays):
             features["object-position"] = (math.nan, math.nan)
             features["object-heading"] = (math.nan, math.nan)
+            features["object-heading-angle"] = (math.nan,)
         else:
             model = self.models[self._class]
             centre = transform(model.centre[None, :], fit.pose)[0]
             features["object-position"] = (float(centre[0]), float(centre[1]))
             if model.symmetric:
                 features["object-heading"] = (math.nan, math.nan)
+                features["object-heading-angle"] = (math.nan,)
             else:
                 features["object-heading"] = (math.cos(fit.theta), math.sin(fit.theta))
+                features["object-heading-angle"] = (math.remainder(fit.theta, 2 * math.pi),)
         return FrameGrounding(
             features=features,
             track=track,

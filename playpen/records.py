@@ -179,6 +179,42 @@ def no_pose_reason(run: RunDir) -> str | None:
     return pose_domain_refusal(accepted_laws(run))
 
 
+ROTATION_FEATURE = "object-heading-angle"
+"""The feature a law that turns the object moves (a yaw goal needs one)."""
+
+
+def yaw_refusal(run: RunDir) -> str:
+    """Why a goal with a yaw cannot be pushed to in ``run``: no law on
+    :data:`ROTATION_FEATURE` was found, each found was not accepted (its verdict and F
+    named), or one was but the pose domain does not model the object's heading."""
+    found = {}
+    if run.has(RunDir.EVALUATION):
+        found = {
+            law: figures
+            for law, figures in read_evaluation(run).items()
+            if law.startswith(ROTATION_FEATURE + ":")
+        }
+    if not found:
+        return (
+            f"the learner found no law on {ROTATION_FEATURE}, so nothing turns the object "
+            "(benchmarks/bench_rotation.py shows what its turns looked like)"
+        )
+    accepted = [law for law, figures in found.items() if figures.accepted]
+    if accepted:
+        return (
+            f"{accepted[0]!r} was accepted, but the pose domain does not yet model the "
+            "object's heading"
+        )
+    judged = []
+    for law, figures in found.items():
+        f = figures.counts.f_measure
+        judged.append(
+            f"{law!r} was {figures.verdict.value} (F {f.estimate:.2f} [{f.low:.2f}, "
+            f"{f.high:.2f}] over {figures.counts.runs} runs)"
+        )
+    return "no accepted law turns the object: " + "; ".join(judged)
+
+
 def push_record(result: PushResult) -> dict[str, Any]:
     """A push's record as plain data (without the film), schema-stamped."""
     data = {"schema": PUSH_SCHEMA, **asdict(result)}

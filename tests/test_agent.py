@@ -35,6 +35,7 @@ def test_a_percept_holds_nothing_of_the_simulators_truth():
         "object_track",
         "object_moved",
         "object_moved_ago",
+        "object_cut",
     }
     assert not seen & true
     assert {"hand_moved", "object_pose"} <= true

@@ -43,7 +43,7 @@ __all__ = ["CHECK_EVERY", "is_new_law", "law_episode", "law_rngs", "left_out_sha
 
 CHECK_EVERY = 5
 """Decisions between two looks at the evidence (3.5 simulated seconds at the default step)."""
-_POSE_FEATURES = frozenset({"object-position", "object-heading"})
+_POSE_FEATURES = frozenset({"object-position", "object-heading", "object-heading-angle"})
 """The features read off the fitted shape model (the others need only the image)."""
 
 

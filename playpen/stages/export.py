@@ -39,7 +39,7 @@ from planner.dependency import dependency_graph
 from planner.errors import PlannerError
 from planner.lattice import PUSH_LAW
 from playpen.errors import BadInput
-from playpen.records import accepted_laws, no_pose_reason
+from playpen.records import accepted_laws, no_pose_reason, yaw_refusal
 from playpen.rundir import RunDir
 from playpen.stages.push import run_pose_domain
 
@@ -172,7 +172,7 @@ def pddl_files(
         return PddlFiles(texts)
     pose = run_pose_domain(run, config, laws)
     if goal.yaw is not None:
-        raise BadInput("--goal: a yaw was given, but no accepted law controls object-heading")
+        raise BadInput(f"--goal: a yaw was given, but {yaw_refusal(run)}; give X,Y")
     target = (goal.x, goal.y)
     state = pose.state_of(robot[:2], robot[2], start, target)
     try:

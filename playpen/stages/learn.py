@@ -46,8 +46,13 @@ class Learned:
 
 
 def perceived_features(trace: dict[str, np.ndarray]) -> tuple[str, ...]:
-    """The features of ``trace`` but those NaN in every one of its frames, in the design's order."""
-    never = {name for name in FEATURES if trace[name].size and np.isnan(trace[name]).all()}
+    """The features of ``trace`` but those NaN in every one of its frames, or missing (a trace
+    grounded before ``object-heading-angle`` was a feature), in the design's order."""
+    never = {
+        name
+        for name in FEATURES
+        if name not in trace or (trace[name].size and np.isnan(trace[name]).all())
+    }
     return tuple(name for name in FEATURES if name not in never)
 
 

@@ -32,7 +32,7 @@ from planner.pose import PoseDomain, pose_domain
 from planner.solve import Status
 from playpen.config import Config
 from playpen.errors import BadInput, PlanningFailed
-from playpen.records import accepted_laws, learned_config, write_push
+from playpen.records import accepted_laws, learned_config, write_push, yaw_refusal
 from playpen.rundir import RunDir
 from playpen.stages.learn import disturbed
 
@@ -105,6 +105,8 @@ def push_in_run(
     perception, drawing from push stream ``index``, deciding every learner step as the
     run recorded it (whatever ``config.learn`` says); a request that cannot be
     carried out is BadInput."""
+    if goal.yaw is not None:
+        raise BadInput(f"--goal: a yaw was given, but {yaw_refusal(run)}; give X,Y")
     config = learned_config(run, config)
     laws = accepted_laws(run)
     domain = run_pose_domain(run, config, laws)

@@ -1,0 +1,137 @@
+"""What the learner saw of the object turning: ``object-heading-angle`` changes in contact.
+
+A box pushed off its centre turns; whether a law can turn it on purpose
+depends on whether the turn follows from something the robot perceives
+before it pushes. For a run's exploration this prints, over the learner's
+step, the changes of ``object-heading-angle`` (the bin's heading; the can has
+none) at the examples where the push law's context held (in contact) and
+the robot drove straight on, against those out of contact: how many, their
+spread, and the share beyond the feature's threshold of significant change
+(eps). It splits the contact changes by where the object stood in view
+(``mean-index``: left of centre, centred, right), because a push left of
+the box's centre should turn it one way and right of it the other. It lists
+the candidate laws on the feature and their verdicts, and draws the
+histograms (``rotation.png`` in the run folder, or ``--png``).
+
+    .venv/bin/python benchmarks/bench_rotation.py --run runs/default
+
+The run must have been grounded with ``object-heading-angle`` (2026-12-17 on).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+import numpy as np
+
+from learner.deltas import examples
+from learner.mine import change_thresholds
+from planner.lattice import PUSH_LAW
+from playpen.records import ROTATION_FEATURE, learned_config, read_evaluation, read_laws
+from playpen.rundir import RunDir
+from playpen.stages.learn import learner_trace, perceived_features
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--run", type=Path, required=True, help="an evaluated run")
+    parser.add_argument("--png", type=Path, help="where to draw (default RUN/rotation.png)")
+    args = parser.parse_args()
+    run = RunDir(args.run)
+    config = learned_config(run)
+    arrays = run.read_trace()
+    if ROTATION_FEATURE not in perceived_features(arrays):
+        raise SystemExit(f"{run.path}: its trace has no {ROTATION_FEATURE}; ground it again")
+    trace = learner_trace(config, arrays, perceived_features(arrays))
+    step, _ = config.learn.frames(config.rate_hz)
+    ex = examples(trace, step, stride=1)
+    eps = change_thresholds(trace, config.learn)[ROTATION_FEATURE].value
+    laws = {law.id: law for law in read_laws(run)}
+    push = laws.get(PUSH_LAW)
+    if push is None:
+        raise SystemExit(f"{run.path}: no candidate push law, so no context of contact")
+    change = np.degrees(ex.deltas[ROTATION_FEATURE][:, 0])
+    held = np.ones(ex.count, dtype=bool)
+    for atom in push.context:
+        held &= atom.holds(ex.features[atom.variable][:, 0])
+    straight = (ex.motors["drive"] > 0) & (ex.motors["turn"] == 0)
+    seen = np.isfinite(change)
+    contact = held & straight & seen
+    apart = ~held & straight & seen
+    eps_deg = math.degrees(eps)
+    print(
+        f"run {run.path} (seed {config.seed}): {ROTATION_FEATURE} over the learner's step "
+        f"({step} frames), eps {eps_deg:.1f} deg"
+    )
+    print(
+        f"{'examples (driving straight on)':34s} {'n':>6s} {'median |d|':>11s} "
+        f"{'p90 |d|':>8s} {'> eps':>6s} {'up':>5s} {'down':>5s}"
+    )
+    for name, sel in (("in the push law's context", contact), ("out of it", apart)):
+        d = change[sel]
+        if d.size == 0:
+            print(f"{name:34s} {0:6d}")
+            continue
+        size = np.abs(d)
+        print(
+            f"{name:34s} {d.size:6d} {np.median(size):9.1f} ° {np.quantile(size, 0.9):6.1f} ° "
+            f"{(size > eps_deg).mean():6.0%} {(d > eps_deg).mean():5.0%} "
+            f"{(d < -eps_deg).mean():5.0%}"
+        )
+    bearing = ex.features["mean-index"][:, 0]
+    third = math.radians(config.laser.fov_deg) / 18  # a ninth of the half view: "centred"
+    print("in contact, by where the object stood in view (mean-index):")
+    for name, sel in (
+        ("left of centre", bearing > third),
+        ("centred", np.abs(bearing) <= third),
+        ("right of centre", bearing < -third),
+    ):
+        d = change[contact & sel]
+        if d.size == 0:
+            print(f"  {name:16s} no examples")
+            continue
+        print(
+            f"  {name:16s} n {d.size:5d}  mean {d.mean():+6.1f} °  up {(d > eps_deg).mean():4.0%}"
+            f"  down {(d < -eps_deg).mean():4.0%}"
+        )
+    evaluation = read_evaluation(run) if run.has(RunDir.EVALUATION) else {}
+    found = [law for law in laws.values() if law.property == ROTATION_FEATURE]
+    if not found:
+        print(f"candidate laws on {ROTATION_FEATURE}: none")
+    for law in found:
+        context = " and ".join(f"{a.variable} {a.op} {a.threshold:.3f}" for a in law.context)
+        figures = evaluation.get(law.id)
+        verdict = "not evaluated" if figures is None else figures.verdict.value
+        f = "" if figures is None else f", F {figures.counts.f_measure.estimate:.2f}"
+        print(
+            f"candidate {law.id}: context {context or 'none'}, command {dict(law.command)}, "
+            f"train F {law.train.f_measure:.2f}; {verdict}{f}"
+        )
+    _draw(args.png or run.file("rotation.png"), change, contact, apart, eps_deg)
+
+
+def _draw(path: Path, change: np.ndarray, contact: np.ndarray, apart: np.ndarray, eps: float):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, axis = plt.subplots(figsize=(6.4, 3.6))
+    bins = np.linspace(-30, 30, 61)
+    for sel, label in ((apart, "out of contact"), (contact, "in the push law's context")):
+        axis.hist(np.clip(change[sel], -30, 30), bins=bins, density=True, alpha=0.6, label=label)
+    for x in (-eps, eps):
+        axis.axvline(x, color="black", linewidth=0.8, linestyle="--")
+    axis.set_xlabel("change of object-heading-angle over the learner's step (deg)")
+    axis.set_ylabel("density")
+    axis.legend(frameon=False)
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+    print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()
