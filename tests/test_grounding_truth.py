@@ -52,6 +52,19 @@ def test_the_bins_heading_is_within_10_degrees(grounded):
     assert acc.heading_median_deg["bin"] <= 10.0
 
 
+def test_the_heading_angle_is_the_heading_as_an_angle_and_fails_with_it(grounded):
+    _, trace, _, _ = grounded
+    heading, angle = trace["object-heading"], trace["object-heading-angle"][:, 0]
+    read = np.isfinite(heading[:, 0])
+    assert read.any()
+    assert (~read).any()
+    assert np.array_equal(np.isfinite(angle), read)
+    assert np.allclose(angle[read], np.arctan2(heading[read, 1], heading[read, 0]))
+    assert np.all(np.abs(angle[read]) <= np.pi)
+    # the can's round model has no heading to read
+    assert np.isnan(angle[trace["object_id"] == 1]).mean() > 0.9
+
+
 def test_the_can_is_learned_as_round_and_so_has_no_heading(grounded):
     _, trace, models, _ = grounded
     oid, cls = trace["object_id"], trace["object_class"]

@@ -9,6 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from grounding.features import FEATURES
 from learner.deltas import examples
 from learner.errors import BadTrace
 from learner.labels import direction_misalignment
@@ -185,3 +186,12 @@ def test_the_null_law_of_misalignment_matches_uniform_directions():
         values = direction_misalignment(directions, reference)
         for x in (0.1, 0.5, 1.0, 1.7):
             assert np.mean(values <= x) == pytest.approx(float(null_misalignment(x, dim)), abs=0.01)
+
+
+def test_a_trace_grounded_before_a_feature_existed_lacks_it_and_is_learned_without_it():
+    from playpen.stages.learn import perceived_features
+
+    trace = {name: np.zeros((4, dim)) for name, dim in FEATURES.items()}
+    del trace["object-heading-angle"]
+    assert "object-heading-angle" not in perceived_features(trace)
+    assert "object-heading" in perceived_features(trace)

@@ -96,3 +96,20 @@ def test_points_parse_or_say_what_was_expected():
         parse_point("0,0,90", "--start")
     with pytest.raises(BadInput, match="finite"):
         parse_point("nan,0", "--goal")
+
+
+def test_a_yaw_goal_is_refused_naming_the_laws_that_would_turn_the_object(
+    default_evaluated, capsys
+):
+    from playpen.records import ROTATION_FEATURE, read_evaluation
+
+    run = default_evaluated[0]
+    code = exit_code(["push", str(run.path), "--object", "bin", "--goal", "0.1,0.2,30"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2
+    turning = {k: v for k, v in read_evaluation(run).items() if k.startswith(ROTATION_FEATURE)}
+    if not turning:
+        assert "found no law on object-heading-angle" in err
+    for law, figures in turning.items():  # each named with what its evaluation said
+        assert law in err
+        assert figures.verdict.value in err
