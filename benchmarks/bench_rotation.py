@@ -109,6 +109,15 @@ def main() -> None:
             f"candidate {law.id}: context {context or 'none'}, command {dict(law.command)}, "
             f"train F {law.train.f_measure:.2f}; {verdict}{f}"
         )
+        if figures is not None and figures.refined is not None and figures.first is not None:
+            again = " and ".join(
+                f"{a.variable} {a.op} {a.threshold:.3f}" for a in figures.refined.context
+            )
+            first = figures.first.counts.f_measure.estimate
+            print(
+                f"  first evaluated as learned: {figures.first.verdict.value}, F {first:.2f}; "
+                f"refined from its own runs to the context {again}, which got the verdict above"
+            )
     _draw(args.png or run.file("rotation.png"), change, contact, apart, eps_deg)
 
 
