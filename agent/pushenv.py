@@ -128,9 +128,12 @@ class Belief:
     since the robot last recognised the object (gave it a position), it has seen
     the object whole without recognising it, or has looked where it believes the
     object is (well inside the laser's field of view and reach) and seen nothing.
-    An image the field of view cuts does not count: beside the object, as a move
-    around it passes, the robot sees a part of one face, which pins no pose (on
-    fresh seed 103, 87 of the 101 frames that ended a bin's push as lost)."""
+    Once the robot knows where the object is, an image the field of view cuts
+    does not count: beside the object, as a move around it passes, the robot
+    sees a part of one face, which pins no pose (on fresh seed 103, 87 of the
+    101 frames that ended a bin's push as lost). Before it has recognised the
+    object once, every unrecognised image counts, so an object it never
+    recognises ends the look around as soon as ``lost_seconds`` have passed."""
 
     def __init__(self, rate_hz: float, laser: LaserSpec) -> None:
         self.object: tuple[float, float] | None = None
@@ -160,8 +163,11 @@ class Belief:
             x, y = np.median(np.asarray(self._sightings, dtype=float), axis=0)
             self.object = (float(x), float(y))
             self.unrecognised = 0.0
-        elif (percept.object_track >= 0 and not percept.object_cut) or self._in_view(percept.pose):
-            self.unrecognised += self._frame
+        else:
+            # a cut image of an object it knows is a part of a face seen from beside
+            beside = percept.object_cut and self.object is not None
+            if (percept.object_track >= 0 and not beside) or self._in_view(percept.pose):
+                self.unrecognised += self._frame
 
     def within(self, goal: Goal, tolerance: float) -> bool:
         """Whether the object is believed within ``tolerance`` of ``goal``."""

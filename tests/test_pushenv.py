@@ -100,7 +100,13 @@ def test_an_image_the_field_of_view_cuts_does_not_count_towards_lost():
     belief = Belief(10.0, LaserSpec())
     for _ in range(10):
         belief.see(frame(cut=True))
-    assert belief.unrecognised == 0.0  # part of one face beside the robot: no pose, not lost
+    assert belief.unrecognised == pytest.approx(1.0)  # never recognised: every image counts
+    known = {"object-position": (0.0, 0.5)}  # beside the robot, at the edge of its view
+    belief.see(Percept(0.0, Pose2D(0, 0, 0), np.zeros(3), known, object_track=2))
+    assert belief.unrecognised == 0.0
+    for _ in range(10):
+        belief.see(frame(cut=True))
+    assert belief.unrecognised == 0.0  # part of one face beside a known object: not lost
     for _ in range(10):
         belief.see(frame(cut=False))
     assert belief.unrecognised == pytest.approx(1.0)  # seen whole and not recognised
