@@ -225,9 +225,16 @@ class RunDir:
         return data
 
     def read_trace(self) -> dict[str, np.ndarray]:
-        """The run's trace as a dict of arrays, checked for schema and keys."""
+        """The run's trace as a dict of arrays, checked for schema and keys.
+
+        A trace grounded before ``object-heading-angle`` was a feature
+        (2026-12-17) gets it from ``object-heading``: the angle of that unit
+        vector, NaN where it is: what the grounder computes, to rounding."""
         path = self.file(self.TRACE)
         arrays = _read_arrays(path, "trace", TRACE_SCHEMA)
+        if "object-heading-angle" not in arrays and "object-heading" in arrays:
+            heading = np.asarray(arrays["object-heading"], dtype=float)
+            arrays["object-heading-angle"] = np.arctan2(heading[:, 1:2], heading[:, 0:1])
         missing = [key for key in TRACE_KEYS if key not in arrays]
         if missing:
             raise DamagedRunFile(f"{path}: trace lacks the arrays {missing}")

@@ -126,3 +126,16 @@ def test_a_push_record_is_checked_for_every_field_its_readers_use(tmp_path, fiel
         read_push(run, "demo-bin.json")
     run.write_text("demo-bin.json", json.dumps(RECORD))
     assert read_push(run, "demo-bin.json")["object"] == "bin"
+
+
+def test_a_trace_from_before_the_heading_angle_gets_it_from_the_heading(default_run, tmp_path):
+    from playpen.rundir import RunDir
+
+    trace = default_run[1]
+    old = RunDir(tmp_path / "old")
+    old.path.mkdir()
+    arrays = {k: v for k, v in trace.items() if k != "object-heading-angle"}
+    np.savez(old.file(RunDir.TRACE), **arrays)
+    derived, grounded = old.read_trace()["object-heading-angle"], trace["object-heading-angle"]
+    assert np.array_equal(np.isnan(derived), np.isnan(grounded))
+    assert np.allclose(derived, grounded, rtol=0, atol=1e-12, equal_nan=True)  # to rounding
