@@ -12,7 +12,7 @@ Exploration (:mod:`agent.explore`), evaluation episodes
 over these. Two Gymnasium environments run on the same body: the bare
 playpen (:mod:`agent.env`) and the push task (:mod:`agent.pushenv`),
 goal-conditioned, on which the push's planner-and-laws agent
-(:class:`agent.push.PushAgent`) is one policy among any.
+(:class:`agent.pushagent.PushAgent`) is one policy among any.
 
 Layer rule: ``agent`` may import ``sim``, ``grounding``, ``learner`` and
 ``planner``; nothing below imports it, and it imports nothing of the

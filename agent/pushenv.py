@@ -27,7 +27,7 @@ simulator's truth (the object's true distance from the goal within
 frame and the episode. ``info["percepts"]`` carries the frames' full
 :class:`~agent.body.Percept` (every feature the robot grounded), for agents
 that read more than the observation: the planner-and-laws agent
-(:class:`agent.push.PushAgent`) reads its features from there.
+(:class:`agent.pushagent.PushAgent`) reads its features from there.
 
 An episode is never *terminated* (the task has no absorbing state, as in
 Fetch); it is *truncated* at ``max_seconds`` of simulated time. Episode
@@ -49,18 +49,17 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 
+from agent.belief import Belief
 from agent.body import Body, Percept, Perception
 from agent.errors import BadRequest
 from agent.specs import BodySpec
 from agent.streams import Stream, generators
 from sim.placements import point_in_disc
-from sim.specs import LaserSpec
-from sim.types import Command, Pose2D, wrap_angle
+from sim.types import Command, Pose2D
 
 __all__ = [
     "JUDGED_AT",
     "MIN_TRAVEL",
-    "Belief",
     "Goal",
     "PushEnv",
     "check_request",
@@ -75,8 +74,6 @@ MIN_TRAVEL = 0.25
 """A drawn goal lies at least this far (m) from the object's start."""
 SETTLE_FRAMES = 5
 """Frames the robot stands still after it is set down, before the first observation."""
-_SIGHTINGS = 5  # object sightings the belief is the median of
-_VIEW_MARGIN = math.radians(15)  # the believed object is looked at this far inside the view
 _PLACE_TRIES = 200
 _OBSERVATION = 10  # robot x, y, cos, sin; in view, recognised; min-distance, mean-index; x, y
 
@@ -117,61 +114,6 @@ def free_place(
         if keep_off is None or math.hypot(x - keep_off[0], y - keep_off[1]) >= gap:
             return (x, y)
     raise BadRequest(f"found no free place within {radius} m in {_PLACE_TRIES} draws")
-
-
-class Belief:
-    """Where the robot believes the object is: the median of its last few sightings
-    (the object stands still unless pushed; the median rides out a misrecognised
-    frame), kept while the object is out of view. When the robot sees the object
-    moved (its track broke where no motion explains it) the old sightings are
-    forgotten and ``moves`` counts one more. ``unrecognised`` is how long (s),
-    since the robot last recognised the object (gave it a position), it has seen
-    the object whole without recognising it, or has looked where it believes the
-    object is (well inside the laser's field of view and reach) and seen nothing.
-    Once the robot knows where the object is, an image the field of view cuts
-    does not count: beside the object, as a move around it passes, the robot
-    sees a part of one face, which pins no pose (on fresh seed 103, 87 of the
-    101 frames that ended a bin's push as lost). Before it has recognised the
-    object once, every unrecognised image counts, so an object it never
-    recognises ends the look around as soon as ``lost_seconds`` have passed."""
-
-    def __init__(self, rate_hz: float, laser: LaserSpec) -> None:
-        self.object: tuple[float, float] | None = None
-        self.moves = 0
-        self.unrecognised = 0.0
-        self._frame = 1.0 / rate_hz
-        self._half_view = math.radians(laser.fov_deg) / 2 - _VIEW_MARGIN
-        self._reach = laser.max_range
-        self._sightings: list[tuple[float, ...]] = []
-
-    def _in_view(self, pose: Pose2D) -> bool:
-        """Whether the believed object lies well inside the laser's view from ``pose``."""
-        if self.object is None:
-            return False
-        dx, dy = self.object[0] - pose.x, self.object[1] - pose.y
-        bearing = wrap_angle(math.atan2(dy, dx) - pose.yaw)
-        return abs(bearing) <= self._half_view and math.hypot(dx, dy) < self._reach
-
-    def see(self, percept: Percept) -> None:
-        """Take in one frame's percept."""
-        if percept.object_moved:
-            self.moves += 1
-            self._sightings = []
-        position = percept.features.get("object-position")
-        if position is not None and all(math.isfinite(v) for v in position):
-            self._sightings = [*self._sightings[-(_SIGHTINGS - 1) :], position[:2]]
-            x, y = np.median(np.asarray(self._sightings, dtype=float), axis=0)
-            self.object = (float(x), float(y))
-            self.unrecognised = 0.0
-        else:
-            # a cut image of an object it knows is a part of a face seen from beside
-            beside = percept.object_cut and self.object is not None
-            if (percept.object_track >= 0 and not beside) or self._in_view(percept.pose):
-                self.unrecognised += self._frame
-
-    def within(self, goal: Goal, tolerance: float) -> bool:
-        """Whether the object is believed within ``tolerance`` of ``goal``."""
-        return self.object is not None and math.dist(self.object, (goal.x, goal.y)) <= tolerance
 
 
 def push_streams(seed: int) -> Callable[[int], tuple[np.random.Generator, ...]]:

@@ -8,7 +8,7 @@ is chosen. Evaluation episodes and plan execution both run their laws through
 this one loop; :meth:`LawRunner.steps` is the plan step's form of it (run one
 law until a condition holds or its budget is spent), a generator of commands
 so that the same code runs a body directly (:func:`drive`) or answers an
-environment's observations one frame at a time (:class:`agent.push.PushAgent`).
+environment's observations one frame at a time (:class:`agent.pushagent.PushAgent`).
 
 The motors are named ``drive`` and ``turn`` (:data:`agent.specs.MOTORS`): the
 order of a command's values and of the learner's motor arrays.

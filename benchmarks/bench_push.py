@@ -21,7 +21,7 @@ Gymnasium environment (``playpen/Push-v0``, :mod:`playpen.envs`): ``random``
 (uniform commands within the body's limits), or ``module:function``, a
 function from the environment to a policy (observation, info -> action).
 Every push, the planner's too, runs on that environment: the planner and the
-greedy executive are :class:`agent.push.PushAgent` on it.
+greedy executive are :class:`agent.pushagent.PushAgent` on it.
 
     .venv/bin/python benchmarks/bench_push.py --run runs/default --policy random
 

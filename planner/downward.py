@@ -180,7 +180,8 @@ def translate(domain: str, problem: str, start: frozenset[Fact], timeout: float)
 @dataclass(frozen=True)
 class SearchOutcome:
     """How a search ended: ``solved`` (with ``steps``: action and argument names),
-    ``unsolvable``, ``timeout`` or ``error`` (with ``message``)."""
+    ``unsolvable``, ``timeout`` or ``error`` (with ``message``), the values of
+    :class:`planner.solve.Status`."""
 
     status: str
     steps: tuple[tuple[str, tuple[str, ...]], ...] = ()

@@ -41,13 +41,6 @@ from planner.solve import PlanResult, PlanStep, Status, solve
 
 __all__ = ["Replanner"]
 
-_STATUS = {
-    "solved": Status.SOLVED,
-    "unsolvable": Status.UNSOLVABLE,
-    "timeout": Status.TIMEOUT,
-    "error": Status.ERROR,
-}
-
 
 class Replanner:
     """Plans from state after state in one pose ``domain`` (module docstring).
@@ -111,7 +104,7 @@ class Replanner:
         else:
             self.reused += 1
         outcome = search(text, max(deadline - time.perf_counter(), 0.01))
-        status = _STATUS[outcome.status]
+        status = Status(outcome.status)  # the search's words are the statuses' values
         if status is not Status.SOLVED:
             return status, (), outcome.message
         failed = replay(self._schemas, (*facts.static, *facts.state), outcome.steps, facts.goal)

@@ -61,6 +61,25 @@ def _bindings(schema: Schema, static: Mapping[str, list[tuple[str, ...]]]) -> li
     return found
 
 
+def _operator(
+    schema: Schema, binding: dict[str, str], changing: set[str]
+) -> tuple[dict[str, Fact], dict[str, Fact]] | None:
+    """The action ground by ``binding``, by variable: the value each changing fluent must
+    have before and the one it has after; None when it asks two values of one variable
+    (never applicable)."""
+    pre: dict[str, Fact] = {}
+    for pattern in schema.preconditions:
+        if pattern[0] in changing:
+            fact = schema.ground(pattern, binding)
+            if pre.setdefault(fact[0], fact) != fact:
+                return None
+    for pattern in schema.deletes:
+        if schema.ground(pattern, binding) != pre.get(pattern[0]):
+            raise PlannerError(f"action {schema.name!r}: it deletes an atom it does not require")
+    post = {pattern[0]: schema.ground(pattern, binding) for pattern in schema.adds}
+    return pre, post
+
+
 def sas_task(
     schemas: Mapping[str, Schema],
     static: Sequence[Fact],
@@ -95,26 +114,14 @@ def sas_task(
                 f"action {name!r}: each fluent it changes must be required, deleted and added"
             )
         for binding in _bindings(schema, by_fluent):
-            pre = {}
-            for pattern in schema.preconditions:
-                if pattern[0] in changing:
-                    fact = schema.ground(pattern, binding)
-                    if pre.setdefault(fact[0], fact) != fact:
-                        break  # two values of one variable: never applicable
-            else:
-                post = {}
-                for pattern in schema.adds:
-                    fact = schema.ground(pattern, binding)
-                    post[fact[0]] = fact
-                for pattern in schema.deletes:
-                    if schema.ground(pattern, binding) != pre.get(pattern[0]):
-                        raise PlannerError(
-                            f"action {name!r}: it deletes an atom it does not require"
-                        )
-                for fact in (*pre.values(), *post.values()):
-                    values[fact[0]].setdefault(fact, len(values[fact[0]]))
-                args = " ".join(binding[p] for p in schema.parameters)
-                operators.append((f"{name} {args}".strip(), pre, post))
+            ground = _operator(schema, binding, changing)
+            if ground is None:
+                continue
+            pre, post = ground
+            for fact in (*pre.values(), *post.values()):
+                values[fact[0]].setdefault(fact, len(values[fact[0]]))
+            args = " ".join(binding[p] for p in schema.parameters)
+            operators.append((f"{name} {args}".strip(), pre, post))
     for fact in goal:
         if fact[0] not in changing:
             raise PlannerError(f"goal {fact}: expected a fluent actions change")

@@ -30,7 +30,7 @@ from pathlib import Path
 import gymnasium
 
 from agent.body import Perception
-from agent.push import PushAgent
+from agent.pushagent import PushAgent
 from agent.pushenv import JUDGED_AT, PushEnv, push_streams
 from playpen.config import apply_overrides
 from playpen.records import accepted_laws, learned_config
