@@ -6,15 +6,22 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 RUN ?= runs/default
 
-.PHONY: install run test test-fast lint format bench domains clean
+.PHONY: install constraints run test test-fast lint format bench domains clean
 
 install: $(STAMP)
 
-$(STAMP): pyproject.toml
+# constraints.txt pins every dependency to the versions the suite passed with
+$(STAMP): pyproject.toml constraints.txt
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[dev]'
 	touch $(STAMP)
+
+# after a dependency changed in pyproject.toml: install it unpinned, then record the versions
+constraints:
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	{ sed -n '1,3p' constraints.txt; $(BIN)/python -m pip freeze --exclude-editable | grep -v '^playpen'; } > constraints.new
+	mv constraints.new constraints.txt
 
 run: install
 	$(BIN)/playpen run --out $(RUN)

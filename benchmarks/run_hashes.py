@@ -1,9 +1,8 @@
 """Fingerprints of a run's result files, to show a change kept the results.
 
 Prints the SHA-256 of ``trace.npz``, ``laws.json``, ``evaluation.json``, the
-four PDDL files and each demo record; a demo record is hashed without its
-``planner_seconds`` (the planner's wall-clock times, the one field that
-differs between two runs of the same experiment). With ``--against OTHER``
+four PDDL files and each demo record (``playpen.fingerprints``: a demo record
+is hashed without the planner's wall-clock times). With ``--against OTHER``
 it compares two runs file by file and exits 1 when any differs.
 
     .venv/bin/python benchmarks/run_hashes.py runs/default
@@ -13,37 +12,10 @@ it compares two runs file by file and exits 1 when any differs.
 from __future__ import annotations
 
 import argparse
-import hashlib
-import json
 import sys
 from pathlib import Path
 
-FILES = (
-    "trace.npz",
-    "laws.json",
-    "evaluation.json",
-    "domain-laws.pddl",
-    "problem-laws.pddl",
-    "domain-pose.pddl",
-    "problem-pose.pddl",
-)
-WALL_CLOCK = ("planner_seconds",)
-
-
-def fingerprints(run: Path) -> dict[str, str]:
-    """File name -> SHA-256 (hex) of each result file of ``run`` that exists."""
-    found = {}
-    for name in FILES:
-        path = run / name
-        if path.exists():
-            found[name] = hashlib.sha256(path.read_bytes()).hexdigest()
-    for path in sorted(run.glob("demo-*.json")):
-        record = json.loads(path.read_text())
-        for key in WALL_CLOCK:
-            record.pop(key, None)
-        text = json.dumps(record, sort_keys=True)
-        found[path.name] = hashlib.sha256(text.encode()).hexdigest()
-    return found
+from playpen.fingerprints import fingerprints
 
 
 def main() -> None:

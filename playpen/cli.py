@@ -17,7 +17,7 @@ import typer
 from playpen import pipeline, pushes
 from playpen.config import Config, apply_overrides, load_config, replace, to_toml
 from playpen.display import Display
-from playpen.errors import BadInput, PlaypenError
+from playpen.errors import BadInput, PlaypenError, RunsFailed
 from playpen.progress import progress_bar, working
 from playpen.report.summary import print_summary
 from playpen.rundir import RunDir
@@ -225,6 +225,69 @@ def run_command(
     cfg = effective_config(config, set_, seed)
     times = pipeline.run_pipeline(out, cfg, _workers(workers), force, DISPLAY)
     print_summary(RunDir(out), times)
+
+
+@app.command("sweep")
+def sweep_command(
+    out: Annotated[Path, typer.Option("--out", help="Sweep folder: DIR/runs/, sweep.json.")],
+    seeds: Annotated[
+        str, typer.Option("--seeds", help="Seeds to run, e.g. 0-99 or 0-4,10.")
+    ] = "0-9",
+    grid: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--grid",
+            help="A config key and the values to sweep, e.g. laser.noise_std=0.01,0.03 "
+            "(repeatable: every combination is a variant).",
+        ),
+    ] = None,
+    config: ConfigOption = None,
+    set_: SetOption = None,
+    stages: Annotated[
+        str,
+        typer.Option("--stages", help="Stages of each run: comma-separated, or all."),
+    ] = "explore,learn,evaluate",
+    scheduler: Annotated[
+        str | None,
+        typer.Option("--scheduler", help="A Dask scheduler's address (default: a local cluster)."),
+    ] = None,
+    workers: Annotated[
+        int, typer.Option("--workers", help="Local worker processes (default: cores).")
+    ] = 0,
+    retries: Annotated[
+        int, typer.Option("--retries", help="Times a run that raised is tried again.")
+    ] = 1,
+) -> None:
+    """Run every (variant, seed) as its own run folder on Dask; gather the results into
+    DIR/sweep.json, sweep.csv and sweep.html. Finished runs are not redone: run the same
+    command again to continue an interrupted sweep."""
+    from playpen.sweep import SweepSpec, parse_grid, parse_seeds, parse_stages, run_sweep
+
+    base = effective_config(config, set_, None)
+    spec = SweepSpec(base, parse_grid(grid or [], base), parse_seeds(seeds), parse_stages(stages))
+    try:
+        outcome = run_sweep(
+            spec,
+            out,
+            scheduler=scheduler,
+            workers=_workers(workers),
+            retries=retries,
+            display=DISPLAY,
+        )
+    except KeyboardInterrupt:
+        typer.echo(f"finished runs are kept in {out}; the same command continues", err=True)
+        raise
+    held = sum(r.all_findings for r in outcome.results)
+    typer.echo(
+        f"sweep: {len(outcome.results)} runs ({outcome.reused} finished before), all findings "
+        f"held in {held}; {outcome.seconds:.0f} s; wrote {out / 'sweep.json'}, sweep.csv, "
+        "sweep.html"
+    )
+    if outcome.failed:
+        raise RunsFailed(
+            f"{len(outcome.failed)} of {len(outcome.results)} runs failed "
+            f"(their errors are in {out / 'sweep.json'} and sweep.html)"
+        )
 
 
 def main(argv: list[str] | None = None) -> None:

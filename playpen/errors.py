@@ -8,13 +8,21 @@ code   meaning
 2      bad input: config key, value, option or folder
 3      planning failed (unsolvable, timeout, planner error)
 4      a damaged run file, or one of another schema version
+5      a sweep finished, but some of its runs failed (``sweep.json`` lists them)
 130    interrupted (Ctrl-C)
 =====  =====================================================
 """
 
 from __future__ import annotations
 
-__all__ = ["BadInput", "ConfigError", "DamagedRunFile", "PlanningFailed", "PlaypenError"]
+__all__ = [
+    "BadInput",
+    "ConfigError",
+    "DamagedRunFile",
+    "PlanningFailed",
+    "PlaypenError",
+    "RunsFailed",
+]
 
 
 class PlaypenError(Exception):
@@ -43,3 +51,9 @@ class DamagedRunFile(PlaypenError):
     """A run file cannot be read, or has another schema version. Names the file."""
 
     exit_code = 4
+
+
+class RunsFailed(PlaypenError):
+    """A sweep ran to its end, but some of its runs failed; their errors are recorded."""
+
+    exit_code = 5

@@ -106,8 +106,8 @@ def test_no_module_imports_itself_round_a_circle():
 APPLICATION = ("base", "playpen.measure", "playpen.stages", "playpen.report", "pipeline")
 """The application's own layers, lowest first: the base modules (config, errors, run
 folder, records, pool), what only tests and benchmarks use (measure), the stages, the
-report, then the pipeline (and its pushes, the Gymnasium registration) and the command
-line."""
+report, then the pipeline (and its pushes, the Gymnasium registration, the sweeps) and
+the command line."""
 
 
 def _application_layer(module: str) -> int:
@@ -115,7 +115,7 @@ def _application_layer(module: str) -> int:
         if module.startswith(prefix + ".") or module == prefix:
             return level
     top = ("playpen.pipeline", "playpen.pushes", "playpen.envs", "playpen.cli", "playpen.__main__")
-    if module in top:
+    if module in top or module.startswith("playpen.sweep"):
         return len(APPLICATION) - 1
     return 0
 

@@ -1,0 +1,263 @@
+"""One run's result as a sweep gathers it, and the sweep's files: ``sweep.json``, ``sweep.csv``.
+
+A worker sends back a :class:`RunResult`, small plain data read off the run
+folder it made: the paper's findings (``playpen.report.findings``), every
+candidate law's verdict, F-measure with its 95 % interval, its threshold of
+significant change and its context, the push demos' outcomes, the stage
+times and the folder's path; or, for a run that failed, the error's line.
+
+``sweep.json`` (schema 1) holds the sweep's description and every result
+so far; it is rewritten whole (atomically) as each run finishes, so an
+interrupted sweep loses nothing it finished. ``sweep.csv`` has a row per
+run: its findings as 0/1 columns, then ``<law>:verdict`` and ``<law>:F``
+columns for every law any run learned, then the stage times.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import secrets
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import IO, Any
+
+from playpen.errors import BadInput, DamagedRunFile
+from playpen.records import final_laws, read_evaluation, read_laws
+from playpen.report.findings import FINDINGS, paper_findings
+from playpen.rundir import RunDir
+from playpen.timings import read_timings
+
+__all__ = [
+    "SWEEP_SCHEMA",
+    "LawResult",
+    "RunResult",
+    "read_results",
+    "summarise",
+    "write_csv",
+    "write_json",
+]
+
+SWEEP_SCHEMA = 1
+OK, FAILED = "ok", "failed"
+
+
+@dataclass(frozen=True)
+class LawResult:
+    """One candidate law of one run: its verdict and F (its 95 % interval), its eps,
+    and its context as evaluated (``[feature, op, threshold]`` each)."""
+
+    id: str
+    verdict: str
+    f: float
+    f_low: float
+    f_high: float
+    epsilon: float
+    context: tuple[tuple[str, str, float], ...]
+
+    def as_json(self) -> dict[str, Any]:
+        return {
+            "id": self.id,
+            "verdict": self.verdict,
+            "f": self.f,
+            "f_interval": [self.f_low, self.f_high],
+            "epsilon": self.epsilon,
+            "context": [list(atom) for atom in self.context],
+        }
+
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any]) -> LawResult:
+        low, high = data["f_interval"]
+        context = tuple((str(v), str(op), float(t)) for v, op, t in data["context"])
+        return cls(
+            str(data["id"]),
+            str(data["verdict"]),
+            float(data["f"]),
+            float(low),
+            float(high),
+            float(data["epsilon"]),
+            context,
+        )
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """What one run of a sweep gives back: small, plain, picklable."""
+
+    variant: str
+    seed: int
+    folder: str
+    status: str
+    error: str | None = None
+    findings: Mapping[str, bool] = field(default_factory=dict)
+    laws: tuple[LawResult, ...] = ()
+    pushes: Mapping[str, bool] = field(default_factory=dict)
+    times: Mapping[str, float] = field(default_factory=dict)
+    wall_seconds: float = 0.0
+
+    @property
+    def ok(self) -> bool:
+        return self.status == OK
+
+    @property
+    def key(self) -> tuple[str, int]:
+        return self.variant, self.seed
+
+    @property
+    def all_findings(self) -> bool:
+        """Whether every finding of the paper held (False for a failed run)."""
+        return self.ok and bool(self.findings) and all(self.findings.values())
+
+    @classmethod
+    def failed(cls, variant: str, seed: int, folder: Path, error: str) -> RunResult:
+        return cls(variant, seed, str(folder), FAILED, error)
+
+    def as_json(self) -> dict[str, Any]:
+        return {
+            "variant": self.variant,
+            "seed": self.seed,
+            "folder": self.folder,
+            "status": self.status,
+            "error": self.error,
+            "findings": dict(self.findings),
+            "laws": [law.as_json() for law in self.laws],
+            "pushes": dict(self.pushes),
+            "times": dict(self.times),
+            "wall_seconds": self.wall_seconds,
+        }
+
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any]) -> RunResult:
+        status = str(data["status"])
+        if status not in (OK, FAILED):
+            raise ValueError(f"status: expected {OK!r} or {FAILED!r}, got {status!r}")
+        return cls(
+            variant=str(data["variant"]),
+            seed=int(data["seed"]),
+            folder=str(data["folder"]),
+            status=status,
+            error=None if data["error"] is None else str(data["error"]),
+            findings={str(k): bool(v) for k, v in data["findings"].items()},
+            laws=tuple(LawResult.from_json(item) for item in data["laws"]),
+            pushes={str(k): bool(v) for k, v in data["pushes"].items()},
+            times={str(k): float(v) for k, v in data["times"].items()},
+            wall_seconds=float(data["wall_seconds"]),
+        )
+
+
+def summarise(run: RunDir, variant: str, seed: int, wall_seconds: float = 0.0) -> RunResult:
+    """The result of the run in ``run`` as its files say (what is there of it: a run
+    that stopped after exploring has no laws yet)."""
+    laws: tuple[LawResult, ...] = ()
+    findings: dict[str, bool] = {}
+    if run.has(RunDir.LAWS) and run.has(RunDir.EVALUATION):
+        evaluation = read_evaluation(run)
+        learned = final_laws(read_laws(run), evaluation)
+        accepted = {law: figures.accepted for law, figures in evaluation.items()}
+        findings = paper_findings(learned, accepted)
+        laws = tuple(
+            _law_result(law, evaluation[law.id]) for law in learned if law.id in evaluation
+        )
+    pushes = {}
+    for name in run.demos():
+        pushes[name.removeprefix("demo-").removesuffix(".json")] = bool(
+            json.loads(run.file(name).read_text())["success"]
+        )
+    return RunResult(
+        variant,
+        seed,
+        str(run.path),
+        OK,
+        None,
+        findings,
+        laws,
+        pushes,
+        read_timings(run),
+        round(wall_seconds, 3),
+    )
+
+
+def _law_result(law, figures) -> LawResult:
+    interval = figures.counts.f_measure
+    context = tuple((a.variable, a.op, float(a.threshold)) for a in law.context)
+    return LawResult(
+        law.id,
+        figures.verdict.value,
+        interval.estimate,
+        interval.low,
+        interval.high,
+        float(law.epsilon),
+        context,
+    )
+
+
+def _write_atomic(path: Path, write: Callable[[IO[str]], None]) -> None:
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
+    try:
+        with open(tmp, "x", encoding="utf-8", newline="") as stream:
+            write(stream)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def write_json(path: Path, description: Mapping[str, Any], results: Sequence[RunResult]) -> None:
+    """``sweep.json``: the sweep's ``description`` and its results, in task order."""
+    data = {
+        "schema": SWEEP_SCHEMA,
+        "sweep": dict(description),
+        "runs": [result.as_json() for result in results],
+    }
+    _write_atomic(path, lambda stream: stream.write(json.dumps(data, indent=1) + "\n"))
+
+
+def read_results(path: Path) -> tuple[dict[str, Any], list[RunResult]]:
+    """The description and results a ``sweep.json`` holds (DamagedRunFile when it is
+    not one of this schema)."""
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError) as err:
+        raise DamagedRunFile(f"{path}: not a readable sweep.json ({err})") from None
+    if not isinstance(data, dict) or data.get("schema") != SWEEP_SCHEMA:
+        found = data.get("schema") if isinstance(data, dict) else None
+        raise DamagedRunFile(f"{path}: expected sweep schema {SWEEP_SCHEMA}, found {found!r}")
+    try:
+        return dict(data["sweep"]), [RunResult.from_json(item) for item in data["runs"]]
+    except (KeyError, TypeError, ValueError) as err:
+        raise DamagedRunFile(f"{path}: a run's result is malformed ({err!r})") from None
+
+
+def write_csv(path: Path, results: Sequence[RunResult]) -> None:
+    """``sweep.csv``: a row per run (see the module's docstring for the columns)."""
+    law_ids = sorted({law.id for result in results for law in result.laws})
+    stages = list(dict.fromkeys(stage for result in results for stage in result.times))
+    header = ["variant", "seed", "status", "all_findings", *FINDINGS]
+    header += [f"{law}:{what}" for law in law_ids for what in ("verdict", "F")]
+    header += [f"{stage} s" for stage in stages] + ["wall s", "folder", "error"]
+    buffer = io.StringIO()
+    writer = csv.writer(buffer)
+    writer.writerow(header)
+    for result in results:
+        laws = {law.id: law for law in result.laws}
+        row: list[Any] = [result.variant, result.seed, result.status, int(result.all_findings)]
+        row += ["" if f not in result.findings else int(result.findings[f]) for f in FINDINGS]
+        for law_id in law_ids:
+            law = laws.get(law_id)
+            row += ["", ""] if law is None else [law.verdict, f"{law.f:.4f}"]
+        row += [f"{result.times[s]:.3f}" if s in result.times else "" for s in stages]
+        row += [f"{result.wall_seconds:.1f}", result.folder, result.error or ""]
+        writer.writerow(row)
+    _write_atomic(path, lambda stream: stream.write(buffer.getvalue()))
+
+
+def check_description(path: Path, mine: Mapping[str, Any], theirs: Mapping[str, Any]) -> None:
+    """Refuse to continue a sweep folder made with another base config or stages."""
+    for key in ("base", "stages"):
+        if mine.get(key) != theirs.get(key):
+            raise BadInput(
+                f"--out {path.parent}: holds a sweep with another {key} "
+                f"({'config' if key == 'base' else 'stages'}); use a new folder"
+            )
