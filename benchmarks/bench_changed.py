@@ -1,9 +1,10 @@
 """Changed experiments: do the laws, verdicts and pushes follow a change of body or senses?
 
 Each variant changes one thing of the default experiment (the motor set, the
-robot's size, the laser) and runs the chain through the pipeline of
-``playpen run`` (explore, learn, evaluate, and the push demos, one per object,
-where a push law is accepted) on each seed. Per variant it prints which laws
+robot's size, the laser) and runs the chain (explore, learn, evaluate, and the
+push demos, one per object, where a push law is accepted) on each seed, all of
+them as one ``playpen sweep`` (``playpen.sweep.run_sweep``, a variant each;
+``OUT/sweep.html`` draws their laws). Per variant it prints which laws
 were accepted on how many seeds, and how often each expected change held.
 
 Every expectation is written from the physics of the change, never from an
@@ -23,7 +24,7 @@ can reverse can drive away from the object.
 
     .venv/bin/python benchmarks/bench_changed.py                       # 5 seeds, ~70 min
     .venv/bin/python benchmarks/bench_changed.py --seeds 310-310 --variants "reverse too"
-    .venv/bin/python benchmarks/bench_changed.py --out runs/changed    # keep the runs
+    .venv/bin/python benchmarks/bench_changed.py --out runs/changed    # keep (and reuse) the runs
 
 The aim (issue 14): each variant's expectations hold on at least 4 of 5
 seeds, and the push law is accepted in every variant. The method was
@@ -47,14 +48,12 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from bench_evaluate import seed_range
-
 from learner.laws import ControlLaw
 from planner.lattice import MOVE_LAW, PUSH_LAW
 from playpen.config import Config, apply_overrides
-from playpen.pipeline import run_pipeline
 from playpen.records import final_laws, learned_config, read_evaluation, read_laws, read_step
 from playpen.rundir import RunDir
+from playpen.sweep import SweepSpec, Variant, parse_seeds, run_sweep
 
 FOUR = ("mean-index:up", "mean-index:down", "min-distance:down", PUSH_LAW)
 """The paper's four laws on the object (Figure 3)."""
@@ -198,10 +197,11 @@ VARIANTS: dict[str, tuple[tuple[str, ...], dict[str, Expectation]]] = {
 }
 
 
-def run_variant(config: Config, out: Path, workers: int) -> Outcome:
-    """The chain on ``config`` into ``out`` (resumed when it is there already)."""
-    stages = ("explore", "learn", "evaluate", "push demos")
-    run_pipeline(out, config, workers, stages=stages)
+STAGES = ("explore", "learn", "evaluate", "push demos")
+
+
+def read_outcome(out: Path, config: Config) -> Outcome:
+    """What a variant's run in ``out`` (made with ``config``) learned and pushed."""
     run = RunDir(out)
     evaluation = read_evaluation(run)
     laws = {law.id: law for law in final_laws(read_laws(run), evaluation)}
@@ -213,27 +213,40 @@ def run_variant(config: Config, out: Path, workers: int) -> Outcome:
     return Outcome(learned_config(run, config), laws, accepted, pushes, jitter)
 
 
+def run_variants(
+    names: list[str], seeds: tuple[int, ...], root: Path, workers: int
+) -> dict[str, list[Outcome]]:
+    """Every variant on every seed, as one sweep into ``root``: each variant's outcomes in
+    seed order (a failed run, reported, counts as one that learned nothing)."""
+    variants = tuple(Variant(name, VARIANTS[name][0]) for name in names)
+    spec = SweepSpec(Config(), variants, seeds, STAGES)
+    results: dict[str, list[Outcome]] = {name: [] for name in names}
+    for result in run_sweep(spec, root, workers=workers).results:
+        config = apply_overrides(Config(), (f"seed={result.seed}", *VARIANTS[result.variant][0]))
+        if not result.ok:
+            print(f"seed {result.seed} {result.variant}: FAILED: {result.error}", flush=True)
+            results[result.variant].append(Outcome(config, {}, frozenset(), {}, {}))
+            continue
+        outcome = read_outcome(root / result.folder, config)
+        results[result.variant].append(outcome)
+        step = outcome.config.learn.step_seconds
+        accepted = ", ".join(sorted(outcome.accepted))
+        print(f"seed {result.seed} {result.variant} (step {step:g} s): accepted {accepted}")
+    return results
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=seed_range, default=seed_range("310-314"))
+    parser.add_argument("--seeds", type=parse_seeds, default=parse_seeds("310-314"))
     parser.add_argument("--variants", nargs="+", default=list(VARIANTS), choices=list(VARIANTS))
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", type=Path, help="keep the runs here (and reuse them)")
     args = parser.parse_args()
     root = args.out or Path(tempfile.mkdtemp(prefix="bench-changed-"))
     names = list(dict.fromkeys(["default", *args.variants]))  # the default is the reference
-    results: dict[str, list[Outcome]] = {name: [] for name in names}
-    for seed in args.seeds:
-        for name in names:
-            overrides = (f"seed={seed}", *VARIANTS[name][0])
-            config = apply_overrides(Config(), overrides)
-            folder = root / name.replace(" ", "-") / f"seed-{seed}"
-            outcome = run_variant(config, folder, args.workers)
-            results[name].append(outcome)
-            step = outcome.config.learn.step_seconds
-            accepted = ", ".join(sorted(outcome.accepted))
-            print(f"seed {seed} {name} (step {step:g} s): accepted {accepted}", flush=True)
-    print(f"\n{len(args.seeds)} seeds ({args.seeds.start}-{args.seeds.stop - 1}), runs in {root}")
+    results = run_variants(names, args.seeds, root, args.workers)
+    first, last = args.seeds[0], args.seeds[-1]
+    print(f"\n{len(args.seeds)} seeds ({first}-{last}), runs in {root}")
     for name in names:
         print(_summary(name, results[name], results["default"]))
 

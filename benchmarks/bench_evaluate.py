@@ -1,9 +1,9 @@
 """The whole chain over seeds: explore, learn, evaluate; which of the paper's findings hold.
 
-For each seed of each set: explore the default config (all cores), ground
-it, mine the candidate laws, evaluate every candidate, then check the
-paper's findings (``playpen.report.findings``) against the accepted laws and their
-dependency graph. Three sets by default, side by side:
+For each seed of each set: explore the default config, ground it, mine the
+candidate laws, evaluate every candidate, then check the paper's findings
+(``playpen.report.findings``) against the accepted laws and their dependency
+graph. Three sets by default, side by side:
 
 - ``dev``: seeds 0-9, on which the method was developed;
 - ``fresh``: seeds 100-109, first tried as a new user would, and the seeds
@@ -20,12 +20,15 @@ one line per seed (findings that failed, undecided and marginal laws, stage
 times), then per set the rate of seeds where all findings held and the push
 law was accepted, and per finding the rate in each set. The baseline, from
 the same runs, is the exploration stage: evaluation's time is reported as a
-multiple of exploring.
+multiple of exploring (stage times summed over runs, each run on one
+worker process), beside each set's wall time.
 
-With ``--out DIR`` the runs are kept, and a later call reuses a seed's
-exploration when its folder holds one made with the same exploration config
-(learning and evaluation are always redone): the traces are a pure function
-of (config, seed), so this changes no figure.
+Each set is one ``playpen sweep`` (``playpen.sweep.run_sweep``: a Dask
+local cluster, a whole run per worker) into ``OUT/<set>``, so its figures
+come from the code users run, and ``OUT/<set>/sweep.html`` draws them. With
+``--out DIR`` the runs are kept, and a later call does not redo a finished
+run (the sweep's own resumption: every run is a pure function of its config
+and seed).
 
     .venv/bin/python benchmarks/bench_evaluate.py                      # ~40 min
     .venv/bin/python benchmarks/bench_evaluate.py --sets fresh --out runs/bench
@@ -43,13 +46,9 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from learner.evidence import Verdict
-from playpen.config import Config, apply_overrides, replace
-from playpen.errors import PlaypenError
-from playpen.pipeline import run_pipeline
-from playpen.records import final_laws, read_evaluation, read_laws
-from playpen.report.findings import FINDINGS, PUSH, paper_findings
-from playpen.rundir import RunDir
+from playpen.config import Config, apply_overrides
+from playpen.report.findings import FINDINGS, PUSH
+from playpen.sweep import RunResult, SweepSpec, Variant, run_sweep
 
 PAPER = ("explore.episodes=4", "evaluate.protocol=paper")
 SETS = {
@@ -59,6 +58,7 @@ SETS = {
     "protocol": (range(100, 110), ("evaluate.protocol=paper",)),
 }
 DEFAULT_SETS = ("dev", "fresh", "paper")
+STAGES = ("explore", "learn", "evaluate")
 
 
 @dataclass(frozen=True)
@@ -70,42 +70,32 @@ class Outcome:
     open: list[str]
     times: dict[str, float]
 
+    @classmethod
+    def of(cls, result: RunResult) -> Outcome:
+        """A sweep's result of one run as the benchmark counts it (a failed run: no
+        finding held)."""
+        if not result.ok:
+            return cls(dict.fromkeys(FINDINGS, False), f"failed ({result.error})", [], {})
+        laws = {law.id: law for law in result.laws}
+        push = laws[PUSH].verdict if PUSH in laws else "not learned"
+        opened = [
+            f"{law.id} {'marginal' if law.marginal else law.verdict}"
+            for law in result.laws
+            if law.marginal or law.verdict == "undecided"
+        ]
+        return cls(dict(result.findings), push, opened, dict(result.times))
 
-def _explored_with(run: RunDir, config: Config) -> bool:
-    """Whether ``run`` holds an exploration made with ``config``'s exploration settings."""
-    if not all(run.has(name) for name in (RunDir.CONFIG, RunDir.TRACE, RunDir.PERCEPTION)):
-        return False
-    try:
-        old = run.read_config()
-    except PlaypenError:  # unreadable or of another schema: explore again
-        return False
-    same = replace(old, learn=config.learn, evaluate=config.evaluate, plan=config.plan)
-    return same == config
 
-
-def run_seed(config: Config, out: Path, workers: int) -> Outcome:
-    """Explore (unless ``out`` holds this exploration already), learn and evaluate with
-    the pipeline of ``playpen run``; the seed's outcome."""
-    run = RunDir(out)
-    times = {"explore": 0.0, "ground": 0.0}
-    reuse = _explored_with(run, config)
-    if reuse:
-        run.write_config(config)  # the same exploration: learn and evaluate again
-    stages = ("explore", "learn", "evaluate")
-    times.update(run_pipeline(out, config, workers, force=not reuse, stages=stages))
-    evaluation = read_evaluation(run)
-    results = list(evaluation.values())
-    learned = read_laws(run)
-    by_id = {r.law: r for r in results}
-    laws = final_laws(learned, by_id)
-    found = paper_findings(laws, {r.law: r.accepted for r in results})
-    push = by_id[PUSH].verdict.value if PUSH in by_id else "not learned"
-    opened = [
-        f"{r.law} {'marginal' if r.marginal else r.verdict.value}"
-        for r in results
-        if r.marginal or r.verdict is Verdict.UNDECIDED
-    ]
-    return Outcome(found, push, opened, times)
+def run_set(
+    name: str, seeds: range, overrides: tuple[str, ...], base: Config, out: Path, workers: int
+) -> tuple[list[tuple[int, Outcome]], float]:
+    """One set as a sweep into ``out``: each seed's outcome, in seed order, and the
+    sweep's wall time."""
+    spec = SweepSpec(
+        apply_overrides(base, overrides), (Variant(name, overrides),), tuple(seeds), STAGES
+    )
+    outcome = run_sweep(spec, out, workers=workers)
+    return [(result.seed, Outcome.of(result)) for result in outcome.results], outcome.seconds
 
 
 def seed_range(text: str) -> range:
@@ -141,11 +131,12 @@ def main() -> None:
     root = args.out or Path(tempfile.mkdtemp(prefix="playpen-bench-"))
     summary: dict[str, dict[str, int]] = {}
     totals: dict[str, float] = {}
+    wall: dict[str, float] = {}
+    base = apply_overrides(Config(), args.overrides)
     for name, (seeds, extra) in sets.items():
-        base = apply_overrides(Config(), [*args.overrides, *extra])
         counts = {"seeds": 0, "all": 0, "push": 0, **dict.fromkeys(FINDINGS, 0)}
-        for seed in seeds:
-            outcome = run_seed(replace(base, seed=seed), root / name / f"seed-{seed}", args.workers)
+        outcomes, wall[name] = run_set(name, seeds, extra, base, root / name, args.workers)
+        for seed, outcome in outcomes:
             failed = [f for f, ok in outcome.found.items() if not ok]
             counts["seeds"] += 1
             counts["all"] += not failed
@@ -170,16 +161,16 @@ def main() -> None:
     for label, key in rows:
         cells = "".join(f"{summary[n][key]:>6d} / {summary[n]['seeds']:<3d}" for n in names)
         print(f"{label:52s}{cells}")
-    if totals.get("explore"):
+    if totals.get("explore") and "evaluate" in totals:
         ratio = totals["evaluate"] / totals["explore"]
         print(
-            f"wall time: explore {totals['explore']:.0f} s, ground {totals['ground']:.0f} s, "
+            f"stage times over runs: explore {totals['explore']:.0f} s, "
+            f"ground {totals['ground']:.0f} s, "
             f"learn {totals['learn']:.1f} s, evaluate {totals['evaluate']:.0f} s "
             f"({ratio:.2f} x exploring)"
         )
-    else:
-        print(f"wall time: learn {totals['learn']:.1f} s, evaluate {totals['evaluate']:.0f} s")
-    print(f"runs in {root}")
+    print("wall time: " + ", ".join(f"{name} {seconds:.0f} s" for name, seconds in wall.items()))
+    print(f"runs in {root} (each set's sweep.html draws its figures)")
 
 
 if __name__ == "__main__":

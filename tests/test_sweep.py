@@ -212,3 +212,14 @@ def test_a_killed_worker_costs_no_run(tmp_path):
         assert [r.seed for r in outcome.results] == [0, 1, 2, 3]
         assert all(r.ok for r in outcome.results), [r.error for r in outcome.results]
         assert killed[0] not in client.run(os.getpid).values()  # a new worker took its place
+
+
+def test_a_worker_that_joined_with_other_versions_fails_its_runs_naming_the_package(tmp_path):
+    from playpen.sweep.engine import run_checked
+
+    task = _spec(seeds=(0,)).tasks(tmp_path)[0]
+    expected = {**versions(), "numpy": "0.0.1"}
+    result = run_checked(task, expected)
+    assert not result.ok
+    assert "numpy" in (result.error or "")
+    assert not task.folder.exists()  # refused before anything ran

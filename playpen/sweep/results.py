@@ -47,11 +47,13 @@ OK, FAILED = "ok", "failed"
 
 @dataclass(frozen=True)
 class LawResult:
-    """One candidate law of one run: its verdict and F (its 95 % interval), its eps,
-    and its context as evaluated (``[feature, op, threshold]`` each)."""
+    """One candidate law of one run: its verdict (``marginal``: judged at the episode's
+    cap by its point estimates), F with its 95 % interval, its eps, and its context as
+    evaluated (``[feature, op, threshold]`` each)."""
 
     id: str
     verdict: str
+    marginal: bool
     f: float
     f_low: float
     f_high: float
@@ -62,6 +64,7 @@ class LawResult:
         return {
             "id": self.id,
             "verdict": self.verdict,
+            "marginal": self.marginal,
             "f": self.f,
             "f_interval": [self.f_low, self.f_high],
             "epsilon": self.epsilon,
@@ -75,6 +78,7 @@ class LawResult:
         return cls(
             str(data["id"]),
             str(data["verdict"]),
+            bool(data["marginal"]),
             float(data["f"]),
             float(low),
             float(high),
@@ -186,6 +190,7 @@ def _law_result(law, figures) -> LawResult:
     return LawResult(
         law.id,
         figures.verdict.value,
+        figures.marginal,
         interval.estimate,
         interval.low,
         interval.high,
