@@ -15,7 +15,9 @@ has, for ``plan.lost_seconds``, neither recognised it nor seen it where it
 believes it is. The push ends when the robot sees the object in the goal
 cell (within half a cell's diagonal of the goal: 7 cm for 10 cm cells, a
 margin for its perception inside ``plan.tolerance``; or within the
-tolerance, if that is tighter), when the planner finds no plan, after
+tolerance, if that is tighter; with ``plan.fine_cell``, the robot plans on
+in a finer lattice once the object is in the goal cell, and aims at that
+lattice's goal cell), when the planner finds no plan, after
 ``plan.max_replans`` replans, after ``plan.max_seconds`` of simulated time,
 or when it is lost so (:class:`Ending` names each).
 
@@ -32,6 +34,7 @@ same code that ran a body directly answers one frame at a time.
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 import math
 from collections.abc import Callable, Generator, Mapping, Sequence
@@ -91,6 +94,17 @@ class AgentOutcome:
     status: str
     message: str
     ending: Ending
+
+
+def _finishing(domain: PoseDomain, cell: float) -> PoseDomain | None:
+    """``domain`` on a lattice of side ``cell`` (the finishing lattice of
+    ``plan.fine_cell``), its offsets reaching as many of its cells beyond the
+    contact as the coarse lattice's do; None when ``cell`` is 0 or no finer."""
+    coarse = domain.geometry
+    if not 0 < cell < coarse.cell:
+        return None
+    reach = coarse.contact + (coarse.reach - coarse.contact) * cell / coarse.cell
+    return dataclasses.replace(domain, geometry=dataclasses.replace(coarse, cell=cell, reach=reach))
 
 
 class _Frames:
@@ -242,10 +256,14 @@ class PushAgent:
             yield from run_law(turning.id, looked)
         view = View(domain, frames, belief, target, by_id[PUSH_LAW])
 
-        # the robot stops when it sees the object in the goal cell (within half the
-        # cell's diagonal of the goal, inside the tolerance by the margin of its
-        # perception), or within the tolerance when that is the tighter
-        aim = min(plan.tolerance, domain.geometry.cell * math.sqrt(0.5))
+        # the robot stops when it sees the object in the goal cell of its finest
+        # lattice (within half the cell's diagonal of the goal, inside the tolerance
+        # by the margin of its perception), or within the tolerance when that is the
+        # tighter; a finishing lattice takes over once the object is in the coarse
+        # lattice's goal cell
+        finish = _finishing(domain, plan.fine_cell)
+        finest = domain if finish is None else finish
+        aim = min(plan.tolerance, finest.geometry.cell * math.sqrt(0.5))
 
         def reached() -> bool:
             return belief.within(target, aim)
@@ -266,6 +284,11 @@ class PushAgent:
                 if not result.solved:
                     status, message, ending = result.status, result.message, Ending.NO_PLAN
                     break
+                if not result.steps and finish is not None and view.domain is not finish:
+                    # in the coarse goal cell: plan on in the finishing lattice
+                    planner = Replanner(finish, plan.planner, plan.timeout)
+                    view = View(finish, frames, belief, target, by_id[PUSH_LAW])
+                    continue
                 if not result.steps:
                     message = "the object is in the goal cell but not within the tolerance"
                     ending = Ending.IN_CELL

@@ -23,6 +23,7 @@ from sim.specs import (
 from spec.fields import (
     Fraction,
     NonEmpty,
+    NonNegativeFloat,
     NonNegativeInt,
     OneOf,
     PositiveFloat,
@@ -170,6 +171,12 @@ class PlanSpec:
     ``lost_seconds`` the robot has neither recognised the object nor seen it
     where it believes it is (knocked over, say).
 
+    ``fine_cell``: the side of the finishing lattice (m; 0: none). Once the
+    object is in the goal cell but not within the aim, the push plans on in
+    a lattice of this side, anchored at the goal as well, and aims at half
+    its diagonal (or the tolerance, if that is tighter): the coarse lattice
+    takes the object most of the way in few steps, the fine one finishes.
+
     ``last_stretch`` and ``memory``: how the executive back-chains while it
     carries out a plan step (as :class:`EvaluateSpec`'s, which judge the
     laws). Off by default, the paper's executive: in a push the plan itself
@@ -186,6 +193,7 @@ class PlanSpec:
     max_seconds: PositiveFloat = 240.0
     max_replans: NonNegativeInt = 60
     lost_seconds: PositiveFloat = 10.0
+    fine_cell: NonNegativeFloat = 0.0
     last_stretch: bool = False
     memory: bool = False
 

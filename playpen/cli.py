@@ -279,13 +279,13 @@ def sweep_command(
         raise
     held = sum(r.all_findings for r in outcome.results)
     typer.echo(
-        f"sweep: {len(outcome.results)} runs ({outcome.reused} finished before), all findings "
+        f"sweep: {len(outcome.results)} run(s) ({outcome.reused} finished before), all findings "
         f"held in {held}; {outcome.seconds:.0f} s; wrote {out / 'sweep.json'}, sweep.csv, "
         "sweep.html"
     )
     if outcome.failed:
         raise RunsFailed(
-            f"{len(outcome.failed)} of {len(outcome.results)} runs failed "
+            f"{len(outcome.failed)} of {len(outcome.results)} run(s) failed "
             f"(their errors are in {out / 'sweep.json'} and sweep.html)"
         )
 

@@ -176,3 +176,25 @@ def test_missing_and_untranslatable_laws_are_named():
     domain = pose_domain(LAWS, GEOMETRY)
     with pytest.raises(PlannerError, match="off the floor"):
         domain.problem(PoseState((0, 0), (-3, 0), 0), (0.9, 0.0))
+
+
+def test_the_finishing_lattice_is_the_same_domain_on_finer_cells():
+    from agent.pushagent import _finishing
+
+    domain = pose_domain(LAWS, GEOMETRY)
+    fine = _finishing(domain, 0.05)
+    assert fine is not None
+    assert fine.geometry.cell == 0.05
+    assert fine.geometry.contact == GEOMETRY.contact
+    assert fine.geometry.floor == GEOMETRY.floor
+    # its offsets reach as many of its cells beyond the contact as the coarse ones do
+    beyond = (GEOMETRY.reach - GEOMETRY.contact) / GEOMETRY.cell
+    assert (fine.geometry.reach - fine.geometry.contact) / 0.05 == pytest.approx(beyond)
+    assert fine.actions == domain.actions
+    assert fine.geometry.contact_offset(0) == (-7, 0)  # 0.34 m in 5 cm cells
+    # the same object point is in a goal cell four times smaller
+    assert fine.cell_of((0.52, 0.0), (0.5, 0.0)) == (0, 0)
+    assert fine.cell_of((0.53, 0.0), (0.5, 0.0)) == (1, 0)
+    assert domain.cell_of((0.53, 0.0), (0.5, 0.0)) == (0, 0)
+    assert _finishing(domain, 0.0) is None
+    assert _finishing(domain, 0.1) is None

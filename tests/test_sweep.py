@@ -179,7 +179,7 @@ def test_a_run_that_fails_is_recorded_and_the_sweep_goes_on(capsys, tmp_path):
     args = ["sweep", "--out", str(tmp_path), "--seeds", "0-1", "--workers", "1", *_sets(TINY)]
     code, _, err = run_cli(capsys, *args)
     assert code == 5
-    assert "1 of 2 runs failed" in err
+    assert "1 of 2 run(s) failed" in err
 
 
 def test_a_killed_worker_costs_no_run(tmp_path):

@@ -102,7 +102,7 @@ def _client(scheduler: str | None, workers: int) -> Iterator[Any]:
             n_workers=workers,
             threads_per_worker=1,
             processes=True,
-            dashboard_address=None,
+            dashboard_address=":0",  # any free port: several sweeps may run at once
             silence_logs=logging.ERROR,
         )
         with cluster, Client(cluster) as client:
@@ -124,6 +124,7 @@ def _client(scheduler: str | None, workers: int) -> Iterator[Any]:
 
 
 def _check_workers(client: Any, mine: dict[str, str]) -> None:
+    client.run(_leave_interrupts_to_the_client)
     answers = client.run(_worker_versions)
     for address, theirs in sorted(answers.items()):
         wrong = mismatches(mine, theirs)
@@ -132,6 +133,17 @@ def _check_workers(client: Any, mine: dict[str, str]) -> None:
                 f"worker {address}: versions differ from this machine's: {'; '.join(wrong)} "
                 "(install the same code and constraints.txt on every worker)"
             )
+
+
+def _leave_interrupts_to_the_client() -> None:
+    """A worker ignores SIGINT: a Ctrl-C on the terminal reaches every process of the
+    sweep, and the client, which stops the sweep and its cluster, is the one to act
+    on it (else each worker prints a traceback as it dies)."""
+    import signal
+    import threading
+
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _worker_versions() -> dict[str, str]:
@@ -196,7 +208,7 @@ def run_sweep(
         with _client(scheduler, count) as client:
             _check_workers(client, mine_versions)
             where = scheduler or f"a local cluster of {count} worker processes"
-            display.say(f"sweep: {len(todo)} runs on {where}")
+            display.say(f"sweep: {_runs(len(todo))} on {where}")
             futures, tasks_of = [], {}
             for task in todo:
                 future = client.submit(
@@ -234,6 +246,10 @@ def run_sweep(
     outcome = SweepOutcome(tuple(ordered()), len(done), time.perf_counter() - began)
     write_page(out / SWEEP_HTML, mine, outcome.results)
     return outcome
+
+
+def _runs(n: int) -> str:
+    return f"{n} run" if n == 1 else f"{n} runs"
 
 
 def _relative(folder: str, out: Path) -> str:

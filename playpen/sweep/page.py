@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import html
 import math
+import textwrap
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from statistics import median
@@ -111,6 +112,7 @@ def _draw_findings(groups: Mapping[str, list[RunResult]], path: Path) -> None:
                 label=label if row == 0 else None,
             )
     ax.set_yticks(range(len(names)), names)
+    ax.set_ylim(-0.6, len(names) - 0.4)
     ax.set_xlim(0, 1.02)
     ax.invert_yaxis()
     ax.set_xlabel("share of runs (95 % interval)")
@@ -134,8 +136,8 @@ def _laws_section(groups: Mapping[str, list[RunResult]], folder: Path) -> list[s
         "",
         "Every candidate law: in how many runs it was learned and accepted, its F-measure "
         "(median, and the range over runs) and its threshold of significant change eps "
-        "(median). The pictures show every run's value: F coloured by verdict, then eps and "
-        "each context bound, a panel each.",
+        "(median). The pictures show every run's value, coloured by the law's verdict in "
+        "that run: F, then eps and each context bound, a panel each.",
         "",
         "| law | variant | learned | accepted | F median (range) | eps median |",
         "| --- | --- | --- | --- | --- | --- |",
@@ -194,16 +196,19 @@ def _draw_f(groups: Mapping[str, list[RunResult]], laws: Sequence[str], path: Pa
 
 def _threshold_panels(
     groups: Mapping[str, list[RunResult]], laws: Sequence[str]
-) -> dict[str, dict[str, list[float]]]:
-    """Panel title -> variant -> values: each law's eps, then each context bound."""
-    panels: dict[str, dict[str, list[float]]] = {}
+) -> dict[str, dict[str, list[tuple[float, str]]]]:
+    """Panel title -> variant -> (value, verdict) pairs: each law's eps, then each
+    context bound."""
+    panels: dict[str, dict[str, list[tuple[float, str]]]] = {}
     for law in laws:
         for name, runs in groups.items():
             for item in (i for r in runs for i in r.laws if i.id == law):
-                panels.setdefault(f"{law}: eps", {}).setdefault(name, []).append(item.epsilon)
+                point = (item.epsilon, item.verdict)
+                panels.setdefault(f"{law}: eps", {}).setdefault(name, []).append(point)
                 for feature, op, threshold in item.context:
                     title = f"{law}: {feature} {op}"
-                    panels.setdefault(title, {}).setdefault(name, []).append(threshold)
+                    point = (threshold, item.verdict)
+                    panels.setdefault(title, {}).setdefault(name, []).append(point)
     return panels
 
 
@@ -220,10 +225,10 @@ def _draw_thresholds(
         ax.axis("off")
     for ax, (title, values) in zip(axes.flat, panels.items(), strict=False):
         for column, name in enumerate(names):
-            points = values.get(name, [])
-            xs = [column + ((k * 0.618) % 1 - 0.5) * 0.4 for k in range(len(points))]
-            ax.plot(xs, points, "o", ms=3, color="#246")
-        ax.set_title(title, fontsize=8)
+            for k, (value, verdict) in enumerate(values.get(name, [])):
+                x = column + ((k * 0.618) % 1 - 0.5) * 0.4
+                ax.plot(x, value, "o", ms=3, color=_COLOURS.get(verdict, "#555"))
+        ax.set_title(textwrap.fill(title, 38), fontsize=7)
         ax.set_xlim(-0.5, len(names) - 0.5)
         ax.ticklabel_format(axis="y", useOffset=False)
         ax.set_xticks(range(len(names)), names, fontsize=7, rotation=20, ha="right")
