@@ -58,7 +58,12 @@ from planner.solve import Status
 from sim.specs import LaserSpec
 from sim.types import Command
 
-__all__ = ["AgentOutcome", "Ending", "PushAgent"]
+__all__ = ["FINISH_AROUND", "AgentOutcome", "Ending", "PushAgent"]
+
+FINISH_AROUND = 2
+"""How far the finishing lattice's object cells reach from the goal, in coarse cells:
+the object is in the coarse goal cell when the finish begins, and a push that
+overshoots by a cell stays on the patch."""
 
 
 class Ending(enum.Enum):
@@ -98,13 +103,18 @@ class AgentOutcome:
 
 def _finishing(domain: PoseDomain, cell: float) -> PoseDomain | None:
     """``domain`` on a lattice of side ``cell`` (the finishing lattice of
-    ``plan.fine_cell``), its offsets reaching as many of its cells beyond the
-    contact as the coarse lattice's do; None when ``cell`` is 0 or no finer."""
+    ``plan.fine_cell``): its offsets reach as many of its cells beyond the
+    contact as the coarse lattice's do, and its object's cells cover two coarse
+    cells around the goal (:data:`FINISH_AROUND`), so that its task is no larger
+    than the coarse one; None when ``cell`` is 0 or no finer."""
     coarse = domain.geometry
     if not 0 < cell < coarse.cell:
         return None
     reach = coarse.contact + (coarse.reach - coarse.contact) * cell / coarse.cell
-    return dataclasses.replace(domain, geometry=dataclasses.replace(coarse, cell=cell, reach=reach))
+    geometry = dataclasses.replace(
+        coarse, cell=cell, reach=reach, around=FINISH_AROUND * coarse.cell
+    )
+    return dataclasses.replace(domain, geometry=geometry)
 
 
 class _Frames:
@@ -222,7 +232,8 @@ class PushAgent:
         steps: list[StepOutcome] = []
         first_plan: tuple[str, ...] = ()
         planner_seconds: list[float] = []
-        planner = Replanner(domain, plan.planner, plan.timeout)
+        coarse = Replanner(domain, plan.planner, plan.timeout)
+        planner, fine, back_at = coarse, None, -1
         replans = 0
         status, message = Status.SOLVED, ""
 
@@ -281,13 +292,29 @@ class PushAgent:
                 state = view.state()
                 result = planner.plan(state, target)
                 planner_seconds.append(result.seconds)
+                if (
+                    not result.solved
+                    and view.domain is finish
+                    and result.status is not (Status.TIMEOUT)
+                ):
+                    # pushed off the finishing patch: back to the coarse lattice
+                    planner, view = coarse, View(domain, frames, belief, target, by_id[PUSH_LAW])
+                    back_at = frames.frame
+                    replans += 1
+                    continue
                 if not result.solved:
                     status, message, ending = result.status, result.message, Ending.NO_PLAN
                     break
-                if not result.steps and finish is not None and view.domain is not finish:
+                if (
+                    not result.steps
+                    and finish is not None
+                    and view.domain is not finish
+                    and back_at != frames.frame  # the finish found no plan from here
+                ):
                     # in the coarse goal cell: plan on in the finishing lattice
-                    planner = Replanner(finish, plan.planner, plan.timeout)
-                    view = View(finish, frames, belief, target, by_id[PUSH_LAW])
+                    if fine is None:
+                        fine = Replanner(finish, plan.planner, plan.timeout)
+                    planner, view = fine, View(finish, frames, belief, target, by_id[PUSH_LAW])
                     continue
                 if not result.steps:
                     message = "the object is in the goal cell but not within the tolerance"

@@ -72,16 +72,19 @@ class PoseGeometry:
     distance at which the push law's contact atom holds; ``reach`` how far
     from the object the robot's offsets go (the problem widens it to take in
     the robot's start); ``floor`` the radius, around the origin, of the floor
-    the object may be pushed on.
+    the object may be pushed on; ``around`` how far from the goal the object's
+    cells go (a finishing lattice's small patch around the goal; by default
+    the whole floor).
     """
 
     cell: float
     contact: float
     reach: float
     floor: float = math.inf
+    around: float = math.inf
 
     def __post_init__(self) -> None:
-        for name in ("cell", "contact", "reach", "floor"):
+        for name in ("cell", "contact", "reach", "floor", "around"):
             value = getattr(self, name)
             if not value > 0:
                 raise PlannerError(f"pose geometry: {name} must be positive, got {value}")

@@ -114,16 +114,17 @@ class PoseDomain:
 
     def cells(self, goal: tuple[float, float], margin: float = 0.0) -> list[Cell]:
         """The lattice cells (anchored at ``goal``) whose centres lie on the floor, or
-        within ``margin`` beyond its edge."""
-        c, floor = self.geometry.cell, self.geometry.floor
+        within ``margin`` beyond its edge, and within ``geometry.around`` of the goal."""
+        c, floor, around = self.geometry.cell, self.geometry.floor, self.geometry.around
         if not math.isfinite(floor):
             raise PlannerError("pose geometry: the floor must be finite to list its cells")
-        span = math.ceil((floor + margin + math.hypot(*goal)) / c)
+        span = math.ceil(min(floor + margin + math.hypot(*goal), around) / c)
         return [
             (i, j)
             for i in range(-span, span + 1)
             for j in range(-span, span + 1)
             if math.hypot(goal[0] + i * c, goal[1] + j * c) <= floor + margin
+            and math.hypot(i, j) * c <= around
         ]
 
     def cell_of(self, point: tuple[float, float], goal: tuple[float, float]) -> Cell:

@@ -198,3 +198,18 @@ def test_the_finishing_lattice_is_the_same_domain_on_finer_cells():
     assert domain.cell_of((0.53, 0.0), (0.5, 0.0)) == (0, 0)
     assert _finishing(domain, 0.0) is None
     assert _finishing(domain, 0.1) is None
+
+
+def test_the_finishing_lattice_plans_on_a_patch_around_the_goal():
+    from agent.pushagent import FINISH_AROUND, _finishing
+
+    domain = pose_domain(LAWS, GEOMETRY)
+    fine = _finishing(domain, 0.05)
+    goal = (0.1, 0.0)
+    cells = fine.cells(goal, margin=GEOMETRY.contact)
+    assert max(math.hypot(i, j) * 0.05 for i, j in cells) <= FINISH_AROUND * 0.1 + 1e-9
+    assert len(cells) < len(domain.cells(goal, margin=GEOMETRY.contact))
+    start = fine.state_of((-0.3, 0.0), 0.0, (0.04, 0.03), goal)
+    result = solve(fine.problem(start, goal), "fast-downward", 20.0)
+    assert result.status is Status.SOLVED
+    assert [s.action for s in result.steps].count("push") >= 1
