@@ -173,9 +173,13 @@ class PlanSpec:
 
     ``fine_cell``: the side of the finishing lattice (m; 0: none). Once the
     object is in the goal cell but not within the aim, the push plans on in
-    a lattice of this side, anchored at the goal as well, and aims at half
-    its diagonal (or the tolerance, if that is tighter): the coarse lattice
-    takes the object most of the way in few steps, the fine one finishes.
+    a lattice of this side, anchored at the goal as well, on a patch of two
+    coarse cells around it, and aims at half its diagonal (or the tolerance,
+    if that is tighter): the coarse lattice takes the object most of the way
+    in few steps, the fine one finishes. On ``benchmarks/bench_push.py``'s 20
+    goals per object, 5 cm took the share within 5 cm from 50, 48 and 42 %
+    to 75, 80 and 55 % (seed 0, developed on; fresh 103, 107), and the share
+    within 10 cm from 82, 88, 75 % to 80, 88, 68 %.
 
     ``last_stretch`` and ``memory``: how the executive back-chains while it
     carries out a plan step (as :class:`EvaluateSpec`'s, which judge the
@@ -193,7 +197,7 @@ class PlanSpec:
     max_seconds: PositiveFloat = 240.0
     max_replans: NonNegativeInt = 60
     lost_seconds: PositiveFloat = 10.0
-    fine_cell: NonNegativeFloat = 0.0
+    fine_cell: NonNegativeFloat = 0.05
     last_stretch: bool = False
     memory: bool = False
 
