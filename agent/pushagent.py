@@ -232,8 +232,6 @@ class PushAgent:
         steps: list[StepOutcome] = []
         first_plan: tuple[str, ...] = ()
         planner_seconds: list[float] = []
-        coarse = Replanner(domain, plan.planner, plan.timeout)
-        planner, fine, back_at = coarse, None, -1
         replans = 0
         status, message = Status.SOLVED, ""
 
@@ -265,8 +263,6 @@ class PushAgent:
 
         while not looked():
             yield from run_law(turning.id, looked)
-        view = View(domain, frames, belief, target, by_id[PUSH_LAW])
-
         # the robot stops when it sees the object in the goal cell of its finest
         # lattice (within half the cell's diagonal of the goal, inside the tolerance
         # by the margin of its perception), or within the tolerance when that is the
@@ -275,6 +271,19 @@ class PushAgent:
         finish = _finishing(domain, plan.fine_cell)
         finest = domain if finish is None else finish
         aim = min(plan.tolerance, finest.geometry.cell * math.sqrt(0.5))
+        # each lattice's planner (its tasks kept) and view of the state
+        coarse = (
+            Replanner(domain, plan.planner, plan.timeout),
+            View(domain, frames, belief, target, by_id[PUSH_LAW]),
+        )
+        fine = coarse
+        if finish is not None:
+            fine = (
+                Replanner(finish, plan.planner, plan.timeout),
+                View(finish, frames, belief, target, by_id[PUSH_LAW]),
+            )
+        (planner, view), finishing = coarse, False
+        back_at = -1  # the frame at which the finish last handed back: no plan from there
 
         def reached() -> bool:
             return belief.within(target, aim)
@@ -292,13 +301,9 @@ class PushAgent:
                 state = view.state()
                 result = planner.plan(state, target)
                 planner_seconds.append(result.seconds)
-                if (
-                    not result.solved
-                    and view.domain is finish
-                    and result.status is not (Status.TIMEOUT)
-                ):
+                if not result.solved and finishing and result.status is not Status.TIMEOUT:
                     # pushed off the finishing patch: back to the coarse lattice
-                    planner, view = coarse, View(domain, frames, belief, target, by_id[PUSH_LAW])
+                    (planner, view), finishing = coarse, False
                     back_at = frames.frame
                     replans += 1
                     continue
@@ -307,14 +312,12 @@ class PushAgent:
                     break
                 if (
                     not result.steps
-                    and finish is not None
-                    and view.domain is not finish
-                    and back_at != frames.frame  # the finish found no plan from here
+                    and fine is not coarse
+                    and not finishing
+                    and back_at != frames.frame
                 ):
                     # in the coarse goal cell: plan on in the finishing lattice
-                    if fine is None:
-                        fine = Replanner(finish, plan.planner, plan.timeout)
-                    planner, view = fine, View(finish, frames, belief, target, by_id[PUSH_LAW])
+                    (planner, view), finishing = fine, True
                     continue
                 if not result.steps:
                     message = "the object is in the goal cell but not within the tolerance"

@@ -43,12 +43,13 @@ from __future__ import annotations
 import argparse
 import os
 import tempfile
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from playpen.config import Config, apply_overrides
 from playpen.report.findings import FINDINGS, PUSH
-from playpen.sweep import RunResult, SweepSpec, Variant, run_sweep
+from playpen.sweep import RunResult, SweepSpec, Variant, parse_seeds, run_sweep
 
 PAPER = ("explore.episodes=4", "evaluate.protocol=paper")
 SETS = {
@@ -87,7 +88,12 @@ class Outcome:
 
 
 def run_set(
-    name: str, seeds: range, overrides: tuple[str, ...], base: Config, out: Path, workers: int
+    name: str,
+    seeds: Sequence[int],
+    overrides: tuple[str, ...],
+    base: Config,
+    out: Path,
+    workers: int,
 ) -> tuple[list[tuple[int, Outcome]], float]:
     """One set as a sweep into ``out``: each seed's outcome, in seed order, and the
     sweep's wall time."""
@@ -96,12 +102,6 @@ def run_set(
     )
     outcome = run_sweep(spec, out, workers=workers)
     return [(result.seed, Outcome.of(result)) for result in outcome.results], outcome.seconds
-
-
-def seed_range(text: str) -> range:
-    """``A-B`` (or ``A``) as the range of seeds A to B, both included."""
-    first, _, last = text.partition("-")
-    return range(int(first), int(last or first) + 1)
 
 
 def main() -> None:
@@ -127,7 +127,7 @@ def main() -> None:
     sets = {name: SETS[name] for name in args.sets}
     for item in args.set_seeds:
         name, _, seeds = item.partition("=")
-        sets[name] = (seed_range(seeds), ())
+        sets[name] = (parse_seeds(seeds), ())
     root = args.out or Path(tempfile.mkdtemp(prefix="playpen-bench-"))
     summary: dict[str, dict[str, int]] = {}
     totals: dict[str, float] = {}

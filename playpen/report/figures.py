@@ -23,10 +23,11 @@ from learner.thresholds import Threshold
 from playpen.config import Config
 from playpen.rundir import true_robot_pose
 
-__all__ = ["draw_exploration", "draw_thresholds"]
+__all__ = ["draw_exploration", "draw_thresholds", "pyplot"]
 
 
-def _pyplot():
+def pyplot():
+    """matplotlib's pyplot on the Agg backend (no screen needed)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -39,7 +40,7 @@ def draw_thresholds(
     found: Mapping[str, Threshold], step_seconds: float, handle: IO[bytes], fmt: str = "png"
 ) -> None:
     """Every feature's |change| histogram with its threshold eps marked."""
-    plt = _pyplot()
+    plt = pyplot()
     names = [name for name in FEATURES if name in found]
     columns = min(4, max(1, len(names)))
     rows = max(1, math.ceil(len(names) / columns))
@@ -68,7 +69,7 @@ def draw_thresholds(
 
 def draw_exploration(trace: Mapping[str, np.ndarray], config: Config, handle: IO[bytes]) -> None:
     """Each exploration episode from above: robot path, object paths (truth), sightings."""
-    plt = _pyplot()
+    plt = pyplot()
     episodes = np.unique(trace["episode"])
     columns = min(4, max(1, len(episodes)))
     rows = max(1, math.ceil(len(episodes) / columns))

@@ -125,7 +125,7 @@ def _client(scheduler: str | None, workers: int) -> Iterator[Any]:
 
 def _check_workers(client: Any, mine: dict[str, str]) -> None:
     client.run(_leave_interrupts_to_the_client)
-    answers = client.run(_worker_versions)
+    answers = client.run(versions)
     for address, theirs in sorted(answers.items()):
         wrong = mismatches(mine, theirs)
         if wrong:
@@ -144,12 +144,6 @@ def _leave_interrupts_to_the_client() -> None:
 
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _worker_versions() -> dict[str, str]:
-    from playpen.sweep.task import worker_versions  # imports the pipeline on the worker
-
-    return worker_versions()
 
 
 def run_sweep(
@@ -196,8 +190,9 @@ def run_sweep(
         return [results[t.key] for t in tasks if t.key in results] + others
 
     def save() -> None:
-        write_json(record, mine, ordered())
-        write_csv(out / SWEEP_CSV, ordered())
+        rows = ordered()
+        write_json(record, mine, rows)
+        write_csv(out / SWEEP_CSV, rows)
 
     save()
     if done:

@@ -22,6 +22,7 @@ from typing import Any
 
 from learner.evidence import wilson
 from planner.lattice import PUSH_LAW
+from playpen.report.figures import pyplot
 from playpen.report.findings import FINDINGS
 from playpen.report.webpage import markdown_page
 from playpen.sweep.results import RunResult
@@ -30,15 +31,6 @@ __all__ = ["FIGURES", "write_page"]
 
 FIGURES = "sweep-figures"
 _COLOURS = {"accepted": "#2a7", "discarded": "#c33", "undecided": "#999"}
-
-
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _rate(hits: int, n: int) -> str:
@@ -89,7 +81,7 @@ def _findings_section(groups: Mapping[str, list[RunResult]], folder: Path) -> li
 
 
 def _draw_findings(groups: Mapping[str, list[RunResult]], path: Path) -> None:
-    plt = _pyplot()
+    plt = pyplot()
     names = list(groups)
     fig, ax = plt.subplots(figsize=(7.5, 0.5 * len(names) + 1.4))
     for offset, (label, test, colour) in enumerate(
@@ -166,7 +158,7 @@ def _laws_section(groups: Mapping[str, list[RunResult]], folder: Path) -> list[s
 
 
 def _draw_f(groups: Mapping[str, list[RunResult]], laws: Sequence[str], path: Path) -> None:
-    plt = _pyplot()
+    plt = pyplot()
     names = list(groups)
     fig, axes = plt.subplots(
         1,
@@ -215,7 +207,7 @@ def _threshold_panels(
 def _draw_thresholds(
     groups: Mapping[str, list[RunResult]], laws: Sequence[str], path: Path
 ) -> None:
-    plt = _pyplot()
+    plt = pyplot()
     panels = _threshold_panels(groups, laws)
     names = list(groups)
     columns = 4
@@ -260,7 +252,7 @@ def _times_section(groups: Mapping[str, list[RunResult]], folder: Path) -> list[
         walls = [r.wall_seconds for r in runs if r.ok and r.wall_seconds > 0]
         cells.append(f"{median(walls):.1f}" if walls else "-")
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7.5, 3.2))
     data = [[r.times[s] for runs in groups.values() for r in runs if s in r.times] for s in stages]
     ax.boxplot(data, tick_labels=stages)

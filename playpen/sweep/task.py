@@ -9,8 +9,7 @@ is up to date, so a run interrupted in mid-stage continues where it stopped.
 A :class:`~playpen.errors.PlaypenError` (a config the pipeline refuses, a
 damaged file) fails the same way every time, so it is returned as a failed
 result rather than retried; anything else is raised, and the sweep's engine
-retries it. :func:`worker_versions` is what a worker answers when the sweep
-checks its versions; it also imports the pipeline there, once per worker.
+retries it.
 """
 
 from __future__ import annotations
@@ -22,9 +21,8 @@ from playpen.pipeline import run_pipeline
 from playpen.rundir import RunDir
 from playpen.sweep.results import RunResult, summarise
 from playpen.sweep.spec import RunTask
-from playpen.sweep.versions import versions
 
-__all__ = ["run_task", "worker_versions"]
+__all__ = ["error_line", "run_task"]
 
 
 def run_task(task: RunTask) -> RunResult:
@@ -41,8 +39,3 @@ def error_line(err: BaseException) -> str:
     """An error as one line: its type and its message's first line."""
     text = str(err).strip().splitlines()
     return f"{type(err).__name__}: {text[0] if text else ''}".rstrip(": ")
-
-
-def worker_versions() -> dict[str, str]:
-    """This worker's versions (:func:`~playpen.sweep.versions.versions`)."""
-    return versions()
