@@ -11,7 +11,11 @@ when that fit fails. An image no model explains still has its image
 features; its pose features are failures. So has an image the field of view
 cuts (it reaches the first or the last ray) to fewer than ``min_cut_rays``
 rays: the part in view no longer pins the object's centre, which then jumps
-by tens of centimetres. And so has every image of a track until the track
+by tens of centimetres. And so has a pose the laser saw through (it
+measured past where the placed model has a surface, on a few rays:
+:mod:`grounding.visibility`): a box's short face registered along its long
+face, 4 to 7 cm off, on 16 to 23 % of the bin's positions on seeds 0-2.
+And so has every image of a track until the track
 has shown one of at least ``class_min_rays`` rays, and it names no class
 till then: every model fits a few points about as well (on seed 3, 21 of
 the 204 frames of a small round class were slivers of the box at its
@@ -39,13 +43,14 @@ import numpy as np
 
 from grounding.features import OBJECT_FEATURES
 from grounding.icp import Fit, register, transform
-from grounding.library import recognise
+from grounding.library import recognise, seen_through
 from grounding.noise import follow_noise
 from grounding.occupancy import OccupancyGrid
 from grounding.segment import ObjectImage, find_objects, object_of_interest
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
 from grounding.tracking import Tracker
+from grounding.visibility import Sight
 
 __all__ = ["FrameGrounding", "Grounder"]
 
@@ -318,7 +323,10 @@ class Grounder:
         track is registered only every few frames. A pose is reported only once it has been pinned
         down in the track, by an image showing surfaces in two directions
         (``pin_constraint``) or by a round model: a single flat face, sought
-        from scratch, fits anywhere along the model's faces.
+        from scratch, fits anywhere along the model's faces. Nor is a pose the
+        laser saw through (:mod:`grounding.visibility`): a short face fitted
+        along a long one, which the track would follow from frame to frame;
+        the model is sought afresh, against the scan, at the next frame.
         """
         spec = self.spec
         count = len(self.models)
@@ -335,6 +343,7 @@ class Grounder:
             self._widest = 0
         fits: list[Fit | None] = [None] * count
         checked, self._checked = self._checked, None
+        sight = None if image.scan is None else Sight(pose, image.scan, self.angles, self.max_range)
         leader = self._class
         for index, model in enumerate(self.models):
             fit = None
@@ -355,7 +364,7 @@ class Grounder:
             if fit is None and self._may_seek(index, len(image.points)):
                 self._since_seed[index] = 0
                 self._sought[index] = len(image.points)
-                found = recognise(image.points, [model], spec, viewpoint=pose[:2])
+                found = recognise(image.points, [model], spec, viewpoint=pose[:2], sight=sight)
                 fit = None if found is None else found[1]
                 # one flat face sought from scratch fits anywhere along the model's faces
                 self._pinned[index] = fit is not None and (
@@ -378,6 +387,14 @@ class Grounder:
         self._class = int(np.argmin(self._evidence))
         fit = fits[self._class]
         if fit is None or fit.rms > spec.match_residual or not self._pinned[self._class]:
+            return None
+        if sight is not None and seen_through(sight, self.models[self._class], fit, spec):
+            # the laser passed where the model stands: a face fitted along another,
+            # which the track would follow on; the model is sought afresh next frame
+            index = self._class
+            self._poses[index] = None
+            self._pinned[index] = False
+            self._since_seed[index] = spec.reseed_frames
             return None
         self._held = fit.pose
         return fit

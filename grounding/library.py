@@ -48,10 +48,19 @@ from scipy.spatial import cKDTree
 from grounding.icp import Fit, estimate_normals, register, transform
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
+from grounding.visibility import Sight
 
-__all__ = ["build_library", "constraint_of", "recognise", "to_model_frame", "track_models"]
+__all__ = [
+    "build_library",
+    "constraint_of",
+    "recognise",
+    "seen_through",
+    "to_model_frame",
+    "track_models",
+]
 
 SEEDS = 12  # initial headings tried when matching without a prior pose
+SIGHT_TRIES = 3  # seeds refined, best first, until one the laser did not see through
 _CONSENSUS_FROM = 3  # a class merged from this many track models keeps what two agree on
 
 
@@ -79,6 +88,7 @@ def recognise(
     viewpoint: np.ndarray | None = None,
     anchor: np.ndarray | None = None,
     inliers: float | None = None,
+    sight: Sight | None = None,
 ) -> tuple[int, Fit] | None:
     """The model (index) and pose that best explain ``points``, or None if none fits.
 
@@ -87,12 +97,15 @@ def recognise(
     ``viewpoint`` (a scan shows an object's near side), for ``seed_iterations``
     iterations; the best is refined for ``icp_iterations``. It counts
     when at least ``match_inliers`` of the points lie within ``max_pair`` of
-    the model at an inlier RMS within ``match_residual``.
+    the model at an inlier RMS within ``match_residual``. With the ``sight``
+    the points were seen in, a pose the laser saw through
+    (:mod:`grounding.visibility`) does not count, and the next best of
+    :data:`SIGHT_TRIES` seeds is refined instead.
     """
     centroid = points.mean(axis=0)
     away = np.zeros(2) if viewpoint is None else centroid - viewpoint
     away = away / max(float(np.linalg.norm(away)), 1e-9)
-    best: tuple[float, int, Fit] | None = None
+    seeded: list[tuple[float, int, Fit]] = []
     for index, model in enumerate(models):
         behind = anchor if anchor is not None else centroid + 0.5 * model.radius * away
         centre = model.centre
@@ -113,25 +126,34 @@ def recognise(
                 spec.max_pair,
                 reach=spec.seed_reach,
             )
-            if best is None or fit.score < best[0]:
-                best = (fit.score, index, fit)
-    if best is None:
+            seeded.append((fit.score, index, fit))
+    if not seeded:
         return None
-    _, index, fit = best
-    model = models[index]
-    fit = register(
-        points,
-        model.points,
-        model.normals,
-        fit.pose,
-        spec.icp_iterations,
-        spec.max_pair,
-        reach=spec.seed_reach,
-    )
+    seeded.sort(key=lambda found: found[0])  # stable: the first seed of equal scores
     least = spec.match_inliers if inliers is None else inliers
-    if fit.inliers < least or fit.rms > spec.match_residual:
-        return None
-    return index, fit
+    for _, index, seed in seeded[: 1 if sight is None else SIGHT_TRIES]:
+        model = models[index]
+        fit = register(
+            points,
+            model.points,
+            model.normals,
+            seed.pose,
+            spec.icp_iterations,
+            spec.max_pair,
+            reach=spec.seed_reach,
+        )
+        if fit.inliers < least or fit.rms > spec.match_residual:
+            continue
+        if sight is None or not seen_through(sight, model, fit, spec):
+            return index, fit
+    return None
+
+
+def seen_through(sight: Sight, model: ShapeModel, fit: Fit, spec: GroundingSpec) -> bool:
+    """Whether the laser, in ``sight``, saw through ``model`` at ``fit``'s pose on at
+    least ``spec.see_through_rays`` rays (:mod:`grounding.visibility`)."""
+    placed = transform(model.points, fit.pose)
+    return sight.seen_through(placed, spec.see_through) >= spec.see_through_rays
 
 
 def track_models(frames: Sequence[tuple[np.ndarray, int]], spec: GroundingSpec) -> list[ShapeModel]:

@@ -109,6 +109,8 @@ def follow_noise(spec: GroundingSpec, noise: float) -> GroundingSpec:
       ``circle_tolerance`` >= the ``match_residual`` floor.
     - ``grow_residual`` >= ``p``: an image is added to a model only when it
       fits as well as the noise allows on average (the stricter test).
+    - ``see_through`` >= ``z sqrt(2) noise``: a ray's range against the
+      model's surface, itself placed from noisy points, on that ray.
     - ``jump_tolerance`` >= ``z noise``: the image's centroid moves by about
       a point's noise when an edge ray comes or goes.
     - ``voxel`` >= ``p``: a voxel narrower than the noise cannot average it,
@@ -138,6 +140,7 @@ def follow_noise(spec: GroundingSpec, noise: float) -> GroundingSpec:
         match_residual=max(spec.match_residual, rms),
         circle_tolerance=spec.circle_tolerance if thin else max(spec.circle_tolerance, rms),
         grow_residual=max(spec.grow_residual, p),
+        see_through=max(spec.see_through, z * math.sqrt(2.0) * noise),
         jump_tolerance=max(spec.jump_tolerance, z * noise),
         voxel=max(spec.voxel, p),
         min_distance_window=max(spec.min_distance_window, window),

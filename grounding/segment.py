@@ -28,6 +28,9 @@ __all__ = ["ObjectImage", "find_objects", "object_of_interest"]
 class ObjectImage:
     """The rays ``first .. last`` (inclusive) of one scan that see one object.
 
+    ``scan``: the ranges of every ray of the scan the image is part of (what
+    the laser saw around it, :mod:`grounding.visibility`).
+
     ``blanked``: a ray beside the image returned nothing (or is missing) where
     the background grid has a wall within the laser's reach
     (:meth:`OccupancyGrid.blocks`). That is a laser dropout, and the image may
@@ -40,6 +43,7 @@ class ObjectImage:
     ranges: np.ndarray  # of the rays first..last, as measured
     points: np.ndarray  # their returns in the map frame, n x 2, from ranges smoothed
     blanked: bool = False
+    scan: np.ndarray | None = None  # the whole scan's ranges, as measured
 
     @property
     def rays(self) -> int:
@@ -89,6 +93,7 @@ def find_objects(
                 ranges=r,
                 points=to_map(_running_mean(r, smooth), angles[first : last + 1], pose),
                 blanked=bool(blanked),
+                scan=ranges,
             )
         )
     return images

@@ -86,7 +86,11 @@ class GroundingSpec:
     of the normals it pairs with, :class:`grounding.icp.Fit`) is at least
     ``pin_constraint``; while a track is followed, an image that pins it
     less moves the pose only across the faces it shows
-    (:func:`grounding.icp.register`'s ``hold``). The class models it is
+    (:func:`grounding.icp.register`'s ``hold``). A pose is not reported, and
+    not taken when an image is recognised, where the laser saw through the
+    model at it: on ``see_through_rays`` rays or more it measured farther
+    than the model's surface by more than ``see_through``
+    (:mod:`grounding.visibility`; a short face fitted along a long one). The class models it is
     read against are thinned onto their surfaces
     (:func:`grounding.library.build_library`), so a flat face reads near 0
     and a corner the share of its points on the shorter face;
@@ -146,6 +150,8 @@ class GroundingSpec:
     grow_inliers: PositiveFloat = 0.9
     min_constraint: PositiveFloat = 0.15
     pin_constraint: PositiveFloat = 0.05
+    see_through: PositiveFloat = 0.08
+    see_through_rays: PositiveInt = 4
     circle_tolerance: PositiveFloat = 0.01
     new_model_rays: PositiveInt = 15
     model_min_views: PositiveInt = 20
