@@ -133,6 +133,22 @@ def _gap(a: Sequence[float], b: Sequence[float]) -> float:
     return max(abs(a[0] - b[0]), abs(a[1] - b[1]))
 
 
+def _went(
+    view: View,
+    expected: PoseState,
+    start: tuple[float, float],
+    now: tuple[float, float] | None,
+) -> bool:
+    """Whether a point has gone from ``start`` to ``now`` (default: the robot's position)
+    as far along ``expected``'s sector as one lattice step goes, less a quarter cell."""
+    if now is None:
+        now, _ = view.robot()
+    dx, dy = DIRECTIONS[expected.sector]
+    length = math.hypot(dx, dy)
+    along = ((now[0] - start[0]) * dx + (now[1] - start[1]) * dy) / length
+    return along >= (length - 0.25) * view.domain.geometry.cell
+
+
 def execute(
     view: View,
     plan: Sequence[PlanStep],
@@ -150,24 +166,32 @@ def execute(
         law_id = view.domain.law_of[step.action]
         began = body.seconds
         robot_from, _ = view.robot()
+        object_from = view.belief.object
 
         def arrived(
             expected: PoseState = expected,
             action: str = step.action,
             robot_from: tuple[float, float] = robot_from,
+            object_from: tuple[float, float] | None = object_from,
         ) -> bool:
+            # a move or a push is there, or has gone as far along the sector as the
+            # step goes: a heading a little off the sector's centre passes beside the
+            # cell, and a push that ran on for its whole budget carried the object
+            # half a metre past it. The robot's own travel counts for a push too: in
+            # contact the object goes where the robot goes, and an object pushed
+            # face-on may not be recognised (one flat face does not pin its pose),
+            # so that the robot's belief stays where it last saw it
             now = view.state()
             if action == "push":
-                return now.cell == expected.cell or reached()
+                moved = view.belief.object
+                return (
+                    now.cell == expected.cell
+                    or reached()
+                    or (object_from is not None and _went(view, expected, object_from, moved))
+                    or _went(view, expected, robot_from, None)
+                )
             if action == "move":
-                # there, or as far along the sector as the step goes (a heading a
-                # little off the sector's centre passes beside the cell)
-                robot, _ = view.robot()
-                dx, dy = DIRECTIONS[expected.sector]
-                length = math.hypot(dx, dy)
-                cell = view.domain.geometry.cell
-                along = ((robot[0] - robot_from[0]) * dx + (robot[1] - robot_from[1]) * dy) / length
-                return now.offset == expected.offset or along >= (length - 0.25) * cell
+                return now.offset == expected.offset or _went(view, expected, robot_from, None)
             return view.centred(expected.sector)
 
         done = yield from run_law(law_id, arrived)
