@@ -115,7 +115,8 @@ class Grounder:
         self._since_seed = np.zeros(0, dtype=int)
         self._last_score = np.zeros(0)  # per model: its last registration's score
         self._sought = np.zeros(0)  # per model: the points of the image it was last sought on
-        self._held: tuple[float, float, float] | None = None  # last good pose of the track
+        # the track's last reported pose, and the model (index) it is the pose of
+        self._held: tuple[int, tuple[float, float, float]] | None = None
         self._pinned: list[bool] = []  # per model: its pose has been pinned down in this track
         self._checked: tuple[int, tuple[float, float, float] | None, Fit] | None = None
         self._frames = 0  # frames of the current track
@@ -176,9 +177,8 @@ class Grounder:
         # first image with move_min_rays rays (see FrameGrounding)
         if session != self._session:
             self._session, self._pending = session, None
-        known = self._class >= 0 and self._held is not None
-        if self._tracker.jumped and self._pending is None and known:
-            self._pending = (self._class, self._held, self._count)
+        if self._tracker.jumped and self._pending is None and self._held is not None:
+            self._pending = (*self._held, self._count)
         moved, ago = False, 0
         if self._pending is not None and image.rays >= self.spec.move_min_rays:
             (index, held, jumped), self._pending = self._pending, None
@@ -291,10 +291,13 @@ class Grounder:
         a hand lifting it to a new place, or turning it, leaves the model's
         previous pose explaining little of the new image.
         """
-        if self._class < 0 or self._held is None:
+        if self._held is None:
             return False
-        fit = self._register_at(image, self._class, self._held)
-        self._checked = (self._class, self._held, fit)
+        # the model of the last reported pose, which may no longer be the class's
+        # leader: another model's pose is read in another frame
+        index, held = self._held
+        fit = self._register_at(image, index, held)
+        self._checked = (index, held, fit)
         return fit.inliers < self.spec.match_inliers
 
     def _register_at(self, image: ObjectImage, index: int, pose: tuple[float, float, float]) -> Fit:
@@ -323,10 +326,11 @@ class Grounder:
         track is registered only every few frames. A pose is reported only once it has been pinned
         down in the track, by an image showing surfaces in two directions
         (``pin_constraint``) or by a round model: a single flat face, sought
-        from scratch, fits anywhere along the model's faces. Nor is a pose the
-        laser saw through (:mod:`grounding.visibility`): a short face fitted
-        along a long one, which the track would follow from frame to frame;
-        the model is sought afresh, against the scan, at the next frame.
+        from scratch, fits anywhere along the model's faces. No model keeps a
+        pose the laser saw through (:mod:`grounding.visibility`): a short face
+        fitted along a long one, which the track would follow from frame to
+        frame; the model is sought afresh against the scan, at once when it was
+        followed there, at the next frame when it was reported.
         """
         spec = self.spec
         count = len(self.models)
@@ -361,6 +365,11 @@ class Grounder:
                 fit = self._register_at(image, index, start)
                 if fit.inliers < spec.match_inliers:
                     fit = None
+            if fit is not None and sight is not None and seen_through(sight, model, fit, spec):
+                # followed onto a pose the laser saw through: sought afresh at once
+                fit = None
+                self._pinned[index] = False
+                self._since_seed[index] = spec.reseed_frames
             if fit is None and self._may_seek(index, len(image.points)):
                 self._since_seed[index] = 0
                 self._sought[index] = len(image.points)
@@ -396,5 +405,5 @@ class Grounder:
             self._pinned[index] = False
             self._since_seed[index] = spec.reseed_frames
             return None
-        self._held = fit.pose
+        self._held = (self._class, fit.pose)
         return fit
