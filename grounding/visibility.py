@@ -4,7 +4,7 @@ Registration (:mod:`grounding.icp`) asks only that the image's points lie on
 the model; it does not ask that the model's surface lie where the laser
 looked. An image of a box's short face (0.28 m) fits anywhere along the
 model's long face (0.36 m) just as well, with the centre 4 cm too near and
-up to 4 cm along the face; on seed 0's evaluation, 16 % of the bin's
+up to 4 cm along the face; on seed 0's exploration, 16 % of the bin's
 positions were 3 to 7 cm off so, nearly all seen from the short face's side.
 Such a pose is contradicted by the scan: where the misplaced model puts the
 rest of its long face, the rays beside the image passed on to the wall.
@@ -15,7 +15,7 @@ laser measured farther than the model's nearest surface on that ray, by more
 than a margin: the laser passed through where the model says something
 stands. A pose the laser saw through on ``see_through_rays`` or more rays is
 not the object's (:class:`grounding.specs.GroundingSpec`). On seed 0's
-evaluation, a margin of 8 cm and 4 rays flagged 88 % of the bin's positions
+exploration, a margin of 8 cm and 4 rays flagged 88 % of the bin's positions
 that were more than 3 cm off, and 2.6 % of the others.
 """
 
