@@ -329,8 +329,12 @@ class Grounder:
         from scratch, fits anywhere along the model's faces. No model keeps a
         pose the laser saw through (:mod:`grounding.visibility`): a short face
         fitted along a long one, which the track would follow from frame to
-        frame; the model is sought afresh against the scan, at once when it was
-        followed there, at the next frame when it was reported.
+        frame; the model is sought afresh against the scan at once, and a model
+        pinned in the track stays pinned when found so (against the scan a face
+        seen whole cannot slide along the model). An image the field of view
+        cuts to a sliver (fewer than ``min_cut_rays`` rays) is too little to seek
+        a model from: a model that does not fit it keeps its pose and its pin for
+        the next whole image, as the robot turns back to the object.
         """
         spec = self.spec
         count = len(self.models)
@@ -349,6 +353,8 @@ class Grounder:
         checked, self._checked = self._checked, None
         sight = None if image.scan is None else Sight(pose, image.scan, self.angles, self.max_range)
         leader = self._class
+        cut = image.first == 0 or image.last == len(self.angles) - 1
+        sliver = cut and image.rays < spec.min_cut_rays
         for index, model in enumerate(self.models):
             fit = None
             start = self._poses[index]
@@ -365,19 +371,30 @@ class Grounder:
                 fit = self._register_at(image, index, start)
                 if fit.inliers < spec.match_inliers:
                     fit = None
+            resought = False
             if fit is not None and sight is not None and seen_through(sight, model, fit, spec):
                 # followed onto a pose the laser saw through: sought afresh at once
-                fit = None
-                self._pinned[index] = False
+                fit, resought = None, True
                 self._since_seed[index] = spec.reseed_frames
+            if fit is None and sliver and start is not None:
+                # the field of view cuts the image to a sliver, too little to seek the
+                # model from: it keeps its pose, and its pin, for the next whole image
+                self._since_seed[index] += 1
+                self._last_score[index] = spec.max_pair
+                self._evidence[index] += spec.max_pair * len(image.points)
+                continue
             if fit is None and self._may_seek(index, len(image.points)):
                 self._since_seed[index] = 0
                 self._sought[index] = len(image.points)
                 found = recognise(image.points, [model], spec, viewpoint=pose[:2], sight=sight)
                 fit = None if found is None else found[1]
-                # one flat face sought from scratch fits anywhere along the model's faces
+                # one flat face sought from scratch fits anywhere along the model's faces;
+                # sought against the scan, a face seen whole cannot slide, so a model
+                # pinned in the track stays pinned (a bin pushed face-on shows one face)
                 self._pinned[index] = fit is not None and (
-                    model.symmetric or self._pins(image, model, fit, pose)
+                    model.symmetric
+                    or (resought and self._pinned[index])
+                    or self._pins(image, model, fit, pose)
                 )
             elif fit is not None and not self._pinned[index]:
                 self._pinned[index] = self._pins(image, model, fit, pose)
@@ -396,14 +413,6 @@ class Grounder:
         self._class = int(np.argmin(self._evidence))
         fit = fits[self._class]
         if fit is None or fit.rms > spec.match_residual or not self._pinned[self._class]:
-            return None
-        if sight is not None and seen_through(sight, self.models[self._class], fit, spec):
-            # the laser passed where the model stands: a face fitted along another,
-            # which the track would follow on; the model is sought afresh next frame
-            index = self._class
-            self._poses[index] = None
-            self._pinned[index] = False
-            self._since_seed[index] = spec.reseed_frames
             return None
         self._held = (self._class, fit.pose)
         return fit
