@@ -21,51 +21,32 @@ from pathlib import Path
 import numpy as np
 from bench_push import tasks
 
-from agent.body import Perception
-from agent.pushagent import PushAgent
-from agent.pushenv import PushEnv
-from agent.streams import Stream, generators
 from playpen.config import apply_overrides
-from playpen.records import accepted_laws, learned_config
+from playpen.envs import make_push_env, planner_agent
+from playpen.records import learned_config
 from playpen.report.figures import pyplot
 from playpen.rundir import RunDir
-from playpen.stages.push import run_pose_domain
+
+OBJECTS = ["bin", "can"]  # bench_push's default --objects, whose order numbers the pushes
 
 
 def trace(run: RunDir, name: str, index: int, overrides: list[str]) -> dict:
     """The push's frames (truth and percepts) and the agent's outcome."""
     config = apply_overrides(learned_config(run), overrides)
     found = [t for t in tasks(config, [name], index + 1) if t[0] == name]
-    # bench_push numbers an object's pushes 1000 * (its place in --objects + 1) + i
     _, _, start, goal = found[index]
-    objects = ["bin", "can"]
-    push_index = 1000 * (objects.index(name) + 1) + index
-    laws = accepted_laws(run)
-    domain = run_pose_domain(run, config, laws)
-    grid, models = run.read_perception()
-    decide_every, _ = config.learn.frames(config.rate_hz)
-    rngs = generators(config.seed, Stream.PUSH, push_index, count=6)
-    env = PushEnv(
-        config.body,
-        Perception(grid, tuple(models), config.grounding),
+    # bench_push numbers an object's pushes 1000 * (its place in --objects + 1) + i
+    episode = 1000 * (OBJECTS.index(name) + 1) + index
+    env = make_push_env(
+        run.path,
         name,
-        lambda _: rngs,
-        config.plan.max_seconds,
         tolerance=config.plan.tolerance,
+        max_seconds=config.plan.max_seconds,
+        overrides=overrides,
     )
-    agent = PushAgent(
-        laws,
-        domain,
-        config.plan,
-        config.explore.motor_commands,
-        decide_every,
-        config.rate_hz,
-        config.laser,
-        rngs[2],
-        config.plan.chaining,
-    )
+    agent = planner_agent(env)
     rows = []
-    observation, info = env.reset(seed=0, options={"goal": goal, "start": start})
+    observation, info = env.reset(seed=episode, options={"goal": goal, "start": start})
     try:
         while True:
             action = agent(observation, info)
