@@ -187,14 +187,14 @@ class Grounder:
         if not new_track and self._lost(image):
             track = self._tracker.split()
             new_track = True
-        fit = self._fit(image, pose, new_track=new_track)
+        cut = image.first == 0 or image.last == len(self.angles) - 1
+        fit = self._fit(image, pose, new_track, cut)
         self._track = track
         named = self._class if self._widest >= self.spec.class_min_rays else -1
         # the track renamed: this frame's pose is read in another model's frame, so a
         # change across it would be the two models' difference, not the object's motion
         renamed = not new_track and named >= 0 and self._named >= 0 and named != self._named
         self._named = named
-        cut = image.first == 0 or image.last == len(self.angles) - 1
         # the field of view cuts the image: the little seen no longer pins the centre
         if fit is None or named < 0 or renamed or (cut and image.rays < self.spec.min_cut_rays):
             features["object-position"] = (math.nan, math.nan)
@@ -314,7 +314,7 @@ class Grounder:
             hold=self.spec.pin_constraint,
         )
 
-    def _fit(self, image: ObjectImage, pose: np.ndarray, new_track: bool) -> Fit | None:
+    def _fit(self, image: ObjectImage, pose: np.ndarray, new_track: bool, cut: bool) -> Fit | None:
         """Register every model; the track's class is the one with least evidence against it.
 
         Evidence against a model is the sum, over the track's frames, of each
@@ -353,8 +353,7 @@ class Grounder:
         checked, self._checked = self._checked, None
         sight = None if image.scan is None else Sight(pose, image.scan, self.angles, self.max_range)
         leader = self._class
-        cut = image.first == 0 or image.last == len(self.angles) - 1
-        sliver = cut and image.rays < spec.min_cut_rays
+        sliver = cut and image.rays < spec.min_cut_rays  # cut: the field of view cuts the image
         for index, model in enumerate(self.models):
             fit = None
             start = self._poses[index]
