@@ -3,12 +3,12 @@
 ; action push: law object-position:direction[robot-heading]
 ; action turn-down: law robot-heading-angle:down
 ; action turn-up: law robot-heading-angle:up
-; cells of 0.1 m; contact at 0.350 m (the push law's context, measured); floor radius 0.6 m
+; cells of 0.1 m; contact at 0.355 m (the push law's context, measured); floor radius 0.6 m
 (define (problem playpen-pose-problem)
  (:domain playpen-pose-domain)
  (:objects
    c-m6-p0 c-m5-m4 c-m5-m3 c-m5-m2 c-m5-m1 c-m5-p0 c-m5-p1 c-m5-p2 c-m5-p3 c-m5-p4 c-m4-m5 c-m4-m4 c-m4-m3 c-m4-m2 c-m4-m1 c-m4-p0 c-m4-p1 c-m4-p2 c-m4-p3 c-m4-p4 c-m4-p5 c-m3-m6 c-m3-m5 c-m3-m4 c-m3-m3 c-m3-m2 c-m3-m1 c-m3-p0 c-m3-p1 c-m3-p2 c-m3-p3 c-m3-p4 c-m3-p5 c-m3-p6 c-m2-m7 c-m2-m6 c-m2-m5 c-m2-m4 c-m2-m3 c-m2-m2 c-m2-m1 c-m2-p0 c-m2-p1 c-m2-p2 c-m2-p3 c-m2-p4 c-m2-p5 c-m2-p6 c-m2-p7 c-m1-m8 c-m1-m7 c-m1-m6 c-m1-m5 c-m1-m4 c-m1-m3 c-m1-m2 c-m1-m1 c-m1-p0 c-m1-p1 c-m1-p2 c-m1-p3 c-m1-p4 c-m1-p5 c-m1-p6 c-m1-p7 c-m1-p8 c-p0-m8 c-p0-m7 c-p0-m6 c-p0-m5 c-p0-m4 c-p0-m3 c-p0-m2 c-p0-m1 c-p0-p0 c-p0-p1 c-p0-p2 c-p0-p3 c-p0-p4 c-p0-p5 c-p0-p6 c-p0-p7 c-p0-p8 c-p1-m9 c-p1-m8 c-p1-m7 c-p1-m6 c-p1-m5 c-p1-m4 c-p1-m3 c-p1-m2 c-p1-m1 c-p1-p0 c-p1-p1 c-p1-p2 c-p1-p3 c-p1-p4 c-p1-p5 c-p1-p6 c-p1-p7 c-p1-p8 c-p1-p9 c-p2-m9 c-p2-m8 c-p2-m7 c-p2-m6 c-p2-m5 c-p2-m4 c-p2-m3 c-p2-m2 c-p2-m1 c-p2-p0 c-p2-p1 c-p2-p2 c-p2-p3 c-p2-p4 c-p2-p5 c-p2-p6 c-p2-p7 c-p2-p8 c-p2-p9 c-p3-m9 c-p3-m8 c-p3-m7 c-p3-m6 c-p3-m5 c-p3-m4 c-p3-m3 c-p3-m2 c-p3-m1 c-p3-p0 c-p3-p1 c-p3-p2 c-p3-p3 c-p3-p4 c-p3-p5 c-p3-p6 c-p3-p7 c-p3-p8 c-p3-p9 c-p4-m9 c-p4-m8 c-p4-m7 c-p4-m6 c-p4-m5 c-p4-m4 c-p4-m3 c-p4-m2 c-p4-m1 c-p4-p0 c-p4-p1 c-p4-p2 c-p4-p3 c-p4-p4 c-p4-p5 c-p4-p6 c-p4-p7 c-p4-p8 c-p4-p9 c-p5-m9 c-p5-m8 c-p5-m7 c-p5-m6 c-p5-m5 c-p5-m4 c-p5-m3 c-p5-m2 c-p5-m1 c-p5-p0 c-p5-p1 c-p5-p2 c-p5-p3 c-p5-p4 c-p5-p5 c-p5-p6 c-p5-p7 c-p5-p8 c-p5-p9 c-p6-m9 c-p6-m8 c-p6-m7 c-p6-m6 c-p6-m5 c-p6-m4 c-p6-m3 c-p6-m2 c-p6-m1 c-p6-p0 c-p6-p1 c-p6-p2 c-p6-p3 c-p6-p4 c-p6-p5 c-p6-p6 c-p6-p7 c-p6-p8 c-p6-p9 c-p7-m8 c-p7-m7 c-p7-m6 c-p7-m5 c-p7-m4 c-p7-m3 c-p7-m2 c-p7-m1 c-p7-p0 c-p7-p1 c-p7-p2 c-p7-p3 c-p7-p4 c-p7-p5 c-p7-p6 c-p7-p7 c-p7-p8 c-p8-m8 c-p8-m7 c-p8-m6 c-p8-m5 c-p8-m4 c-p8-m3 c-p8-m2 c-p8-m1 c-p8-p0 c-p8-p1 c-p8-p2 c-p8-p3 c-p8-p4 c-p8-p5 c-p8-p6 c-p8-p7 c-p8-p8 c-p9-m7 c-p9-m6 c-p9-m5 c-p9-m4 c-p9-m3 c-p9-m2 c-p9-m1 c-p9-p0 c-p9-p1 c-p9-p2 c-p9-p3 c-p9-p4 c-p9-p5 c-p9-p6 c-p9-p7 c-p10-m6 c-p10-m5 c-p10-m4 c-p10-m3 c-p10-m2 c-p10-m1 c-p10-p0 c-p10-p1 c-p10-p2 c-p10-p3 c-p10-p4 c-p10-p5 c-p10-p6 c-p11-m5 c-p11-m4 c-p11-m3 c-p11-m2 c-p11-m1 c-p11-p0 c-p11-p1 c-p11-p2 c-p11-p3 c-p11-p4 c-p11-p5 c-p12-m4 c-p12-m3 c-p12-m2 c-p12-m1 c-p12-p0 c-p12-p1 c-p12-p2 c-p12-p3 c-p12-p4 c-p13-p0 - cell
-   o-m6-m2 o-m6-m1 o-m6-p0 o-m6-p1 o-m6-p2 o-m5-m4 o-m5-m3 o-m5-m2 o-m5-m1 o-m5-p0 o-m5-p1 o-m5-p2 o-m5-p3 o-m5-p4 o-m4-m5 o-m4-m4 o-m4-m3 o-m4-m2 o-m4-m1 o-m4-p0 o-m4-p1 o-m4-p2 o-m4-p3 o-m4-p4 o-m4-p5 o-m3-m5 o-m3-m4 o-m3-m3 o-m3-p3 o-m3-p4 o-m3-p5 o-m2-m6 o-m2-m5 o-m2-m4 o-m2-m2 o-m2-p2 o-m2-p4 o-m2-p5 o-m2-p6 o-m1-m6 o-m1-m5 o-m1-m4 o-m1-p4 o-m1-p5 o-m1-p6 o-p0-m6 o-p0-m5 o-p0-m4 o-p0-p4 o-p0-p5 o-p0-p6 o-p1-m6 o-p1-m5 o-p1-m4 o-p1-p4 o-p1-p5 o-p1-p6 o-p2-m6 o-p2-m5 o-p2-m4 o-p2-m2 o-p2-p2 o-p2-p4 o-p2-p5 o-p2-p6 o-p3-m5 o-p3-m4 o-p3-m3 o-p3-p3 o-p3-p4 o-p3-p5 o-p4-m5 o-p4-m4 o-p4-m3 o-p4-m2 o-p4-m1 o-p4-p0 o-p4-p1 o-p4-p2 o-p4-p3 o-p4-p4 o-p4-p5 o-p5-m4 o-p5-m3 o-p5-m2 o-p5-m1 o-p5-p0 o-p5-p1 o-p5-p2 o-p5-p3 o-p5-p4 o-p6-m2 o-p6-m1 o-p6-p0 o-p6-p1 o-p6-p2 - offset
+   o-m6-m2 o-m6-m1 o-m6-p0 o-m6-p1 o-m6-p2 o-m5-m4 o-m5-m3 o-m5-m2 o-m5-m1 o-m5-p0 o-m5-p1 o-m5-p2 o-m5-p3 o-m5-p4 o-m4-m5 o-m4-m4 o-m4-m3 o-m4-m2 o-m4-m1 o-m4-p0 o-m4-p1 o-m4-p2 o-m4-p3 o-m4-p4 o-m4-p5 o-m3-m5 o-m3-m4 o-m3-m3 o-m3-p3 o-m3-p4 o-m3-p5 o-m2-m6 o-m2-m5 o-m2-m4 o-m2-p4 o-m2-p5 o-m2-p6 o-m1-m6 o-m1-m5 o-m1-m4 o-m1-p4 o-m1-p5 o-m1-p6 o-p0-m6 o-p0-m5 o-p0-m4 o-p0-p4 o-p0-p5 o-p0-p6 o-p1-m6 o-p1-m5 o-p1-m4 o-p1-p4 o-p1-p5 o-p1-p6 o-p2-m6 o-p2-m5 o-p2-m4 o-p2-p4 o-p2-p5 o-p2-p6 o-p3-m5 o-p3-m4 o-p3-m3 o-p3-p3 o-p3-p4 o-p3-p5 o-p4-m5 o-p4-m4 o-p4-m3 o-p4-m2 o-p4-m1 o-p4-p0 o-p4-p1 o-p4-p2 o-p4-p3 o-p4-p4 o-p4-p5 o-p5-m4 o-p5-m3 o-p5-m2 o-p5-m1 o-p5-p0 o-p5-p1 o-p5-p2 o-p5-p3 o-p5-p4 o-p6-m2 o-p6-m1 o-p6-p0 o-p6-p1 o-p6-p2 - offset
    s0 s1 s2 s3 s4 s5 s6 s7 - sector
  )
  (:init
@@ -348,7 +348,7 @@
               (offset-next o-p5-p1 s0 o-p6-p1)
               (offset-next o-p5-p2 s0 o-p6-p2)
               (sector-next s1 s2)
-              (contact o-m2-m2 s1)
+              (contact o-m3-m3 s1)
               (cell-next c-m6-p0 s1 c-m5-p1)
               (cell-next c-m5-m4 s1 c-m4-m3)
               (cell-next c-m5-m3 s1 c-m4-m2)
@@ -623,7 +623,6 @@
               (offset-next o-m4-p3 s1 o-m3-p4)
               (offset-next o-m4-p4 s1 o-m3-p5)
               (offset-next o-m3-m5 s1 o-m2-m4)
-              (offset-next o-m3-m3 s1 o-m2-m2)
               (offset-next o-m3-p3 s1 o-m2-p4)
               (offset-next o-m3-p4 s1 o-m2-p5)
               (offset-next o-m3-p5 s1 o-m2-p6)
@@ -646,7 +645,6 @@
               (offset-next o-p2-m6 s1 o-p3-m5)
               (offset-next o-p2-m5 s1 o-p3-m4)
               (offset-next o-p2-m4 s1 o-p3-m3)
-              (offset-next o-p2-p2 s1 o-p3-p3)
               (offset-next o-p2-p4 s1 o-p3-p5)
               (offset-next o-p3-m5 s1 o-p4-m4)
               (offset-next o-p3-m4 s1 o-p4-m3)
@@ -1002,7 +1000,7 @@
               (offset-next o-p6-p0 s2 o-p6-p1)
               (offset-next o-p6-p1 s2 o-p6-p2)
               (sector-next s3 s4)
-              (contact o-p2-m2 s3)
+              (contact o-p3-m3 s3)
               (cell-next c-m5-m1 s3 c-m6-p0)
               (cell-next c-m4-m5 s3 c-m5-m4)
               (cell-next c-m4-m4 s3 c-m5-m3)
@@ -1279,7 +1277,6 @@
               (offset-next o-m2-m6 s3 o-m3-m5)
               (offset-next o-m2-m5 s3 o-m3-m4)
               (offset-next o-m2-m4 s3 o-m3-m3)
-              (offset-next o-m2-p2 s3 o-m3-p3)
               (offset-next o-m2-p4 s3 o-m3-p5)
               (offset-next o-m1-m6 s3 o-m2-m5)
               (offset-next o-m1-m5 s3 o-m2-m4)
@@ -1298,7 +1295,6 @@
               (offset-next o-p2-p4 s3 o-p1-p5)
               (offset-next o-p2-p5 s3 o-p1-p6)
               (offset-next o-p3-m5 s3 o-p2-m4)
-              (offset-next o-p3-m3 s3 o-p2-m2)
               (offset-next o-p3-p3 s3 o-p2-p4)
               (offset-next o-p3-p4 s3 o-p2-p5)
               (offset-next o-p3-p5 s3 o-p2-p6)
@@ -1657,7 +1653,7 @@
               (offset-next o-p6-p1 s4 o-p5-p1)
               (offset-next o-p6-p2 s4 o-p5-p2)
               (sector-next s5 s6)
-              (contact o-p2-p2 s5)
+              (contact o-p3-p3 s5)
               (cell-next c-m5-p1 s5 c-m6-p0)
               (cell-next c-m4-m3 s5 c-m5-m4)
               (cell-next c-m4-m2 s5 c-m5-m3)
@@ -1932,7 +1928,6 @@
               (offset-next o-m3-p4 s5 o-m4-p3)
               (offset-next o-m3-p5 s5 o-m4-p4)
               (offset-next o-m2-m4 s5 o-m3-m5)
-              (offset-next o-m2-m2 s5 o-m3-m3)
               (offset-next o-m2-p4 s5 o-m3-p3)
               (offset-next o-m2-p5 s5 o-m3-p4)
               (offset-next o-m2-p6 s5 o-m3-p5)
@@ -1955,7 +1950,6 @@
               (offset-next o-p3-m5 s5 o-p2-m6)
               (offset-next o-p3-m4 s5 o-p2-m5)
               (offset-next o-p3-m3 s5 o-p2-m4)
-              (offset-next o-p3-p3 s5 o-p2-p2)
               (offset-next o-p3-p5 s5 o-p2-p4)
               (offset-next o-p4-m4 s5 o-p3-m5)
               (offset-next o-p4-m3 s5 o-p3-m4)
@@ -2311,7 +2305,7 @@
               (offset-next o-p6-p1 s6 o-p6-p0)
               (offset-next o-p6-p2 s6 o-p6-p1)
               (sector-next s7 s0)
-              (contact o-m2-p2 s7)
+              (contact o-m3-p3 s7)
               (cell-next c-m6-p0 s7 c-m5-m1)
               (cell-next c-m5-m4 s7 c-m4-m5)
               (cell-next c-m5-m3 s7 c-m4-m4)
@@ -2588,7 +2582,6 @@
               (offset-next o-m3-m5 s7 o-m2-m6)
               (offset-next o-m3-m4 s7 o-m2-m5)
               (offset-next o-m3-m3 s7 o-m2-m4)
-              (offset-next o-m3-p3 s7 o-m2-p2)
               (offset-next o-m3-p5 s7 o-m2-p4)
               (offset-next o-m2-m5 s7 o-m1-m6)
               (offset-next o-m2-m4 s7 o-m1-m5)
@@ -2607,7 +2600,6 @@
               (offset-next o-p1-p5 s7 o-p2-p4)
               (offset-next o-p1-p6 s7 o-p2-p5)
               (offset-next o-p2-m4 s7 o-p3-m5)
-              (offset-next o-p2-m2 s7 o-p3-m3)
               (offset-next o-p2-p4 s7 o-p3-p3)
               (offset-next o-p2-p5 s7 o-p3-p4)
               (offset-next o-p2-p6 s7 o-p3-p5)
