@@ -17,14 +17,17 @@ from sim.types import Pose2D, wrap_angle
 
 __all__ = ["Belief"]
 
-_SIGHTINGS = 5  # object sightings the belief is the median of
+_SIGHTINGS = 5  # the belief is the median of the sightings of the last this many frames
 _VIEW_MARGIN = math.radians(15)  # the believed object is looked at this far inside the view
 
 
 class Belief:
-    """Where the robot believes the object is: the median of its last few sightings
-    (the object stands still unless pushed; the median rides out a misrecognised
-    frame), kept while the object is out of view. When the robot sees the object
+    """Where the robot believes the object is: the median of its sightings over the last
+    few frames (the object stands still unless pushed; the median rides out a
+    misrecognised frame), kept while the object is out of view. Sightings
+    older than that are forgotten: a bin pushed face-on is recognised on a
+    few frames in ten, and the median of its last five sightings, a second
+    old, stopped a push 15 cm past its goal (fresh seed 107). When the robot sees the object
     moved (its track broke where no motion explains it) the old sightings are
     forgotten and ``moves`` counts one more. ``unrecognised`` is how long (s),
     since the robot last recognised the object (gave it a position), it has seen
@@ -44,7 +47,7 @@ class Belief:
         self._frame = 1.0 / rate_hz
         self._half_view = math.radians(laser.fov_deg) / 2 - _VIEW_MARGIN
         self._reach = laser.max_range
-        self._sightings: list[tuple[float, ...]] = []
+        self._sightings: list[tuple[float, float, float]] = []  # time, x, y
 
     def _in_view(self, pose: Pose2D) -> bool:
         """Whether the believed object lies well inside the laser's view from ``pose``."""
@@ -61,8 +64,10 @@ class Belief:
             self._sightings = []
         position = percept.features.get("object-position")
         if position is not None and all(math.isfinite(v) for v in position):
-            self._sightings = [*self._sightings[-(_SIGHTINGS - 1) :], position[:2]]
-            x, y = np.median(np.asarray(self._sightings, dtype=float), axis=0)
+            since = percept.time - (_SIGHTINGS - 0.5) * self._frame
+            recent = [s for s in self._sightings if s[0] > since]
+            self._sightings = [*recent, (percept.time, *position[:2])]
+            _, x, y = np.median(np.asarray(self._sightings, dtype=float), axis=0)
             self.object = (float(x), float(y))
             self.unrecognised = 0.0
         else:

@@ -284,6 +284,18 @@ class Grounder:
         found = recognise(mirrored, [model], self.spec, viewpoint=pose[:2])
         return found is None or found[1].score >= fit.score
 
+    def _outlined(self, image: ObjectImage) -> bool:
+        """Whether the image pins any model checked against its scan: it is the object's
+        whole outline, seen near enough that a model slid along its face by more than
+        ``whole_slack`` would overhang it where the laser passed (on
+        ``see_through_rays`` rays, across ``see_through_width``)."""
+        spec = self.spec
+        if not image.whole or spec.whole_slack <= 0:
+            return False
+        step = float(self.angles[-1] - self.angles[0]) / max(len(self.angles) - 1, 1)
+        span = spec.see_through_rays * step * float(np.median(image.ranges))
+        return max(span, spec.see_through_width) <= spec.whole_slack
+
     def _lost(self, image: ObjectImage) -> bool:
         """Whether the track's own model no longer fits where it was: the object was moved.
 
@@ -293,11 +305,18 @@ class Grounder:
         """
         if self._held is None:
             return False
-        # the model of the last reported pose, which may no longer be the class's
-        # leader: another model's pose is read in another frame
-        index, held = self._held
-        fit = self._register_at(image, index, held)
-        self._checked = (index, held, fit)
+        # from where a model was followed to at the last frame: the last reported pose
+        # may be frames old (a pushed bin unpinned or seen through for a few frames
+        # has moved on, and registering there split its track as if a hand had moved
+        # it); else the last reported pose, with its own model: another model's pose
+        # is read in another frame
+        index, start = self._held
+        for i in (index, self._class, *range(len(self._poses))):
+            if 0 <= i < len(self._poses) and self._poses[i] is not None:
+                index, start = i, self._poses[i]
+                break
+        fit = self._register_at(image, index, start)
+        self._checked = (index, start, fit)
         return fit.inliers < self.spec.match_inliers
 
     def _register_at(self, image: ObjectImage, index: int, pose: tuple[float, float, float]) -> Fit:
@@ -354,6 +373,7 @@ class Grounder:
         sight = None if image.scan is None else Sight(pose, image.scan, self.angles, self.max_range)
         leader = self._class
         sliver = cut and image.rays < spec.min_cut_rays  # cut: the field of view cuts the image
+        outlined = sight is not None and self._outlined(image)
         for index, model in enumerate(self.models):
             fit = None
             start = self._poses[index]
@@ -388,15 +408,16 @@ class Grounder:
                 found = recognise(image.points, [model], spec, viewpoint=pose[:2], sight=sight)
                 fit = None if found is None else found[1]
                 # one flat face sought from scratch fits anywhere along the model's faces;
-                # sought against the scan, a face seen whole cannot slide, so a model
-                # pinned in the track stays pinned (a bin pushed face-on shows one face)
+                # against the scan, a face seen whole cannot slide (a bin pushed face-on
+                # shows one face), so a model pinned in the track stays pinned
                 self._pinned[index] = fit is not None and (
                     model.symmetric
+                    or outlined
                     or (resought and self._pinned[index])
                     or self._pins(image, model, fit, pose)
                 )
             elif fit is not None and not self._pinned[index]:
-                self._pinned[index] = self._pins(image, model, fit, pose)
+                self._pinned[index] = outlined or self._pins(image, model, fit, pose)
             self._since_seed[index] += 1
             self._poses[index] = None if fit is None else fit.pose
             fits[index] = fit

@@ -151,9 +151,18 @@ def recognise(
 
 def seen_through(sight: Sight, model: ShapeModel, fit: Fit, spec: GroundingSpec) -> bool:
     """Whether the laser, in ``sight``, saw through ``model`` at ``fit``'s pose on at
-    least ``spec.see_through_rays`` rays (:mod:`grounding.visibility`)."""
-    placed = transform(model.points, fit.pose)
-    return sight.seen_through(placed, spec.see_through) >= spec.see_through_rays
+    least ``spec.see_through_rays`` rays, across at least ``spec.see_through_width``
+    of the model's surface (:mod:`grounding.visibility`).
+
+    The width matters up close: in contact, 4 rays span 1.4 cm of a face, about
+    what a class model built from noisy views overhangs the object's true end,
+    and the bin's right pose was seen through on 1 to 4 rays frame by frame
+    while it was pushed.
+    """
+    passed = sight.passed(transform(model.points, fit.pose), spec.see_through)
+    if len(passed) < spec.see_through_rays:
+        return False
+    return float(passed.sum()) * sight.step >= spec.see_through_width
 
 
 def track_models(frames: Sequence[tuple[np.ndarray, int]], spec: GroundingSpec) -> list[ShapeModel]:

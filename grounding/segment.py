@@ -36,6 +36,12 @@ class ObjectImage:
     (:meth:`OccupancyGrid.blocks`). That is a laser dropout, and the image may
     be cut short by it: grounding takes such a frame as a failure rather than
     measure a part of the object as the whole.
+
+    ``whole``: on both sides of the image the laser passed behind it (the ray
+    beside each end measured farther, by more than the range jump, or
+    nothing, and is no dropout), so the image is the object's whole outline
+    from where the robot stands: neither cut by the field of view nor hidden
+    in part behind something nearer.
     """
 
     first: int
@@ -44,6 +50,7 @@ class ObjectImage:
     points: np.ndarray  # their returns in the map frame, n x 2, from ranges smoothed
     blanked: bool = False
     scan: np.ndarray | None = None  # the whole scan's ranges, as measured
+    whole: bool = False
 
     @property
     def rays(self) -> int:
@@ -86,6 +93,10 @@ def find_objects(
         r = ranges[first : last + 1]
         beside = [i for i in (first - 1, last + 1) if 0 <= i < len(hit) and not hit[i]]
         blanked = any(grid.blocks(pose, pose[2] + angles[i], max_range) for i in beside)
+        whole = not blanked and all(
+            0 <= i < len(hit) and (not hit[i] or ranges[i] > end + range_jump)
+            for i, end in ((first - 1, r[0]), (last + 1, r[-1]))
+        )
         images.append(
             ObjectImage(
                 first=int(first),
@@ -94,6 +105,7 @@ def find_objects(
                 points=to_map(_running_mean(r, smooth), angles[first : last + 1], pose),
                 blanked=bool(blanked),
                 scan=ranges,
+                whole=bool(whole),
             )
         )
     return images

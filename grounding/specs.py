@@ -88,9 +88,17 @@ class GroundingSpec:
     less moves the pose only across the faces it shows
     (:func:`grounding.icp.register`'s ``hold``). A pose is not reported, and
     not taken when an image is recognised, where the laser saw through the
-    model at it: on ``see_through_rays`` rays or more it measured farther
+    model at it: on ``see_through_rays`` rays or more, across at least
+    ``see_through_width`` (m) of the model's surface, it measured farther
     than the model's surface by more than ``see_through``
-    (:mod:`grounding.visibility`; a short face fitted along a long one). The class models it is
+    (:mod:`grounding.visibility`; a short face fitted along a long one). A
+    fit so checked to an image that is the object's whole outline
+    (:class:`grounding.segment.ObjectImage` ``whole``) pins the pose too,
+    though it shows one face, where the model cannot slide along the face by
+    more than ``whole_slack`` (m; 0: never) without overhanging it where the
+    laser passed: the larger of the width and ``see_through_rays`` rays'
+    span at the image's range (a bin pushed face-on shows one face for the
+    whole push). The class models it is
     read against are thinned onto their surfaces
     (:func:`grounding.library.build_library`), so a flat face reads near 0
     and a corner the share of its points on the shorter face;
@@ -152,6 +160,8 @@ class GroundingSpec:
     pin_constraint: PositiveFloat = 0.05
     see_through: PositiveFloat = 0.08
     see_through_rays: PositiveInt = 4
+    see_through_width: NonNegativeFloat = 0.02
+    whole_slack: NonNegativeFloat = 0.03
     circle_tolerance: PositiveFloat = 0.01
     new_model_rays: PositiveInt = 15
     model_min_views: PositiveInt = 20

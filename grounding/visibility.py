@@ -41,6 +41,12 @@ class Sight:
     angles: np.ndarray
     max_range: float
 
+    @property
+    def step(self) -> float:
+        """The angle between neighbouring rays (rad)."""
+        count = len(self.angles)
+        return float(self.angles[-1] - self.angles[0]) / (count - 1) if count > 1 else 0.0
+
     def seen_through(self, points: np.ndarray, margin: float) -> int:
         """How many rays passed more than ``margin`` beyond the nearest of ``points``
         (map frame, n x 2) on them: the laser saw through where they stand.
@@ -49,18 +55,23 @@ class Sight:
         counted, nor a point beyond the laser's reach. A ray with no return
         passed through everything in reach.
         """
+        return len(self.passed(points, margin))
+
+    def passed(self, points: np.ndarray, margin: float) -> np.ndarray:
+        """The range of the nearest of ``points`` on each ray that passed more than
+        ``margin`` beyond it (:meth:`seen_through`): times :attr:`step`, the width
+        of the surface the laser saw through on that ray."""
         angles = self.angles
         count = len(angles)
         if count < 2 or len(points) == 0:
-            return 0
+            return np.zeros(0)
         x, y, yaw = (float(v) for v in self.pose[:3])
         dx, dy = points[:, 0] - x, points[:, 1] - y
         distance = np.hypot(dx, dy)
         bearing = np.remainder(np.arctan2(dy, dx) - yaw + np.pi, 2 * np.pi) - np.pi
-        step = (angles[-1] - angles[0]) / (count - 1)
-        ray = np.rint((bearing - angles[0]) / step).astype(np.int64)
+        ray = np.rint((bearing - angles[0]) / self.step).astype(np.int64)
         keep = (ray >= 0) & (ray < count) & (distance < self.max_range)
         nearest = np.full(count, np.inf)
         np.minimum.at(nearest, ray[keep], distance[keep])
         measured = np.where(returns_mask(self.ranges, self.max_range), self.ranges, np.inf)
-        return int(np.count_nonzero(np.isfinite(nearest) & (measured > nearest + margin)))
+        return nearest[np.isfinite(nearest) & (measured > nearest + margin)]

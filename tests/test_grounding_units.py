@@ -268,3 +268,66 @@ def test_a_noisier_laser_keeps_a_wider_guard_before_the_walls(room_grid):
     views = zip(ranges, hit, poses, strict=True)
     points = np.vstack([to_map(r[h], ANGLES[h], p) for r, h, p in views])
     assert not grid.vacant(points).any()
+
+
+# --- a face seen whole ------------------------------------------------------
+
+
+def _box_ranges(pose: np.ndarray, centre: tuple, length: float, width: float) -> np.ndarray:
+    """Ranges from ``pose`` to an axis-aligned box's outline (inf where a ray misses it)."""
+    heading = ANGLES + pose[2]
+    dx, dy = np.cos(heading), np.sin(heading)
+    low = np.array([centre[0] - length / 2, centre[1] - width / 2])
+    high = np.array([centre[0] + length / 2, centre[1] + width / 2])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        near, far = [], []
+        for axis, d in ((0, dx), (1, dy)):
+            a = (low[axis] - pose[axis]) / d
+            b = (high[axis] - pose[axis]) / d
+            near.append(np.minimum(a, b))
+            far.append(np.maximum(a, b))
+    enter, leave = np.maximum(*near), np.minimum(*far)
+    return np.where((enter <= leave) & (enter > 0), enter, np.inf)
+
+
+@pytest.mark.parametrize("pins", [True, False])
+def test_a_box_face_seen_whole_pins_its_pose_and_a_face_half_hidden_does_not(room_grid, pins):
+    from grounding.grounder import Grounder
+    from grounding.shapes import ShapeModel
+
+    spec = GroundingSpec(whole_slack=0.03 if pins else 0.0)
+    centre, length, width = (0.3, 0.1), 0.36, 0.28
+    # a class model as exploration builds one: a corner of the box, a long and a short face
+    xs, ys = np.arange(-0.18, 0.181, 0.005), np.arange(-0.14, 0.141, 0.005)
+    corner = np.vstack([np.c_[xs, np.full_like(xs, 0.14)], np.c_[np.full_like(ys, 0.18), ys]])
+    model = ShapeModel(corner, voxel=0.01, circle_tolerance=0.01)
+    # the robot faces the long face squarely, 0.35 m off: one face is seen, whole, near
+    # enough that 4 rays span 2.5 cm of it (a push's contact is nearer still)
+    robot = np.array([0.3, -0.39, math.pi / 2])
+    scan = np.minimum(_room_scan(robot), _box_ranges(robot, centre, length, width))
+    grounder = Grounder(room_grid, ANGLES, 4.0, spec, [model], np.random.default_rng(0))
+    images = [grounder.perceive(scan, robot) for _ in range(2)]
+    assert images[0] is not None
+    assert images[0].whole
+    read = [grounder.interpret(image, robot, 0.1 * k) for k, image in enumerate(images)]
+    position = np.array(read[-1].features["object-position"])
+    if pins:
+        assert math.dist(position, centre) < 0.02
+    else:  # one face sought from scratch could lie anywhere along the model's faces
+        assert np.isnan(position).all()
+    # from 0.8 m, 4 rays span 5.6 cm of the face: a slide that large would go unseen
+    far = np.array([0.3, -0.84, math.pi / 2])
+    scan_far = np.minimum(_room_scan(far), _box_ranges(far, centre, length, width))
+    distant = Grounder(room_grid, ANGLES, 4.0, spec, [model], np.random.default_rng(0))
+    for k in range(2):
+        frame = distant.step(scan_far, far, 0.1 * k)
+    assert frame.rays >= spec.class_min_rays
+    assert np.isnan(frame.features["object-position"]).all()
+    # a post nearer the robot hides the face's left end: the image is not the whole outline
+    hidden = np.minimum(scan, _room_scan(robot, disc=(0.23, -0.23, 0.02)))
+    other = Grounder(room_grid, ANGLES, 4.0, spec, [model], np.random.default_rng(0))
+    image = other.perceive(hidden, robot)
+    assert image is not None
+    assert not image.whole
+    assert image.rays >= spec.class_min_rays
+    assert np.isnan(other.interpret(image, robot, 0.0).features["object-position"]).all()

@@ -110,3 +110,22 @@ def test_an_image_the_field_of_view_cuts_does_not_count_towards_lost():
     for _ in range(10):
         belief.see(frame(cut=False))
     assert belief.unrecognised == pytest.approx(1.0)  # seen whole and not recognised
+
+
+def test_the_belief_rides_out_one_misread_frame_and_forgets_old_sightings():
+    from agent.body import Percept
+    from agent.pushenv import Belief
+    from sim.specs import LaserSpec
+    from sim.types import Pose2D
+
+    def sighting(t: float, x: float) -> Percept:
+        seen = {"object-position": (x, 0.5)}
+        return Percept(t, Pose2D(0, 0, 0), np.zeros(3), seen, object_track=1)
+
+    belief = Belief(10.0, LaserSpec())
+    for k, x in enumerate([0.0, 0.0, 0.3, 0.0, 0.0]):  # one frame misread 30 cm off
+        belief.see(sighting(0.1 * k, x))
+        assert belief.object == pytest.approx((0.0, 0.5))
+    # pushed on and seen again a second later, on one frame: the old sightings are gone
+    belief.see(sighting(1.5, 0.12))
+    assert belief.object == pytest.approx((0.12, 0.5))
