@@ -46,6 +46,7 @@ from grounding.icp import Fit, register, transform
 from grounding.library import recognise, seen_through
 from grounding.noise import follow_noise
 from grounding.occupancy import OccupancyGrid
+from grounding.pinning import pins_by_faces, pins_by_outline
 from grounding.segment import ObjectImage, find_objects, object_of_interest
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
@@ -265,37 +266,6 @@ class Grounder:
             return True
         return bool(points >= _RESEEK_GROWTH * self._sought[index])
 
-    def _pins(self, image: ObjectImage, model: ShapeModel, fit: Fit, pose: np.ndarray) -> bool:
-        """Whether ``fit`` pins the model's pose down: the image shows surfaces in two
-        directions, and fits better than its own mirror image does.
-
-        A box corner seen alone fits the mirror-image corner of a box model with
-        most points agreeing, at a pose that is wrong by a face's length; its
-        mirror image then fits better still. Such a pose is not reported.
-
-        "Two directions" is read from the normals of the class model, which is
-        thinned onto its surface, so they are the surface's (``pin_constraint``,
-        below ``min_constraint``, which is read against noisy normals).
-        """
-        if fit.constraint < self.spec.pin_constraint:
-            return False
-        mirrored = image.points.copy()
-        mirrored[:, 0] = 2 * mirrored[:, 0].mean() - mirrored[:, 0]
-        found = recognise(mirrored, [model], self.spec, viewpoint=pose[:2])
-        return found is None or found[1].score >= fit.score
-
-    def _outlined(self, image: ObjectImage) -> bool:
-        """Whether the image pins any model checked against its scan: it is the object's
-        whole outline, seen near enough that a model slid along its face by more than
-        ``whole_slack`` would overhang it where the laser passed (on
-        ``see_through_rays`` rays, across ``see_through_width``)."""
-        spec = self.spec
-        if not image.whole or spec.whole_slack <= 0:
-            return False
-        step = float(self.angles[-1] - self.angles[0]) / max(len(self.angles) - 1, 1)
-        span = spec.see_through_rays * step * float(np.median(image.ranges))
-        return max(span, spec.see_through_width) <= spec.whole_slack
-
     def _lost(self, image: ObjectImage) -> bool:
         """Whether the track's own model no longer fits where it was: the object was moved.
 
@@ -373,7 +343,7 @@ class Grounder:
         sight = None if image.scan is None else Sight(pose, image.scan, self.angles, self.max_range)
         leader = self._class
         sliver = cut and image.rays < spec.min_cut_rays  # cut: the field of view cuts the image
-        outlined = sight is not None and self._outlined(image)
+        outlined = sight is not None and pins_by_outline(image, sight.step, spec)
         for index, model in enumerate(self.models):
             fit = None
             start = self._poses[index]
@@ -414,10 +384,10 @@ class Grounder:
                     model.symmetric
                     or outlined
                     or (resought and self._pinned[index])
-                    or self._pins(image, model, fit, pose)
+                    or pins_by_faces(image, model, fit, pose[:2], spec)
                 )
             elif fit is not None and not self._pinned[index]:
-                self._pinned[index] = outlined or self._pins(image, model, fit, pose)
+                self._pinned[index] = outlined or pins_by_faces(image, model, fit, pose[:2], spec)
             self._since_seed[index] += 1
             self._poses[index] = None if fit is None else fit.pose
             fits[index] = fit
