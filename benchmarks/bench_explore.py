@@ -4,7 +4,10 @@ Runs the exploration stage of `playpen explore` (one worker, so on one core)
 on the default config, or a shortened one, then a bare loop over the same
 world that makes the same number of physics steps and laser ray casts with raw
 pybullet calls, replaying the motor commands the exploration recorded, with no
-policy, experimenter, noise or recording. Prints both wall times and their
+policy, experimenter, noise or recording. The bare loop casts the rays with
+pybullet's own ray test, whatever ``laser.cast`` says: with the default
+closed-form cast (``exact``) the exploration's laser is cheaper than the
+baseline's, and the ratio can fall below 1. Prints both wall times and their
 ratio, and the whole `playpen explore` command's time too (start-up, the
 exploration, grounding the trace, writing the run; grounding has its own
 benchmark, bench_grounding.py).

@@ -19,6 +19,7 @@ from spec.fields import (
     NonEmpty,
     NonNegativeFloat,
     NonNegativeInt,
+    OneOf,
     PositiveFloat,
     PositiveInt,
     check_fields,
@@ -26,6 +27,7 @@ from spec.fields import (
 
 __all__ = [
     "FAULT_KINDS",
+    "LASER_CASTS",
     "BoxSpec",
     "CylinderSpec",
     "ExperimenterSpec",
@@ -138,6 +140,10 @@ class RobotSpec:
         return 2.0 * (self.radius - self.wheel_width)
 
 
+LASER_CASTS = ("exact", "pybullet")
+"""How :class:`LaserSpec` rays find their returns (its ``cast``)."""
+
+
 @dataclass(frozen=True)
 class LaserSpec:
     """A planar laser rangefinder on top of the robot.
@@ -146,6 +152,12 @@ class LaserSpec:
     the middle of its sector (180 rays over 180 degrees lie at -89.5 ... 89.5
     degrees). A ray with no return reads ``max_range``; a return gets Gaussian
     noise of ``noise_std`` metres.
+
+    ``cast``: how a ray finds its return. ``"exact"`` meets the rays with the
+    outlines where the solids cut the laser's plane, in closed form
+    (:mod:`sim.raycast`); ``"pybullet"`` casts them with pybullet's ray test,
+    which rounds the solids' edges by its collision margin and costs about ten
+    times more.
     """
 
     rays: PositiveInt = 180
@@ -153,6 +165,7 @@ class LaserSpec:
     max_range: PositiveFloat = 4.0
     noise_std: NonNegativeFloat = 0.01
     height: PositiveFloat = 0.3
+    cast: Annotated[str, OneOf(LASER_CASTS)] = "exact"
 
     def __post_init__(self) -> None:
         check_fields(self)

@@ -3,7 +3,9 @@
 :class:`World` owns its client (``pybullet.DIRECT``) and closes it; every call
 passes that client id. The robot moves only by its wheel motors: a command
 (drive, turn) becomes two wheel speeds, and :meth:`World.step` advances the
-physics. :meth:`World.scan` casts the laser's rays in one batch.
+physics. :meth:`World.scan` casts the laser's rays in one batch: in closed form
+against where the solids cut the laser's plane (:mod:`sim.raycast`), or with
+pybullet's ray test (``laser.cast``).
 """
 
 from __future__ import annotations
@@ -12,9 +14,10 @@ import math
 
 import numpy as np
 
+from sim import raycast
 from sim.bodies import GREEN, ORANGE, build_floor_and_walls, build_object, build_robot
 from sim.pybullet_quiet import pb
-from sim.specs import LaserSpec, ObjectsSpec, RobotSpec, WorldSpec
+from sim.specs import BoxSpec, LaserSpec, ObjectsSpec, RobotSpec, WorldSpec
 from sim.types import Command, Pose2D
 from spec.fields import BadField
 
@@ -83,6 +86,21 @@ class World:
         }
         for name in self._objects:
             self.park_object(name)
+        self._walls = raycast.edges_of(self._wall_sections())
+
+    def _wall_sections(self) -> list[np.ndarray]:
+        """Where the walls cut the laser's plane (they never move)."""
+        sections = []
+        for body in self._static[1:]:
+            (shape,) = pb.getCollisionShapeData(body, -1, physicsClientId=self._client)
+            half = np.asarray(shape[3]) / 2.0
+            centre, _ = pb.getBasePositionAndOrientation(body, physicsClientId=self._client)
+            section = raycast.box_section(
+                np.asarray(centre), np.eye(3), half, self.laser_spec.height
+            )
+            if section is not None:
+                sections.append(section)
+        return sections
 
     def close(self) -> None:
         """Disconnect the pybullet client. Safe to call twice."""
@@ -272,26 +290,69 @@ class World:
             pose = self.robot_pose()
         cos = np.cos(pose.yaw) * self._cos - np.sin(pose.yaw) * self._sin
         sin = np.sin(pose.yaw) * self._cos + np.cos(pose.yaw) * self._sin
+        ranges = None
+        if laser.cast == "exact":
+            origin = np.array((pose.x, pose.y))
+            ranges = self._cast_exact(origin, np.column_stack((cos, sin)))
+        if ranges is None:
+            ranges = self._cast_pybullet(pose, cos, sin)
+        hit = ranges <= laser.max_range
+        if laser.noise_std > 0:
+            ranges = ranges + hit * self._rng.normal(0.0, laser.noise_std, laser.rays)
+        np.clip(ranges, self._ray_start, laser.max_range, out=ranges)
+        ranges[~hit] = laser.max_range
+        return ranges
+
+    def _cast_pybullet(self, pose: Pose2D, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
+        """Ranges along the rays by pybullet's ray test, inf where a ray meets nothing."""
+        laser = self.laser_spec
         start = self._ray_start
-        frm = np.column_stack(
-            (pose.x + start * cos, pose.y + start * sin, np.full(laser.rays, laser.height))
-        )
-        to = np.column_stack(
-            (
-                pose.x + laser.max_range * cos,
-                pose.y + laser.max_range * sin,
-                np.full(laser.rays, laser.height),
-            )
-        )
+        level = np.full(laser.rays, laser.height)
+        frm = np.column_stack((pose.x + start * cos, pose.y + start * sin, level))
+        reach = laser.max_range
+        to = np.column_stack((pose.x + reach * cos, pose.y + reach * sin, level))
         hits = pb.rayTestBatch(frm, to, numThreads=1, physicsClientId=self._client)
         fraction = np.fromiter((h[2] for h in hits), dtype=float, count=laser.rays)
         hit = np.fromiter((h[0] >= 0 for h in hits), dtype=bool, count=laser.rays)
-        ranges = start + fraction * (laser.max_range - start)
-        if laser.noise_std > 0:
-            ranges = ranges + hit * self._rng.normal(0.0, laser.noise_std, laser.rays)
-        np.clip(ranges, start, laser.max_range, out=ranges)
-        ranges[~hit] = laser.max_range
-        return ranges
+        return np.where(hit, start + fraction * (laser.max_range - start), np.inf)
+
+    def _cast_exact(self, origin: np.ndarray, directions: np.ndarray) -> np.ndarray | None:
+        """Ranges along the rays to the first solid each enters (inf for none), or None
+        when an object stands so that its cut has no closed form here (a tilted
+        cylinder across the plane)."""
+        z = self.laser_spec.height
+        reach = self.laser_spec.max_range
+        polygons = []
+        circles = []
+        for name, body in self._objects.items():
+            spec = self.objects_spec.get(name)
+            position, quat = pb.getBasePositionAndOrientation(body, physicsClientId=self._client)
+            centre = np.asarray(position)
+            size = math.hypot(spec.footprint_radius, spec.height)
+            if math.hypot(*(centre[:2] - origin)) - size > reach:
+                continue  # parked, or out of range
+            rotation = np.asarray(pb.getMatrixFromQuaternion(quat)).reshape(3, 3)
+            if isinstance(spec, BoxSpec):
+                half = np.array((spec.length, spec.width, spec.height)) / 2.0
+                section = raycast.box_section(centre, rotation, half, z)
+                if section is not None:
+                    polygons.append(section)
+                continue
+            up = rotation[2, 2]  # the axis's vertical component
+            span = spec.height / 2 * abs(up) + spec.radius * math.sqrt(max(0.0, 1 - up * up))
+            if abs(z - centre[2]) >= span:
+                continue  # wholly above or below the plane
+            if abs(up) < raycast.UPRIGHT_COS:
+                return None
+            along = (z - centre[2]) / up
+            if abs(along) > spec.height / 2:
+                continue
+            circles.append((centre[:2] + rotation[:2, 2] * along, spec.radius))
+        edges = self._walls
+        if polygons:
+            more = raycast.edges_of(polygons)
+            edges = (np.concatenate((edges[0], more[0])), np.concatenate((edges[1], more[1])))
+        return raycast.cast(origin, directions, edges, circles, self._ray_start)
 
     def render_top(self, width: int = 320, height: int = 320) -> np.ndarray:
         """A top-down RGB image (height x width x 3, uint8) of the room's middle."""
