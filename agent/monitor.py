@@ -90,14 +90,18 @@ class View:
         )
 
     def state(self) -> PoseState:
-        """The observed state; in contact (the push law's context holds) near the
-        contact offset of the robot's sector, the robot *is* at that offset."""
+        """The observed state; in contact (the push law's context holds) within a cell of
+        the contact point of the robot's sector, the robot *is* at its contact offset.
+        Measured from the point, not the offset: on a diagonal sector the offset lies
+        up to half a cell farther out on each axis, and a robot touching the can 11 degrees off the
+        sector's line, 1.07 cells from the offset, read as out of contact at every
+        turn, so that 61 replans turned it back and forth (fresh seed 103)."""
         robot, heading = self.robot()
         state = self.domain.state_of(robot, heading, self._object(), self.target)
         offset, _, _ = self._continuous()
-        contact = self.domain.geometry.contact_offset(state.sector)
-        if self.in_contact() and _gap(offset, contact) <= 1.0:
-            state = PoseState(state.cell, contact, state.sector)
+        geometry = self.domain.geometry
+        if self.in_contact() and _gap(offset, geometry.contact_point(state.sector)) <= 1.0:
+            state = PoseState(state.cell, geometry.contact_offset(state.sector), state.sector)
         return state
 
     def centred(self, sector: int) -> bool:
@@ -117,8 +121,12 @@ class View:
         turn = wrap_angle(heading - expected.sector * sector)
         if abs(turn) > _SLACK * sector or _gap(cell, expected.cell) > _SLACK:
             return False
-        contact = self.domain.geometry.contact_offset(expected.sector)
-        if expected.offset == contact and self.in_contact() and _gap(offset, contact) <= 1.0:
+        geometry = self.domain.geometry
+        if (
+            expected.offset == geometry.contact_offset(expected.sector)
+            and self.in_contact()
+            and _gap(offset, geometry.contact_point(expected.sector)) <= 1.0
+        ):
             return True
         rounded = (round(offset[0]), round(offset[1]))
         if not self.domain.geometry.allowed(rounded):

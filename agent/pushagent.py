@@ -1,6 +1,8 @@
 """The planner-and-laws agent of a push, as a policy over the push task's environment.
 
-The robot looks around (its first turning law) until it has seen the object,
+The robot looks around (its first turning law) until it has recognised the
+object, nearing it by the approach law while it sees it but cannot yet tell
+where it stands,
 reads the abstract state off its own percepts (its pose, and where it
 believes the object is, :class:`agent.belief.Belief`: the median of its last
 few sightings, the last one kept while the object is out of view), plans in
@@ -50,7 +52,7 @@ from agent.pushenv import Goal
 from agent.runner import LawRunner
 from agent.specs import PlanSpec
 from learner.laws import ControlLaw
-from planner.executive import PAPER, Chaining
+from planner.executive import PAPER, Chaining, feature_value
 from planner.lattice import PUSH_LAW, TURN_LAWS
 from planner.pose import PoseDomain
 from planner.replan import Replanner
@@ -58,7 +60,10 @@ from planner.solve import Status
 from sim.specs import LaserSpec
 from sim.types import Command
 
-__all__ = ["FINISH_AROUND", "AgentOutcome", "Ending", "PushAgent"]
+__all__ = ["APPROACH_LAW", "FINISH_AROUND", "AgentOutcome", "Ending", "PushAgent"]
+
+APPROACH_LAW = "min-distance:down"
+"""The law that brings the robot nearer an object it sees (the paper's approach law)."""
 
 FINISH_AROUND = 2
 """How far the finishing lattice's object cells reach from the goal, in coarse cells:
@@ -99,6 +104,24 @@ class AgentOutcome:
     status: str
     message: str
     ending: Ending
+
+
+def _may_near(law: ControlLaw, percept: Percept | None) -> bool:
+    """Whether ``percept`` shows the object whole and the approach ``law`` may still
+    bring the robot nearer it: its context's bounds on ``min-distance`` hold (those
+    on the bearing its chaining meets by turning). An image the field of view cuts
+    is left to the look around, which turns it into view: neared, a can at the
+    edge of the view left it, and the robot chased the scraps (fresh seed 107)."""
+    if percept is None or percept.object_track < 0 or percept.object_cut:
+        return False
+    distance = feature_value(percept.features, "min-distance")
+    if not math.isfinite(distance):
+        return False
+    return all(
+        bool(atom.holds(np.asarray(distance)))
+        for atom in law.context
+        if atom.variable == "min-distance"
+    )
 
 
 def _finishing(domain: PoseDomain, cell: float) -> PoseDomain | None:
@@ -261,8 +284,14 @@ class PushAgent:
             # not recognised it for plan.lost_seconds, so looking on would never end
             return belief.object is not None or frames.frame >= look_until or lost()
 
+        approach = by_id.get(APPROACH_LAW)
         while not looked():
-            yield from run_law(turning.id, looked)
+            # an object in view but not recognised is neared by the approach law: from
+            # afar a bin shows one face, which pins no pose, and the robot turning on
+            # the spot never recognised it (fresh seed 107); a learner step at a time
+            near = approach is not None and _may_near(approach, frames.percept)
+            law = approach.id if near else turning.id
+            yield from self.runner.steps(frames, law, looked, self.decide_every, limit)
         # the robot stops when it sees the object in the goal cell of its finest
         # lattice (within half the cell's diagonal of the goal, inside the tolerance
         # by the margin of its perception), or within the tolerance when that is the

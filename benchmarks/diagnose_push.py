@@ -33,7 +33,7 @@ OBJECTS = ["bin", "can"]  # bench_push's default --objects, whose order numbers 
 def trace(run: RunDir, name: str, index: int, overrides: list[str]) -> dict:
     """The push's frames (truth and percepts) and the agent's outcome."""
     config = apply_overrides(learned_config(run), overrides)
-    found = [t for t in tasks(config, [name], index + 1) if t[0] == name]
+    found = [t for t in tasks(config, OBJECTS, index + 1) if t[0] == name]
     _, _, start, goal = found[index]
     # bench_push numbers an object's pushes 1000 * (its place in --objects + 1) + i
     episode = 1000 * (OBJECTS.index(name) + 1) + index

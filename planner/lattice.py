@@ -100,6 +100,14 @@ class PoseGeometry:
         steps = max(1, round(self.contact / (self.cell * math.hypot(dx, dy))))
         return (-steps * dx, -steps * dy)
 
+    def contact_point(self, sector: int) -> tuple[float, float]:
+        """Where the robot stands in contact straight behind the object along ``sector``,
+        in cells (unrounded): :meth:`contact_offset` is the lattice offset nearest it,
+        which on a diagonal sector lies up to half a cell's diagonal farther out."""
+        dx, dy = DIRECTIONS[sector]
+        steps = self.contact / (self.cell * math.hypot(dx, dy))
+        return (-steps * dx, -steps * dy)
+
     def allowed(self, offset: Cell) -> bool:
         """Whether the robot may stand at ``offset``: a contact offset, or clear of the
         object by half a cell more than the contact distance (so that moving around

@@ -84,3 +84,28 @@ def test_a_push_step_ends_once_the_object_has_gone_a_cell(aside, seen, frames, o
     assert sent in frames
     assert steps[0].outcome == outcome
     assert deviated == (outcome == "deviated")
+
+
+@pytest.mark.parametrize(
+    ("offset", "at_contact"),
+    [
+        ((-3.05, 1.93), True),  # touching 11 degrees off the diagonal: 1.07 cells from (-3, 3)
+        ((-2.52, 2.52), True),  # straight behind the object, in contact
+        ((-3.6, 1.4), False),  # more than a cell from where contact is: another offset
+    ],
+)
+def test_in_contact_on_a_diagonal_the_robot_is_at_the_contact_offset(offset, at_contact):
+    contact = 0.356  # a default run's (2026-12-17): the diagonal offset (-3, 3) lies 0.42 m out
+    domain = pose_domain(LAWS, PoseGeometry(cell=CELL, contact=contact, reach=0.6, floor=0.6))
+    features = {
+        "robot-position": (offset[0] * CELL, offset[1] * CELL),
+        "robot-heading": (1.0, -1.0),  # sector 7, pushing down and to the right
+        "min-distance": (0.15,),  # in the push law's context
+        "mean-index": (0.0,),
+    }
+    body = SimpleNamespace(percept=SimpleNamespace(features=features))
+    view = View(domain, body, SimpleNamespace(object=(0.0, 0.0)), (0.0, 0.0), PUSH)
+    state = view.state()
+    assert state.sector == 7
+    assert (state.offset == domain.geometry.contact_offset(7)) == at_contact
+    assert domain.geometry.contact_offset(7) == (-3, 3)

@@ -129,3 +129,42 @@ def test_the_belief_rides_out_one_misread_frame_and_forgets_old_sightings():
     # pushed on and seen again a second later, on one frame: the old sightings are gone
     belief.see(sighting(1.5, 0.12))
     assert belief.object == pytest.approx((0.12, 0.5))
+
+
+def test_the_agent_nears_an_object_it_sees_but_cannot_place_and_turns_when_it_sees_none(
+    default_evaluated,
+):
+    from agent.body import Percept
+    from agent.pushagent import APPROACH_LAW
+    from planner.lattice import TURN_LAWS
+    from playpen.records import accepted_laws
+    from sim.types import Pose2D
+
+    run = default_evaluated[0]
+    laws = accepted_laws(run)
+    approach = dict(next(law for law in laws if law.id == APPROACH_LAW).command)
+    turning = dict(next(law for law in laws if law.id in TURN_LAWS.values()).command)
+    assert approach["drive"] > 0  # the learned approach drives; the turning law does not
+    assert turning["drive"] == 0
+
+    def first_command(features: dict, track: int, cut: bool = False) -> np.ndarray:
+        made = playpen.envs.make_push_env(run.path, "bin")
+        agent = playpen.envs.planner_agent(made)
+        percept = Percept(
+            0.0, Pose2D(0, 0, 0), np.zeros(180), features, object_track=track, object_cut=cut
+        )
+        info = {"frame": 0, "percepts": [percept], "episode": 7}
+        command = agent({"desired_goal": np.array([0.1, 0.1])}, info)
+        made.close()
+        return command
+
+    unplaced = {
+        "object-position": (float("nan"), float("nan")),
+        "min-distance": (0.65,),
+        "mean-index": (0.0,),  # straight ahead: the approach law's context holds
+    }
+    assert first_command(unplaced, track=3) == pytest.approx([approach["drive"], approach["turn"]])
+    turn = pytest.approx([turning["drive"], turning["turn"]])
+    # seen nothing, or a scrap at the edge of the view: it looks around
+    assert first_command({"object-position": (float("nan"), float("nan"))}, track=-1) == turn
+    assert first_command(unplaced, track=3, cut=True) == turn
