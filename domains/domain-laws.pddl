@@ -40,14 +40,14 @@
   :effect (and (not (mean-index-in ?src)) (mean-index-in ?dst)))
  (:action mean-index-down
   :parameters ( ?src - mean-index-region ?dst - mean-index-region)
-  :precondition (and (mean-index-in ?src) (mean-index-down-to ?src ?dst) (mean-index-from-1 ?src) (mean-index-below-7 ?src))
+  :precondition (and (mean-index-in ?src) (mean-index-down-to ?src ?dst) (mean-index-below-7 ?src) (mean-index-from-2 ?src))
   :effect (and (not (mean-index-in ?src)) (mean-index-in ?dst)))
  (:action min-distance-down
   :parameters ( ?src_0 - min-distance-region ?dst_0 - min-distance-region ?in-mean-index - mean-index-region)
-  :precondition (and (min-distance-in ?src_0) (min-distance-down-to ?src_0 ?dst_0) (mean-index-in ?in-mean-index) (min-distance-from-1 ?src_0) (mean-index-from-3 ?in-mean-index) (mean-index-below-4 ?in-mean-index))
+  :precondition (and (min-distance-in ?src_0) (min-distance-down-to ?src_0 ?dst_0) (mean-index-in ?in-mean-index) (min-distance-from-1 ?src_0) (mean-index-below-4 ?in-mean-index) (mean-index-from-3 ?in-mean-index))
   :effect (and (not (min-distance-in ?src_0)) (min-distance-in ?dst_0)))
  (:action object-position-direction-robot-heading
   :parameters ( ?in-mean-index - mean-index-region ?in-min-distance - min-distance-region)
-  :precondition (and (mean-index-in ?in-mean-index) (min-distance-in ?in-min-distance) (min-distance-below-0 ?in-min-distance) (mean-index-from-2 ?in-mean-index) (mean-index-below-6 ?in-mean-index))
+  :precondition (and (mean-index-in ?in-mean-index) (min-distance-in ?in-min-distance) (min-distance-below-0 ?in-min-distance) (mean-index-below-6 ?in-mean-index) (mean-index-from-1 ?in-mean-index))
   :effect (and (ran-object-position-direction-robot-heading)))
 )

@@ -3,7 +3,7 @@
 ; action push: law object-position:direction[robot-heading]
 ; action turn-down: law robot-heading-angle:down
 ; action turn-up: law robot-heading-angle:up
-; cells of 0.1 m; contact at 0.356 m (the push law's context, measured); floor radius 0.6 m
+; cells of 0.1 m; contact at 0.376 m (the push law's context, measured); floor radius 0.6 m
 (define (domain playpen-pose-domain)
  (:requirements :strips :typing)
  (:types cell offset sector)
