@@ -4,10 +4,11 @@ Runs `playpen run --out <fresh folder>` as a user would (a subprocess, so
 start-up counts), then reads the stage times it recorded (RUN/timings.json)
 and prints them with the whole command's wall time. The baseline, measured in
 the same run: a bare pybullet loop (bench_explore.py's, replaying the run's
-own exploration) gives the cost of one simulated second of physics and laser
-alone; times every simulated second the experiment made (exploration,
-evaluation episodes, push demos), split over the workers, it is the wall time
-the simulation alone would need. The ratio says how much the rest costs.
+own exploration, its rays cast by pybullet's ray test) gives the cost of one
+simulated second of physics and laser alone; times every simulated second
+the experiment made (exploration, evaluation episodes, push demos), split
+over the workers, it is the wall time the simulation alone would need. The
+ratio says how much the rest costs.
 
     .venv/bin/python benchmarks/bench_run.py                 # default config, 2 workers
     .venv/bin/python benchmarks/bench_run.py --keep runs/bench --set explore.episodes=4
