@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from sim import raycast
+import sim.raycast as raycast
 from sim.bodies import GREEN, ORANGE, build_floor_and_walls, build_object, build_robot
 from sim.pybullet_quiet import pb
 from sim.specs import BoxSpec, LaserSpec, ObjectsSpec, RobotSpec, WorldSpec

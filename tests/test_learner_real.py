@@ -44,16 +44,19 @@ def test_min_distance_goes_down_by_driving_towards_the_object(laws):
     assert bounds["<="] > 0 > bounds[">="]
 
 
-def test_the_object_moves_along_the_heading_when_pushed(laws):
+def test_the_object_moves_along_the_heading_when_pushed(laws, default_run):
+    config = default_run[0]
     law = laws["object-position:direction[robot-heading]"]
     (drive,) = _result(law, "drive")
     assert drive.op == ">="
     assert drive.threshold > 0
     assert dict(law.command) == {"drive": 0.15, "turn": 0.0}
-    # only in contact: the laser centre within a robot radius and a few cm of the object
+    # only near contact: where one learner step's drive reaches the object (the laser's
+    # centre is the robot's, a radius from its rim) and carries it on by the law's eps
     (near,) = [a for a in law.context if a.variable == "min-distance"]
+    travel = dict(law.command)["drive"] * config.learn.step_seconds
     assert near.op == "<="
-    assert near.threshold < 0.25
+    assert near.threshold < config.robot.radius + travel - law.epsilon
     assert law.train.precision > 0.7
 
 
