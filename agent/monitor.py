@@ -129,7 +129,7 @@ class View:
         ):
             return True
         rounded = (round(offset[0]), round(offset[1]))
-        if not self.domain.geometry.allowed(rounded):
+        if not geometry.allowed(rounded):
             # too near the object to be a state of its own: it is the expected
             # offset when that is a neighbour (else every turn in place, shifting
             # the robot's centre a little, would flip it between two offsets)

@@ -87,6 +87,15 @@ class World:
         for name in self._objects:
             self.park_object(name)
         self._walls = raycast.edges_of(self._wall_sections())
+        # per object, what the closed-form cast reads of it every scan: its body, its
+        # spec, how far from its centre it may reach, and a box's half extents
+        self._solids = []
+        for name, body in self._objects.items():
+            spec = self.objects_spec.get(name)
+            half = None
+            if isinstance(spec, BoxSpec):
+                half = np.array((spec.length, spec.width, spec.height)) / 2.0
+            self._solids.append((body, spec, math.hypot(spec.footprint_radius, spec.height), half))
 
     def _wall_sections(self) -> list[np.ndarray]:
         """Where the walls cut the laser's plane (they never move)."""
@@ -308,13 +317,13 @@ class World:
         laser = self.laser_spec
         start = self._ray_start
         level = np.full(laser.rays, laser.height)
-        frm = np.column_stack((pose.x + start * cos, pose.y + start * sin, level))
         reach = laser.max_range
+        frm = np.column_stack((pose.x + start * cos, pose.y + start * sin, level))
         to = np.column_stack((pose.x + reach * cos, pose.y + reach * sin, level))
         hits = pb.rayTestBatch(frm, to, numThreads=1, physicsClientId=self._client)
         fraction = np.fromiter((h[2] for h in hits), dtype=float, count=laser.rays)
         hit = np.fromiter((h[0] >= 0 for h in hits), dtype=bool, count=laser.rays)
-        return np.where(hit, start + fraction * (laser.max_range - start), np.inf)
+        return np.where(hit, start + fraction * (reach - start), np.inf)
 
     def _cast_exact(self, origin: np.ndarray, directions: np.ndarray) -> np.ndarray | None:
         """Ranges along the rays to the first solid each enters (inf for none), or None
@@ -324,16 +333,13 @@ class World:
         reach = self.laser_spec.max_range
         polygons = []
         circles = []
-        for name, body in self._objects.items():
-            spec = self.objects_spec.get(name)
+        for body, spec, size, half in self._solids:
             position, quat = pb.getBasePositionAndOrientation(body, physicsClientId=self._client)
             centre = np.asarray(position)
-            size = math.hypot(spec.footprint_radius, spec.height)
             if math.hypot(*(centre[:2] - origin)) - size > reach:
                 continue  # parked, or out of range
             rotation = np.asarray(pb.getMatrixFromQuaternion(quat)).reshape(3, 3)
-            if isinstance(spec, BoxSpec):
-                half = np.array((spec.length, spec.width, spec.height)) / 2.0
+            if half is not None:  # a box
                 section = raycast.box_section(centre, rotation, half, z)
                 if section is not None:
                     polygons.append(section)
