@@ -20,7 +20,7 @@ import numpy as np
 
 from agent.runner import Senses
 from learner.laws import ControlLaw
-from planner.lattice import DIRECTIONS, SECTORS, PoseState
+from planner.lattice import DIRECTIONS, SECTORS, PoseState, action_kind
 from planner.pose import PoseDomain
 from planner.solve import PlanStep
 from sim.types import Command, wrap_angle
@@ -178,7 +178,7 @@ def execute(
 
         def arrived(
             expected: PoseState = expected,
-            action: str = step.action,
+            action: str = action_kind(step.action)[0],
             robot_from: tuple[float, float] = robot_from,
             object_from: tuple[float, float] | None = object_from,
         ) -> bool:

@@ -21,8 +21,14 @@ of its own) on the task its translator wrote; the ratio is pyperplan's
 against Fast Downward's. This is the measurement behind keeping Fast
 Downward as the push's planner.
 
-Aim (issue 16): pyperplan's command line solves the default run's exported pose
-and law problems in under 10 s each.
+With ``--optimal``, a third table solves each pose problem with both planners'
+optimal searches through unified-planning (``fast-downward-opt``,
+``pyperplan-opt``: A*), whose plans must be of the same length; the
+satisficing searches of the first table need not agree (greedy search takes
+the first plan its heuristic leads to). pyperplan's A* takes minutes a problem.
+
+Aims (issue 16): pyperplan's command line solves the default run's exported pose
+and law problems in under 10 s each; the optimal plans are of one length.
 """
 
 from __future__ import annotations
@@ -40,6 +46,7 @@ from pyperplan.heuristics.relaxation import hFFHeuristic
 from pyperplan.planner import _ground, _parse
 from pyperplan.search import greedy_best_first_search
 from unified_planning.io import PDDLReader
+from unified_planning.shortcuts import OneshotPlanner, get_environment
 
 from planner.downward import search
 from planner.facts import facts_only
@@ -76,6 +83,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--domains", type=Path, default=ROOT / "domains")
     parser.add_argument("--timeout", type=float, default=120.0, help="s per planner and problem")
+    parser.add_argument(
+        "--optimal", action="store_true", help="also both optimal searches (minutes a problem)"
+    )
     args = parser.parse_args()
     problems = sorted(args.domains.glob("problem-*.pddl"))
     if not problems:
@@ -115,6 +125,35 @@ def main() -> None:
         print(
             f"{problem.name:28s} {grounded:16.2f} s {in_process:9.3f} s {length:>6} "
             f"{fd_s:9.3f} s {'-' if fd_n is None else fd_n:>6} {in_process / fd_s:5.1f}"
+        )
+    if args.optimal:
+        optimal_table(args.domains, [p for p in problems if not p.name.startswith("problem-laws")])
+
+
+def optimal(problem, name: str, timeout: float) -> tuple[float, int | None]:
+    """Wall seconds and plan length (None: none in time) of the optimal engine ``name``."""
+    get_environment().credits_stream = None
+    start = time.perf_counter()
+    with OneshotPlanner(name=name) as engine:
+        result = engine.solve(problem, timeout=timeout)
+    length = len(result.plan.actions) if result.plan is not None else None
+    return time.perf_counter() - start, length
+
+
+def optimal_table(domains: Path, problems: list[Path]) -> None:
+    """Both planners' optimal searches on each pose problem: their plans' lengths agree."""
+    print()
+    print("optimal searches through unified-planning (A*)")
+    print(f"{'problem':28s} {'fast-downward-opt':>18s} {'pyperplan-opt':>16s} same length")
+    for problem in problems:
+        parsed = facts_only(
+            PDDLReader().parse_problem(str(domains / "domain-pose.pddl"), str(problem))
+        )
+        fd_s, fd_n = optimal(parsed, "fast-downward-opt", 600.0)
+        pp_s, pp_n = optimal(parsed, "pyperplan-opt", 900.0)
+        print(
+            f"{problem.name:28s} {fd_s:9.2f} s {fd_n!s:>6} {pp_s:9.2f} s {pp_n!s:>4} "
+            f"{'yes' if fd_n is not None and fd_n == pp_n else 'NO'}"
         )
 
 

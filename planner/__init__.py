@@ -7,7 +7,8 @@ every plan validated), ``compile`` (the law domain: regions between the
 laws' thresholds, a law an action), ``lattice`` (the pose domain's cells,
 sectors and states, and the ids of the laws it needs), ``pose`` (the pose
 domain: moves, turns and pushes from the laws), ``engines`` (the planners'
-names), ``facts`` (a problem handed on as its true facts), ``replan`` (a
+names), ``facts`` (a problem handed on as its true facts), ``writing``
+(a problem as PDDL, the same text in every process), ``replan`` (a
 push's task grounded once, by ``sas`` or Fast Downward's translator in
 ``downward``, and searched from every replan; each plan checked by
 ``replay``).

@@ -2,9 +2,10 @@
 
 unified-planning works out a problem's kind afresh on every access (a dozen
 per solve), and lists *every* grounding of every fluent when it writes or
-checks a problem (``Problem.initial_values``): for the pose domain's
-``cell-next(cell, sector, cell)`` over a full playpen that is 788 000
-groundings and 2.5 minutes a write. :class:`FactsProblem` works out its kind
+checks a problem (``Problem.initial_values``): for an adjacency
+``cell-next(cell, sector, cell)`` over a full playpen (the pose domain's
+model before its actions were split by sector) that was 788 000 groundings
+and 2.5 minutes a write. :class:`FactsProblem` works out its kind
 once and gives only the facts set true, which is the whole initial state
 when every fluent defaults to false (as in PDDL, and in the problems
 :mod:`planner.pose` builds). :func:`facts_only` turns any such problem, one

@@ -28,10 +28,14 @@ __all__ = [
     "MOVE_LAW",
     "PUSH_LAW",
     "SECTORS",
+    "STEPS",
     "TURN_LAWS",
     "Cell",
     "PoseGeometry",
     "PoseState",
+    "action_kind",
+    "action_name",
+    "sector_name",
     "sector_of",
 ]
 
@@ -51,12 +55,38 @@ DIRECTIONS: tuple[tuple[int, int], ...] = (
 
 MOVE_LAW = "robot-position:direction[robot-heading]"
 """The law of ``move``: the self-model's drive law."""
+STEPS = ("move", "push")
+"""The actions the domain has one of per sector (``move-s0`` ... ``push-s7``): each
+names its sector, so that the static facts it reads are its sector's alone."""
 TURN_LAWS = {"turn-up": "robot-heading-angle:up", "turn-down": "robot-heading-angle:down"}
 """The laws of ``turn-up`` and ``turn-down``, by action."""
 PUSH_LAW = "object-position:direction[robot-heading]"
 """The law of ``push``: the object moves along the robot's heading, in contact."""
 
 Cell = tuple[int, int]
+
+
+def sector_name(sector: int) -> str:
+    """The PDDL name of ``sector``: ``s0`` ... ``s7``."""
+    return f"s{sector}"
+
+
+def action_name(kind: str, sector: int) -> str:
+    """The name of the ``kind`` action (``move`` or ``push``) of ``sector``: ``push-s3``."""
+    return f"{kind}-{sector_name(sector)}"
+
+
+def action_kind(action: str) -> tuple[str, int | None]:
+    """What an action name is: its kind (move, push, turn-up, turn-down) and, for a
+    per-sector action, its sector.
+
+    >>> action_kind("push-s3"), action_kind("turn-up"), action_kind("move")
+    (('push', 3), ('turn-up', None), ('move', None))
+    """
+    kind, _, tail = action.rpartition("-s")
+    if kind in STEPS and tail.isdigit() and int(tail) < SECTORS:
+        return kind, int(tail)
+    return action, None
 
 
 def sector_of(heading: float) -> int:
@@ -129,8 +159,14 @@ class PoseState:
     sector: int
 
     def after(self, action: str) -> PoseState:
-        """The state one action later (its nominal effect)."""
+        """The state one action later (its nominal effect). A per-sector action
+        (``push-s3``) is taken in its own sector; a bare ``move`` or ``push`` in this
+        state's."""
+        kind, sector = action_kind(action)
+        if sector is not None and sector != self.sector:
+            raise PlannerError(f"action {action!r}: taken facing sector {self.sector}, not its own")
         dx, dy = DIRECTIONS[self.sector]
+        action = kind
         if action == "move":
             return PoseState(self.cell, (self.offset[0] + dx, self.offset[1] + dy), self.sector)
         if action == "push":

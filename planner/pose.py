@@ -10,43 +10,56 @@ robot's position is kept *relative to the object*, as an offset in cells
 direction is a step to one of the eight neighbouring cells. Offsets nearer
 the object than the contact distance are not states: the robot would be
 inside the object. Keeping the robot relative to the object keeps the
-ground problem small (a move names two offsets and a sector, not the
-object's cell as well) and makes "the robot is in contact behind the
+ground problem small (a move names two offsets, not the object's cell as
+well) and makes "the robot is in contact behind the
 object" one static fact per sector.
 
 Actions, each from one accepted law (:attr:`PoseDomain.law_of`), each with
-at most four parameters:
+at most three parameters. The sectors are the domain's constants
+(``s0`` ... ``s7``), and a move or a push is one action per sector, so that
+each reads its own sector's static facts:
 
-- ``move(o1, o2, s)`` from ``robot-position direction[robot-heading]`` (the
-  self-model's drive law): facing sector ``s``, the robot's offset moves
-  from ``o1`` to ``o2``, the next offset along ``s`` (static
-  ``offset-next(o1, s, o2)``, listed only between offsets not inside the
+- ``move-sK(o1, o2)`` from ``robot-position direction[robot-heading]`` (the
+  self-model's drive law): facing sector ``K``, the robot's offset moves
+  from ``o1`` to ``o2``, the next offset along ``K`` (static
+  ``offset-next-sK(o1, o2)``, listed only between offsets not inside the
   object).
 - ``turn-up(s1, s2)`` / ``turn-down(s1, s2)`` from ``robot-heading-angle`` ``up``
   / ``down``: the heading moves one sector counter-clockwise / clockwise
   (static ``sector-next``).
-- ``push(o, c1, c2, s)`` from ``object-position direction[robot-heading]``:
-  the object moves from cell ``c1`` to the next cell along the robot's
-  sector ``s`` (static ``cell-next(c1, s, c2)``), the robot with it (its
-  offset does not change). Its preconditions are the law's context
-  translated into cell relations: ``min-distance <= theta`` becomes "the
-  robot stands at offset ``o``, the contact offset of its sector" (static
-  ``contact(o, s)``), the offset of length ``contact`` straight behind the
-  object, where ``contact`` is the robot-to-object centre distance at which
-  the law's context holds (:class:`PoseGeometry`; the application measures
-  it from the run, per object); ``mean-index`` bounds must admit the object
-  dead ahead, which the contact offset puts it at. An atom the domain
-  cannot translate is refused with its name.
+- ``push-sK(behind, c1, c2)`` from ``object-position direction[robot-heading]``:
+  the object moves from cell ``c1`` to the next cell along sector ``K``
+  (static ``cell-next-sK(c1, c2)``), the robot with it (its offset does not
+  change). Its preconditions are the law's context translated into cell
+  relations: ``min-distance <= theta`` becomes "the robot stands at
+  ``behind``, the contact offset of its sector" (static ``contact-sK``; the
+  eight contact offsets are of type ``stance``, a kind of offset), the
+  offset of length ``contact`` straight behind the object, where ``contact``
+  is the robot-to-object centre distance at which the law's context holds
+  (:class:`PoseGeometry`; the application measures it from the run, per
+  object); ``mean-index`` bounds must admit the object dead ahead, which the
+  contact offset puts it at. An atom the domain cannot translate is refused
+  with its name.
 
-Everything is lifted: the domain has no constants. The cells, offsets and
-sectors are the problem's objects, and their adjacency is static facts, one
-per cell (or offset) and sector, so the ground actions grow linearly with
-the cells: ``move`` one per offset and sector, ``push`` one per cell and
-sector. (An earlier model named cells by two coordinates and steps by a
-coordinate sum: its ``move`` had seven parameters, and pyperplan, which
-grounds every combination of parameter values, did not finish grounding it
-in two minutes.) Neither domain uses negative preconditions (pyperplan has
-none).
+Only the first four sectors have adjacency facts: sector ``K + 4`` points
+the other way, so its actions read sector ``K``'s backwards (``push-s4``
+needs ``cell-next-s0(c2, c1)``). The cells, offsets and the problem's
+adjacency are the problem's objects and static facts, one per cell (or
+offset) and pair of opposite sectors, so the ground actions grow linearly
+with the cells: ``move-sK`` one per offset, ``push-sK`` one per cell.
+
+The shape is for planners that ground naively. pyperplan tries every
+combination of the objects each parameter's static facts name, and for
+each parameter it scans the whole initial state: an earlier model whose
+``push(o, c1, c2, s)`` named its sector and offset as parameters gave it
+5.8 million combinations to try and 13.5 s of grounding on a default run's
+problem; one push per sector, its stance a type of eight objects, and half
+the adjacency facts bring that to 0.66 million and about 5 s. (A model
+before that named cells by two coordinates: its ``move`` had seven
+parameters, and pyperplan did not finish grounding it in two minutes.)
+Neither domain uses negative preconditions (pyperplan has none).
+:mod:`planner.writing` writes the constants in order, so that the exported
+domain is the same file from every process.
 
 The lattice itself (sectors, offsets, the abstract state and its nominal
 successors) and the ids of the laws the actions come from are in
@@ -75,6 +88,8 @@ from planner.lattice import (
     Cell,
     PoseGeometry,
     PoseState,
+    action_name,
+    sector_name,
     sector_of,
 )
 
@@ -111,6 +126,7 @@ class PoseDomain:
     actions: tuple[InstantaneousAction, ...] = field(repr=False)
     fluents: dict[str, Fluent] = field(repr=False)
     types: dict[str, object] = field(repr=False)
+    constants: tuple[Object, ...] = field(repr=False, default=())
 
     def cells(self, goal: tuple[float, float], margin: float = 0.0) -> list[Cell]:
         """The lattice cells (anchored at ``goal``) whose centres lie on the floor, or
@@ -188,30 +204,32 @@ class PoseDomain:
                 f"(radius {self.geometry.floor} m)"
             )
         offsets = self.offsets(self.reach_of(start, reach))
-        if start.offset not in offsets:
-            offsets.append(start.offset)
-        free = set(offsets)  # where a move may end
+        contacts = [self.geometry.contact_offset(s) for s in range(SECTORS)]
         place = {cell: _cell_name("c", cell) for cell in cells}
         floor = dict(place)
         if start.cell not in place:  # off the floor: it may be pushed back on
             place[start.cell] = _cell_name("c", start.cell)
-        contacts = [self.geometry.contact_offset(s) for s in range(SECTORS)]
-        stand = {o: _cell_name("o", o) for o in sorted({*offsets, *contacts})}
-        sector = [f"s{s}" for s in range(SECTORS)]
+        stand = {o: _cell_name("o", o) for o in sorted({*offsets, start.offset, *contacts})}
+        sector = [sector_name(s) for s in range(SECTORS)]
         static: list[tuple[str, ...]] = []
         for s, (dx, dy) in enumerate(DIRECTIONS):
-            static.append(("sector-next", sector[s], sector[(s + 1) % SECTORS]))
-            static.append(("contact", stand[contacts[s]], sector[s]))
+            k = sector[s]
+            static.append(("sector-next", k, sector[(s + 1) % SECTORS]))
+            static.append((f"contact-{k}", stand[contacts[s]]))
+            if s >= SECTORS // 2:
+                continue  # the opposite sector's facts, read backwards (_adjacency)
             for (i, j), here in place.items():
-                there = floor.get((i + dx, j + dy))
+                there = place.get((i + dx, j + dy))
                 if there is not None:
-                    static.append(("cell-next", here, sector[s], there))
+                    static.append((f"cell-next-{k}", here, there))
             for (i, j), here in stand.items():
-                if (i + dx, j + dy) in free:
-                    static.append(("offset-next", here, sector[s], stand[(i + dx, j + dy)]))
+                there = stand.get((i + dx, j + dy))
+                if there is not None:
+                    static.append((f"offset-next-{k}", here, there))
+        stances = set(contacts)
         objects = (
             *((name, "cell") for name in place.values()),
-            *((name, "offset") for name in stand.values()),
+            *((name, "stance" if o in stances else "offset") for o, name in stand.items()),
             *((name, "sector") for name in sector),
         )
         return PoseFacts(
@@ -245,7 +263,10 @@ class PoseDomain:
             problem.add_fluent(fluent, default_initial_value=False)
         for action in self.actions:
             problem.add_action(action)
-        objects = {n: Object(n, self.types[kind]) for n, kind in facts.objects}
+        objects = {o.name: o for o in self.constants}
+        for name, kind in facts.objects:
+            if name not in objects:
+                objects[name] = Object(name, self.types[kind])
         problem.add_objects(list(objects.values()))
         f = self.fluents
         for fluent, *args in (*facts.static, *facts.state):
@@ -257,6 +278,15 @@ class PoseDomain:
 
 def _cell_name(prefix: str, cell: Cell) -> str:
     return prefix + "".join(f"-m{-v}" if v < 0 else f"-p{v}" for v in cell)
+
+
+def _adjacency(f: dict[str, Fluent], kind: str, sector: int, here, there):
+    """``there`` is the next ``kind`` (cell or offset) from ``here`` along ``sector``: the
+    static fact of the sector for the first four sectors, the opposite sector's read
+    backwards for the other four (half the static facts, the same relation)."""
+    if sector < SECTORS // 2:
+        return f[f"{kind}-next-{sector_name(sector)}"](here, there)
+    return f[f"{kind}-next-{sector_name(sector - SECTORS // 2)}"](there, here)
 
 
 def _law(laws: Sequence[ControlLaw], law_id: str) -> ControlLaw | None:
@@ -331,25 +361,33 @@ def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomai
     """
     push, move, turns = _needed_laws(laws)
     cell, offset, sector = UserType("cell"), UserType("offset"), UserType("sector")
+    stance = UserType("stance", offset)  # the contact offsets: a push names no other
+    sectors = tuple(Object(sector_name(s), sector) for s in range(SECTORS))
     f = {
         "object-at": Fluent("object-at", BoolType(), c=cell),
         "robot-at": Fluent("robot-at", BoolType(), o=offset),
         "facing": Fluent("facing", BoolType(), s=sector),
-        "cell-next": Fluent("cell-next", BoolType(), c1=cell, s=sector, c2=cell),
-        "offset-next": Fluent("offset-next", BoolType(), o1=offset, s=sector, o2=offset),
-        "contact": Fluent("contact", BoolType(), o=offset, s=sector),
         "sector-next": Fluent("sector-next", BoolType(), s1=sector, s2=sector),
     }
+    for s in range(SECTORS // 2):
+        k = sector_name(s)
+        f[f"cell-next-{k}"] = Fluent(f"cell-next-{k}", BoolType(), c1=cell, c2=cell)
+        f[f"offset-next-{k}"] = Fluent(f"offset-next-{k}", BoolType(), o1=offset, o2=offset)
+    for s in range(SECTORS):
+        k = sector_name(s)
+        f[f"contact-{k}"] = Fluent(f"contact-{k}", BoolType(), o=offset)
     actions: list[InstantaneousAction] = []
     law_of: dict[str, str] = {}
 
-    step = InstantaneousAction("move", o1=offset, o2=offset, s=sector)
-    o1, o2, s = step.parameters
-    step.add_precondition(And(f["robot-at"](o1), f["facing"](s), f["offset-next"](o1, s, o2)))
-    step.add_effect(f["robot-at"](o1), False)
-    step.add_effect(f["robot-at"](o2), True)
-    actions.append(step)
-    law_of["move"] = move.id
+    for s in range(SECTORS):
+        facing = f["facing"](sectors[s])
+        step = InstantaneousAction(action_name("move", s), o1=offset, o2=offset)
+        o1, o2 = step.parameters
+        step.add_precondition(And(f["robot-at"](o1), facing, _adjacency(f, "offset", s, o1, o2)))
+        step.add_effect(f["robot-at"](o1), False)
+        step.add_effect(f["robot-at"](o2), True)
+        actions.append(step)
+        law_of[step.name] = move.id
 
     for name, law in turns.items():
         if law is None:
@@ -363,25 +401,28 @@ def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomai
         actions.append(turn)
         law_of[name] = law.id
 
-    shove = InstantaneousAction("push", o=offset, c1=cell, c2=cell, s=sector)
-    o, c1, c2, s = shove.parameters
-    shove.add_precondition(
-        And(
-            f["robot-at"](o),
-            f["contact"](o, s),
-            f["facing"](s),
-            f["object-at"](c1),
-            f["cell-next"](c1, s, c2),
+    for s in range(SECTORS):
+        k, facing = sector_name(s), f["facing"](sectors[s])
+        shove = InstantaneousAction(action_name("push", s), behind=stance, c1=cell, c2=cell)
+        behind, c1, c2 = shove.parameters
+        shove.add_precondition(
+            And(
+                f["robot-at"](behind),
+                f[f"contact-{k}"](behind),
+                facing,
+                f["object-at"](c1),
+                _adjacency(f, "cell", s, c1, c2),
+            )
         )
-    )
-    shove.add_effect(f["object-at"](c1), False)
-    shove.add_effect(f["object-at"](c2), True)
-    actions.append(shove)
-    law_of["push"] = push.id
+        shove.add_effect(f["object-at"](c1), False)
+        shove.add_effect(f["object-at"](c2), True)
+        actions.append(shove)
+        law_of[shove.name] = push.id
     return PoseDomain(
         geometry=geometry,
         law_of=law_of,
         actions=tuple(actions),
         fluents=f,
-        types={"cell": cell, "offset": offset, "sector": sector},
+        types={"cell": cell, "offset": offset, "stance": stance, "sector": sector},
+        constants=sectors,
     )

@@ -29,8 +29,6 @@ from __future__ import annotations
 
 import time
 
-from unified_planning.io import PDDLWriter
-
 from planner.downward import Fact, SasTask, search, translate
 from planner.errors import PlannerError
 from planner.lattice import PoseState
@@ -38,6 +36,7 @@ from planner.pose import PoseDomain, PoseFacts
 from planner.replay import replay, schemas_of
 from planner.sas import sas_task
 from planner.solve import PlanResult, PlanStep, Status, solve
+from planner.writing import pddl_texts
 
 __all__ = ["Replanner"]
 
@@ -121,5 +120,5 @@ class Replanner:
                 return sas_task(self._schemas, facts.static, facts.state, facts.goal)
             except PlannerError:
                 pass
-        writer = PDDLWriter(self.domain.problem_of(facts))
-        return translate(writer.get_domain(), writer.get_problem(), start, self.timeout)
+        domain_text, problem_text = pddl_texts(self.domain.problem_of(facts))
+        return translate(domain_text, problem_text, start, self.timeout)

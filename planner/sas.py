@@ -7,8 +7,8 @@ the machine is busy, where the search then takes 0.03 s. The problems the
 playpen builds need none of that generality: each fluent an action changes
 is a *state variable* (exactly one of its atoms true: the object's cell,
 the robot's offset, its sector), and every parameter of every action is
-bound by its static preconditions (``cell-next``, ``offset-next``,
-``contact``, ``sector-next``). :func:`sas_task` checks both and grounds the
+bound by its static preconditions (``cell-next-sK``, ``offset-next-sK``,
+``contact-sK``, ``sector-next``). :func:`sas_task` checks both and grounds the
 task directly, by joining the static facts; a problem that fails a check is
 refused (:class:`planner.errors.PlannerError`) and goes to the translator
 (:mod:`planner.replan`).

@@ -36,13 +36,14 @@ import warnings
 from dataclasses import dataclass
 
 from unified_planning.engines import PlanGenerationResultStatus, ValidationResultStatus
-from unified_planning.io import PDDLReader, PDDLWriter
+from unified_planning.io import PDDLReader
 from unified_planning.model import Problem
 from unified_planning.shortcuts import OneshotPlanner, PlanValidator, get_environment
 
 from planner.engines import PLANNERS
 from planner.errors import PlannerError
 from planner.facts import facts_only
+from planner.writing import pddl_texts
 
 __all__ = ["PlanResult", "PlanStep", "Status", "solve"]
 
@@ -149,8 +150,7 @@ def solve(problem: Problem, planner: str = "fast-downward", timeout: float = 10.
         return PlanResult(status, planner, steps, time.perf_counter() - start, message)
     # the child reads the problem back from PDDL: a pickled problem keeps a foreign
     # environment, which the validator refuses
-    writer = PDDLWriter(problem)
-    texts = (writer.get_domain(), writer.get_problem())
+    texts = pddl_texts(problem)
     context = multiprocessing.get_context("spawn")
     receive, send = context.Pipe(duplex=False)
     child = context.Process(target=_child, args=(*texts, planner, send), daemon=True)

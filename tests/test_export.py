@@ -9,9 +9,10 @@ from pathlib import Path
 import pytest
 from pddl.parser.domain import DomainParser
 from pddl.parser.problem import ProblemParser
-from unified_planning.io import PDDLReader, PDDLWriter
+from unified_planning.io import PDDLReader
 
 from planner.solve import Status, solve
+from planner.writing import pddl_texts
 from playpen.stages.export import EXPORTS, example_files
 from tests.support import exit_code
 
@@ -66,9 +67,9 @@ def test_the_exported_pddl_reads_back_and_parses_independently(exported, kind):
     domain_text = (out / f"domain-{kind}.pddl").read_text()
     problem_text = (out / f"problem-{kind}.pddl").read_text()
     again = PDDLReader().parse_problem_string(domain_text, problem_text)
-    writer = PDDLWriter(again)
-    assert _body(writer.get_domain()) == _body(domain_text)
-    assert _body(writer.get_problem()) == _body(problem_text)
+    domain_again, problem_again = pddl_texts(again)
+    assert _body(domain_again) == _body(domain_text)
+    assert _body(problem_again) == _body(problem_text)
     assert DomainParser()(domain_text).name.startswith("playpen-")
     assert ProblemParser()(problem_text).name.startswith("playpen-")
 
@@ -95,7 +96,7 @@ def test_the_pose_problems_solve(exported):
         problem = PDDLReader().parse_problem(str(out / "domain-pose.pddl"), str(out / name))
         result = solve(problem)
         assert result.status is Status.SOLVED, name
-        assert "push" in {step.action for step in result.steps}
+        assert any(step.action.startswith("push-") for step in result.steps)
 
 
 def example_files_names(out: Path) -> list[str]:

@@ -70,7 +70,7 @@ def test_a_push_step_ends_once_the_object_has_gone_a_cell(aside, seen, frames, o
     view = View(domain, world, world.belief, (0.0, 0.0), PUSH)
     state = view.state()
     assert state.offset == domain.geometry.contact_offset(0)
-    step = PlanStep("push", ("o", "c-from", "c-to", "s0"))
+    step = PlanStep("push-s0", ("o", "c-from", "c-to"))
     steps: list = []
     commands = execute(view, [step], state, world.run_law, steps, lambda: False)
     sent = 0

@@ -7,13 +7,16 @@ import math
 import pytest
 from pddl.parser.domain import DomainParser
 from pddl.parser.problem import ProblemParser
-from unified_planning.io import PDDLReader, PDDLWriter
+from unified_planning.io import PDDLReader
 
 from learner.conjunction import Atom
 from planner.errors import PlannerError
-from planner.lattice import MOVE_LAW, PUSH_LAW, PoseGeometry, PoseState, sector_of
+from planner.lattice import DIRECTIONS, MOVE_LAW, PUSH_LAW, PoseGeometry, PoseState, sector_of
 from planner.pose import pose_domain
+from planner.replay import schemas_of
+from planner.sas import _bindings
 from planner.solve import Status, solve
+from planner.writing import pddl_texts
 from tests.support import hand_law as law
 
 PUSH = law(
@@ -41,24 +44,31 @@ def _action(text: str, name: str) -> str:
 def test_each_action_comes_from_its_law_and_the_push_keeps_its_context():
     domain = pose_domain(LAWS, GEOMETRY)
     assert domain.law_of == {
-        "move": MOVE_LAW,
+        **{f"move-s{s}": MOVE_LAW for s in range(8)},
         "turn-up": LEFT.id,
         "turn-down": RIGHT.id,
-        "push": PUSH_LAW,
+        **{f"push-s{s}": PUSH_LAW for s in range(8)},
     }
     problem = domain.problem(PoseState((-3, 0), (-6, 0), 0), (0.0, 0.0))
-    text = PDDLWriter(problem).get_domain()
-    push = _action(text, "push")
+    text, _ = pddl_texts(problem)
+    # the sectors are the domain's constants, in order (unified-planning's writer
+    # alone lists them in a set's order, another in every process)
+    assert "(:constants\n   s0 s1 s2 s3 s4 s5 s6 s7 - sector\n )" in text
+    push = _action(text, "push-s3")
     # min-distance <= theta became: the robot stands at its sector's contact offset
-    assert "(robot-at ?o)" in push
-    assert "(contact ?o ?s)" in push
-    assert "(facing ?s)" in push
-    assert "(cell-next ?c1 ?s ?c2)" in push
+    assert "?behind - stance" in push
+    assert "(robot-at ?behind)" in push
+    assert "(contact-s3 ?behind)" in push
+    assert "(facing s3)" in push
+    assert "(cell-next-s3 ?c1 ?c2)" in push
+    # the four sectors opposite read the first four's facts backwards
+    assert "(cell-next-s1 ?c2 ?c1)" in _action(text, "push-s5")
     assert "(not (object-at ?c1))" in push
     assert "(object-at ?c2)" in push
     assert "(not (robot-at" not in push  # the robot goes along
-    move = _action(text, "move")
-    assert "(offset-next ?o1 ?s ?o2)" in move
+    move = _action(text, "move-s5")
+    assert "(offset-next-s1 ?o2 ?o1)" in move
+    assert "(facing s5)" in move
     assert "(not (robot-at ?o1))" in move
     assert "(sector-next ?s1 ?s2)" in _action(text, "turn-up")
     assert "(sector-next ?s2 ?s1)" in _action(text, "turn-down")
@@ -67,6 +77,9 @@ def test_each_action_comes_from_its_law_and_the_push_keeps_its_context():
 def test_every_action_has_at_most_four_parameters_and_ground_actions_grow_with_the_cells():
     domain = pose_domain(LAWS, GEOMETRY)
     assert max(len(a.parameters) for a in domain.actions) <= 4
+    # pyperplan grounds every combination of the objects each parameter's static facts
+    # name there: a push of one sector pairs cells, never cells with offsets and sectors
+    assert max(len(a.parameters) for a in domain.actions if a.name.startswith("push")) == 3
     start = PoseState((-3, 0), (-6, 0), 0)
     counts = []
     for floor in (0.4, 0.8):
@@ -74,12 +87,38 @@ def test_every_action_has_at_most_four_parameters_and_ground_actions_grow_with_t
         problem = wide.problem(start, (0.0, 0.0))
         cells = len(wide.cells((0.0, 0.0), margin=0.34))
         facts = problem.explicit_initial_values
-        steps = sum(1 for f in facts if f.fluent().name == "cell-next")
+        steps = sum(1 for f in facts if f.fluent().name.startswith("cell-next-"))
         counts.append((cells, steps))
-        assert steps <= 8 * cells  # one push per cell and sector at most
+        assert steps <= 4 * cells  # one per cell and sector pair at most
     (few, few_steps), (many, many_steps) = counts
     assert many > 2 * few
     assert many_steps / many == pytest.approx(few_steps / few, rel=0.25)
+
+
+def _cell(name: str) -> tuple[int, int]:
+    _, i, j = name.split("-")
+    return tuple(-int(v[1:]) if v[0] == "m" else int(v[1:]) for v in (i, j))  # type: ignore[return-value]
+
+
+def test_every_sector_steps_one_cell_along_it_in_its_own_facts_or_the_opposite_ones():
+    domain = pose_domain(LAWS, GEOMETRY)
+    facts = domain.facts(PoseState((-3, 0), (-6, 0), 0), (0.0, 0.0))
+    static: dict[str, list] = {}
+    for fact in facts.static:
+        static.setdefault(fact[0], []).append(fact[1:])
+    schemas = schemas_of(domain.actions)
+    cells = {_cell(n) for n, kind in facts.objects if kind == "cell"}
+    offsets = {_cell(n) for n, kind in facts.objects if kind in ("offset", "stance")}
+    for s, (dx, dy) in enumerate(DIRECTIONS):
+        for kind, (first, second), places in (
+            ("push", ("c1", "c2"), cells),
+            ("move", ("o1", "o2"), offsets),
+        ):
+            bindings = _bindings(schemas[f"{kind}-s{s}"], static)
+            found = {(_cell(b[first]), _cell(b[second])) for b in bindings}
+            steps = {(a, (a[0] + dx, a[1] + dy)) for a in places}
+            assert found == {(a, b) for a, b in steps if b in places}, (kind, s)
+            assert len(found) == len(bindings)  # a push has one stance per sector
 
 
 def test_the_contact_offset_is_derived_from_the_contact_distance():
@@ -107,7 +146,10 @@ def test_states_are_read_off_positions_relative_to_the_goal_and_the_object():
     inside = domain.state_of((-0.15, 0.1), 0.0, (-0.2, 0.1), goal)
     assert GEOMETRY.allowed(inside.offset)
     assert inside.after("push").cell == (inside.cell[0] + 1, inside.cell[1])
+    assert inside.after("push-s0") == inside.after("push")
     assert inside.after("turn-down").sector == 7
+    with pytest.raises(PlannerError, match="facing sector 0, not its own"):
+        inside.after("move-s2")
 
 
 @pytest.mark.parametrize("planner", ["fast-downward", "pyperplan"])
@@ -116,7 +158,7 @@ def test_a_short_push_is_a_move_into_contact_then_pushes(planner):
     start = domain.state_of((-0.3, 0.0), 0.0, (-0.1, 0.0), (0.0, 0.0))
     result = solve(domain.problem(start, (0.0, 0.0)), planner=planner, timeout=60)
     assert result.status is Status.SOLVED
-    assert [s.action for s in result.steps] == ["move", "push"]
+    assert [s.action for s in result.steps] == ["move-s0", "push-s0"]
 
 
 def test_a_push_in_the_full_playpen_plans_around_the_object_within_a_second():
@@ -132,23 +174,26 @@ def test_a_push_in_the_full_playpen_plans_around_the_object_within_a_second():
         state = state.after(step.action)
         assert GEOMETRY.allowed(state.offset)  # never through the object
     assert state.cell == (0, 0)
-    assert "push" in [s.action for s in result.steps]
+    assert any(s.action.startswith("push-") for s in result.steps)
 
 
 def test_the_pose_pddl_reads_back_and_parses_independently():
     domain = pose_domain(LAWS, SMALL)
     start = domain.state_of((-0.3, 0.0), 0.0, (-0.1, 0.0), (0.0, 0.0))
-    writer = PDDLWriter(domain.problem(start, (0.0, 0.0), name="small"))
-    domain_text, problem_text = writer.get_domain(), writer.get_problem()
-    assert (domain_text, problem_text) == (
-        PDDLWriter(domain.problem(start, (0.0, 0.0), name="small")).get_domain(),
-        PDDLWriter(domain.problem(start, (0.0, 0.0), name="small")).get_problem(),
+    domain_text, problem_text = pddl_texts(domain.problem(start, (0.0, 0.0), name="small"))
+    assert (domain_text, problem_text) == pddl_texts(
+        domain.problem(start, (0.0, 0.0), name="small")
     )
     again = PDDLReader().parse_problem_string(domain_text, problem_text)
-    assert sorted(a.name for a in again.actions) == ["move", "push", "turn-down", "turn-up"]
+    names = {a.name for a in domain.actions}
+    assert names == {*(f"{k}-s{s}" for k in ("move", "push") for s in range(8))} | {
+        "turn-down",
+        "turn-up",
+    }
+    assert {a.name for a in again.actions} == names
     assert solve(again).status is Status.SOLVED
     parsed = DomainParser()(domain_text)
-    assert {a.name for a in parsed.actions} == {"move", "push", "turn-down", "turn-up"}
+    assert {a.name for a in parsed.actions} == names
     assert ProblemParser()(problem_text).name == "small-problem"
 
 
@@ -212,4 +257,24 @@ def test_the_finishing_lattice_plans_on_a_patch_around_the_goal():
     start = fine.state_of((-0.3, 0.0), 0.0, (0.04, 0.03), goal)
     result = solve(fine.problem(start, goal), "fast-downward", 20.0)
     assert result.status is Status.SOLVED
-    assert [s.action for s in result.steps].count("push") >= 1
+    assert sum(s.action.startswith("push-") for s in result.steps) >= 1
+
+
+def test_the_pose_pddl_is_the_same_text_in_every_process():
+    import os
+    import subprocess
+    import sys
+
+    script = (
+        "from tests.test_planner_pose import LAWS, SMALL, PoseState, pose_domain, pddl_texts\n"
+        "d = pose_domain(LAWS, SMALL)\n"
+        "print(pddl_texts(d.problem(PoseState((-1, 0), (-2, 0), 0), (0.0, 0.0)))[0])\n"
+    )
+    texts = set()
+    for seed in ("1", "2"):
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        done = subprocess.run(
+            [sys.executable, "-c", script], env=env, capture_output=True, text=True, check=True
+        )
+        texts.add(done.stdout)
+    assert len(texts) == 1

@@ -125,7 +125,7 @@ def test_both_planners_plan_through_the_replanner(planner):
     small = pose_domain(LAWS, GEOMETRY.__class__(cell=0.1, contact=0.1, reach=0.2, floor=0.1))
     result = Replanner(small, planner).plan(PoseState((-1, 0), (-2, 0), 0), (0.0, 0.0))
     assert result.status is Status.SOLVED
-    assert [s.action for s in result.steps][-1] == "push"
+    assert [s.action for s in result.steps][-1] == "push-s0"
 
 
 def test_the_task_grounded_here_plans_as_long_as_fast_downwards_translation():

@@ -77,7 +77,7 @@ def test_a_short_push_reaches_its_goal_and_is_recorded(default_evaluated, tmp_pa
     }
     assert record["goal"] == [0.1, 0.05]
     assert record["plan"]
-    assert any(step["action"] == "push" for step in record["steps"])
+    assert any(step["action"].startswith("push-") for step in record["steps"])
     assert {step["law"] for step in record["steps"]} <= {
         "robot-position:direction[robot-heading]",
         "robot-heading-angle:up",

@@ -21,6 +21,7 @@ from learner.evidence import Verdict
 from learner.laws import ControlLaw
 from learner.thresholds import Threshold
 from planner.dependency import atom_text
+from planner.lattice import action_kind
 from playpen.config import Config, to_toml
 from playpen.records import kept_laws, no_pose_reason, read_push
 from playpen.report.findings import paper_findings
@@ -314,7 +315,8 @@ def timings_section(run: RunDir) -> str:
 
 
 def _action(step: str) -> str:
-    return step.split("(")[0].strip()
+    """The kind of a plan step's action (``push`` of ``push-s3(...)``)."""
+    return action_kind(step.split("(")[0].strip())[0]
 
 
 def _plan_summary(plan: Sequence[str]) -> str:
@@ -332,7 +334,7 @@ def _plan_lines(data: Mapping) -> list[str]:
     """The first plan of a push record, step by step, with the law each step ran."""
     laws: dict[str, str] = {}
     for step in data.get("steps", []):
-        laws.setdefault(step["action"], step["law"])
+        laws.setdefault(action_kind(step["action"])[0], step["law"])
     lines = []
     for number, step in enumerate(data["plan"], start=1):
         law = laws.get(_action(step))

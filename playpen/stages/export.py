@@ -29,7 +29,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import networkx as nx
-from unified_planning.io import PDDLWriter
 
 from agent.push import Goal
 from learner.conjunction import Atom
@@ -38,6 +37,7 @@ from planner.compile import LawDomain, law_domain
 from planner.dependency import dependency_graph
 from planner.errors import PlannerError
 from planner.lattice import PUSH_LAW
+from planner.writing import pddl_texts
 from playpen.errors import BadInput
 from playpen.records import accepted_laws, no_pose_reason, yaw_refusal
 from playpen.rundir import RunDir
@@ -139,7 +139,12 @@ def _law_goal(domain: LawDomain, law: ControlLaw) -> tuple[tuple[Atom, ...], tup
 
 def _header(seed: int, law_of: dict[str, str]) -> str:
     lines = [f"; exported by playpen from a run with seed {seed}"]
-    lines += [f"; action {action}: law {law}" for action, law in sorted(law_of.items())]
+    by_law: dict[str, list[str]] = {}
+    for action, law in sorted(law_of.items()):
+        by_law.setdefault(law, []).append(action)
+    for law, actions in sorted(by_law.items(), key=lambda item: item[1][0]):
+        word = "action" if len(actions) == 1 else "actions"
+        lines.append(f"; {word} {' '.join(actions)}: law {law}")
     return "\n".join(lines) + "\n"
 
 
@@ -163,11 +168,11 @@ def pddl_files(
     domain = law_domain(on_object, name="playpen-laws")
     context, ran = _law_goal(domain, _top_law(on_object))
     problem = domain.problem(law_problem_start(domain), context, ran, name="playpen-laws")
-    writer = PDDLWriter(problem)
+    domain_text, problem_text = pddl_texts(problem)
     header = _header(config.seed, domain.law_of)
     domain_file, problem_file = RunDir.LAW_EXPORTS
-    texts[domain_file] = header + writer.get_domain()
-    texts[problem_file] = header + writer.get_problem()
+    texts[domain_file] = header + domain_text
+    texts[problem_file] = header + problem_text
     if no_pose_reason(run) is not None:  # the law domain alone, and the reason said
         return PddlFiles(texts)
     pose = run_pose_domain(run, config, laws)
@@ -179,15 +184,15 @@ def pddl_files(
         problem = pose.problem(state, target, name="playpen-pose")
     except PlannerError as err:
         raise BadInput(f"--goal: {str(err).removeprefix('goal: ')}") from err
-    writer = PDDLWriter(problem)
+    domain_text, problem_text = pddl_texts(problem)
     geometry = pose.geometry
     header = _header(config.seed, pose.law_of) + (
         f"; cells of {geometry.cell:g} m; contact at {geometry.contact:.3f} m (the push law's "
         f"context, measured); floor radius {geometry.floor:g} m\n"
     )
     domain_file, problem_file = RunDir.POSE_EXPORTS
-    texts[domain_file] = header + writer.get_domain()
-    texts[problem_file] = header + writer.get_problem()
+    texts[domain_file] = header + domain_text
+    texts[problem_file] = header + problem_text
     return PddlFiles(texts)
 
 
