@@ -11,12 +11,16 @@ The work of :func:`learn_perception` that does not depend on the rest
 (finding the images of each session, building each track's model) goes
 through a ``mapper`` (``map``'s signature) the caller may give, a process
 pool's, say; the result is the same with any, bit for bit. This package
-starts no processes.
+starts no processes. The object image of every frame, found once while
+learning, is handed on (:attr:`Perception.images`) so that
+:func:`ground_frames` does not look for it again: finding an image reads
+only the scan, the pose, the grid and the range jump, none of which the
+library changes.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -28,11 +32,22 @@ from grounding.library import build_library, track_models
 from grounding.noise import follow_noise, surface_radius
 from grounding.occupancy import OccupancyGrid
 from grounding.scans import check_scans
+from grounding.segment import ObjectImage
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
 from grounding.tracking import Tracker
 
-__all__ = ["TraceGrounding", "ground_frames", "ground_trace", "learn_perception"]
+__all__ = ["Perception", "TraceGrounding", "ground_frames", "ground_trace", "learn_perception"]
+
+
+@dataclass(frozen=True, eq=False)
+class Perception:
+    """What grounding learns from a trace: the background grid, the shape library, and
+    the object image (or None) it found in each frame, in the trace's order."""
+
+    grid: OccupancyGrid
+    models: list[ShapeModel]
+    images: tuple[ObjectImage | None, ...]
 
 
 @dataclass(frozen=True, eq=False)
@@ -65,19 +80,24 @@ Mapper = Callable[[Callable[[Any], Any], Iterable[Any]], Iterable[Any]]
 """``map``'s signature: a function and its arguments, to results in their order."""
 
 
-def _session_images(args) -> tuple[int, list[tuple[int, np.ndarray, int]]]:
-    """One session's object images as (its own track id, points, rays), and its track count."""
+def _session_images(
+    args,
+) -> tuple[int, list[tuple[int, np.ndarray, int]], list[ObjectImage | None]]:
+    """One session's object images as (its own track id, points, rays), its track count,
+    and the image (or None) of each of its frames."""
     grid, ranges, angles, poses, t, session, max_range, spec = args
     finder = Grounder(grid, angles, max_range, spec, [], np.random.default_rng(0))
     tracker = Tracker(spec.max_speed, spec.jump_tolerance, spec.max_gap)
     found = []
+    every: list[ObjectImage | None] = []
     for k in range(len(ranges)):
         image = finder.perceive(ranges[k], poses[k])
+        every.append(image)
         centroid = None if image is None else image.points.mean(axis=0)
         track = tracker.update(float(t[k]), session, centroid)
         if image is not None:
             found.append((track, image.points, image.rays))
-    return tracker.tracks, found
+    return tracker.tracks, found, every
 
 
 def _track_models(args) -> list[ShapeModel]:
@@ -94,8 +114,9 @@ def learn_perception(
     spec: GroundingSpec,
     session: np.ndarray | None = None,
     mapper: Mapper = map,
-) -> tuple[OccupancyGrid, list[ShapeModel]]:
-    """What grounding learns from a recorded trace: the background grid and shape library.
+) -> Perception:
+    """What grounding learns from a recorded trace: the background grid and shape library
+    (and each frame's object image, :class:`Perception`).
 
     Builds the grid from the trace's scans, finds and tracks the object
     images (no track spans two sessions; tracks are numbered on across
@@ -113,11 +134,14 @@ def learn_perception(
         for s, m in zip(order, masks, strict=True)
     ]
     by_track: dict[int, list[tuple[np.ndarray, int]]] = {}
+    images: list[ObjectImage | None] = [None] * len(ranges)
     offset = 0
-    for count, found in mapper(_session_images, jobs):
+    for mask, (count, found, every) in zip(masks, mapper(_session_images, jobs), strict=True):
         for track, points, rays in found:
             by_track.setdefault(offset + track, []).append((points, rays))
         offset += count
+        for k, image in zip(np.flatnonzero(mask), every, strict=True):
+            images[k] = image
     tracks = [by_track[key] for key in sorted(by_track)]
     built = [
         model
@@ -125,7 +149,8 @@ def learn_perception(
         for model in models
     ]
     compare = replace(configured, thin_radius=spec.thin_radius) if spec.thin_radius > 0 else spec
-    return grid, build_library(built, spec, compare, surface_radius(spec, grid.range_noise))
+    models = build_library(built, spec, compare, surface_radius(spec, grid.range_noise))
+    return Perception(grid, models, tuple(images))
 
 
 def ground_frames(
@@ -139,22 +164,26 @@ def ground_frames(
     spec: GroundingSpec,
     rng: np.random.Generator,
     session: np.ndarray | None = None,
+    images: Sequence[ObjectImage | None] | None = None,
 ) -> TraceGrounding:
     """Ground recorded frames one by one against a known grid and library.
 
     Track ids start at 0; a caller grounding a trace in parts offsets them.
+    ``images``: each frame's object image as :func:`learn_perception` found
+    it (:attr:`Perception.images`), not looked for again.
     """
     ranges, angles, poses, t, sessions = _check_frames(ranges, angles, poses, t, session)
     n = len(ranges)
+    if images is not None and len(images) != n:
+        raise ValueError(f"images: expected one per frame ({n}), got {len(images)}")
     grounder = Grounder(grid, angles, max_range, spec, models, rng)
     features = {name: np.full((n, dim), np.nan) for name, dim in FEATURES.items()}
     track = np.full(n, -1, dtype=np.int32)
     cls = np.full(n, -1, dtype=np.int32)
     moved = np.zeros(n, dtype=bool)
     for k in range(n):
-        frame = grounder.interpret(
-            grounder.perceive(ranges[k], poses[k]), poses[k], float(t[k]), int(sessions[k])
-        )
+        image = grounder.perceive(ranges[k], poses[k]) if images is None else images[k]
+        frame = grounder.interpret(image, poses[k], float(t[k]), int(sessions[k]))
         for name, value in frame.features.items():
             features[name][k] = value
         track[k], cls[k] = frame.track, frame.object_class
@@ -184,5 +213,17 @@ def ground_trace(
     :func:`ground_frames` over the whole trace. ``session`` (e.g. the episode)
     separates recordings: no track spans two.
     """
-    grid, models = learn_perception(ranges, angles, poses, t, max_range, spec, session)
-    return ground_frames(grid, models, ranges, angles, poses, t, max_range, spec, rng, session)
+    learned = learn_perception(ranges, angles, poses, t, max_range, spec, session)
+    return ground_frames(
+        learned.grid,
+        learned.models,
+        ranges,
+        angles,
+        poses,
+        t,
+        max_range,
+        spec,
+        rng,
+        session,
+        learned.images,
+    )

@@ -41,7 +41,7 @@ def exploration_poses(config: Config, trace: dict[str, np.ndarray]) -> np.ndarra
 
 
 def _ground_episode(args) -> TraceGrounding:
-    config, grid, models, part, episode = args
+    config, grid, models, part, images, episode = args
     rng = generator(config.seed, Stream.GROUND, episode)
     return ground_frames(
         grid,
@@ -54,6 +54,7 @@ def _ground_episode(args) -> TraceGrounding:
         config.grounding,
         rng,
         session=part["episode"],
+        images=images,
     )
 
 
@@ -67,8 +68,9 @@ def ground_exploration(
 
     The grid and library are learned from the whole trace (each episode's
     images found, and each track's model built, in the pool), then each
-    episode is grounded on its own against them: the same with any number of
-    workers, bit for bit; track ids are numbered on across episodes.
+    episode is grounded on its own against them, from the images found
+    while learning: the same with any number of workers, bit for bit; track
+    ids are numbered on across episodes.
     ``pool``: a process pool to use instead of opening one.
     """
     episodes = list(dict.fromkeys(int(e) for e in trace["episode"]))
@@ -76,7 +78,7 @@ def ground_exploration(
     trace = {**trace, "robot_pose": exploration_poses(config, trace)}
     with worker_pool(workers, pool) as executor:
         mapper = map if executor is None else executor.map
-        grid, models = learn_perception(
+        learned = learn_perception(
             trace["ranges"],
             trace["angles"],
             trace["robot_pose"],
@@ -91,7 +93,8 @@ def ground_exploration(
         for episode, mask in zip(episodes, rows, strict=True):
             part = {key: trace[key][mask] for key in ("ranges", "robot_pose", "t", "episode")}
             part["angles"] = trace["angles"]
-            jobs.append((config, grid, models, part, episode))
+            images = [learned.images[k] for k in np.flatnonzero(mask)]
+            jobs.append((config, learned.grid, learned.models, part, images, episode))
         parts = list(mapper(_ground_episode, jobs))
     n = len(trace["t"])
     features = {name: np.empty((n, dim)) for name, dim in FEATURES.items()}
@@ -111,8 +114,8 @@ def ground_exploration(
         features=features,
         object_track=track,
         object_class=cls,
-        grid=grid,
-        models=models,
+        grid=learned.grid,
+        models=learned.models,
         object_moved=moved,
     )
 
