@@ -10,6 +10,8 @@ nothing else of Playpen's, so it could run on a log from a real robot.
 - ``icp``, ``shapes``, ``library``: shape models, learned by scan registration,
   and recognition
 - ``grounder``: frame by frame (``Grounder``), online or from a record
+- ``following``: every shape model followed along a track, the class and the
+  pinned pose read from them (``ModelFollower``, the grounder's)
 - ``batch``: a whole trace: the grid and library learned from it, then every
   frame grounded (``learn_perception``, ``ground_frames``, ``ground_trace``)
 - ``store``: the grid and library as plain arrays, for acting later
