@@ -278,3 +278,29 @@ def test_the_pose_pddl_is_the_same_text_in_every_process():
         )
         texts.add(done.stdout)
     assert len(texts) == 1
+
+
+def test_a_naive_grounder_tries_few_combinations_of_a_push():
+    # pyperplan grounds an action by trying every combination of the objects each of
+    # its parameters takes at its place in some static fact; a push that named its
+    # sector and offset as parameters gave it 64 times the cells squared
+    domain = pose_domain(LAWS, GEOMETRY)
+    facts = domain.facts(PoseState((-3, 0), (-6, 0), 0), (0.0, 0.0))
+    cells = sum(1 for _, kind in facts.objects if kind == "cell")
+    schemas = schemas_of(domain.actions)
+    static = {fact[0] for fact in facts.static}
+    for s in range(8):
+        push = schemas[f"push-s{s}"]
+        tried = 1
+        for parameter in push.parameters:
+            names = {
+                fact[1 + place]
+                for fluent, terms in push.preconditions
+                if fluent in static
+                for place, (is_parameter, name) in enumerate(terms)
+                if is_parameter and name == parameter
+                for fact in facts.static
+                if fact[0] == fluent
+            }
+            tried *= len(names)
+        assert tried <= cells * cells
