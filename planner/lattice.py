@@ -19,6 +19,7 @@ Nothing here needs a planner (:mod:`planner.pose` builds the PDDL).
 from __future__ import annotations
 
 import math
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 
 from planner.errors import PlannerError
@@ -37,6 +38,7 @@ __all__ = [
     "action_name",
     "sector_name",
     "sector_of",
+    "shortest_turns",
 ]
 
 SECTORS = 8
@@ -87,6 +89,54 @@ def action_kind(action: str) -> tuple[str, int | None]:
     if kind in STEPS and tail.isdigit() and int(tail) < SECTORS:
         return kind, int(tail)
     return action, None
+
+
+def shortest_turns(
+    steps: Sequence[tuple[str, tuple[str, ...]]], turns: Collection[str]
+) -> list[tuple[str, tuple[str, ...]]]:
+    """``steps`` (action name, argument names) with each run of consecutive turns made as
+    short as the turning actions in ``turns`` allow.
+
+    A turn changes only the heading, so a run of turns from sector ``a``
+    to sector ``b`` can be any run that ends at ``b``: six turns up from
+    ``s3`` to ``s1`` become two turns down, a turn up and a turn down
+    nothing. A satisficing search (``lama-first`` counts steps greedily)
+    leaves such runs now and then, and each turn is 2.6 s of the default
+    robot's time. A run is replaced only by a strictly shorter one, so a
+    plan with nothing to gain is returned as it came.
+
+    >>> plan = [("turn-up", ("s3", "s4")), ("turn-up", ("s4", "s5")),
+    ...         ("turn-up", ("s5", "s6")), ("turn-up", ("s6", "s7")),
+    ...         ("turn-up", ("s7", "s0")), ("turn-up", ("s0", "s1")), ("move-s1", ("a", "b"))]
+    >>> shortest_turns(plan, {"turn-up", "turn-down"})
+    [('turn-down', ('s3', 's2')), ('turn-down', ('s2', 's1')), ('move-s1', ('a', 'b'))]
+    """
+    out: list[tuple[str, tuple[str, ...]]] = []
+    i = 0
+    while i < len(steps):
+        if steps[i][0] not in TURN_LAWS:
+            out.append(steps[i])
+            i += 1
+            continue
+        j = i
+        while j < len(steps) and steps[j][0] in TURN_LAWS:
+            j += 1
+        run = list(steps[i:j])
+        first, last = int(run[0][1][0][1:]), int(run[-1][1][1][1:])
+        options = []
+        if "turn-up" in turns:
+            options.append(("turn-up", (last - first) % SECTORS, 1))
+        if "turn-down" in turns:
+            options.append(("turn-down", (first - last) % SECTORS, -1))
+        name, count, way = min(options, key=lambda option: option[1])
+        if count < len(run):
+            run = []
+            for k in range(count):
+                here = (first + way * k) % SECTORS
+                run.append((name, (sector_name(here), sector_name((here + way) % SECTORS))))
+        out.extend(run)
+        i = j
+    return out
 
 
 def sector_of(heading: float) -> int:

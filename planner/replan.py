@@ -31,7 +31,7 @@ import time
 
 from planner.downward import Fact, SasTask, search, translate
 from planner.errors import PlannerError
-from planner.lattice import PoseState
+from planner.lattice import PoseState, shortest_turns
 from planner.pose import PoseDomain, PoseFacts
 from planner.replay import replay, schemas_of
 from planner.sas import sas_task
@@ -106,10 +106,11 @@ class Replanner:
         status = Status(outcome.status)  # the search's words are the statuses' values
         if status is not Status.SOLVED:
             return status, (), outcome.message
-        failed = replay(self._schemas, (*facts.static, *facts.state), outcome.steps, facts.goal)
+        steps = shortest_turns(outcome.steps, self._schemas.keys())
+        failed = replay(self._schemas, (*facts.static, *facts.state), steps, facts.goal)
         if failed is not None:
             return Status.ERROR, (), f"the planner's plan does not replay: {failed}"
-        return Status.SOLVED, tuple(PlanStep(name, args) for name, args in outcome.steps), ""
+        return Status.SOLVED, tuple(PlanStep(name, args) for name, args in steps), ""
 
     def _task(self, facts: PoseFacts, start: frozenset[Fact]) -> SasTask | str:
         """The SAS task of ``facts``: grounded here (:mod:`planner.sas`), or by Fast

@@ -147,3 +147,36 @@ def test_a_fluent_that_is_not_a_state_variable_is_refused_by_the_grounding():
     look.add_effect(seen(p), True)  # added, never deleted: not one value of a variable
     with pytest.raises(PlannerError, match="required, deleted and added"):
         sas_task(schemas_of([look]), [], [("seen", "x")], [("seen", "y")])
+
+
+def _turn_runs(steps) -> list[int]:
+    runs, count = [], 0
+    for step in steps:
+        if step.action.startswith("turn-"):
+            count += 1
+        elif count:
+            runs.append(count)
+            count = 0
+    return [*runs, count] if count else runs
+
+
+def test_the_replanners_plans_turn_the_short_way_and_replay():
+    domain = pose_domain(LAWS, GEOMETRY)
+    planner = Replanner(domain)
+    goal = (0.1, 0.05)
+    longest = []
+    for k in range(8):
+        rng = np.random.default_rng(k)
+        obj = (rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3))
+        angle = rng.uniform(0, 2 * np.pi)
+        robot = (obj[0] + 0.5 * np.cos(angle), obj[1] + 0.5 * np.sin(angle))
+        start = domain.state_of(robot, rng.uniform(-3, 3), obj, goal)
+        result = planner.plan(start, goal)
+        assert result.status is Status.SOLVED
+        state = start
+        for step in result.steps:
+            state = state.after(step.action)
+        assert state.cell == (0, 0)
+        longest.append(max(_turn_runs(result.steps), default=0))
+    # with both turning laws no heading is more than four sectors away
+    assert max(longest) <= 4
