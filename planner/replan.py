@@ -17,7 +17,10 @@ offsets, the robot's offsets of every problem of a goal reach as far as the
 farthest start of that goal so far (the first plan's, from wherever the
 robot stood, is usually the farthest): a replan from nearer the object is
 planned with room to spare rather than on a smaller floor of its own. Each
-plan is checked by replaying it on the problem's facts
+run of turns in a plan is made the shortest to the same sector
+(:func:`planner.lattice.shortest_turns`: the search counts steps greedily
+and now and then turns six sectors one way where two the other way do),
+and each plan is checked by replaying it on the problem's facts
 (:mod:`planner.replay`).
 
 ``benchmarks/bench_push.py`` prints the planner's time per plan, first
