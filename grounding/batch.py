@@ -80,24 +80,20 @@ Mapper = Callable[[Callable[[Any], Any], Iterable[Any]], Iterable[Any]]
 """``map``'s signature: a function and its arguments, to results in their order."""
 
 
-def _session_images(
-    args,
-) -> tuple[int, list[tuple[int, np.ndarray, int]], list[ObjectImage | None]]:
-    """One session's object images as (its own track id, points, rays), its track count,
-    and the image (or None) of each of its frames."""
+def _session_images(args) -> tuple[int, list[ObjectImage | None], list[int]]:
+    """One session's track count, and the object image (or None) of each of its frames
+    with the frame's own track id."""
     grid, ranges, angles, poses, t, session, max_range, spec = args
     finder = Grounder(grid, angles, max_range, spec, [], np.random.default_rng(0))
     tracker = Tracker(spec.max_speed, spec.jump_tolerance, spec.max_gap)
-    found = []
-    every: list[ObjectImage | None] = []
+    images: list[ObjectImage | None] = []
+    tracks: list[int] = []
     for k in range(len(ranges)):
         image = finder.perceive(ranges[k], poses[k])
-        every.append(image)
         centroid = None if image is None else image.points.mean(axis=0)
-        track = tracker.update(float(t[k]), session, centroid)
-        if image is not None:
-            found.append((track, image.points, image.rays))
-    return tracker.tracks, found, every
+        images.append(image)
+        tracks.append(tracker.update(float(t[k]), session, centroid))
+    return tracker.tracks, images, tracks
 
 
 def _track_models(args) -> list[ShapeModel]:
@@ -136,12 +132,12 @@ def learn_perception(
     by_track: dict[int, list[tuple[np.ndarray, int]]] = {}
     images: list[ObjectImage | None] = [None] * len(ranges)
     offset = 0
-    for mask, (count, found, every) in zip(masks, mapper(_session_images, jobs), strict=True):
-        for track, points, rays in found:
-            by_track.setdefault(offset + track, []).append((points, rays))
-        offset += count
-        for k, image in zip(np.flatnonzero(mask), every, strict=True):
+    for mask, (count, found, tracks) in zip(masks, mapper(_session_images, jobs), strict=True):
+        for k, image, track in zip(np.flatnonzero(mask), found, tracks, strict=True):
             images[k] = image
+            if image is not None:
+                by_track.setdefault(offset + track, []).append((image.points, image.rays))
+        offset += count
     tracks = [by_track[key] for key in sorted(by_track)]
     built = [
         model

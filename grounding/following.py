@@ -67,7 +67,6 @@ class ModelFollower:
         self._pinned: list[bool] = []  # per model: its pose has been pinned down in this track
         self._checked: tuple[int, tuple[float, float, float] | None, Fit] | None = None
         self._frames = 0  # frames of the current track
-        self._points = 0  # image points of the current track
 
     def _trailing(self, index: int, leader: int) -> bool:
         """Whether model ``index`` may skip this frame: the track has settled on another."""
@@ -164,7 +163,6 @@ class ModelFollower:
             self._last_score = np.full(count, spec.max_pair)
             self._sought = np.zeros(count)
             self._frames = 0
-            self._points = 0
             self.widest = 0
         fits: list[Fit | None] = [None] * count
         checked, self._checked = self._checked, None
@@ -181,7 +179,7 @@ class ModelFollower:
                 self._evidence[index] += self._last_score[index] * len(image.points)
                 continue
             if checked is not None and checked[0] == index and checked[1] == start:
-                fit = checked[2]  # registered already, by _lost
+                fit = checked[2]  # registered already, by lost
                 if fit.inliers < spec.match_inliers:
                     fit = None
             elif start is not None:
@@ -223,7 +221,6 @@ class ModelFollower:
             self._last_score[index] = score
             self._evidence[index] += score * len(image.points)
         self._frames += 1
-        self._points += len(image.points)
         self.widest = max(self.widest, image.rays)
         if count == 0:
             self.leader = -1

@@ -6,7 +6,8 @@ DOT, SVG and PNG), ``solve`` (Fast Downward or pyperplan under a timeout,
 every plan validated), ``compile`` (the law domain: regions between the
 laws' thresholds, a law an action), ``lattice`` (the pose domain's cells,
 sectors and states, and the ids of the laws it needs), ``pose`` (the pose
-domain: moves, turns and pushes from the laws), ``engines`` (the planners'
+domain: moves, turns and pushes from the laws; ``pose_laws`` finds and
+checks the laws it needs), ``engines`` (the planners'
 names), ``facts`` (a problem handed on as its true facts), ``writing``
 (a problem as PDDL, the same text in every process), ``replan`` (a
 push's task grounded once, by ``sas`` or Fast Downward's translator in

@@ -76,15 +76,11 @@ from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
 from unified_planning.shortcuts import And, BoolType, UserType
 
 from learner.laws import ControlLaw
-from planner.dependency import atom_text
 from planner.errors import PlannerError
 from planner.facts import FactsProblem
 from planner.lattice import (
     DIRECTIONS,
-    MOVE_LAW,
-    PUSH_LAW,
     SECTORS,
-    TURN_LAWS,
     Cell,
     PoseGeometry,
     PoseState,
@@ -92,8 +88,9 @@ from planner.lattice import (
     sector_name,
     sector_of,
 )
+from planner.pose_laws import needed_laws
 
-__all__ = ["Atom", "PoseDomain", "PoseFacts", "pose_domain", "pose_domain_refusal"]
+__all__ = ["Atom", "PoseDomain", "PoseFacts", "pose_domain"]
 
 
 Atom = tuple[str, ...]
@@ -289,77 +286,14 @@ def _adjacency(f: dict[str, Fluent], kind: str, sector: int, here, there):
     return f[f"{kind}-next-{sector_name(sector - SECTORS // 2)}"](there, here)
 
 
-def _law(laws: Sequence[ControlLaw], law_id: str) -> ControlLaw | None:
-    return next((law for law in laws if law.id == law_id), None)
-
-
-def _check_push_context(law: ControlLaw) -> None:
-    for atom in law.context:
-        if atom.variable == "min-distance" and atom.op == "<=":
-            continue
-        dead_ahead = atom.threshold >= 0.0 if atom.op == "<=" else atom.threshold <= 0.0
-        if atom.variable == "mean-index" and dead_ahead:
-            continue
-        raise PlannerError(
-            f"law {law.id!r}: cannot translate the context atom "
-            f"{atom_text(atom)} into cell relations"
-        )
-    if not any(a.variable == "min-distance" and a.op == "<=" for a in law.context):
-        raise PlannerError(
-            f"law {law.id!r}: expected a contact atom (min-distance <= theta) in its context"
-        )
-
-
-def _check_free_context(law: ControlLaw) -> None:
-    if law.context:
-        atom = law.context[0]
-        raise PlannerError(
-            f"law {law.id!r}: cannot translate the context atom "
-            f"{atom_text(atom)} into cell relations"
-        )
-
-
-def _needed_laws(
-    laws: Sequence[ControlLaw],
-) -> tuple[ControlLaw, ControlLaw, dict[str, ControlLaw | None]]:
-    """The push law, the drive law and the turning laws (by action) among ``laws``, each
-    checked; a PlannerError naming the law that is missing or cannot be translated."""
-    push, move = _law(laws, PUSH_LAW), _law(laws, MOVE_LAW)
-    turns = {name: _law(laws, law_id) for name, law_id in TURN_LAWS.items()}
-    for law_id, law in ((PUSH_LAW, push), (MOVE_LAW, move)):
-        if law is None:
-            raise PlannerError(f"pose domain: no accepted law {law_id!r}")
-    if not any(turns.values()):
-        raise PlannerError(
-            f"pose domain: no accepted turning law ({' or '.join(map(repr, TURN_LAWS.values()))})"
-        )
-    assert push is not None
-    assert move is not None
-    _check_push_context(push)
-    _check_free_context(move)
-    for law in turns.values():
-        if law is not None:
-            _check_free_context(law)
-    return push, move, turns
-
-
-def pose_domain_refusal(laws: Sequence[ControlLaw]) -> str | None:
-    """Why no pose domain can be compiled from ``laws`` (a law it needs is missing, or
-    reads what the domain cannot translate), or None when it can."""
-    try:
-        _needed_laws(laws)
-    except PlannerError as err:
-        return str(err)
-    return None
-
-
 def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomain:
     """Compile the accepted ``laws`` into the pose domain (see the module docstring).
 
     Needs the push law, the self-model's drive law and at least one turning
-    law; a missing one is a :class:`PlannerError` that names it.
+    law; a missing one is a :class:`PlannerError` that names it
+    (:func:`planner.pose_laws.needed_laws`).
     """
-    push, move, turns = _needed_laws(laws)
+    push, move, turns = needed_laws(laws)
     cell, offset, sector = UserType("cell"), UserType("offset"), UserType("sector")
     stance = UserType("stance", offset)  # the contact offsets: a push names no other
     sectors = tuple(Object(sector_name(s), sector) for s in range(SECTORS))

@@ -26,7 +26,7 @@ from agent.push import PushResult
 from learner.laws import ControlLaw
 from learner.step import StepChoice
 from planner.lattice import PUSH_LAW
-from planner.pose import pose_domain_refusal
+from planner.pose_laws import pose_domain_refusal
 from playpen.config import Config, replace
 from playpen.errors import BadInput, DamagedRunFile
 from playpen.rundir import RunDir
@@ -159,7 +159,7 @@ def kept_laws(
 def no_pose_reason(run: RunDir) -> str | None:
     """Why the run has no pose domain and no push demo, or None when it can have them:
     the push law not learned or not accepted, or another law the pose domain needs
-    missing or reading what it cannot translate (:func:`planner.pose.pose_domain_refusal`)."""
+    missing or reading what it cannot translate (:func:`planner.pose_laws.pose_domain_refusal`)."""
     if not run.has(RunDir.EVALUATION):
         return None
     evaluation = read_evaluation(run)
