@@ -38,10 +38,12 @@ class Belief:
     sees a part of one face, which pins no pose (on fresh seed 103, 87 of the
     101 frames that ended a bin's push as lost). Before it has recognised the
     object once, every unrecognised image counts, so an object it never
-    recognises ends the look around as soon as ``lost_seconds`` have passed."""
+    recognises ends the look around as soon as ``lost_seconds`` have passed.
+    ``object_class`` is the shape class of its last recognition (-1: none yet)."""
 
     def __init__(self, rate_hz: float, laser: LaserSpec) -> None:
         self.object: tuple[float, float] | None = None
+        self.object_class = -1
         self.moves = 0
         self.unrecognised = 0.0
         self._frame = 1.0 / rate_hz
@@ -70,6 +72,8 @@ class Belief:
             _, x, y = np.median(np.asarray(self._sightings, dtype=float), axis=0)
             self.object = (float(x), float(y))
             self.unrecognised = 0.0
+            if percept.object_class >= 0:
+                self.object_class = percept.object_class
         else:
             # a cut image of an object it knows is a part of a face seen from beside
             beside = percept.object_cut and self.object is not None

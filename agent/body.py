@@ -72,6 +72,12 @@ class Perception:
     models: tuple[ShapeModel, ...]
     spec: GroundingSpec
 
+    @property
+    def spreads(self) -> tuple[float, ...]:
+        """How far each shape class stands out beyond its nearest face (m), by class
+        (:attr:`~grounding.shapes.ShapeModel.spread`)."""
+        return tuple(model.spread for model in self.models)
+
 
 @dataclass(frozen=True, eq=False)
 class Percept:
@@ -81,7 +87,9 @@ class Percept:
     object's track (-1: not seen, or no perception) and whether the robot saw now
     that the object was moved by a hand, ``object_moved_ago`` frames ago (its track
     broke where no motion explains it, :class:`~grounding.grounder.FrameGrounding`), and
-    whether the field of view cuts the object's image (``object_cut``)."""
+    whether the field of view cuts the object's image (``object_cut``), and the shape
+    class (the index of its model in the perception's library) it was recognised
+    as (``object_class``; -1: not recognised)."""
 
     time: float
     pose: Pose2D
@@ -92,6 +100,7 @@ class Percept:
     object_moved: bool = False
     object_moved_ago: int = 0
     object_cut: bool = False
+    object_class: int = -1
 
     def __eq__(self, other: object) -> bool:
         """Field by field, arrays and features compared whole (NaN equal to NaN), so that
@@ -106,8 +115,8 @@ class Percept:
         )
         return (
             same
-            and (self.object_moved, self.object_moved_ago, self.object_cut)
-            == (other.object_moved, other.object_moved_ago, other.object_cut)
+            and (self.object_moved, self.object_moved_ago, self.object_cut, self.object_class)
+            == (other.object_moved, other.object_moved_ago, other.object_cut, other.object_class)
             and np.array_equal(self.ranges, other.ranges, equal_nan=True)
             and self.features.keys() == other.features.keys()
             and all(
@@ -289,15 +298,15 @@ class Body:
         if self.localiser is not None:
             pose = Pose2D(*self.localiser.step(ranges, odometry))
         features: Mapping[str, tuple[float, ...]] = {}
-        track, moved, ago, cut = -1, False, 0, False
+        track, moved, ago, cut, named = -1, False, 0, False, -1
         if self.grounder is not None:
             frame = self.grounder.step(ranges, np.asarray(pose), self.seconds)
             features, track = frame.features, frame.track
-            moved, ago, cut = frame.moved, frame.moved_ago, frame.cut
+            moved, ago, cut, named = frame.moved, frame.moved_ago, frame.cut, frame.object_class
         if self._film_every and self.frame % self._film_every == 0:
             self.film.append(world.render_top(FILM_PIXELS, FILM_PIXELS))
         self.percept = Percept(
-            self.seconds, pose, ranges, features, odometry, track, moved, ago, cut
+            self.seconds, pose, ranges, features, odometry, track, moved, ago, cut, named
         )
         sensed = Sensed(self.percept, Truth(true, object_id, object_pose, self._moved))
         for watcher in self._watchers:

@@ -150,6 +150,7 @@ def push_episode(
         rngs[2],
         chaining,
         greedy,
+        perception.spreads,
     )
     robot = None if robot_start is None else (robot_start.x, robot_start.y, robot_start.yaw)
     try:

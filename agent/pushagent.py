@@ -2,8 +2,9 @@
 
 The robot looks around (its first turning law) until it has recognised the
 object, nearing it by the approach law while it sees it but cannot yet tell
-where it stands,
-reads the abstract state off its own percepts (its pose, and where it
+where it stands; from then on it keeps clear of the object by the spread of
+the shape class it recognised (:func:`kept_clear`: a box's corners), reads
+the abstract state off its own percepts (its pose, and where it
 believes the object is, :class:`agent.belief.Belief`: the median of its last
 few sightings, the last one kept while the object is out of view), plans in
 the pose domain (:mod:`planner.pose`, :mod:`planner.replan`) and runs the
@@ -124,18 +125,42 @@ def _may_near(law: ControlLaw, percept: Percept | None) -> bool:
     )
 
 
+def kept_clear(domain: PoseDomain, spread: float) -> PoseDomain:
+    """``domain`` with the robot's moves ending ``spread`` (m) farther clear of the
+    object, but on the lines of approach (:meth:`planner.lattice.PoseGeometry.clear`), its
+    offsets reaching as much farther. The contact distance is a median over
+    the push law's contacts, most of them at a face; a box's corners stand out
+    beyond it by its shape model's spread (9-10 cm for the default bin), and a
+    robot passing the box nearer than that drags it along: on fresh seed 103,
+    the bin moved 1.4 and 1.7 m in all while the robot drove past it in the two
+    pushes that failed, more than its pushes moved it."""
+    geometry = domain.geometry
+    if spread <= 0:
+        return domain
+    wider = dataclasses.replace(
+        geometry, clearance=geometry.margin + spread, reach=geometry.reach + spread
+    )
+    return dataclasses.replace(domain, geometry=wider)
+
+
 def _finishing(domain: PoseDomain, cell: float) -> PoseDomain | None:
     """``domain`` on a lattice of side ``cell`` (the finishing lattice of
-    ``plan.fine_cell``): its offsets reach as many of its cells beyond the
-    contact as the coarse lattice's do, and its object's cells cover two coarse
+    ``plan.fine_cell``): the robot stands as far clear of the object as in the
+    coarse lattice (in metres), its offsets reach as many of its cells beyond
+    that as the coarse lattice's do, and its object's cells cover two coarse
     cells around the goal (:data:`FINISH_AROUND`), so that its task is no larger
     than the coarse one; None when ``cell`` is 0 or no finer."""
     coarse = domain.geometry
     if not 0 < cell < coarse.cell:
         return None
-    reach = coarse.contact + (coarse.reach - coarse.contact) * cell / coarse.cell
+    clear = coarse.contact + coarse.margin
+    reach = clear + (coarse.reach - clear) * cell / coarse.cell
     geometry = dataclasses.replace(
-        coarse, cell=cell, reach=reach, around=FINISH_AROUND * coarse.cell
+        coarse,
+        cell=cell,
+        reach=reach,
+        around=FINISH_AROUND * coarse.cell,
+        clearance=coarse.margin,
     )
     return dataclasses.replace(domain, geometry=geometry)
 
@@ -163,7 +188,11 @@ class PushAgent:
     agent that runs many episodes, a function from the episode's number
     (``info["episode"]``) to its generator (a push stream's third:
     :func:`agent.pushenv.push_streams`); ``greedy``: the paper's executive
-    alone, running the push law. Call it with each observation and info
+    alone, running the push law; ``spreads``: how far each shape class of the
+    perception's library stands out beyond its nearest face (m,
+    :attr:`grounding.shapes.ShapeModel.spread`, by class): once it has
+    recognised the object, the robot keeps that much farther clear of it
+    (:func:`kept_clear`). Call it with each observation and info
     (:func:`run_episode`); it feeds each frame's percepts to its own
     :class:`~agent.pushenv.Belief`, and is :attr:`done` once the push ended its
     way (:attr:`outcome`). A new episode starts at the first call after
@@ -182,8 +211,10 @@ class PushAgent:
         rng: np.random.Generator | Callable[[int], np.random.Generator],
         chaining: Chaining = PAPER,
         greedy: bool = False,
+        spreads: Sequence[float] = (),
     ) -> None:
         self.laws = tuple(laws)
+        self.spreads = tuple(spreads)
         self.motors = tuple(motors)
         self.chaining = chaining
         self.rng = rng
@@ -297,6 +328,8 @@ class PushAgent:
         # by the margin of its perception), or within the tolerance when that is the
         # tighter; a finishing lattice takes over once the object is in the coarse
         # lattice's goal cell
+        if 0 <= belief.object_class < len(self.spreads):
+            domain = kept_clear(domain, self.spreads[belief.object_class])
         finish = _finishing(domain, plan.fine_cell)
         finest = domain if finish is None else finish
         aim = min(plan.tolerance, finest.geometry.cell * math.sqrt(0.5))

@@ -18,6 +18,7 @@
              (robot-at ?o - offset)
              (facing ?s - sector)
              (sector-next ?s1 - sector ?s2 - sector)
+             (clear ?o - offset)
              (cell-next-s0 ?c1 - cell ?c2 - cell)
              (offset-next-s0 ?o1 - offset ?o2 - offset)
              (cell-next-s1 ?c1 - cell ?c2 - cell)
@@ -37,35 +38,35 @@
  )
  (:action move-s0
   :parameters ( ?o1 - offset ?o2 - offset)
-  :precondition (and (robot-at ?o1) (facing s0) (offset-next-s0 ?o1 ?o2))
+  :precondition (and (robot-at ?o1) (facing s0) (offset-next-s0 ?o1 ?o2) (clear ?o2))
   :effect (and (not (robot-at ?o1)) (robot-at ?o2)))
  (:action move-s1
   :parameters ( ?o1 - offset ?o2 - offset)
-  :precondition (and (robot-at ?o1) (facing s1) (offset-next-s1 ?o1 ?o2))
+  :precondition (and (robot-at ?o1) (facing s1) (offset-next-s1 ?o1 ?o2) (clear ?o2))
   :effect (and (not (robot-at ?o1)) (robot-at ?o2)))
  (:action move-s2
   :parameters ( ?o1 - offset ?o2 - offset)
-  :precondition (and (robot-at ?o1) (facing s2) (offset-next-s2 ?o1 ?o2))
+  :precondition (and (robot-at ?o1) (facing s2) (offset-next-s2 ?o1 ?o2) (clear ?o2))
   :effect (and (not (robot-at ?o1)) (robot-at ?o2)))
  (:action move-s3
   :parameters ( ?o1 - offset ?o2 - offset)
-  :precondition (and (robot-at ?o1) (facing s3) (offset-next-s3 ?o1 ?o2))
+  :precondition (and (robot-at ?o1) (facing s3) (offset-next-s3 ?o1 ?o2) (clear ?o2))
   :effect (and (not (robot-at ?o1)) (robot-at ?o2)))
  (:action move-s4
   :parameters ( ?o1 - offset ?o2 - offset)
-  :precondition (and (robot-at ?o1) (facing s4) (offset-next-s0 ?o2 ?o1))
+  :precondition (and (robot-at ?o1) (facing s4) (offset-next-s0 ?o2 ?o1) (clear ?o2))
   :effect (and (not (robot-at ?o1)) (robot-at ?o2)))
  (:action move-s5
   :parameters ( ?o1 - offset ?o2 - offset)
-  :precondition (and (robot-at ?o1) (facing s5) (offset-next-s1 ?o2 ?o1))
+  :precondition (and (robot-at ?o1) (facing s5) (offset-next-s1 ?o2 ?o1) (clear ?o2))
   :effect (and (not (robot-at ?o1)) (robot-at ?o2)))
  (:action move-s6
   :parameters ( ?o1 - offset ?o2 - offset)
-  :precondition (and (robot-at ?o1) (facing s6) (offset-next-s2 ?o2 ?o1))
+  :precondition (and (robot-at ?o1) (facing s6) (offset-next-s2 ?o2 ?o1) (clear ?o2))
   :effect (and (not (robot-at ?o1)) (robot-at ?o2)))
  (:action move-s7
   :parameters ( ?o1 - offset ?o2 - offset)
-  :precondition (and (robot-at ?o1) (facing s7) (offset-next-s3 ?o2 ?o1))
+  :precondition (and (robot-at ?o1) (facing s7) (offset-next-s3 ?o2 ?o1) (clear ?o2))
   :effect (and (not (robot-at ?o1)) (robot-at ?o2)))
  (:action turn-up
   :parameters ( ?s1 - sector ?s2 - sector)

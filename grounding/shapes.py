@@ -189,6 +189,14 @@ class ShapeModel:
         """Mean distance of the points from the centre."""
         return float(np.linalg.norm(self.points - self.centre, axis=1).mean())
 
+    @property
+    def spread(self) -> float:
+        """How far the model's farthest point from the centre stands out beyond its
+        nearest (m): a box's corners beyond the middle of its near faces, about
+        nothing for a round object."""
+        reach = np.linalg.norm(self.points - self.centre, axis=1)
+        return float(reach.max() - reach.min())
+
 
 def _thinned(points: np.ndarray, weights: np.ndarray, radius: float) -> np.ndarray:
     """``points`` moved onto the surface they scatter about (moving least squares).

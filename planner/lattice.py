@@ -154,7 +154,9 @@ class PoseGeometry:
     the robot's start); ``floor`` the radius, around the origin, of the floor
     the object may be pushed on; ``around`` how far from the goal the object's
     cells go (a finishing lattice's small patch around the goal; by default
-    the whole floor).
+    the whole floor); ``clearance`` how far beyond the contact distance the
+    robot stands when it is not in contact (by default half a cell), so that
+    moving around the object does not graze it.
     """
 
     cell: float
@@ -162,6 +164,7 @@ class PoseGeometry:
     reach: float
     floor: float = math.inf
     around: float = math.inf
+    clearance: float | None = None
 
     def __post_init__(self) -> None:
         for name in ("cell", "contact", "reach", "floor", "around"):
@@ -173,12 +176,25 @@ class PoseGeometry:
                 f"pose geometry: contact ({self.contact} m) is shorter than a cell "
                 f"({self.cell} m); expected a smaller cell"
             )
+        if self.clearance is not None and not self.clearance >= 0:
+            raise PlannerError(
+                f"pose geometry: clearance must be zero or more, got {self.clearance}"
+            )
+
+    @property
+    def margin(self) -> float:
+        """How far beyond the contact distance the robot stands off contact (m):
+        ``clearance``, or half a cell."""
+        return self.cell / 2 if self.clearance is None else self.clearance
 
     def contact_offset(self, sector: int) -> Cell:
         """The robot's offset straight behind the object, ``contact`` away, along ``sector``."""
         dx, dy = DIRECTIONS[sector]
-        steps = max(1, round(self.contact / (self.cell * math.hypot(dx, dy))))
-        return (-steps * dx, -steps * dy)
+        return (-self._contact_steps(sector) * dx, -self._contact_steps(sector) * dy)
+
+    def _contact_steps(self, sector: int) -> int:
+        dx, dy = DIRECTIONS[sector]
+        return max(1, round(self.contact / (self.cell * math.hypot(dx, dy))))
 
     def contact_point(self, sector: int) -> tuple[float, float]:
         """Where the robot stands in contact straight behind the object along ``sector``,
@@ -190,14 +206,47 @@ class PoseGeometry:
 
     def allowed(self, offset: Cell) -> bool:
         """Whether the robot may stand at ``offset``: a contact offset, or clear of the
-        object by half a cell more than the contact distance (so that moving around
-        the object does not graze it; a box's corners stand out of its median contact)."""
+        object by half a cell more than the contact distance (nearer, it would be
+        inside the object, or touching it off contact)."""
         length = math.hypot(*offset) * self.cell
         return length >= self.contact + self.cell / 2 or offset in self._contacts
+
+    def clear(self, offset: Cell) -> bool:
+        """Whether a move may take the robot to ``offset``: an allowed offset clear of
+        the object by :attr:`margin` more than the contact distance (a box's corners
+        stand out of its median contact), or on a line of approach, a contact
+        offset or straight behind one along its sector, where the robot comes into
+        contact and backs out of it head on. The robot may find itself nearer
+        (a push that slid the object, say) and move away from there."""
+        length = math.hypot(*offset) * self.cell
+        near = length < self.contact + self.margin
+        return self.allowed(offset) and (not near or self._approach(offset))
+
+    def way_out(self, offset: Cell) -> list[Cell]:
+        """The offsets a robot found at ``offset`` (allowed, but not :meth:`clear`) moves
+        out by: straight along the sector nearest the bearing from the object to the
+        robot, one cell at a time, to the first clear offset (none when ``offset`` is
+        clear). Each step takes it farther from the object; one sector, so one turn."""
+        if self.clear(offset) or offset == (0, 0):
+            return []
+        dx, dy = DIRECTIONS[sector_of(math.atan2(offset[1], offset[0]))]
+        path = [(offset[0] + dx, offset[1] + dy)]
+        while not self.clear(path[-1]):
+            path.append((path[-1][0] + dx, path[-1][1] + dy))
+        return path
 
     @property
     def _contacts(self) -> frozenset[Cell]:
         return frozenset(self.contact_offset(s) for s in range(SECTORS))
+
+    def _approach(self, offset: Cell) -> bool:
+        """Whether ``offset`` is a contact offset or straight behind one along its sector."""
+        i, j = offset
+        for sector, (dx, dy) in enumerate(DIRECTIONS):
+            k = -i * dx if dx else -j * dy
+            if k >= self._contact_steps(sector) and (i, j) == (-k * dx, -k * dy):
+                return True
+        return False
 
 
 @dataclass(frozen=True)

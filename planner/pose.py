@@ -23,7 +23,11 @@ each reads its own sector's static facts:
   self-model's drive law): facing sector ``K``, the robot's offset moves
   from ``o1`` to ``o2``, the next offset along ``K`` (static
   ``offset-next-sK(o1, o2)``, listed only between offsets not inside the
-  object).
+  object), and ``o2`` is ``clear`` (static): clear of the object by the
+  geometry's margin beyond the contact distance, or on a line of approach
+  straight behind a contact offset (:meth:`PoseGeometry.clear`). A robot
+  passing a box nearer than its corners drags it along; one found nearer
+  (a push that slid the object) may move out, not about.
 - ``turn-up(s1, s2)`` / ``turn-down(s1, s2)`` from ``robot-heading-angle`` ``up``
   / ``down``: the heading moves one sector counter-clockwise / clockwise
   (static ``sector-next``).
@@ -160,7 +164,12 @@ class PoseDomain:
         """The abstract state of a robot at ``robot`` heading ``heading`` and the object at ``obj``.
 
         The offset is the robot's displacement from the object in cells,
-        snapped to the nearest offset outside the object.
+        snapped to the nearest offset outside the object that is not a contact
+        offset: a robot in contact rounds to its contact offset, and one that
+        rounds into the object is beside it, not behind it (snapped to either,
+        a robot turning beside the can read as at a contact offset facing one
+        sector and two cells out facing the next: 61 replans in a row on fresh
+        seed 107).
         """
         c = self.geometry.cell
         dx, dy = (robot[0] - obj[0]) / c, (robot[1] - obj[1]) / c
@@ -169,7 +178,13 @@ class PoseDomain:
             ring = range(
                 -math.ceil(self.geometry.contact / c) - 1, math.ceil(self.geometry.contact / c) + 2
             )
-            options = [(i, j) for i in ring for j in ring if self.geometry.allowed((i, j))]
+            contacts = {self.geometry.contact_offset(s) for s in range(SECTORS)}
+            options = [
+                (i, j)
+                for i in ring
+                for j in ring
+                if self.geometry.allowed((i, j)) and (i, j) not in contacts
+            ]
             offset = min(options, key=lambda o: (math.hypot(o[0] - dx, o[1] - dy), o))
         return PoseState(self.cell_of(obj, goal), offset, sector_of(heading))
 
@@ -223,6 +238,11 @@ class PoseDomain:
                 there = stand.get((i + dx, j + dy))
                 if there is not None:
                     static.append((f"offset-next-{k}", here, there))
+        # a move ends clear of the object, or on the way out from where the robot is
+        out = set(self.geometry.way_out(start.offset))
+        static.extend(
+            ("clear", name) for o, name in stand.items() if o in out or self.geometry.clear(o)
+        )
         stances = set(contacts)
         objects = (
             *((name, "cell") for name in place.values()),
@@ -302,6 +322,7 @@ def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomai
         "robot-at": Fluent("robot-at", BoolType(), o=offset),
         "facing": Fluent("facing", BoolType(), s=sector),
         "sector-next": Fluent("sector-next", BoolType(), s1=sector, s2=sector),
+        "clear": Fluent("clear", BoolType(), o=offset),
     }
     for s in range(SECTORS // 2):
         k = sector_name(s)
@@ -317,7 +338,9 @@ def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomai
         facing = f["facing"](sectors[s])
         step = InstantaneousAction(action_name("move", s), o1=offset, o2=offset)
         o1, o2 = step.parameters
-        step.add_precondition(And(f["robot-at"](o1), facing, _adjacency(f, "offset", s, o1, o2)))
+        step.add_precondition(
+            And(f["robot-at"](o1), facing, _adjacency(f, "offset", s, o1, o2), f["clear"](o2))
+        )
         step.add_effect(f["robot-at"](o1), False)
         step.add_effect(f["robot-at"](o2), True)
         actions.append(step)

@@ -35,21 +35,32 @@ __all__ = ["sas_task"]
 
 
 def _bindings(schema: Schema, static: Mapping[str, list[tuple[str, ...]]]) -> list[dict[str, str]]:
-    """Every binding of the schema's parameters under which its static preconditions hold."""
-    found = [{}]
+    """Every binding of the schema's parameters under which its static preconditions hold:
+    a join, each precondition's facts indexed by the terms the bindings so far fix
+    (``clear(o2)`` after ``offset-next-sK(o1, o2)``: one look-up a binding, not a
+    scan of every clear offset)."""
+    found: list[dict[str, str]] = [{}]
     for fluent, terms in schema.preconditions:
-        if fluent not in static:
+        if fluent not in static or not found:
             continue
+        bound = found[0].keys()  # every binding so far fixes the same parameters
+        fixed = [
+            k for k, (is_parameter, name) in enumerate(terms) if not is_parameter or name in bound
+        ]
+        index: dict[tuple[str, ...], list[tuple[str, ...]]] = defaultdict(list)
+        for args in static[fluent]:
+            index[tuple(args[k] for k in fixed)].append(args)
         grown = []
         for binding in found:
-            for args in static[fluent]:
+            key = tuple(binding[terms[k][1]] if terms[k][0] else terms[k][1] for k in fixed)
+            for args in index.get(key, ()):
                 extended = dict(binding)
                 for (is_parameter, name), value in zip(terms, args, strict=True):
                     want = extended.get(name) if is_parameter else name
                     if want is None:
                         extended[name] = value
                     elif want != value:
-                        break
+                        break  # a parameter named twice in the fact, bound two ways
                 else:
                     grown.append(extended)
         found = grown

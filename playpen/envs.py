@@ -101,6 +101,7 @@ def planner_agent(env: gymnasium.Env, greedy: bool = False) -> PushAgent:
         lambda episode: streams(episode)[2],
         config.plan.chaining,
         greedy,
+        push_env.perception.spreads,
     )
 
 

@@ -36,6 +36,7 @@ def test_a_percept_holds_nothing_of_the_simulators_truth():
         "object_moved",
         "object_moved_ago",
         "object_cut",
+        "object_class",  # the class the robot recognised, from its own library
     }
     assert not seen & true
     assert {"hand_moved", "object_pose"} <= true

@@ -149,3 +149,17 @@ def test_no_pose_is_read_at_the_frame_a_track_changes_its_class(default_run):
     assert renamed.any()  # the default run has such frames (95 on seed 0)
     assert np.isnan(trace["object-position"][renamed]).all()
     assert np.isnan(trace["object-heading"][renamed]).all()
+
+
+def test_a_box_models_corners_stand_out_beyond_its_faces_and_a_cans_do_not(grounded):
+    # the robot keeps clear of a pushed object by its model's spread (agent.pushagent)
+    from sim.specs import BoxSpec
+
+    _, _, models, _ = grounded
+    box = BoxSpec()
+    corners = np.hypot(box.length, box.width) / 2 - min(box.length, box.width) / 2
+    for model in models:
+        if model.symmetric:
+            assert model.spread < 0.02
+        else:
+            assert model.spread == pytest.approx(corners, abs=0.02)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import pytest
@@ -68,6 +69,7 @@ def test_each_action_comes_from_its_law_and_the_push_keeps_its_context():
     assert "(not (robot-at" not in push  # the robot goes along
     move = _action(text, "move-s5")
     assert "(offset-next-s1 ?o2 ?o1)" in move
+    assert "(clear ?o2)" in move  # a move ends clear of the object
     assert "(facing s5)" in move
     assert "(not (robot-at ?o1))" in move
     assert "(sector-next ?s1 ?s2)" in _action(text, "turn-up")
@@ -133,6 +135,80 @@ def test_the_contact_offset_is_derived_from_the_contact_distance():
     assert GEOMETRY.allowed((-3, 0))
     assert GEOMETRY.allowed((-2, -2))
     assert GEOMETRY.allowed((4, 1))
+
+
+def test_a_robot_kept_clear_of_a_box_goes_around_it_wide_and_into_contact_head_on():
+    from agent.pushagent import _finishing, kept_clear
+
+    domain = kept_clear(pose_domain(LAWS, GEOMETRY), 0.1)  # a box's corners, 10 cm out
+    wide = domain.geometry
+    assert wide.margin == pytest.approx(0.15)
+    assert wide.reach == pytest.approx(GEOMETRY.reach + 0.1)
+    assert kept_clear(domain, 0.0) is domain
+    # 0.41 m: a state (the robot may find itself there), but no move ends there
+    assert wide.allowed((-4, 1))
+    assert not wide.clear((-4, 1))
+    assert GEOMETRY.clear((-4, 1))  # without the corners, it was clear
+    assert wide.clear((-5, 1))  # 0.51 m
+    # the lines of approach: a contact offset and straight behind it, along its sector
+    assert wide.clear((-3, 0))
+    assert wide.clear((-4, 0))
+    assert wide.clear((-2, -2))
+    assert wide.clear((-3, -3))
+    assert not wide.clear((-3, -2))  # 0.36 m, on no line of approach
+    lines = {
+        (cx - k * dx, cy - k * dy)
+        for s, (dx, dy) in enumerate(DIRECTIONS)
+        for cx, cy in [wide.contact_offset(s)]
+        for k in range(3)
+    }
+    goal = (-0.3, 0.0)
+    for robot in [(-0.6, 0.0), (0.7, 0.1)]:  # on the wrong side; beyond the object
+        start = domain.state_of(robot, 0.0, (0.2, 0.0), goal)
+        result = solve(domain.problem(start, goal))
+        assert result.status is Status.SOLVED
+        state, near = start, set()
+        for step in result.steps:
+            state = state.after(step.action)
+            if math.hypot(*state.offset) * wide.cell < wide.contact + wide.margin:
+                near.add(state.offset)
+        assert state.cell == (0, 0)
+        assert near
+        assert near <= lines
+    # found in the band between the contact and the clearance, off the lines (a push
+    # slid the object), the robot moves out of it
+    start = PoseState(cell=(4, 0), offset=(-4, 1), sector=2)
+    assert not wide.clear(start.offset)
+    result = solve(domain.problem(start, goal))
+    assert result.status is Status.SOLVED
+    state = start
+    for step in result.steps:
+        state = state.after(step.action)
+        if state.offset != start.offset:
+            break
+    assert wide.clear(state.offset)
+    # the finish keeps the coarse lattice's clearance, in metres
+    fine = _finishing(domain, 0.05)
+    assert fine is not None
+    assert fine.geometry.margin == pytest.approx(0.15)
+    # there the band is two cells deep: the robot moves out straight, along the
+    # sector nearest its bearing from the object, to the first clear offset
+    deep = PoseState(cell=(2, 0), offset=(-8, 1), sector=4)  # 0.40 m off the object
+    assert fine.geometry.allowed(deep.offset)
+    assert fine.geometry.way_out(deep.offset) == [(-9, 1), (-10, 1)]
+    assert not fine.geometry.clear((-9, 1))
+    assert fine.geometry.way_out((-10, 1)) == []
+    result = solve(fine.problem(deep, (0.0, 0.0)))
+    assert result.status is Status.SOLVED
+    assert result.steps[0].action == "move-s4"
+    state, path = deep, [deep.offset]
+    for step in result.steps:
+        state = state.after(step.action)
+        if state.offset != path[-1]:
+            path.append(state.offset)
+    out = next(k for k, o in enumerate(path) if fine.geometry.clear(o))
+    assert path[1] == (-9, 1)
+    assert all(math.hypot(*a) < math.hypot(*b) for a, b in itertools.pairwise(path[: out + 1]))
 
 
 def test_states_are_read_off_positions_relative_to_the_goal_and_the_object():
@@ -232,9 +308,12 @@ def test_the_finishing_lattice_is_the_same_domain_on_finer_cells():
     assert fine.geometry.cell == 0.05
     assert fine.geometry.contact == GEOMETRY.contact
     assert fine.geometry.floor == GEOMETRY.floor
-    # its offsets reach as many of its cells beyond the contact as the coarse ones do
-    beyond = (GEOMETRY.reach - GEOMETRY.contact) / GEOMETRY.cell
-    assert (fine.geometry.reach - fine.geometry.contact) / 0.05 == pytest.approx(beyond)
+    # the robot stands as far clear of the object, in metres, and its offsets reach
+    # as many of its cells beyond that as the coarse ones do
+    assert fine.geometry.margin == GEOMETRY.margin == 0.05
+    clear = GEOMETRY.contact + GEOMETRY.margin
+    beyond = (GEOMETRY.reach - clear) / GEOMETRY.cell
+    assert (fine.geometry.reach - clear) / 0.05 == pytest.approx(beyond)
     assert fine.actions == domain.actions
     assert fine.geometry.contact_offset(0) == (-7, 0)  # 0.34 m in 5 cm cells
     # the same object point is in a goal cell four times smaller

@@ -129,6 +129,12 @@ def test_the_belief_rides_out_one_misread_frame_and_forgets_old_sightings():
     # pushed on and seen again a second later, on one frame: the old sightings are gone
     belief.see(sighting(1.5, 0.12))
     assert belief.object == pytest.approx((0.12, 0.5))
+    assert belief.object_class == -1  # recognised as no class yet
+    belief.see(Percept(1.6, Pose2D(0, 0, 0), np.zeros(3), {}, object_track=1, object_class=2))
+    assert belief.object_class == -1  # a frame that gives no position names no class
+    named = {"object-position": (0.12, 0.5)}
+    belief.see(Percept(1.7, Pose2D(0, 0, 0), np.zeros(3), named, object_track=1, object_class=1))
+    assert belief.object_class == 1
 
 
 def test_the_agent_nears_an_object_it_sees_but_cannot_place_and_turns_when_it_sees_none(
