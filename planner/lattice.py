@@ -154,9 +154,9 @@ class PoseGeometry:
     the robot's start); ``floor`` the radius, around the origin, of the floor
     the object may be pushed on; ``around`` how far from the goal the object's
     cells go (a finishing lattice's small patch around the goal; by default
-    the whole floor); ``clearance`` how far beyond the contact distance the
-    robot stands when it is not in contact (by default half a cell), so that
-    moving around the object does not graze it.
+    the whole floor); ``clearance`` how far beyond the contact distance a move
+    may end off the lines of approach (:meth:`clear`; by default half a
+    cell), so that moving around the object does not graze it.
     """
 
     cell: float
@@ -183,8 +183,8 @@ class PoseGeometry:
 
     @property
     def margin(self) -> float:
-        """How far beyond the contact distance the robot stands off contact (m):
-        ``clearance``, or half a cell."""
+        """How far beyond the contact distance a move may end off the lines of
+        approach (m): ``clearance``, or half a cell."""
         return self.cell / 2 if self.clearance is None else self.clearance
 
     def contact_offset(self, sector: int) -> Cell:
