@@ -3,7 +3,8 @@
 The robot looks around (its first turning law) until it has recognised the
 object, nearing it by the approach law while it sees it but cannot yet tell
 where it stands; from then on it keeps clear of the object by the spread of
-the shape class it recognised (:func:`kept_clear`: a box's corners), reads
+the shape class it recognised (:meth:`~planner.pose.PoseDomain.kept_clear`: a
+box's corners), reads
 the abstract state off its own percepts (its pose, and where it
 believes the object is, :class:`agent.belief.Belief`: the median of its last
 few sightings, the last one kept while the object is out of view), plans in
@@ -125,24 +126,6 @@ def _may_near(law: ControlLaw, percept: Percept | None) -> bool:
     )
 
 
-def kept_clear(domain: PoseDomain, spread: float) -> PoseDomain:
-    """``domain`` with the robot's moves ending ``spread`` (m) farther clear of the
-    object, but on the lines of approach (:meth:`planner.lattice.PoseGeometry.clear`), its
-    offsets reaching as much farther. The contact distance is a median over
-    the push law's contacts, most of them at a face; a box's corners stand out
-    beyond it by its shape model's spread (9-10 cm for the default bin), and a
-    robot passing the box nearer than that drags it along: on fresh seed 103,
-    the bin moved 1.4 and 1.7 m in all while the robot drove past it in the two
-    pushes that failed, more than its pushes moved it."""
-    geometry = domain.geometry
-    if spread <= 0:
-        return domain
-    wider = dataclasses.replace(
-        geometry, clearance=geometry.margin + spread, reach=geometry.reach + spread
-    )
-    return dataclasses.replace(domain, geometry=wider)
-
-
 def _finishing(domain: PoseDomain, cell: float) -> PoseDomain | None:
     """``domain`` on a lattice of side ``cell`` (the finishing lattice of
     ``plan.fine_cell``): the robot stands as far clear of the object as in the
@@ -192,7 +175,7 @@ class PushAgent:
     perception's library stands out beyond its nearest face (m,
     :attr:`grounding.shapes.ShapeModel.spread`, by class): once it has
     recognised the object, the robot keeps that much farther clear of it
-    (:func:`kept_clear`). Call it with each observation and info
+    (:meth:`~planner.pose.PoseDomain.kept_clear`). Call it with each observation and info
     (:func:`run_episode`); it feeds each frame's percepts to its own
     :class:`~agent.pushenv.Belief`, and is :attr:`done` once the push ended its
     way (:attr:`outcome`). A new episode starts at the first call after
@@ -329,7 +312,7 @@ class PushAgent:
         # tighter; a finishing lattice takes over once the object is in the coarse
         # lattice's goal cell
         if 0 <= belief.object_class < len(self.spreads):
-            domain = kept_clear(domain, self.spreads[belief.object_class])
+            domain = domain.kept_clear(self.spreads[belief.object_class])
         finish = _finishing(domain, plan.fine_cell)
         finest = domain if finish is None else finish
         aim = min(plan.tolerance, finest.geometry.cell * math.sqrt(0.5))

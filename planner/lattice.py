@@ -37,6 +37,7 @@ __all__ = [
     "action_kind",
     "action_name",
     "sector_name",
+    "sector_number",
     "sector_of",
     "shortest_turns",
 ]
@@ -71,6 +72,11 @@ Cell = tuple[int, int]
 def sector_name(sector: int) -> str:
     """The PDDL name of ``sector``: ``s0`` ... ``s7``."""
     return f"s{sector}"
+
+
+def sector_number(name: str) -> int:
+    """The sector a PDDL sector name names: ``s3`` -> 3 (:func:`sector_name`'s inverse)."""
+    return int(name.removeprefix("s"))
 
 
 def action_name(kind: str, sector: int) -> str:
@@ -122,7 +128,7 @@ def shortest_turns(
         while j < len(steps) and steps[j][0] in TURN_LAWS:
             j += 1
         run = list(steps[i:j])
-        first, last = int(run[0][1][0][1:]), int(run[-1][1][1][1:])
+        first, last = sector_number(run[0][1][0]), sector_number(run[-1][1][1])
         options = []
         if "turn-up" in turns:
             options.append(("turn-up", (last - first) % SECTORS, 1))
@@ -190,7 +196,8 @@ class PoseGeometry:
     def contact_offset(self, sector: int) -> Cell:
         """The robot's offset straight behind the object, ``contact`` away, along ``sector``."""
         dx, dy = DIRECTIONS[sector]
-        return (-self._contact_steps(sector) * dx, -self._contact_steps(sector) * dy)
+        steps = self._contact_steps(sector)
+        return (-steps * dx, -steps * dy)
 
     def _contact_steps(self, sector: int) -> int:
         dx, dy = DIRECTIONS[sector]
@@ -209,7 +216,7 @@ class PoseGeometry:
         object by half a cell more than the contact distance (nearer, it would be
         inside the object, or touching it off contact)."""
         length = math.hypot(*offset) * self.cell
-        return length >= self.contact + self.cell / 2 or offset in self._contacts
+        return length >= self.contact + self.cell / 2 or offset in self.contacts
 
     def clear(self, offset: Cell) -> bool:
         """Whether a move may take the robot to ``offset``: an allowed offset clear of
@@ -236,8 +243,9 @@ class PoseGeometry:
         return path
 
     @property
-    def _contacts(self) -> frozenset[Cell]:
-        return frozenset(self.contact_offset(s) for s in range(SECTORS))
+    def contacts(self) -> tuple[Cell, ...]:
+        """The contact offset of each sector (:meth:`contact_offset`), by sector."""
+        return tuple(self.contact_offset(s) for s in range(SECTORS))
 
     def _approach(self, offset: Cell) -> bool:
         """Whether ``offset`` is a contact offset or straight behind one along its sector."""

@@ -74,7 +74,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
 from unified_planning.shortcuts import And, BoolType, UserType
@@ -129,6 +129,21 @@ class PoseDomain:
     types: dict[str, object] = field(repr=False)
     constants: tuple[Object, ...] = field(repr=False, default=())
 
+    def kept_clear(self, spread: float) -> PoseDomain:
+        """This domain with the robot's moves ending ``spread`` (m) farther clear of the
+        object, but on the lines of approach (:meth:`PoseGeometry.clear`), its offsets
+        reaching as much farther; itself when ``spread`` is not positive. The contact
+        distance is a median over the push law's contacts, most of them at a face; a
+        box's corners stand out beyond it by its shape model's spread (9-10 cm for the
+        default bin), and a robot passing the box nearer than that drags it along: on
+        fresh seed 103, the bin moved 1.4 and 1.7 m in all while the robot drove past
+        it in the two pushes that failed, more than its pushes moved it."""
+        if spread <= 0:
+            return self
+        geometry = self.geometry
+        wider = replace(geometry, clearance=geometry.margin + spread, reach=geometry.reach + spread)
+        return replace(self, geometry=wider)
+
     def cells(self, goal: tuple[float, float], margin: float = 0.0) -> list[Cell]:
         """The lattice cells (anchored at ``goal``) whose centres lie on the floor, or
         within ``margin`` beyond its edge, and within ``geometry.around`` of the goal."""
@@ -178,7 +193,7 @@ class PoseDomain:
             ring = range(
                 -math.ceil(self.geometry.contact / c) - 1, math.ceil(self.geometry.contact / c) + 2
             )
-            contacts = {self.geometry.contact_offset(s) for s in range(SECTORS)}
+            contacts = self.geometry.contacts
             options = [
                 (i, j)
                 for i in ring
@@ -216,7 +231,7 @@ class PoseDomain:
                 f"(radius {self.geometry.floor} m)"
             )
         offsets = self.offsets(self.reach_of(start, reach))
-        contacts = [self.geometry.contact_offset(s) for s in range(SECTORS)]
+        contacts = self.geometry.contacts
         place = {cell: _cell_name("c", cell) for cell in cells}
         floor = dict(place)
         if start.cell not in place:  # off the floor: it may be pushed back on

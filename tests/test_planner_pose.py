@@ -138,13 +138,13 @@ def test_the_contact_offset_is_derived_from_the_contact_distance():
 
 
 def test_a_robot_kept_clear_of_a_box_goes_around_it_wide_and_into_contact_head_on():
-    from agent.pushagent import _finishing, kept_clear
+    from agent.pushagent import _finishing
 
-    domain = kept_clear(pose_domain(LAWS, GEOMETRY), 0.1)  # a box's corners, 10 cm out
+    domain = pose_domain(LAWS, GEOMETRY).kept_clear(0.1)  # a box's corners, 10 cm out
     wide = domain.geometry
     assert wide.margin == pytest.approx(0.15)
     assert wide.reach == pytest.approx(GEOMETRY.reach + 0.1)
-    assert kept_clear(domain, 0.0) is domain
+    assert domain.kept_clear(0.0) is domain
     # 0.41 m: a state (the robot may find itself there), but no move ends there
     assert wide.allowed((-4, 1))
     assert not wide.clear((-4, 1))
