@@ -44,7 +44,7 @@ from agent.errors import AgentError
 from agent.odometry import Odometry
 from agent.specs import BodySpec
 from grounding.grounder import Grounder
-from grounding.localise import BackgroundMap, Localiser
+from grounding.localise import Localiser, grid_map
 from grounding.occupancy import OccupancyGrid
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
@@ -197,15 +197,15 @@ class Body:
         self._told_rng = odometry_rng
         self.faults = Faults(self.world, spec.faults, spec.experimenter, spec.rate_hz, faults_rng)
         self._background = None
+        self._localise = spec.localise
         if perception is not None and spec.pose_source == "estimate":
-            surface = perception.grid.surface(spec.localise.min_hits)
-            if len(surface) < 3:
+            if len(perception.grid.surface(spec.localise.min_hits)) < 3:
                 raise AgentError(
                     "perception: its grid keeps no surface to localise against (a "
                     "perception.npz from before 2026-12-16); explore again "
                     '(`playpen explore --force`), or set grounding.pose_source = "truth"'
                 )
-            self._background = BackgroundMap.build(surface, spec.localise)
+            self._background, self._localise = grid_map(perception.grid, spec.localise)
         self.localiser: Localiser | None = None
         self._set_down(self.world.robot_pose())
         self.frame = 0
@@ -267,10 +267,11 @@ class Body:
             self.localiser = Localiser(
                 self.world.angles,
                 self.spec.laser.max_range,
-                self.spec.localise,
+                self._localise,
                 told,
                 self._background,
                 error,
+                self.spec.noise_z,
             )
 
     def _start_error(self) -> tuple[float, float] | None:

@@ -215,7 +215,9 @@ class BodySpec:
     """The world the robot lives in, the rate at which it senses and acts (Hz),
     where its pose comes from (``pose_source``: ``"estimate"``, localised as
     ``localise`` says; ``"truth"``, the simulator's) and the faults the world
-    injects (none by default)."""
+    injects (none by default); ``noise_z``: how many standard deviations of the
+    laser's range noise a return may land off its surface, which the localiser's
+    map and pairing follow (:func:`grounding.noise.follow_localise_noise`)."""
 
     world: WorldSpec
     robot: RobotSpec
@@ -226,6 +228,7 @@ class BodySpec:
     localise: LocaliseSpec = field(default_factory=LocaliseSpec)
     pose_source: Annotated[str, OneOf(POSE_SOURCES)] = DEFAULT_POSE_SOURCE
     faults: FaultSpec = field(default_factory=FaultSpec)
+    noise_z: PositiveFloat = 3.29
 
     def __post_init__(self) -> None:
         check_fields(self)

@@ -14,6 +14,7 @@ frame next to the simulation's.
 
     .venv/bin/python benchmarks/bench_localise.py                   # seeds 0-5 and 100-105
     .venv/bin/python benchmarks/bench_localise.py --seeds 0 --minutes 2
+    .venv/bin/python benchmarks/bench_localise.py --seeds 310 --set laser.noise_std=0.03
 
 Aims (issue 15): position p95 <= 3 cm and heading p95 <= 2 deg on every
 seed, and no divergence (no frame more than 10 cm off). Developed on seed 0
@@ -28,8 +29,9 @@ import time
 
 import numpy as np
 
-from grounding.localise import BackgroundMap, localise_episode
+from grounding.localise import BackgroundMap, grid_map, localise_episode
 from grounding.occupancy import OccupancyGrid
+from grounding.specs import LocaliseSpec
 from playpen.config import Config, apply_overrides
 from playpen.measure.pose import PoseError, pose_error
 from playpen.measure.truth import true_robot_pose
@@ -46,13 +48,20 @@ def _line(name: str, error: PoseError) -> str:
     )
 
 
-def localise_trace(config: Config, trace: dict, known: dict[int, BackgroundMap] | None = None):
-    """Estimated poses and registered flags of every episode (against ``known[e]`` if given)."""
-    spec = config.grounding.localise
+Known = dict[int, tuple[BackgroundMap, LocaliseSpec]]
+
+
+def localise_trace(config: Config, trace: dict, known: Known | None = None):
+    """Estimated poses and registered flags of every episode (against ``known[e]`` if
+    given: the map and the spec that follows its grid's noise; else building the map
+    as exploration does, following the noise of the first scan)."""
     poses = np.empty_like(trace["robot_pose"])
     registered = np.zeros(len(poses), dtype=bool)
     for episode in np.unique(trace["episode"]):
         rows = trace["episode"] == episode
+        background, spec = None, config.grounding.localise
+        if known is not None:
+            background, spec = known[int(episode)]
         poses[rows], registered[rows] = localise_episode(
             trace["ranges"][rows],
             trace["angles"],
@@ -60,15 +69,16 @@ def localise_trace(config: Config, trace: dict, known: dict[int, BackgroundMap] 
             tuple(true_robot_pose(trace)[rows][0]),  # where the robot was set down
             config.laser.max_range,
             spec,
-            None if known is None else known[int(episode)],
+            background,
+            noise_z=config.grounding.noise_z,
         )
     return poses, registered
 
 
-def held_out_maps(config: Config, trace: dict, poses: np.ndarray) -> dict[int, BackgroundMap]:
+def held_out_maps(config: Config, trace: dict, poses: np.ndarray) -> Known:
     """Per episode, the map the body localises against, built as exploration builds it
     (the background grid's static surface) from the other episodes' scans at their
-    estimated poses."""
+    estimated poses, with the spec that follows the grid's noise."""
     spec = config.grounding.localise
     maps = {}
     for episode in np.unique(trace["episode"]):
@@ -80,7 +90,7 @@ def held_out_maps(config: Config, trace: dict, poses: np.ndarray) -> dict[int, B
             config.laser.max_range,
             config.grounding,
         )
-        maps[int(episode)] = BackgroundMap.build(grid.surface(spec.min_hits), spec)
+        maps[int(episode)] = grid_map(grid, spec)
     return maps
 
 
@@ -89,10 +99,13 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, nargs="+", default=[*range(6), *range(100, 106)])
     parser.add_argument("--minutes", type=float, help="simulated minutes per episode")
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument(
+        "--set", action="append", default=[], metavar="KEY=VALUE", help="a config override"
+    )
     args = parser.parse_args()
     met = 0
     for seed in args.seeds:
-        overrides = [f"seed={seed}"]
+        overrides = [*args.set, f"seed={seed}"]
         if args.minutes is not None:
             overrides.append(f"explore.minutes={args.minutes}")
         config = apply_overrides(Config(), overrides)

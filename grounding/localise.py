@@ -45,6 +45,14 @@ sd of its error, set by the body): until a scan registers, each frame's
 prediction is searched around, ICP run from a grid of poses two sd either
 way of it (``_SEARCH_STEPS`` a side, in position and in heading), and the
 registration that pairs the most points, and pins the pose down, is taken.
+**A noisy laser.** Once a return may land further off its wall than
+``max_pair`` (``noise_z`` standard deviations of the range noise measured
+from the scans), the map's points are each merged with their neighbours and
+the pairing distance widened (:func:`grounding.noise.follow_localise_noise`):
+a map being built measures the noise from the first scan it sees, a map
+learned before (:func:`grid_map`) takes the noise its grid measured. On the
+default laser nothing changes.
+
 Everything here takes plain arrays, like the rest of grounding.
 """
 
@@ -58,10 +66,12 @@ from numba import njit
 from scipy.spatial import cKDTree
 
 from grounding.icp import estimate_normals, transform
+from grounding.noise import follow_localise_noise, range_noise
+from grounding.occupancy import OccupancyGrid
 from grounding.scans import returns_mask
 from grounding.specs import LocaliseSpec
 
-__all__ = ["BackgroundMap", "Localiser", "localise_episode", "map_points"]
+__all__ = ["BackgroundMap", "Localiser", "grid_map", "localise_episode", "map_points"]
 
 Pose = tuple[float, float, float]
 
@@ -82,11 +92,18 @@ class BackgroundMap:
     resolution: float
 
     @classmethod
-    def build(cls, points: np.ndarray, spec: LocaliseSpec) -> BackgroundMap:
-        """The map of ``points`` (n x 2, at least 3)."""
+    def build(
+        cls, points: np.ndarray, spec: LocaliseSpec, weights: np.ndarray | None = None
+    ) -> BackgroundMap:
+        """The map of ``points`` (n x 2, at least 3); with ``spec.merge_radius`` > 0 each is
+        merged with its neighbours, weighted by ``weights`` (each cell's hits; default
+        equal) (:func:`_merged`)."""
         points = np.ascontiguousarray(points, dtype=float)
         if points.ndim != 2 or points.shape[1] != 2 or len(points) < 3:
             raise ValueError(f"points: expected at least 3 map points (n x 2), got {points.shape}")
+        if spec.merge_radius > 0:
+            weights = np.ones(len(points)) if weights is None else np.asarray(weights, float)
+            points = _merged(points, weights, spec.merge_radius)
         low = points.min(axis=0) - spec.reach
         high = points.max(axis=0) + spec.reach
         shape = np.ceil((high - low) / spec.resolution).astype(np.int64) + 1
@@ -119,9 +136,34 @@ class _Cells:
         self.keys, self.sums = unique, sums
         self.counts = np.bincount(inverse, weights=counts, minlength=len(unique))
 
-    def means(self, min_hits: int) -> np.ndarray:
+    def means(self, min_hits: int) -> tuple[np.ndarray, np.ndarray]:
+        """The mean return of each cell hit at least ``min_hits`` times, and its hits."""
         keep = self.counts >= min_hits
-        return self.sums[keep] / self.counts[keep, None]
+        return self.sums[keep] / self.counts[keep, None], self.counts[keep]
+
+
+def _merged(points: np.ndarray, weights: np.ndarray, radius: float) -> np.ndarray:
+    """Each point replaced by the ``weights``-weighted mean of the points within ``radius``
+    of it (itself included): the cells a noisy wall's band of returns spans are drawn
+    back onto the wall between them."""
+    n = len(points)
+    pairs = cKDTree(points).query_pairs(radius, output_type="ndarray")
+    own = np.arange(n)
+    i = np.concatenate((pairs[:, 0], pairs[:, 1], own))
+    j = np.concatenate((pairs[:, 1], pairs[:, 0], own))
+    w = weights[j]
+    total = np.bincount(i, w, n)
+    return np.column_stack([np.bincount(i, w * points[j, k], n) / total for k in (0, 1)])
+
+
+def grid_map(grid: OccupancyGrid, spec: LocaliseSpec) -> tuple[BackgroundMap, LocaliseSpec]:
+    """The map of a background grid's static surface (its cells hit at least
+    ``spec.min_hits`` times), and ``spec`` as it follows the range noise the grid
+    measured (:func:`grounding.noise.follow_localise_noise`): what a robot that explored
+    before localises against. ValueError when the surface has fewer than 3 points."""
+    spec = follow_localise_noise(spec, grid.range_noise, grid.noise_z)
+    points, hits = grid.surface_hits(spec.min_hits)
+    return BackgroundMap.build(points, spec, hits), spec
 
 
 def map_points(
@@ -131,7 +173,7 @@ def map_points(
     cells = _Cells(spec.cell)
     for scan, pose in zip(np.asarray(ranges, dtype=float), np.asarray(poses), strict=True):
         cells.add(_to_map(_local(scan, angles, max_range, spec.near), pose))
-    return cells.means(spec.min_hits)
+    return cells.means(spec.min_hits)[0]
 
 
 class Localiser:
@@ -141,6 +183,10 @@ class Localiser:
     down); ``known``: a map learned before, or None to build one along the way;
     ``start_error``: with a map, the sd of the told pose's error (m, rad), to
     search around until a scan registers (None: the told pose is right).
+    ``noise_z`` > 0: a map built along the way follows the range noise measured
+    from the first scan, at that many standard deviations
+    (:func:`grounding.noise.follow_localise_noise`; a known map was built with its
+    own spec, which ``spec`` should then be).
     """
 
     def __init__(
@@ -151,8 +197,10 @@ class Localiser:
         start: Pose,
         known: BackgroundMap | None = None,
         start_error: tuple[float, float] | None = None,
+        noise_z: float = 0.0,
     ) -> None:
         self.angles = np.asarray(angles, dtype=float)
+        self._noise_z = noise_z if known is None else 0.0
         self.max_range = max_range
         self.spec = spec
         self.pose: Pose = tuple(float(v) for v in start)
@@ -168,6 +216,10 @@ class Localiser:
         """The pose at this frame: the scan ``ranges``, the dead-reckoned ``odometry``."""
         spec = self.spec
         odometry = np.asarray(odometry, dtype=float)
+        if self._noise_z > 0:  # the first scan: how noisy the laser is
+            noise = range_noise(np.asarray(ranges, dtype=float)[None, :], self.max_range)
+            self.spec = spec = follow_localise_noise(spec, noise, self._noise_z)
+            self._noise_z = 0.0
         if self._odometry is not None:
             self.pose = _moved(self.pose, self._odometry, odometry)
         self._odometry = odometry
@@ -186,9 +238,9 @@ class Localiser:
             if (self.registered or self._map is None) and (young or k % spec.add_every == 0):
                 self._cells.add(_to_map(local, self.pose))
             if k % _rebuild_every(k) == 0:
-                points = self._cells.means(1 if young else spec.min_hits)
+                points, hits = self._cells.means(1 if young else spec.min_hits)
                 if len(points) >= 3:
-                    self._map = BackgroundMap.build(points, spec)
+                    self._map = BackgroundMap.build(points, spec, hits)
         return self.pose
 
     def _searched(self, local: np.ndarray) -> tuple[Pose, int, float]:
@@ -227,11 +279,12 @@ def localise_episode(
     spec: LocaliseSpec,
     known: BackgroundMap | None = None,
     start_error: tuple[float, float] | None = None,
+    noise_z: float = 0.0,
 ) -> tuple[np.ndarray, np.ndarray]:
     """The pose of every frame of one recorded episode, and whether its scan was
     registered (:class:`Localiser` over its frames). ``odometry``: the
     dead-reckoned poses (frames x 3)."""
-    localiser = Localiser(angles, max_range, spec, start, known, start_error)
+    localiser = Localiser(angles, max_range, spec, start, known, start_error, noise_z)
     poses = np.empty((len(ranges), 3))
     registered = np.zeros(len(ranges), dtype=bool)
     for k, (scan, odo) in enumerate(zip(ranges, odometry, strict=True)):

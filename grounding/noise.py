@@ -30,9 +30,16 @@ from dataclasses import replace
 import numpy as np
 
 from grounding.scans import returns_mask
-from grounding.specs import GroundingSpec
+from grounding.specs import GroundingSpec, LocaliseSpec
 
-__all__ = ["follow_noise", "guard_cells", "point_noise", "range_noise", "surface_radius"]
+__all__ = [
+    "follow_localise_noise",
+    "follow_noise",
+    "guard_cells",
+    "point_noise",
+    "range_noise",
+    "surface_radius",
+]
 
 _MAD_TO_SD = 1.4826  # a normal variable's standard deviation per median absolute deviation
 
@@ -145,6 +152,37 @@ def follow_noise(spec: GroundingSpec, noise: float) -> GroundingSpec:
         voxel=max(spec.voxel, p),
         min_distance_window=max(spec.min_distance_window, window),
         thin_radius=max(spec.thin_radius, z * p) if thin else spec.thin_radius,
+    )
+
+
+def follow_localise_noise(spec: LocaliseSpec, noise: float, z: float) -> LocaliseSpec:
+    """``spec`` with the localiser's noise-bound distances raised for range noise ``noise``.
+
+    A return lands up to ``z noise`` off the wall it came from. Once that
+    exceeds the configured ``max_pair``, a map of cell means no longer lies
+    on the walls: the band of returns across a wall spans two or three cells,
+    each cell's mean sits off the wall by a good part of the band, and where
+    a wall runs along a cell boundary the map shows it twice, a band's width
+    apart (with 3 cm noise the robot's pose was then off by 3 cm, median, and
+    lost by a metre in two explorations of five). So then:
+
+    - ``merge_radius`` = ``z noise``: each map point becomes the hit-weighted
+      mean of the map points within it, which draws the band's cells back onto
+      the wall between them, wherever the cell boundaries fall;
+    - ``max_pair`` >= ``z noise``: a return pairs with the wall it came from;
+    - ``reach`` >= ``max_pair``: the lookup finds a map point as far as pairs
+      are judged.
+
+    On the default laser (``z noise`` 3.4 cm against 5 cm) the spec stands.
+    """
+    band = z * noise
+    if noise <= 0 or band <= spec.max_pair:
+        return spec
+    return replace(
+        spec,
+        merge_radius=max(spec.merge_radius, band),
+        max_pair=band,
+        reach=max(spec.reach, band),
     )
 
 

@@ -77,10 +77,15 @@ class OccupancyGrid:
         hits, far finer than the cell: what the robot localises against
         (:mod:`grounding.localise`).
         """
+        return self.surface_hits(min_hits)[0]
+
+    def surface_hits(self, min_hits: int) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`surface`, and the hits of each of its cells (the weight of its mean)."""
         if self.hit_sums is None:
-            return np.empty((0, 2))
+            return np.empty((0, 2)), np.empty(0)
         keep = (self.hits >= min_hits) & ~self.vacant_cells
-        return self.hit_sums[keep] / self.hits[keep][:, None]
+        hits = self.hits[keep]
+        return self.hit_sums[keep] / hits[:, None], hits.astype(float)
 
     def cells_of(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(row, column, inside) of each map point; ``inside`` is False off the grid."""

@@ -40,6 +40,9 @@ class LocaliseSpec:
     grounded for learning (:mod:`grounding.smoothing`: each pose read from the
     registrations on both sides of it, joined by the odometry); acting, the
     robot has only the frames so far.
+    With ``merge_radius`` > 0 each map point is the hit-weighted mean of the
+    map points within that radius (0: not merged; a noisy laser sets it, with
+    ``max_pair`` and ``reach``: :func:`grounding.noise.follow_localise_noise`).
     """
 
     cell: PositiveFloat = 0.05
@@ -55,6 +58,7 @@ class LocaliseSpec:
     start_error: NonNegativeFloat = 0.05
     start_heading_error: NonNegativeFloat = 0.087
     smooth: bool = True
+    merge_radius: NonNegativeFloat = 0.0
 
     def __post_init__(self) -> None:
         check_fields(self)

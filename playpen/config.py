@@ -107,6 +107,7 @@ class Config:
             self.grounding.localise,
             self.grounding.pose_source,
             self.faults,
+            self.grounding.noise_z,
         )
 
     @property

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from grounding.localise import BackgroundMap, localise_episode, map_points
+from grounding.noise import follow_localise_noise
 from grounding.specs import LocaliseSpec
 from playpen.measure.pose import pose_error
 from tests.test_grounding_units import ANGLES, _room_scan
@@ -35,13 +36,15 @@ def _drive(frames: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
     return truth, odometry
 
 
-def _scans(truth: np.ndarray, rng: np.random.Generator, disc_ahead: bool) -> np.ndarray:
+def _scans(
+    truth: np.ndarray, rng: np.random.Generator, disc_ahead: bool, noise: float = 0.01
+) -> np.ndarray:
     scans = []
     for pose in truth:
         disc = None
         if disc_ahead:  # an object pushed along just in front of the robot
             disc = (pose[0] + 0.3 * math.cos(pose[2]), pose[1] + 0.3 * math.sin(pose[2]), 0.1)
-        scans.append(_room_scan(pose, disc=disc) + rng.normal(0, 0.01, len(ANGLES)))
+        scans.append(_room_scan(pose, disc=disc) + rng.normal(0, noise, len(ANGLES)))
     return np.array(scans)
 
 
@@ -56,6 +59,39 @@ def test_scans_registered_to_the_map_they_build_undo_the_odometry_drift():
     assert localised.position_p95_m < 0.01
     assert localised.heading_p95_deg < 0.5
     assert registered.mean() > 0.95
+
+
+def test_with_a_noisy_laser_the_map_and_the_pairing_follow_the_noise():
+    # 3 cm range noise, the room's walls on cell boundaries: the configured map
+    # shows each wall twice, a band apart; followed, it is merged back onto the wall
+    truth, odometry = _drive(1500, seed=3)
+    scans = _scans(truth, np.random.default_rng(4), disc_ahead=False, noise=0.03)
+    start = tuple(truth[0])
+    followed, _ = localise_episode(
+        scans, ANGLES, odometry, start, 4.0, LocaliseSpec(), noise_z=3.29
+    )
+    configured, _ = localise_episode(scans, ANGLES, odometry, start, 4.0, LocaliseSpec())
+    followed, configured = pose_error(followed, truth), pose_error(configured, truth)
+    assert followed.position_median_m < 0.01
+    assert followed.position_p95_m < 0.015
+    assert configured.position_median_m > 2 * followed.position_median_m
+
+
+def test_a_known_map_follows_the_noise_its_grid_measured():
+    spec = LocaliseSpec()
+    assert follow_localise_noise(spec, 0.0103, 3.29) == spec  # the default laser: as configured
+    noisy = follow_localise_noise(spec, 0.03, 3.29)
+    assert noisy.merge_radius == pytest.approx(0.0987)
+    assert noisy.max_pair == pytest.approx(0.0987)
+    assert noisy.reach >= noisy.max_pair
+    # merged, a wall whose returns fell in two rows of cells lies on the wall again
+    along = np.arange(-1.0, 1.0, 0.05)
+    rows = np.concatenate([np.column_stack((along, np.full_like(along, y))) for y in (1.98, 2.02)])
+    hits = np.concatenate([np.full(len(along), 9.0), np.full(len(along), 11.0)])
+    merged = BackgroundMap.build(rows, noisy, hits).points
+    inner = np.abs(merged[:, 0]) < 0.8
+    assert np.abs(merged[inner, 1] - 2.002).max() < 1e-9
+    assert len(np.unique(BackgroundMap.build(rows, spec, hits).points[:, 1])) == 2
 
 
 def test_an_object_pushed_along_in_front_is_left_out_of_the_registration():
