@@ -1,5 +1,5 @@
 """``python -m playpen`` runs the command line."""
 
-from playpen.cli import main
+from playpen.launch import main
 
 main()

@@ -32,7 +32,7 @@ from planner.dependency import atom_text
 from playpen.config import Config, config_diff
 from playpen.display import QUIET, Display
 from playpen.errors import BadInput
-from playpen.pool import worker_pool
+from playpen.pool import STAGE_MODULES, worker_pool
 from playpen.pushes import push_demos
 from playpen.records import (
     final_laws,
@@ -64,8 +64,6 @@ __all__ = [
 ]
 
 STAGES = ("explore", "learn", "evaluate", "graph", "export", "push demos", "report")
-WARM = ("playpen.stages.demos", "playpen.stages.evaluate", "playpen.stages.ground")
-"""What a pool's workers import as they start (grounding: numba's registration)."""
 
 
 def explore(
@@ -291,7 +289,7 @@ def run_pipeline(
         push_demos(run, workers, todo, pool, display)
 
     # one pool for every stage: its workers import what the stages need once
-    with worker_pool(workers, warm=WARM) as pool:
+    with worker_pool(workers, warm=STAGE_MODULES) as pool:
         if "explore" in stages:
             times.update(explore(out, config, workers, force, pool, display))
         _needs(run, [(RunDir.CONFIG, f"explore --out {out}")])

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from playpen.config import Config, from_mapping
+from playpen.launch import runs_a_pool
 from playpen.rundir import TRACE_KEYS, TRACE_SCHEMA, RunDir
 from tests.support import run_cli
 
@@ -105,6 +106,22 @@ def test_a_trace_of_another_schema_is_named(tmp_path):
         Exception, match=rf"trace\.npz: expected trace schema {TRACE_SCHEMA}, got 99"
     ):
         run.read_trace()
+
+
+@pytest.mark.parametrize(
+    ("args", "pool"),
+    [
+        (["run", "--out", "r"], True),
+        (["--debug", "evaluate", "r", "--workers", "2"], True),
+        (["explore", "--out", "r", "--workers", "1"], False),
+        (["run", "--out", "r", "--workers=1"], False),
+        (["explore", "--help"], False),
+        (["learn", "r"], False),
+        ([], False),
+    ],
+)
+def test_the_fork_server_starts_first_only_for_a_command_that_runs_a_pool(args, pool):
+    assert runs_a_pool(args) is pool
 
 
 def test_the_installed_command_runs_without_a_traceback(tmp_path):

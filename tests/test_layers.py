@@ -107,14 +107,21 @@ APPLICATION = ("base", "playpen.measure", "playpen.stages", "playpen.report", "p
 """The application's own layers, lowest first: the base modules (config, errors, run
 folder, records, pool), what only tests and benchmarks use (measure), the stages, the
 report, then the pipeline (and its pushes, the Gymnasium registration, the sweeps) and
-the command line."""
+the command line (and its entry point)."""
 
 
 def _application_layer(module: str) -> int:
     for level, prefix in enumerate(APPLICATION):
         if module.startswith(prefix + ".") or module == prefix:
             return level
-    top = ("playpen.pipeline", "playpen.pushes", "playpen.envs", "playpen.cli", "playpen.__main__")
+    top = (
+        "playpen.pipeline",
+        "playpen.pushes",
+        "playpen.envs",
+        "playpen.cli",
+        "playpen.launch",
+        "playpen.__main__",
+    )
     if module in top or module.startswith("playpen.sweep"):
         return len(APPLICATION) - 1
     return 0
