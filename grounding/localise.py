@@ -45,6 +45,7 @@ sd of its error, set by the body): until a scan registers, each frame's
 prediction is searched around, ICP run from a grid of poses two sd either
 way of it (``_SEARCH_STEPS`` a side, in position and in heading), and the
 registration that pairs the most points, and pins the pose down, is taken.
+
 **A noisy laser.** Once a return may land further off its wall than
 ``max_pair`` (``noise_z`` standard deviations of the range noise measured
 from the scans), the map's points are each merged with their neighbours and

@@ -96,6 +96,10 @@ from planner.pose_laws import needed_laws
 
 __all__ = ["Atom", "PoseDomain", "PoseFacts", "pose_domain"]
 
+STORED = SECTORS // 2
+"""The sectors whose adjacency is stored as static facts (the first four); each of the
+others reads its opposite's backwards: half the static facts, the same relation."""
+
 
 Atom = tuple[str, ...]
 """A ground atom by names: the fluent's, then its arguments'."""
@@ -243,7 +247,7 @@ class PoseDomain:
             k = sector[s]
             static.append(("sector-next", k, sector[(s + 1) % SECTORS]))
             static.append((f"contact-{k}", stand[contacts[s]]))
-            if s >= SECTORS // 2:
+            if s >= STORED:
                 continue  # the opposite sector's facts, read backwards (_adjacency)
             for (i, j), here in place.items():
                 there = place.get((i + dx, j + dy))
@@ -314,11 +318,11 @@ def _cell_name(prefix: str, cell: Cell) -> str:
 
 def _adjacency(f: dict[str, Fluent], kind: str, sector: int, here, there):
     """``there`` is the next ``kind`` (cell or offset) from ``here`` along ``sector``: the
-    static fact of the sector for the first four sectors, the opposite sector's read
-    backwards for the other four (half the static facts, the same relation)."""
-    if sector < SECTORS // 2:
+    sector's static fact for a :data:`STORED` sector, else the opposite sector's read
+    backwards."""
+    if sector < STORED:
         return f[f"{kind}-next-{sector_name(sector)}"](here, there)
-    return f[f"{kind}-next-{sector_name(sector - SECTORS // 2)}"](there, here)
+    return f[f"{kind}-next-{sector_name(sector - STORED)}"](there, here)
 
 
 def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomain:
@@ -339,7 +343,7 @@ def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomai
         "sector-next": Fluent("sector-next", BoolType(), s1=sector, s2=sector),
         "clear": Fluent("clear", BoolType(), o=offset),
     }
-    for s in range(SECTORS // 2):
+    for s in range(STORED):
         k = sector_name(s)
         f[f"cell-next-{k}"] = Fluent(f"cell-next-{k}", BoolType(), c1=cell, c2=cell)
         f[f"offset-next-{k}"] = Fluent(f"offset-next-{k}", BoolType(), o1=offset, o2=offset)

@@ -25,7 +25,6 @@ import multiprocessing
 from collections.abc import Iterator, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor
 from contextlib import contextmanager
-from multiprocessing import forkserver
 
 __all__ = ["STAGE_MODULES", "start_server", "worker_pool"]
 
@@ -39,9 +38,20 @@ def _warm(modules: Sequence[str]) -> None:
         importlib.import_module(name)
 
 
+def _forks() -> bool:
+    """Whether this platform has a fork server (not on Windows: there each worker is
+    spawned and imports its modules as it starts)."""
+    return "forkserver" in multiprocessing.get_all_start_methods()
+
+
 def start_server(modules: Sequence[str] = STAGE_MODULES) -> None:
     """Start the fork server now, importing ``modules`` (a later :func:`worker_pool`
-    forks its workers from it); nothing if it is running already."""
+    forks its workers from it); nothing if it is running already, or if the platform
+    has none."""
+    if not _forks():
+        return
+    from multiprocessing import forkserver  # where there is one
+
     context = multiprocessing.get_context("forkserver")
     context.set_forkserver_preload(list(modules))
     forkserver.ensure_running()
@@ -63,7 +73,7 @@ def worker_pool(
         yield None
         return
     start_server(warm)
-    context = multiprocessing.get_context("forkserver")
+    context = multiprocessing.get_context("forkserver" if _forks() else "spawn")
     start = _warm if warm else None
     with ProcessPoolExecutor(
         max_workers=workers, mp_context=context, initializer=start, initargs=(tuple(warm),)
