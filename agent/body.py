@@ -199,13 +199,14 @@ class Body:
         self._background = None
         self._localise = spec.localise
         if perception is not None and spec.pose_source == "estimate":
-            if len(perception.grid.surface(spec.localise.min_hits)) < 3:
+            try:
+                self._background, self._localise = grid_map(perception.grid, spec.localise)
+            except ValueError:  # fewer than three surface points
                 raise AgentError(
                     "perception: its grid keeps no surface to localise against (a "
                     "perception.npz from before 2026-12-16); explore again "
                     '(`playpen explore --force`), or set grounding.pose_source = "truth"'
-                )
-            self._background, self._localise = grid_map(perception.grid, spec.localise)
+                ) from None
         self.localiser: Localiser | None = None
         self._set_down(self.world.robot_pose())
         self.frame = 0

@@ -67,6 +67,7 @@ from numba import njit
 from scipy.spatial import cKDTree
 
 from grounding.icp import estimate_normals, transform
+from grounding.neighbours import neighbourhoods, weighted_means
 from grounding.noise import follow_localise_noise, range_noise
 from grounding.occupancy import OccupancyGrid
 from grounding.scans import returns_mask
@@ -97,14 +98,15 @@ class BackgroundMap:
         cls, points: np.ndarray, spec: LocaliseSpec, weights: np.ndarray | None = None
     ) -> BackgroundMap:
         """The map of ``points`` (n x 2, at least 3); with ``spec.merge_radius`` > 0 each is
-        merged with its neighbours, weighted by ``weights`` (each cell's hits; default
-        equal) (:func:`_merged`)."""
+        the mean of its neighbours within it, weighted by ``weights`` (each cell's hits;
+        default equal): the cells a noisy wall's band of returns spans are drawn back
+        onto the wall between them."""
         points = np.ascontiguousarray(points, dtype=float)
         if points.ndim != 2 or points.shape[1] != 2 or len(points) < 3:
             raise ValueError(f"points: expected at least 3 map points (n x 2), got {points.shape}")
         if spec.merge_radius > 0:
             weights = np.ones(len(points)) if weights is None else np.asarray(weights, float)
-            points = _merged(points, weights, spec.merge_radius)
+            points = weighted_means(points, weights, *neighbourhoods(points, spec.merge_radius))
         low = points.min(axis=0) - spec.reach
         high = points.max(axis=0) + spec.reach
         shape = np.ceil((high - low) / spec.resolution).astype(np.int64) + 1
@@ -141,20 +143,6 @@ class _Cells:
         """The mean return of each cell hit at least ``min_hits`` times, and its hits."""
         keep = self.counts >= min_hits
         return self.sums[keep] / self.counts[keep, None], self.counts[keep]
-
-
-def _merged(points: np.ndarray, weights: np.ndarray, radius: float) -> np.ndarray:
-    """Each point replaced by the ``weights``-weighted mean of the points within ``radius``
-    of it (itself included): the cells a noisy wall's band of returns spans are drawn
-    back onto the wall between them."""
-    n = len(points)
-    pairs = cKDTree(points).query_pairs(radius, output_type="ndarray")
-    own = np.arange(n)
-    i = np.concatenate((pairs[:, 0], pairs[:, 1], own))
-    j = np.concatenate((pairs[:, 1], pairs[:, 0], own))
-    w = weights[j]
-    total = np.bincount(i, w, n)
-    return np.column_stack([np.bincount(i, w * points[j, k], n) / total for k in (0, 1)])
 
 
 def grid_map(grid: OccupancyGrid, spec: LocaliseSpec) -> tuple[BackgroundMap, LocaliseSpec]:

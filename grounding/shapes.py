@@ -31,6 +31,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from grounding.icp import estimate_normals
+from grounding.neighbours import neighbourhoods, weighted_means
 
 __all__ = ["ShapeModel"]
 
@@ -216,13 +217,9 @@ def _thinned(points: np.ndarray, weights: np.ndarray, radius: float) -> np.ndarr
         return points
     for _ in range(_THIN_PASSES):
         n = len(points)
-        own = np.arange(n)
-        pairs = cKDTree(points).query_pairs(radius, output_type="ndarray")
-        i = np.concatenate((pairs[:, 0], pairs[:, 1], own))
-        j = np.concatenate((pairs[:, 1], pairs[:, 0], own))
+        i, j = neighbourhoods(points, radius)
         w = weights[j]
-        total = np.bincount(i, w, n)
-        mean = np.column_stack([np.bincount(i, w * points[j, k], n) / total for k in (0, 1)])
+        mean = weighted_means(points, weights, i, j)
         d = points[j] - mean[i]
         sxx = np.bincount(i, w * d[:, 0] * d[:, 0], n)
         sxy = np.bincount(i, w * d[:, 0] * d[:, 1], n)

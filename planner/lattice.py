@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 from collections.abc import Collection, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 from planner.errors import PlannerError
 
@@ -242,10 +243,31 @@ class PoseGeometry:
             path.append((path[-1][0] + dx, path[-1][1] + dy))
         return path
 
-    @property
+    @cached_property
     def contacts(self) -> tuple[Cell, ...]:
         """The contact offset of each sector (:meth:`contact_offset`), by sector."""
         return tuple(self.contact_offset(s) for s in range(SECTORS))
+
+    def snap(self, dx: float, dy: float) -> Cell:
+        """The offset a robot displaced ``(dx, dy)`` cells from the object stands at: the
+        nearest, rounded, or when that is not :meth:`allowed`, the nearest allowed offset
+        that is not a contact offset. A robot in contact rounds to its contact offset,
+        and one that rounds into the object is beside it, not behind it (snapped to
+        either, a robot turning beside the can read as at a contact offset facing one
+        sector and two cells out facing the next: 61 replans in a row on fresh seed
+        107)."""
+        offset = (round(dx), round(dy))
+        if self.allowed(offset):
+            return offset
+        near = math.ceil(self.contact / self.cell)
+        ring = range(-near - 1, near + 2)
+        options = [
+            (i, j)
+            for i in ring
+            for j in ring
+            if self.allowed((i, j)) and (i, j) not in self.contacts
+        ]
+        return min(options, key=lambda o: (math.hypot(o[0] - dx, o[1] - dy), o))
 
     def _approach(self, offset: Cell) -> bool:
         """Whether ``offset`` is a contact offset or straight behind one along its sector."""

@@ -182,29 +182,11 @@ class PoseDomain:
     ) -> PoseState:
         """The abstract state of a robot at ``robot`` heading ``heading`` and the object at ``obj``.
 
-        The offset is the robot's displacement from the object in cells,
-        snapped to the nearest offset outside the object that is not a contact
-        offset: a robot in contact rounds to its contact offset, and one that
-        rounds into the object is beside it, not behind it (snapped to either,
-        a robot turning beside the can read as at a contact offset facing one
-        sector and two cells out facing the next: 61 replans in a row on fresh
-        seed 107).
+        The offset is the robot's displacement from the object in cells, snapped
+        to the lattice (:meth:`PoseGeometry.snap`).
         """
         c = self.geometry.cell
-        dx, dy = (robot[0] - obj[0]) / c, (robot[1] - obj[1]) / c
-        offset = (round(dx), round(dy))
-        if not self.geometry.allowed(offset):
-            ring = range(
-                -math.ceil(self.geometry.contact / c) - 1, math.ceil(self.geometry.contact / c) + 2
-            )
-            contacts = self.geometry.contacts
-            options = [
-                (i, j)
-                for i in ring
-                for j in ring
-                if self.geometry.allowed((i, j)) and (i, j) not in contacts
-            ]
-            offset = min(options, key=lambda o: (math.hypot(o[0] - dx, o[1] - dy), o))
+        offset = self.geometry.snap((robot[0] - obj[0]) / c, (robot[1] - obj[1]) / c)
         return PoseState(self.cell_of(obj, goal), offset, sector_of(heading))
 
     def offsets(self, reach: float) -> list[Cell]:
