@@ -33,6 +33,15 @@ has variance ``2 r + L q``, so a straight-line fit of the residuals' variance
 per episode, from what the robot sensed. A slower, faster or noisier robot
 gets its own.
 
+**An object's readings.** An object's position is registered afresh each
+frame too, with white noise of its own (the laser's, through the model's
+fit). :func:`reading_noise` measures it the same way, from the changes over
+the same lags within one *stretch* (a run of frames reading one thing, no
+odometry: ``q`` is then what the thing itself moves), and
+:func:`stretch_means` reads each frame as the mean of the readings centred
+on it within its stretch: a steady motion is kept, white noise's variance is
+divided by the frames averaged. The application decides when (``playpen.averaging``).
+
 Everything here takes plain arrays, like the rest of grounding.
 """
 
@@ -41,13 +50,25 @@ from __future__ import annotations
 import numpy as np
 from scipy.linalg import solve_banded
 
-__all__ = ["noise_levels", "smooth_episode", "smooth_poses"]
+__all__ = ["noise_levels", "reading_noise", "smooth_episode", "smooth_poses", "stretch_means"]
 
 LAGS = (1, 2, 3, 4, 6, 8)
 """The lags (frames) whose residuals' variance the noise levels are fitted to."""
 
 _MAD_SD = 1.4826  # a normal variable's sd over its median absolute deviation
 _FLOOR = 1e-14  # the least variance either term is given (a perfectly exact input)
+
+
+def _spread(residual: np.ndarray) -> float:
+    """The variance of ``residual``, read robustly from its median absolute deviation."""
+    return float((_MAD_SD * np.median(np.abs(residual - np.median(residual)))) ** 2)
+
+
+def _line(lags: list[int], variances: list[float]) -> tuple[float, float]:
+    """``(r, q)`` of the straight line ``2 r + lag q`` fitted to the lags' variances."""
+    design = np.column_stack((np.full(len(lags), 2.0), np.asarray(lags, dtype=float)))
+    (r, q), *_ = np.linalg.lstsq(design, np.asarray(variances), rcond=None)
+    return max(float(r), _FLOOR), max(float(q), _FLOOR)
 
 
 def noise_levels(measured: np.ndarray, travel: np.ndarray) -> tuple[float, float]:
@@ -58,14 +79,68 @@ def noise_levels(measured: np.ndarray, travel: np.ndarray) -> tuple[float, float
     lags = [lag for lag in LAGS if lag < len(measured) - 1]
     if not lags:
         return _FLOOR, _FLOOR
+    variances = [
+        _spread((measured[lag:] - measured[:-lag]) - (moved[lag:] - moved[:-lag])) for lag in lags
+    ]
+    return _line(lags, variances)
+
+
+def reading_noise(values: np.ndarray, stretch: np.ndarray, least: int = 30) -> float | None:
+    """The sd of the white noise in ``values`` (frames x dim, NaN where not read), from
+    the changes over :data:`LAGS` between frames of one ``stretch`` (a label per frame:
+    frames with one label >= 0 are readings of one thing, contiguous): the same fit as
+    :func:`noise_levels` with no odometry, ``2 r + lag q`` where ``q`` is now what the
+    thing itself moves; ``r`` is the mean of the axes'. None when a lag has fewer than
+    ``least`` pairs of readings."""
+    values = np.asarray(values, dtype=float).reshape(len(stretch), -1)
+    stretch = np.asarray(stretch)
+    read = np.isfinite(values).all(axis=1) & (stretch >= 0)
     variances = []
-    for lag in lags:
-        residual = (measured[lag:] - measured[:-lag]) - (moved[lag:] - moved[:-lag])
-        spread = _MAD_SD * np.median(np.abs(residual - np.median(residual)))
-        variances.append(spread**2)
-    design = np.column_stack((np.full(len(lags), 2.0), np.asarray(lags, dtype=float)))
-    (r, q), *_ = np.linalg.lstsq(design, np.asarray(variances), rcond=None)
-    return max(float(r), _FLOOR), max(float(q), _FLOOR)
+    for lag in LAGS:
+        pair = read[lag:] & read[:-lag] & (stretch[lag:] == stretch[:-lag])
+        if pair.sum() < least:
+            return None
+        change = (values[lag:] - values[:-lag])[pair]
+        variances.append(
+            float(np.mean([_spread(change[:, axis]) for axis in range(values.shape[1])]))
+        )
+    r, _ = _line(list(LAGS), variances)
+    return float(np.sqrt(r))
+
+
+def stretch_means(values: np.ndarray, stretch: np.ndarray, frames: int) -> np.ndarray:
+    """``values`` (frames x dim) each replaced by the mean of the ``frames`` readings
+    centred on it (an odd number; an even one is read as the next odd), or of fewer
+    where the stretch ends or a reading is missing nearer: the widest centred window
+    whose every frame is read and of the frame's own ``stretch`` (labels as in
+    :func:`reading_noise`). A centred mean keeps a steady motion as it was and
+    divides white noise's variance by the frames averaged. Frames not read, or of
+    no stretch (label < 0), keep their values."""
+    values = np.asarray(values, dtype=float)
+    flat = values.reshape(len(stretch), -1)
+    stretch = np.asarray(stretch)
+    n = len(flat)
+    read = np.isfinite(flat).all(axis=1) & (stretch >= 0)
+    reach = np.where(read, 0, -1)
+    for k in range(1, frames // 2 + 1):
+        grow = np.zeros(n, dtype=bool)
+        t = np.arange(k, n - k)
+        grow[t] = (
+            (reach[t] == k - 1)
+            & read[t - k]
+            & read[t + k]
+            & (stretch[t - k] == stretch[t])
+            & (stretch[t + k] == stretch[t])
+        )
+        reach[grow] = k
+    total = np.concatenate(
+        (np.zeros((1, flat.shape[1])), np.cumsum(np.where(read[:, None], flat, 0.0), axis=0))
+    )
+    out = flat.copy()
+    t = np.flatnonzero(reach > 0)
+    r = reach[t]
+    out[t] = (total[t + r + 1] - total[t - r]) / (2 * r + 1)[:, None]
+    return out.reshape(values.shape)
 
 
 def _smoothed(measured: np.ndarray, travel: np.ndarray, r: float, q: float) -> np.ndarray:

@@ -35,6 +35,13 @@ experimenter's hand moved the object then. ``"seen"``: the frames where the robo
 saw the object turn up where no motion could have taken it (grounding's
 ``perceived_move``); ``"told"``: the experimenter's own flag ``hand_moved``, which
 the robot could not know (the ablation).
+
+``average``, ``average_frames``, ``reading_noise``: how many frames the
+application averages the object's position over before the learner sees it
+(``playpen.averaging``): ``"data"`` the fewest that bring its measured noise
+to ``reading_noise`` (m, sd) or below, ``"fixed"`` ``average_frames`` (1, the
+default's outcome and the paper's: none). The learner itself reads the
+features it is given.
 """
 
 from __future__ import annotations
@@ -78,10 +85,17 @@ class LearnSpec:
     lost_is_failure: bool = True
     edge_precision: _Share = 0.8
     interventions: Annotated[str, OneOf(INTERVENTIONS)] = "seen"
+    average: Annotated[str, OneOf(STEP_RULES)] = "data"
+    average_frames: PositiveInt = 1
+    reading_noise: PositiveFloat = 0.003
 
     def at(self, step_seconds: float) -> LearnSpec:
         """This spec with its step fixed at ``step_seconds``."""
         return replace(self, step="fixed", step_seconds=step_seconds)
+
+    def averaged_over(self, frames: int) -> LearnSpec:
+        """This spec with the object's readings averaged over ``frames``, fixed."""
+        return replace(self, average="fixed", average_frames=frames)
 
     def frames(self, rate_hz: float) -> tuple[int, int]:
         """(step, stride) in frames at ``rate_hz``: each at least one, the stride at most a step.

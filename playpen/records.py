@@ -27,6 +27,7 @@ from learner.laws import ControlLaw
 from learner.step import StepChoice
 from planner.lattice import PUSH_LAW
 from planner.pose_laws import pose_domain_refusal
+from playpen.averaging import NOT_AVERAGED, Averaging
 from playpen.config import Config, replace
 from playpen.errors import BadInput, DamagedRunFile
 from playpen.rundir import RunDir
@@ -42,6 +43,7 @@ __all__ = [
     "learned_config",
     "no_pose_reason",
     "push_record",
+    "read_averaging",
     "read_evaluation",
     "read_laws",
     "read_push",
@@ -74,9 +76,11 @@ def read_laws(run: RunDir) -> list[ControlLaw]:
         raise DamagedRunFile(f"{run.file(RunDir.LAWS)}: a law is malformed ({err!r})") from err
 
 
-def write_step(run: RunDir, choice: StepChoice) -> None:
-    """Write ``step.json``: the learner's step and the evidence it was chosen from."""
-    text = json.dumps({"schema": STEP_SCHEMA, **choice.as_json()}, indent=2)
+def write_step(run: RunDir, choice: StepChoice, averaging: Averaging = NOT_AVERAGED) -> None:
+    """Write ``step.json``: the learner's step and the evidence it was chosen from, and
+    how the object's readings were averaged (``"average"``)."""
+    data = {"schema": STEP_SCHEMA, **choice.as_json(), "average": averaging.as_json()}
+    text = json.dumps(data, indent=2)
     run.write_text(RunDir.STEP, text + "\n")
 
 
@@ -95,12 +99,30 @@ def read_step(run: RunDir) -> StepChoice:
         raise DamagedRunFile(f"{run.file(RunDir.STEP)}: the step is malformed ({err!r})") from err
 
 
+def read_averaging(run: RunDir) -> Averaging:
+    """How ``step.json`` says the object's readings were averaged: a file written before
+    averaging (no ``"average"``) stands for none (:data:`playpen.averaging.NOT_AVERAGED`);
+    missing or damaged as :func:`read_step`."""
+    read_step(run)
+    data = run.read_json(RunDir.STEP, "learner step", STEP_SCHEMA)
+    if "average" not in data:
+        return NOT_AVERAGED
+    try:
+        return Averaging.from_json(data["average"])
+    except (KeyError, TypeError, ValueError, AttributeError) as err:
+        raise DamagedRunFile(
+            f"{run.file(RunDir.STEP)}: the averaging is malformed ({err!r})"
+        ) from err
+
+
 def learned_config(run: RunDir, config: Config | None = None) -> Config:
-    """``config`` (default the run's) with the learner's step fixed at the one the run
-    recorded (``step.json``): what evaluation, pushes and the report must use, so
-    they decide and measure over the step the laws were learned at."""
+    """``config`` (default the run's) with the learner's step and the averaging of the
+    object's readings fixed at what the run recorded (``step.json``): what evaluation,
+    pushes and the report must use, so they decide and measure as the laws were
+    learned."""
     config = run.read_config() if config is None else config
-    return replace(config, learn=config.learn.at(read_step(run).seconds))
+    learn = config.learn.at(read_step(run).seconds).averaged_over(read_averaging(run).frames)
+    return replace(config, learn=learn)
 
 
 def write_evaluation(run: RunDir, results: Sequence[LawEvaluation]) -> None:

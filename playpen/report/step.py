@@ -9,6 +9,7 @@ import math
 
 from grounding.features import FEATURES
 from learner.step import CLEAR, StepChoice
+from playpen.averaging import NOT_AVERAGED, Averaging
 
 __all__ = ["step_section"]
 
@@ -26,8 +27,22 @@ def _figure(value: float) -> str:
     return "—" if not math.isfinite(value) else f"{value:.2f}"
 
 
-def step_section(choice: StepChoice) -> str:
-    """The learner's step: which, why (one sentence), and the evidence it was read from."""
+def _averaging(averaging: Averaging) -> str:
+    """One sentence: how the object's position was read, and why."""
+    read = (
+        "frame by frame"
+        if averaging.frames == 1
+        else f"as the mean of the {averaging.frames} frames centred on each"
+    )
+    return (
+        f'The object\'s position was read {read} (`learn.average = "{averaging.rule}"`): '
+        f"{averaging.reason}."
+    )
+
+
+def step_section(choice: StepChoice, averaging: Averaging = NOT_AVERAGED) -> str:
+    """The learner's step: which, why (one sentence), and the evidence it was read from;
+    and how the object's readings were averaged (one sentence)."""
     how = "chosen from the data" if choice.rule == "data" else "fixed by the config"
     names = [name for name in FEATURES if any(g.feature == name for g in choice.growth)]
     chosen = next((c for c in choice.candidates if c.frames == choice.frames), None)
@@ -43,6 +58,8 @@ def step_section(choice: StepChoice) -> str:
         "beyond its jitter's (the share) and each driving command has some of its changes "
         f"above ε (labelled); the data's rule takes the shortest step at which every driven "
         "feature with a driving command stands clear.",
+        "",
+        _averaging(averaging),
         "",
         "| feature | growth exponent | driving commands | jitter | shortest clear step | "
         "shortest natural step | at the chosen step |",

@@ -19,7 +19,7 @@ from learner.mine import change_thresholds
 from learner.thresholds import Threshold
 from planner.dependency import dependency_graph, draw, to_dot
 from playpen.config import Config
-from playpen.records import kept_laws, read_step
+from playpen.records import kept_laws, read_averaging, read_step
 from playpen.report.figures import draw_exploration, draw_thresholds
 from playpen.report.sections import (
     config_section,
@@ -119,7 +119,7 @@ def write_report(
         laws_section(laws, evaluation),
         table_section(laws, evaluation, config),
         graph_section(),
-        step_section(read_step(run)),
+        step_section(read_step(run), read_averaging(run)),
         thresholds_section(found, config),
         exploration_section(trace, config),
         demos_section(run),

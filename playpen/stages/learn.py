@@ -7,15 +7,18 @@ experimenter moved the object into are skipped, episodes are sessions, and
 heading of a symmetric object, say, when only the can was placed) is left out
 and named in :attr:`Learned.absent`, since the learner refuses a feature that
 is NaN in every frame; a trace whose arrays do not hold together is a damaged
-run file. The learner's step is chosen first (:func:`learner.step.choose_step`,
+run file. The object's position is read as :mod:`playpen.averaging` says
+(frame by frame unless its measured noise asks for a few frames' mean, by
+``learn.average``), the same way for mining and for every later count of a
+law's changes. The learner's step is chosen first (:func:`learner.step.choose_step`,
 by ``learn.step``) and the laws mined over it; the laws are written to
-``laws.json``, the step and its evidence to ``step.json``
+``laws.json``, the step and its evidence (and the averaging) to ``step.json``
 (:mod:`playpen.records`), for every later stage to use.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -27,6 +30,7 @@ from learner.laws import ControlLaw
 from learner.mine import mine_laws
 from learner.step import StepChoice, choose_step
 from learner.trace import FeatureTrace
+from playpen.averaging import AVERAGED, Averaging, averaged, choose_averaging
 from playpen.config import Config
 from playpen.errors import BadInput, DamagedRunFile
 from playpen.records import write_laws, write_step
@@ -43,6 +47,7 @@ class Learned:
     laws: tuple[ControlLaw, ...]
     absent: tuple[str, ...]
     step: StepChoice
+    averaging: Averaging
 
 
 def perceived_features(trace: dict[str, np.ndarray]) -> tuple[str, ...]:
@@ -86,11 +91,14 @@ def learner_trace(
     episode's arrays.
     """
     names = tuple(FEATURES) if features is None else features
+    skip = disturbed(config, trace)
+    if any(name in names for name in AVERAGED):
+        trace = averaged(trace, skip, choose_averaging(config, trace, skip).frames)
     return FeatureTrace(
         features={name: trace[name] for name in names},
         motors={name: trace["motor"][:, i] for i, name in enumerate(MOTORS)},
         rate_hz=config.rate_hz,
-        skip=disturbed(config, trace),
+        skip=skip,
         session=trace["episode"],
         angular=ANGULAR & set(names),
     )
@@ -104,6 +112,8 @@ def learn_run(run: RunDir) -> Learned:
     present = perceived_features(arrays)
     absent = tuple(name for name in FEATURES if name not in present)
     try:
+        averaging = choose_averaging(config, arrays, disturbed(config, arrays))
+        config = replace(config, learn=config.learn.averaged_over(averaging.frames))
         trace = learner_trace(config, arrays, present)
     except KeyError as err:
         raise BadInput(f"{run.file(run.TRACE)}: no {err.args[0]}") from None
@@ -114,6 +124,6 @@ def learn_run(run: RunDir) -> Learned:
         laws = mine_laws(trace, config.learn.at(step.seconds))
     except LearnerError as err:
         raise BadInput(f"{run.file(run.TRACE)}: cannot learn from it as configured: {err}") from err
-    write_step(run, step)
+    write_step(run, step, averaging)
     write_laws(run, laws)
-    return Learned(laws=tuple(laws), absent=absent, step=step)
+    return Learned(laws=tuple(laws), absent=absent, step=step, averaging=averaging)
