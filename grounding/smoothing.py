@@ -92,8 +92,10 @@ def reading_noise(values: np.ndarray, stretch: np.ndarray, least: int = 30) -> f
     :func:`noise_levels` with no odometry, ``2 r + lag q`` where ``q`` is now what the
     thing itself moves; ``r`` is the mean of the axes'. None when a lag has fewer than
     ``least`` pairs of readings."""
-    values = np.asarray(values, dtype=float).reshape(len(stretch), -1)
     stretch = np.asarray(stretch)
+    if not len(stretch):
+        return None
+    values = np.asarray(values, dtype=float).reshape(len(stretch), -1)
     read = np.isfinite(values).all(axis=1) & (stretch >= 0)
     variances = []
     for lag in LAGS:
@@ -117,8 +119,10 @@ def stretch_means(values: np.ndarray, stretch: np.ndarray, frames: int) -> np.nd
     divides white noise's variance by the frames averaged. Frames not read, or of
     no stretch (label < 0), keep their values."""
     values = np.asarray(values, dtype=float)
-    flat = values.reshape(len(stretch), -1)
     stretch = np.asarray(stretch)
+    if not len(stretch):
+        return values.copy()
+    flat = values.reshape(len(stretch), -1)
     n = len(flat)
     read = np.isfinite(flat).all(axis=1) & (stretch >= 0)
     reach = np.where(read, 0, -1)

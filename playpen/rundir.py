@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import secrets
 import tomllib
 import zipfile
@@ -68,6 +69,14 @@ def true_robot_pose(trace: Mapping[str, np.ndarray]) -> np.ndarray:
     return trace["truth_robot_pose"] if "truth_robot_pose" in trace else trace["robot_pose"]
 
 
+_PARTIAL = re.compile(r"^\..+\.\d+\.[0-9a-f]{8}\.tmp$")
+
+
+def _partial(name: str) -> bool:
+    """Whether ``name`` is a file :meth:`RunDir.write_atomic` had not finished."""
+    return _PARTIAL.match(name) is not None
+
+
 class RunDir:
     """A run folder at ``path``. :meth:`prepare` checks it before anything is written.
 
@@ -118,11 +127,13 @@ class RunDir:
         self.path = Path(path)
 
     def prepare(self) -> None:
-        """Create the folder, or check that an existing one is empty or a run."""
+        """Create the folder, or check that an existing one is empty or a run. The
+        leftovers of a write that was cut off (a killed worker's) do not count: a
+        folder holding only those is empty."""
         if self.path.exists() and not self.path.is_dir():
             raise BadInput(f"--out {self.path}: expected a folder, found a file")
         if self.path.is_dir():
-            entries = sorted(p.name for p in self.path.iterdir())
+            entries = sorted(p.name for p in self.path.iterdir() if not _partial(p.name))
             if entries and self.CONFIG not in entries:
                 raise BadInput(
                     f"--out {self.path}: holds {entries[0]!r} and no {self.CONFIG}, "

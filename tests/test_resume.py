@@ -11,6 +11,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from playpen.stages import explore
 from tests.support import run_cli
@@ -113,3 +114,24 @@ def test_the_evaluation_schedule_gives_the_same_figures_with_any_number_of_worke
     assert run_cli(capsys, "evaluate", str(one), "--workers", "1")[0] == 0
     assert run_cli(capsys, "evaluate", str(two), "--workers", "2")[0] == 0
     assert (one / "evaluation.json").read_text() == (two / "evaluation.json").read_text()
+
+
+def test_a_write_cut_off_before_the_config_leaves_a_folder_a_run_may_start_in(tmp_path):
+    """A worker killed while writing ``config.toml`` leaves only its temporary file: the
+    folder is still empty as far as a run is concerned, and the run starts there; a
+    folder holding anything else and no config is still refused."""
+    from playpen.errors import BadInput
+    from playpen.rundir import RunDir
+
+    run = RunDir(tmp_path / "cut")
+    run.path.mkdir()
+    (run.path / ".config.toml.7159.943daaf3.tmp").write_text("seed = ")
+    run.prepare()
+    run.write_text(RunDir.CONFIG, "seed = 0\n")
+    assert run.has(RunDir.CONFIG)
+
+    other = RunDir(tmp_path / "other")
+    other.path.mkdir()
+    (other.path / "notes.txt").write_text("mine")
+    with pytest.raises(BadInput, match=r"notes\.txt"):
+        other.prepare()
