@@ -18,10 +18,12 @@ follow it, and so do the grounder's noise-bound thresholds.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
+from numba import njit
 from scipy import ndimage
 
 from grounding.noise import follow_noise, guard_cells, range_noise
@@ -29,8 +31,6 @@ from grounding.scans import check_scans, returns_mask
 from grounding.specs import GroundingSpec
 
 __all__ = ["OccupancyGrid"]
-
-_CHUNK = 64  # frames per vectorised block while building
 
 
 @dataclass(frozen=True, eq=False)
@@ -149,18 +149,19 @@ class OccupancyGrid:
         )
         free = np.zeros(shape[0] * shape[1], dtype=np.int64)
         hits = np.zeros_like(free)
-        step = cell / 2
-        samples = np.arange(0.0, max_range, step)
-        for lo in range(0, len(ranges), _CHUNK):
-            sl = slice(lo, lo + _CHUNK)
-            limit = (reach[sl] - spec.free_margin)[:, :, None]
-            along = samples[None, None, :]
-            keep = along < limit
-            px = poses[sl, 0, None, None] + along * cos[sl, :, None]
-            py = poses[sl, 1, None, None] + along * sin[sl, :, None]
-            col = np.floor((px[keep] - origin[0]) / cell).astype(np.int64)
-            row = np.floor((py[keep] - origin[1]) / cell).astype(np.int64)
-            free += np.bincount(row * shape[1] + col, minlength=free.size)
+        samples = np.arange(0.0, max_range, cell / 2)
+        _carve_free(
+            np.ascontiguousarray(poses[:, :2]),
+            np.ascontiguousarray(cos),
+            np.ascontiguousarray(sin),
+            np.ascontiguousarray(reach - spec.free_margin),
+            samples,
+            float(origin[0]),
+            float(origin[1]),
+            float(cell),
+            shape[1],
+            free,
+        )
         col = np.floor((ends_x[hit] - origin[0]) / cell).astype(np.int64)
         row = np.floor((ends_y[hit] - origin[1]) / cell).astype(np.int64)
         index = row * shape[1] + col
@@ -183,3 +184,20 @@ class OccupancyGrid:
             noise_z=spec.noise_z,
             hit_sums=sums.reshape(*shape, 2),
         )
+
+
+@njit(cache=True)
+def _carve_free(start, cos, sin, limit, samples, ox, oy, cell, columns, free):
+    """Count a free observation in the cell of every sample along every ray (``samples``
+    from the robot, half a cell apart) that lies short of the ray's ``limit``: its
+    return less the free margin. ``free`` (rows * columns) is added to in place."""
+    for i in range(start.shape[0]):
+        x0, y0 = start[i, 0], start[i, 1]
+        for j in range(cos.shape[1]):
+            c, s, reach = cos[i, j], sin[i, j], limit[i, j]
+            for along in samples:
+                if not along < reach:
+                    break
+                col = math.floor(((x0 + along * c) - ox) / cell)
+                row = math.floor(((y0 + along * s) - oy) / cell)
+                free[row * columns + col] += 1
