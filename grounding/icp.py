@@ -154,18 +154,42 @@ def register(
 
 
 @njit(cache=True)
-def _nearest(x: float, y: float, model: np.ndarray, bound: float) -> tuple[int, float]:
+def _by_x(model: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The model's point indices in order of x, and their x's (for :func:`_nearest`)."""
+    order = np.argsort(model[:, 0])
+    xs = np.empty(order.shape[0])
+    for k in range(order.shape[0]):
+        xs[k] = model[order[k], 0]
+    return order, xs
+
+
+@njit(cache=True)
+def _nearest(
+    x: float, y: float, model: np.ndarray, order: np.ndarray, xs: np.ndarray, bound: float
+) -> tuple[int, float]:
     """The model point nearest (x, y) with squared distance below ``bound``: (index, d2);
-    (-1, bound) when there is none."""
+    (-1, bound) when there is none. Of equally near points, the lowest index.
+
+    The points are visited outwards in x from ``x`` (``order``, ``xs``:
+    :func:`_by_x`), and each side stops where the x distance alone is past the
+    nearest found so far, so the answer is the one a visit of every point gives."""
     best = bound
     found = -1
-    for j in range(model.shape[0]):
-        dx = x - model[j, 0]
-        dy = y - model[j, 1]
-        d2 = dx * dx + dy * dy
-        if d2 < best:
-            best = d2
-            found = j
+    start = np.searchsorted(xs, x)
+    for side in range(2):
+        k = start if side == 0 else start - 1
+        while 0 <= k < xs.shape[0]:
+            j = order[k]
+            dx = x - model[j, 0]
+            dxx = dx * dx
+            if dxx > best:
+                break
+            dy = y - model[j, 1]
+            d2 = dxx + dy * dy
+            if d2 < best or (d2 == best and found >= 0 and j < found):
+                best = d2
+                found = j
+            k += 1 if side == 0 else -1
     return found, best
 
 
@@ -176,6 +200,7 @@ def _iterate(scan, model, normals, g0, g1, g2, iterations, max_pair, reach, damp
     inliers' normal scatter e00, e01, e11). ``hold``: see :func:`register`."""
     n = scan.shape[0]
     reach2 = reach * reach
+    order, xs = _by_x(model)
     for _ in range(iterations):
         c, s = math.cos(g0), math.sin(g0)
         a00 = a01 = a02 = a11 = a12 = a22 = 0.0
@@ -184,7 +209,7 @@ def _iterate(scan, model, normals, g0, g1, g2, iterations, max_pair, reach, damp
         for i in range(n):
             x = scan[i, 0] * c - scan[i, 1] * s + g1
             y = scan[i, 0] * s + scan[i, 1] * c + g2
-            j, _ = _nearest(x, y, model, reach2)
+            j, _ = _nearest(x, y, model, order, xs, reach2)
             if j < 0:
                 continue
             k += 1
@@ -221,7 +246,7 @@ def _iterate(scan, model, normals, g0, g1, g2, iterations, max_pair, reach, damp
     for i in range(n):
         x = scan[i, 0] * c - scan[i, 1] * s + g1
         y = scan[i, 0] * s + scan[i, 1] * c + g2
-        j, d2 = _nearest(x, y, model, np.inf)
+        j, d2 = _nearest(x, y, model, order, xs, np.inf)
         d = math.sqrt(d2)
         score += min(d, max_pair)
         if d < max_pair:

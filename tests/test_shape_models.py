@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from grounding.icp import estimate_normals, register, transform
+from grounding.icp import _by_x, _nearest, estimate_normals, register, transform
 from grounding.library import build_library, track_models
 from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
@@ -39,6 +39,30 @@ def test_icp_recovers_a_known_pose_from_a_partial_noisy_view():
     assert (fit.tx, fit.ty) == pytest.approx(truth[1:], abs=0.005)
     assert fit.inliers > 0.95
     assert fit.constraint > 0.15
+
+
+def test_the_nearest_model_point_is_the_one_a_visit_of_every_point_finds():
+    """Registration's pairing visits the model outwards in x and stops early; it must
+    give what checking every point gives: the nearest within the bound, and of points
+    equally near (a lattice has many) the lowest index; none past the bound."""
+    rng = np.random.default_rng(3)
+    for trial in range(60):
+        if trial % 2:
+            model = rng.uniform(-0.2, 0.2, (int(rng.integers(1, 250)), 2))
+        else:  # a lattice: ties everywhere
+            model = np.round(rng.uniform(-0.2, 0.2, (200, 2)) / 0.01) * 0.01
+        order, xs = _by_x(model)
+        for x, y in rng.uniform(-0.3, 0.3, (40, 2)):
+            x, y = (
+                (round(x / 0.005) * 0.005, round(y / 0.005) * 0.005) if trial % 4 == 0 else (x, y)
+            )
+            d2 = (x - model[:, 0]) ** 2 + (y - model[:, 1]) ** 2
+            for bound in (0.0004, 0.01, np.inf):
+                below = np.flatnonzero(d2 < bound)
+                want = (-1, bound) if not len(below) else (int(below[np.argmin(d2[below])]), 0.0)
+                found, best = _nearest(x, y, model, order, xs, bound)
+                assert found == want[0]
+                assert best == (bound if found < 0 else d2[found])
 
 
 def test_a_single_face_does_not_constrain_the_position():
