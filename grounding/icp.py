@@ -12,9 +12,11 @@ model coordinates to map coordinates: ``p_map = R(theta) p_model + t``.
 The iterations run in one function compiled by numba (:func:`_iterate`):
 registration is most of grounding's time, and with ~50 scan points and a
 few hundred model points the cost of numpy's calls on small arrays, not the
-arithmetic, was most of it. The nearest model point is found by a plain
-scan over the model (exact, as the k-d tree was; a few hundred points),
-and the normal equations are accumulated point by point. Four times faster
+arithmetic, was most of it. The nearest model point is found by visiting
+the model's points outwards in x from the scan point and stopping on each
+side where the x distance alone is past the nearest found (:func:`_nearest`:
+exact, as the k-d tree was, and the same point a visit of every point
+finds), and the normal equations are accumulated point by point. Four times faster
 than the numpy version; the poses agree with it to rounding (the sums are
 taken in another order), which is not bit for bit (see
 ``docs/architecture.md``, "Where the time of a run goes").

@@ -190,7 +190,11 @@ class OccupancyGrid:
 def _carve_free(start, cos, sin, limit, samples, ox, oy, cell, columns, free):
     """Count a free observation in the cell of every sample along every ray (``samples``
     from the robot, half a cell apart) that lies short of the ray's ``limit``: its
-    return less the free margin. ``free`` (rows * columns) is added to in place."""
+    return less the free margin. ``free`` (rows * columns) is added to in place.
+
+    Compiled code checks no bounds: every sample lies between its ray's start and its
+    return (or its reach), and the grid spans all of those with two cells to spare
+    (:meth:`OccupancyGrid.build`; the poses are checked finite first)."""
     for i in range(start.shape[0]):
         x0, y0 = start[i, 0], start[i, 1]
         for j in range(cos.shape[1]):

@@ -39,9 +39,9 @@ the robot could not know (the ablation).
 ``average``, ``average_frames``, ``reading_noise``: how many frames the
 application averages the object's position over before the learner sees it
 (``playpen.averaging``): ``"data"`` the fewest that bring its measured noise
-to ``reading_noise`` (m, sd) or below, ``"fixed"`` ``average_frames`` (1, the
-default's outcome and the paper's: none). The learner itself reads the
-features it is given.
+to ``reading_noise`` (m, sd) or below, ``"fixed"`` ``average_frames`` (odd: a
+mean centred on its frame; 1, the default's outcome and the paper's: none).
+The learner itself reads the features it is given.
 """
 
 from __future__ import annotations
@@ -49,7 +49,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Annotated
 
-from spec.fields import Interval, OneOf, PositiveFloat, PositiveInt, check_fields
+from spec.fields import BadField, Interval, OneOf, PositiveFloat, PositiveInt, check_fields
 
 _Share = Annotated[float, Interval(ge=0, lt=1)]  # a share in [0, 1)
 
@@ -113,3 +113,9 @@ class LearnSpec:
 
     def __post_init__(self) -> None:
         check_fields(self)
+        if self.average_frames % 2 == 0:
+            raise BadField(
+                "average_frames",
+                f"expected an odd number of frames (a mean centred on its frame), "
+                f"got {self.average_frames}",
+            )

@@ -8,7 +8,11 @@ a slow push, and the threshold of significant change (ε) that divides the two
 rises with the noise. The learner's view can read each frame's position as
 the mean of the few readings centred on it, within one track
 (:func:`grounding.smoothing.stretch_means`): a centred mean leaves a steady
-push as it was and divides white noise's variance by the frames averaged.
+push as it was and divides white noise's variance by the frames averaged. At
+a command's start and end the window reaches into the neighbouring
+command's frames, so a push that starts and stops with the learner's step
+reads short (about 17 % for 7 frames with 5 averaged), in exploration and
+evaluation alike.
 
 **How many frames, from the data.** With ``learn.average = "data"`` (the
 default) the exploration's own readings say: the white noise ``s`` of
@@ -16,10 +20,12 @@ default) the exploration's own readings say: the white noise ``s`` of
 track (:func:`grounding.smoothing.reading_noise`, the fit that sets the
 robot's pose smoother), and the frames averaged are the fewest, odd, that
 bring ``s / sqrt(frames)`` to ``learn.reading_noise`` (3 mm) or below, and at
-most the frames of ``learn.step_seconds``, so that a step's two ends never
-share a reading. The default laser's noise is below 3 mm, so its position is
-read frame by frame, as the paper's robot read it; a noisier laser's is
-averaged over as many frames as its noise needs. ``learn.average =
+most the frames of the learner's step (chosen first, on the readings as
+grounded), so that a step's two ends never share a reading. A fixed
+``learn.average_frames`` must be odd and no more than the step's frames.
+The default laser's noise is below 3 mm, so its position is read frame by
+frame, as the paper's robot read it; a noisier laser's is averaged over as
+many frames as its noise needs. ``learn.average =
 "fixed"`` averages ``learn.average_frames`` (1: none, the paper's protocol).
 
 The choice is recorded in ``step.json`` (``"average"``) and every later
@@ -38,7 +44,9 @@ from typing import Any
 import numpy as np
 
 from grounding.smoothing import reading_noise, stretch_means
+from learner.errors import BadTrace
 from playpen.config import Config
+from playpen.errors import ConfigError
 
 __all__ = ["AVERAGED", "Averaging", "averaged", "choose_averaging", "stretches"]
 
@@ -78,6 +86,10 @@ class Averaging:
         if not isinstance(frames, int) or isinstance(frames, bool) or frames < 1:
             raise ValueError(f"average frames: expected a whole number >= 1, got {frames!r}")
         if noise is not None:
+            if isinstance(noise, bool) or not isinstance(noise, int | float):
+                raise TypeError(f"average noise: expected a number or null, got {noise!r}")
+            if not math.isfinite(noise) or noise < 0:
+                raise ValueError(f"average noise: expected a finite sd >= 0, got {noise!r}")
             noise = float(noise)
         return cls(rule, frames, noise, str(data["reason"]))
 
@@ -104,18 +116,50 @@ def _odd_at_most(frames: int) -> int:
     return max(1, frames if frames % 2 else frames - 1)
 
 
-def choose_averaging(config: Config, trace: dict[str, np.ndarray], skip: np.ndarray) -> Averaging:
+def _readings(trace: dict[str, np.ndarray], skip: np.ndarray) -> np.ndarray | None:
+    """The stretch labels of ``trace``'s frames (:func:`stretches`), or None when it has
+    no object readings to average; BadTrace when its arrays do not hold together."""
+    if not all(name in trace for name in AVERAGED) or "object_track" not in trace:
+        return None
+    frames = len(trace["object_track"])
+    for name in (*AVERAGED, "episode"):
+        if len(trace[name]) != frames:
+            raise BadTrace(
+                f"{name}: expected one row per frame of object_track ({frames}), "
+                f"got {len(trace[name])}"
+            )
+    if len(skip) != frames:
+        raise BadTrace(f"skipped frames: expected {frames} flags, got {len(skip)}")
+    return stretches(trace, skip)
+
+
+def choose_averaging(
+    config: Config,
+    trace: dict[str, np.ndarray],
+    skip: np.ndarray,
+    step_frames: int | None = None,
+) -> Averaging:
     """How the readings of ``trace`` (an exploration's) are to be averaged, by
-    ``config.learn``: see the module docstring."""
+    ``config.learn``: see the module docstring. ``step_frames``: the learner's step
+    (default: ``learn.step_seconds``'s frames), which a window may not exceed, so that
+    a step's two ends never share a reading. ConfigError when a fixed number of frames
+    exceeds it; BadTrace when the trace's arrays do not hold together."""
     spec = config.learn
+    step = max(1, round(spec.step_seconds * config.rate_hz)) if step_frames is None else step_frames
     if spec.average == "fixed":
+        if spec.average_frames > step:
+            raise ConfigError(
+                f"config key 'learn.average_frames': expected at most the learner's step, "
+                f"{step} frames, so that a step's two ends share no reading; "
+                f"got {spec.average_frames}"
+            )
         return Averaging(
             "fixed", spec.average_frames, None, f"learn.average_frames = {spec.average_frames}"
         )
-    widest = _odd_at_most(max(1, round(spec.step_seconds * config.rate_hz)))
+    widest = _odd_at_most(step)
+    labels = _readings(trace, skip)
     noise = None
-    if all(name in trace for name in AVERAGED) and "object_track" in trace:
-        labels = stretches(trace, skip)
+    if labels is not None:
         noise = reading_noise(np.asarray(trace[AVERAGED[0]], dtype=float), labels)
     target = spec.reading_noise
     if noise is None:
@@ -153,7 +197,9 @@ def averaged(trace: dict[str, np.ndarray], skip: np.ndarray, frames: int) -> dic
             'one track; ground the run again, or set learn.average = "fixed" with '
             "learn.average_frames = 1)"
         )
-    labels = stretches(trace, skip)
+    labels = _readings(trace, skip)
+    if labels is None:
+        return trace
     out = dict(trace)
     for name in AVERAGED:
         if name in trace:

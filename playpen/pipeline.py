@@ -136,6 +136,7 @@ def learn(run: RunDir, display: Display = QUIET) -> Learned:
     for name in learned.absent:
         display.warn(f"{name}: never perceived in this run; no laws for it")
     display.say(f"learner step {learned.step.seconds:g} s: {learned.step.reason}")
+    display.say(f"object readings: {learned.averaging.reason}")
     for law in learned.laws:
         display.say(_law_line(law))
     display.say(f"wrote {run.file(RunDir.LAWS)}: {len(learned.laws)} candidate laws")

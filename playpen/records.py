@@ -76,7 +76,7 @@ def read_laws(run: RunDir) -> list[ControlLaw]:
         raise DamagedRunFile(f"{run.file(RunDir.LAWS)}: a law is malformed ({err!r})") from err
 
 
-def write_step(run: RunDir, choice: StepChoice, averaging: Averaging = NOT_AVERAGED) -> None:
+def write_step(run: RunDir, choice: StepChoice, averaging: Averaging) -> None:
     """Write ``step.json``: the learner's step and the evidence it was chosen from, and
     how the object's readings were averaged (``"average"``)."""
     data = {"schema": STEP_SCHEMA, **choice.as_json(), "average": averaging.as_json()}

@@ -14,6 +14,7 @@ from learner.deltas import examples
 from learner.mine import change_thresholds
 from playpen.averaging import NOT_AVERAGED, Averaging, choose_averaging, stretches
 from playpen.config import Config, apply_overrides, replace
+from playpen.errors import ConfigError
 from playpen.records import learned_config, read_averaging, read_step, write_step
 from playpen.report.step import step_section
 from playpen.stages.learn import disturbed, learner_trace
@@ -123,6 +124,17 @@ def test_the_default_reads_frame_by_frame_and_a_noisier_object_is_averaged(defau
     assert noisy.noise / np.sqrt(noisy.frames - 2) > config.learn.reading_noise
     fixed = apply_overrides(config, ['learn.average="fixed"', "learn.average_frames=3"])
     assert choose_averaging(fixed, trace, skip).frames == 3
+    # never more than the learner's step: a step's two ends share no reading
+    assert choose_averaging(config, _noisier(trace, 0.006), skip, step_frames=3).frames == 3
+    assert choose_averaging(config, _noisier(trace, 0.006), skip, step_frames=2).frames == 1
+    with pytest.raises(ConfigError, match=r"learn\.average_frames.*at most the learner's step"):
+        choose_averaging(fixed, trace, skip, step_frames=2)
+
+
+def test_a_mean_over_an_even_number_of_frames_is_refused_naming_the_key():
+    """A centred mean has an odd number of frames; 4 would silently be 5."""
+    with pytest.raises(ConfigError, match=r"learn\.average_frames.*odd.*got 4"):
+        apply_overrides(Config(), ["learn.average_frames=4"])
 
 
 def test_averaging_lets_more_pushes_through_a_noisy_objects_threshold(default_run):

@@ -232,8 +232,9 @@ def test_learn_leaves_out_a_feature_never_perceived_and_says_so(capsys, tmp_path
             ),
             "frame",
         ),
+        (lambda a: a.update({"object-position": a["object-position"][:-5]}), "object-position"),
     ],
-    ids=["mismatched lengths", "no frames"],
+    ids=["mismatched lengths", "no frames", "an object reading short"],
 )
 def test_learn_names_a_trace_that_does_not_hold_together(
     capsys, tmp_path, short_run, change, fragment

@@ -14,6 +14,7 @@ from learner.mine import change_thresholds
 from learner.specs import LearnSpec, StepNotFixed
 from learner.step import CLEAR, DRIVEN, StepChoice, choose_step
 from learner.trace import FeatureTrace
+from playpen.averaging import Averaging
 from playpen.config import Config, apply_overrides
 from playpen.errors import BadInput, ConfigError, DamagedRunFile
 from playpen.records import learned_config, read_step, write_step
@@ -22,6 +23,8 @@ from playpen.rundir import RunDir
 RATE_HZ = 10.0
 HOLD = 20  # frames a babbled command is held: the median run of one command
 JITTER = 0.01  # the standard deviation of the (normal) measurement noise
+
+FRAME_BY_FRAME = Averaging("fixed", 1, None, "learn.average_frames = 1")
 
 
 def _trace(rate: float, seed: int = 0, holds: int = 1500, jitter: float = JITTER) -> FeatureTrace:
@@ -142,7 +145,7 @@ def test_the_choice_loads_back_from_its_record(tmp_path):
     run = RunDir(tmp_path)
     run.write_config(Config())
     choice = choose_step(_trace(0.01), LearnSpec(step="data"))
-    write_step(run, choice)
+    write_step(run, choice, FRAME_BY_FRAME)
     assert read_step(run) == choice
     assert StepChoice.from_json(json.loads(json.dumps(choice.as_json()))) == choice
     # a record written before the shares were measured still loads, with none
@@ -170,7 +173,7 @@ def _recorded(tmp_path, seconds: float) -> RunDir:
     run = RunDir(tmp_path)
     run.write_config(apply_overrides(Config(), ["learn.step=data"]))
     frames = round(seconds * RATE_HZ)
-    write_step(run, StepChoice("data", frames / RATE_HZ, frames, "by hand", (), ()))
+    write_step(run, StepChoice("data", frames / RATE_HZ, frames, "by hand", (), ()), FRAME_BY_FRAME)
     return run
 
 

@@ -18,7 +18,9 @@ by ``learn.step``) and the laws mined over it; the laws are written to
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import TypeVar
 
 import numpy as np
 
@@ -35,6 +37,8 @@ from playpen.config import Config
 from playpen.errors import BadInput, DamagedRunFile
 from playpen.records import write_laws, write_step
 from playpen.rundir import RunDir
+
+T = TypeVar("T")
 
 __all__ = ["Learned", "disturbed", "learn_run", "learner_trace", "perceived_features"]
 
@@ -84,11 +88,15 @@ def disturbed(config: Config, trace: dict[str, np.ndarray]) -> np.ndarray:
 def learner_trace(
     config: Config, trace: dict[str, np.ndarray], features: tuple[str, ...] | None = None
 ) -> FeatureTrace:
-    """The learner's view of a grounded trace (of ``features``, default all).
+    """The learner's view of a grounded trace (of ``features``, default all), its
+    object readings averaged as ``config.learn`` says (:mod:`playpen.averaging`).
 
     ``trace`` needs each feature by name, ``motor``, ``episode`` and the frames
-    to skip (:func:`disturbed`): an exploration's trace or an evaluation
-    episode's arrays.
+    to skip (:func:`disturbed`), and ``object_track`` to average over more than
+    one frame: an exploration's trace or an evaluation episode's arrays. With
+    ``learn.average = "data"`` the frames are chosen from ``trace`` itself (at
+    most the fixed step's); what reads a run's laws passes
+    :func:`playpen.records.learned_config`, which fixes them as the run was learned.
     """
     names = tuple(FEATURES) if features is None else features
     skip = disturbed(config, trace)
@@ -105,25 +113,47 @@ def learner_trace(
 
 
 def learn_run(run: RunDir) -> Learned:
-    """Choose the learner's step, mine the run's candidate laws over it; write
-    ``step.json`` and ``laws.json``."""
+    """Choose the learner's step, then how the object's readings are averaged (at most
+    a step's frames), and mine the run's candidate laws; write ``step.json`` and
+    ``laws.json``.
+
+    The step is chosen on the readings as grounded, frame by frame: its evidence
+    (each feature's noise over one frame, the share of changes the motors make)
+    assumes readings whose noise is independent from frame to frame, which a
+    mean over frames is not."""
     config = run.read_config()
     arrays = run.read_trace()
     present = perceived_features(arrays)
     absent = tuple(name for name in FEATURES if name not in present)
-    try:
-        averaging = choose_averaging(config, arrays, disturbed(config, arrays))
+    raw = replace(config, learn=config.learn.averaged_over(1))
+    trace = _reading(run, lambda: learner_trace(raw, arrays, present))
+    step = _learning(run, lambda: choose_step(trace, config.learn))
+    skip = disturbed(config, arrays)
+    averaging = _reading(run, lambda: choose_averaging(config, arrays, skip, step.frames))
+    if averaging.frames > 1:
         config = replace(config, learn=config.learn.averaged_over(averaging.frames))
-        trace = learner_trace(config, arrays, present)
+        trace = _reading(run, lambda: learner_trace(config, arrays, present))
+    laws = _learning(run, lambda: mine_laws(trace, config.learn.at(step.seconds)))
+    write_step(run, step, averaging)
+    write_laws(run, laws)
+    return Learned(laws=tuple(laws), absent=absent, step=step, averaging=averaging)
+
+
+def _reading(run: RunDir, make: Callable[[], T]) -> T:
+    """``make()``, with a trace's faults said as the run's: a missing array is bad input,
+    arrays that do not hold together a damaged run file."""
+    try:
+        return make()
     except KeyError as err:
         raise BadInput(f"{run.file(run.TRACE)}: no {err.args[0]}") from None
     except LearnerError as err:
         raise DamagedRunFile(f"{run.file(run.TRACE)}: {err}") from err
+
+
+def _learning(run: RunDir, make: Callable[[], T]) -> T:
+    """``make()``, a learner's refusal said as the config's: the trace holds together,
+    but the learner cannot work on it as configured."""
     try:
-        step = choose_step(trace, config.learn)
-        laws = mine_laws(trace, config.learn.at(step.seconds))
+        return make()
     except LearnerError as err:
         raise BadInput(f"{run.file(run.TRACE)}: cannot learn from it as configured: {err}") from err
-    write_step(run, step, averaging)
-    write_laws(run, laws)
-    return Learned(laws=tuple(laws), absent=absent, step=step, averaging=averaging)
