@@ -45,6 +45,7 @@ import numpy as np
 
 from grounding.smoothing import reading_noise, stretch_means
 from learner.errors import BadTrace
+from learner.specs import STEP_RULES
 from playpen.config import Config
 from playpen.errors import ConfigError
 
@@ -81,8 +82,8 @@ class Averaging:
     def from_json(cls, data: dict[str, Any]) -> Averaging:
         """What :meth:`as_json` wrote; KeyError, TypeError or ValueError when malformed."""
         rule, frames, noise = data["rule"], data["frames"], data["noise"]
-        if rule not in ("data", "fixed"):
-            raise ValueError(f"average rule: expected data or fixed, got {rule!r}")
+        if rule not in STEP_RULES:
+            raise ValueError(f"average rule: expected one of {STEP_RULES}, got {rule!r}")
         if not isinstance(frames, int) or isinstance(frames, bool) or frames < 1:
             raise ValueError(f"average frames: expected a whole number >= 1, got {frames!r}")
         if noise is not None:
@@ -189,19 +190,15 @@ def averaged(trace: dict[str, np.ndarray], skip: np.ndarray, frames: int) -> dic
     """``trace`` with each feature of :data:`AVERAGED` it holds read as the mean of
     ``frames`` centred readings of one stretch (:func:`stretches`); ``trace`` itself
     when ``frames`` is 1. Averaging needs ``object_track``: a KeyError naming it."""
-    if frames <= 1 or not any(name in trace for name in AVERAGED):
+    if frames <= 1:
         return trace
-    if "object_track" not in trace:
-        raise KeyError(
-            "object_track (learn.average_frames > 1 averages the object's readings within "
-            'one track; ground the run again, or set learn.average = "fixed" with '
-            "learn.average_frames = 1)"
-        )
     labels = _readings(trace, skip)
     if labels is None:
+        if any(name in trace for name in AVERAGED):
+            raise KeyError(
+                "object_track (learn.average_frames > 1 averages the object's readings "
+                'within one track; ground the run again, or set learn.average = "fixed" '
+                "with learn.average_frames = 1)"
+            )
         return trace
-    out = dict(trace)
-    for name in AVERAGED:
-        if name in trace:
-            out[name] = stretch_means(trace[name], labels, frames)
-    return out
+    return {**trace, **{name: stretch_means(trace[name], labels, frames) for name in AVERAGED}}
