@@ -12,11 +12,13 @@ import math
 import numpy as np
 
 from agent.body import Percept
+from grounding.features import OBJECT, POSITION, named
 from sim.specs import LaserSpec
 from sim.types import Pose2D, wrap_angle
 
 __all__ = ["Belief"]
 
+_OBJECT_POSITION = named(OBJECT, POSITION)
 _SIGHTINGS = 5  # the belief is the median of the sightings of the last this many frames
 _VIEW_MARGIN = math.radians(15)  # the believed object is looked at this far inside the view
 
@@ -64,7 +66,7 @@ class Belief:
         if percept.object_moved:
             self.moves += 1
             self._sightings = []
-        position = percept.features.get("object-position")
+        position = percept.features.get(_OBJECT_POSITION)
         if position is not None and all(math.isfinite(v) for v in position):
             since = percept.time - (_SIGHTINGS - 0.5) * self._frame
             recent = [s for s in self._sightings if s[0] > since]

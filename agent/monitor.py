@@ -4,8 +4,8 @@ step by step against it.
 :class:`View` turns what the robot perceives (its pose features, and where it
 believes the object is) into a :class:`~planner.pose.PoseState`. :func:`execute`
 runs a plan's steps, each with the law its action came from, watching every
-frame for the step's effect (the robot in the next offset, the heading in the
-next sector, the object in the next cell), and says whether the plan deviated:
+frame for the step's effect (the robot in the next offset, ahead or behind,
+the heading in the next sector, the object in the next cell), and says whether the plan deviated:
 the state after a step was not the one it expected, within slack.
 """
 
@@ -19,6 +19,7 @@ from typing import Protocol
 import numpy as np
 
 from agent.runner import Senses
+from grounding.features import HEADING, POSITION, ROBOT, named
 from learner.laws import ControlLaw
 from planner.lattice import DIRECTIONS, SECTORS, PoseState, action_kind
 from planner.pose import PoseDomain
@@ -27,6 +28,7 @@ from sim.types import Command, wrap_angle
 
 __all__ = ["StepOutcome", "View", "execute"]
 
+_POSITION, _HEADING = named(ROBOT, POSITION), named(ROBOT, HEADING)
 _SLACK = 0.75  # cells (or sectors) off the plan's state before a step counts as deviated
 _CENTRED = 0.3  # a turn ends this near (in sectors) its sector's centre
 
@@ -62,8 +64,8 @@ class View:
     def robot(self) -> tuple[tuple[float, float], float]:
         """The robot's position and heading, as it perceives them."""
         features = self._features()
-        x, y = features["robot-position"]
-        hx, hy = features["robot-heading"]
+        x, y = features[_POSITION]
+        hx, hy = features[_HEADING]
         return (float(x), float(y)), math.atan2(hy, hx)
 
     def _features(self) -> Mapping[str, tuple[float, ...]]:
@@ -146,12 +148,15 @@ def _went(
     expected: PoseState,
     start: tuple[float, float],
     now: tuple[float, float] | None,
+    sign: int = 1,
 ) -> bool:
     """Whether a point has gone from ``start`` to ``now`` (default: the robot's position)
-    as far along ``expected``'s sector as one lattice step goes, less a quarter cell."""
+    as far along ``expected``'s sector (against it, with ``sign`` -1) as one lattice
+    step goes, less a quarter cell."""
     if now is None:
         now, _ = view.robot()
     dx, dy = DIRECTIONS[expected.sector]
+    dx, dy = sign * dx, sign * dy
     length = math.hypot(dx, dy)
     along = ((now[0] - start[0]) * dx + (now[1] - start[1]) * dy) / length
     return along >= (length - 0.25) * view.domain.geometry.cell
@@ -198,8 +203,11 @@ def execute(
                     or (object_from is not None and _went(view, expected, object_from, moved))
                     or _went(view, expected, robot_from, None)
                 )
-            if action == "move":
-                return now.offset == expected.offset or _went(view, expected, robot_from, None)
+            if action in ("move", "back"):
+                sign = 1 if action == "move" else -1
+                return now.offset == expected.offset or _went(
+                    view, expected, robot_from, None, sign
+                )
             return view.centred(expected.sector)
 
         done = yield from run_law(law_id, arrived)

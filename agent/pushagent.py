@@ -1,8 +1,9 @@
 """The planner-and-laws agent of a push, as a policy over the push task's environment.
 
 The robot looks around (its first turning law) until it has recognised the
-object, nearing it by the approach law while it sees it but cannot yet tell
-where it stands; from then on it keeps clear of the object by the spread of
+object, nearing it by the approach law (the law whose role is to move the
+object's distance down, :mod:`planner.roles`) while it sees it but cannot yet
+tell where it stands; from then on it keeps clear of the object by the spread of
 the shape class it recognised (:meth:`~planner.pose.PoseDomain.kept_clear`: a
 box's corners), reads
 the abstract state off its own percepts (its pose, and where it
@@ -55,17 +56,14 @@ from agent.runner import LawRunner
 from agent.specs import PlanSpec
 from learner.laws import ControlLaw
 from planner.executive import PAPER, Chaining, feature_value
-from planner.lattice import PUSH_LAW, TURN_LAWS
 from planner.pose import PoseDomain
 from planner.replan import Replanner
+from planner.roles import Role, Roles
 from planner.solve import Status
 from sim.specs import LaserSpec
 from sim.types import Command
 
-__all__ = ["APPROACH_LAW", "FINISH_AROUND", "AgentOutcome", "Ending", "PushAgent"]
-
-APPROACH_LAW = "min-distance:down"
-"""The law that brings the robot nearer an object it sees (the paper's approach law)."""
+__all__ = ["FINISH_AROUND", "AgentOutcome", "Ending", "PushAgent"]
 
 FINISH_AROUND = 2
 """How far the finishing lattice's object cells reach from the goal, in coarse cells:
@@ -108,22 +106,20 @@ class AgentOutcome:
     ending: Ending
 
 
-def _may_near(law: ControlLaw, percept: Percept | None) -> bool:
-    """Whether ``percept`` shows the object whole and the approach ``law`` may still
-    bring the robot nearer it: its context's bounds on ``min-distance`` hold (those
-    on the bearing its chaining meets by turning). An image the field of view cuts
-    is left to the look around, which turns it into view: neared, a can at the
-    edge of the view left it, and the robot chased the scraps (fresh seed 107)."""
+def _may_near(law: ControlLaw, roles: Roles, percept: Percept | None) -> bool:
+    """Whether ``percept`` shows the object whole and the approach ``law`` (the one
+    whose role is :attr:`~planner.roles.Role.APPROACH`: it moves the object's distance
+    down) may still bring the robot nearer it: its context's bounds on the object's
+    distance hold (those on the bearing its chaining meets by turning). An image the
+    field of view cuts is left to the look around, which turns it into view: neared,
+    a can at the edge of the view left it, and the robot chased the scraps (fresh
+    seed 107)."""
     if percept is None or percept.object_track < 0 or percept.object_cut:
         return False
-    distance = feature_value(percept.features, "min-distance")
+    distance = feature_value(percept.features, law.property)
     if not math.isfinite(distance):
         return False
-    return all(
-        bool(atom.holds(np.asarray(distance)))
-        for atom in law.context
-        if atom.variable == "min-distance"
-    )
+    return all(bool(atom.holds(np.asarray(distance))) for atom in roles.distance_atoms(law))
 
 
 def _finishing(domain: PoseDomain, cell: float) -> PoseDomain | None:
@@ -262,7 +258,9 @@ class PushAgent:
     def _push(self, goal: Goal) -> Generator[Command, None, AgentOutcome]:
         """The push, one frame's command at a time (module docstring)."""
         plan, frames, belief, domain = self.plan, self._frames, self._belief, self.domain
-        by_id = {law.id: law for law in self.laws}
+        roles = domain.roles
+        push = roles.law(Role.PUSH)
+        assert push is not None  # the domain was compiled with one
         budget = plan.step_budget * self.decide_every
         limit = self.limit
         target = (goal.x, goal.y)
@@ -287,7 +285,7 @@ class PushAgent:
 
         # look around (the first turning law) until the object is in view, for one
         # whole turn and a learner step at most
-        turning = next(law for law in self.laws if law.id in TURN_LAWS.values())
+        turning = roles.of(Role.TURN)[0].law
         turn_rate = abs(dict(turning.command).get("turn", 0.0)) or 0.3
         look_until = (
             frames.frame + math.ceil(2 * math.pi / turn_rate * self.rate_hz) + self.decide_every
@@ -298,12 +296,12 @@ class PushAgent:
             # not recognised it for plan.lost_seconds, so looking on would never end
             return belief.object is not None or frames.frame >= look_until or lost()
 
-        approach = by_id.get(APPROACH_LAW)
+        approach = roles.law(Role.APPROACH)
         while not looked():
             # an object in view but not recognised is neared by the approach law: from
             # afar a bin shows one face, which pins no pose, and the robot turning on
             # the spot never recognised it (fresh seed 107); a learner step at a time
-            near = approach is not None and _may_near(approach, frames.percept)
+            near = approach is not None and _may_near(approach, roles, frames.percept)
             law = approach.id if near else turning.id
             yield from self.runner.steps(frames, law, looked, self.decide_every, limit)
         # the robot stops when it sees the object in the goal cell of its finest
@@ -319,13 +317,13 @@ class PushAgent:
         # each lattice's planner (its tasks kept) and view of the state
         coarse = (
             Replanner(domain, plan.planner, plan.timeout),
-            View(domain, frames, belief, target, by_id[PUSH_LAW]),
+            View(domain, frames, belief, target, push),
         )
         fine = coarse
         if finish is not None:
             fine = (
                 Replanner(finish, plan.planner, plan.timeout),
-                View(finish, frames, belief, target, by_id[PUSH_LAW]),
+                View(finish, frames, belief, target, push),
             )
         (planner, view), finishing = coarse, False
         back_at = -1  # the frame at which the finish last handed back: no plan from there
@@ -336,7 +334,7 @@ class PushAgent:
         ending: Ending | None = None
         if self.greedy:
             while frames.frame < limit and not reached() and not lost():
-                yield from run_law(PUSH_LAW, reached)
+                yield from run_law(push.id, reached)
         else:
             while frames.frame < limit and not reached() and not lost():
                 if belief.object is None:

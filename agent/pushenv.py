@@ -54,6 +54,7 @@ from agent.body import Body, Percept, Perception
 from agent.errors import BadRequest
 from agent.specs import BodySpec
 from agent.streams import Stream, generators
+from grounding.features import BEARING, DISTANCE, OBJECT, POSITION, named
 from sim.placements import point_in_disc
 from sim.types import Command, Pose2D
 
@@ -74,6 +75,7 @@ MIN_TRAVEL = 0.25
 """A drawn goal lies at least this far (m) from the object's start."""
 SETTLE_FRAMES = 5
 """Frames the robot stands still after it is set down, before the first observation."""
+_DISTANCE, _BEARING, _POSITION = (named(OBJECT, k) for k in (DISTANCE, BEARING, POSITION))
 _PLACE_TRIES = 200
 _OBSERVATION = 10  # robot x, y, cos, sin; in view, recognised; min-distance, mean-index; x, y
 
@@ -94,7 +96,7 @@ def check_request(spec: BodySpec, object_name: str, goal: Goal) -> None:
         raise BadRequest(f"--object: expected one of {', '.join(names)}, got {object_name!r}")
     if goal.yaw is not None:
         raise BadRequest(
-            "--goal: a yaw was given, but no accepted law controls object-heading "
+            "--goal: a yaw was given, but no accepted law turns the object "
             "(the pose domain moves the object's position only); give X,Y"
         )
     floor = spec.world.playpen_radius
@@ -321,8 +323,8 @@ class PushEnv(gym.Env):
         assert percept is not None
         features = percept.features
         pose = percept.pose
-        distance, bearing = _value(features, "min-distance"), _value(features, "mean-index")
-        position = features.get("object-position", (math.nan, math.nan))
+        distance, bearing = _value(features, _DISTANCE), _value(features, _BEARING)
+        position = features.get(_POSITION, (math.nan, math.nan))
         recognised = all(math.isfinite(v) for v in position)
         believed = self.belief.object
         achieved = np.full(2, np.inf) if believed is None else np.array(believed, dtype=float)

@@ -49,12 +49,14 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from learner.laws import ControlLaw
-from planner.lattice import MOVE_LAW, PUSH_LAW
 from playpen.config import Config, apply_overrides
 from playpen.records import final_laws, learned_config, read_evaluation, read_laws, read_step
+from playpen.report.findings import PUSH as PUSH_LAW
 from playpen.rundir import RunDir
 from playpen.sweep import SweepSpec, Variant, parse_seeds, run_sweep
 
+MOVE_LAW = "robot-position:direction[robot-heading]"
+"""The self-model's drive law, by the id the learner gives it."""
 FOUR = ("mean-index:up", "mean-index:down", "min-distance:down", PUSH_LAW)
 """The paper's four laws on the object (Figure 3)."""
 

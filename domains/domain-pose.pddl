@@ -3,6 +3,9 @@
 ; actions push-s0 push-s1 push-s2 push-s3 push-s4 push-s5 push-s6 push-s7: law object-position:direction[robot-heading]
 ; action turn-down: law robot-heading-angle:down
 ; action turn-up: law robot-heading-angle:up
+; no action: law mean-index:up: it changes the object's bearing, a percept the pose domain reads from the robot's and the object's positions
+; no action: law mean-index:down: it changes the object's bearing, a percept the pose domain reads from the robot's and the object's positions
+; no action: law min-distance:down: it nears an object the robot sees (the robot runs it while it cannot yet tell where the object stands); the pose domain reads distances from positions
 ; cells of 0.1 m; contact at 0.376 m (the push law's context, measured); floor radius 0.6 m
 (define (domain playpen-pose-domain)
  (:requirements :strips :typing)

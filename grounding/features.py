@@ -20,11 +20,34 @@ to read) and wherever the pose does. Their changes must be wrapped to
 [-pi, pi), see :data:`ANGULAR`. The angle is in the class model's own frame,
 so only its changes within one class mean anything (the grounder reads no
 pose at the frame a track's class changes).
+
+Each feature also says what it is of and what kind of quantity it is
+(:data:`KINDS`, in the words of :mod:`spec.kinds`): the robot or the object it
+was grounded from, and a position, a heading (unit vector), a heading angle,
+a bearing or a distance.
+Whoever reads a feature's role (the planning bridge, the robot's monitor)
+reads it from there, never from the feature's name.
 """
 
 from __future__ import annotations
 
-__all__ = ["ANGULAR", "FEATURES", "OBJECT_FEATURES", "ROBOT_FEATURES"]
+from spec.kinds import BEARING, DISTANCE, HEADING, HEADING_ANGLE, OBJECT, POSITION, ROBOT
+
+__all__ = [
+    "ANGULAR",
+    "BEARING",
+    "DISTANCE",
+    "FEATURES",
+    "HEADING",
+    "HEADING_ANGLE",
+    "KINDS",
+    "OBJECT",
+    "OBJECT_FEATURES",
+    "POSITION",
+    "ROBOT",
+    "ROBOT_FEATURES",
+    "named",
+]
 
 ROBOT_FEATURES: dict[str, int] = {
     "robot-position": 2,
@@ -41,5 +64,31 @@ OBJECT_FEATURES: dict[str, int] = {
 FEATURES: dict[str, int] = {**ROBOT_FEATURES, **OBJECT_FEATURES}
 """Every feature's name and dimension, in the design's order."""
 
-ANGULAR: frozenset[str] = frozenset({"robot-heading-angle", "object-heading-angle"})
+KINDS: dict[str, tuple[str, str]] = {
+    "robot-position": (ROBOT, POSITION),
+    "robot-heading": (ROBOT, HEADING),
+    "robot-heading-angle": (ROBOT, HEADING_ANGLE),
+    "mean-index": (OBJECT, BEARING),
+    "min-distance": (OBJECT, DISTANCE),
+    "object-position": (OBJECT, POSITION),
+    "object-heading": (OBJECT, HEADING),
+    "object-heading-angle": (OBJECT, HEADING_ANGLE),
+}
+"""Every feature's owner and kind, by name: ``(of, kind)``."""
+
+ANGULAR: frozenset[str] = frozenset(
+    name for name, (_, kind) in KINDS.items() if kind == HEADING_ANGLE
+)
 """Scalar features that are angles: their changes wrap around."""
+
+
+def named(of: str, kind: str) -> str:
+    """The name of the feature of ``of`` (robot or object) of ``kind``.
+
+    >>> named(ROBOT, POSITION)
+    'robot-position'
+    """
+    found = [name for name, role in KINDS.items() if role == (of, kind)]
+    if len(found) != 1:
+        raise KeyError(f"features: expected one {kind} of the {of}, found {len(found)}")
+    return found[0]

@@ -1,9 +1,9 @@
 """Control laws: what the learner finds, as frozen data (paper, eq. 8).
 
 A law says that ``property`` changes as ``description`` says (``up``,
-``down`` or ``direction[<feature>]``) when the robot is in ``context`` (atoms
-over perceptual features) and sends a command within ``result`` (atoms over
-motors); ``command`` is the transfer function's output, the most common
+``down``, ``direction[<feature>]`` or ``against[<feature>]``) when the robot
+is in ``context`` (atoms over perceptual features) and sends a command within
+``result`` (atoms over motors); ``command`` is the transfer function's output, the most common
 command within the result among the training positives in the context.
 ``train`` holds the training figures; evaluation by running the law comes
 later.
@@ -17,7 +17,11 @@ from typing import Any
 from learner.conjunction import Atom
 from learner.conjunction import Figures as TrainFigures
 
-__all__ = ["ControlLaw", "TrainFigures"]
+__all__ = ["DIRECTED", "ControlLaw", "TrainFigures"]
+
+DIRECTED = ("direction", "against")
+"""The descriptions of a vector's change relative to another feature: ``direction[p]``
+(along p, the paper's) and ``against[p]`` (opposite to p)."""
 
 
 @dataclass(frozen=True)
@@ -35,11 +39,18 @@ class ControlLaw:
     train: TrainFigures
 
     @property
+    def mode(self) -> str:
+        """The kind of change: ``up``, ``down``, ``direction`` (along another feature)
+        or ``against`` (opposite to another feature)."""
+        return self.description.split("[", 1)[0]
+
+    @property
     def reference(self) -> str | None:
-        """The feature a direction law's change follows (``direction[p]``: p), else None."""
-        if not self.description.startswith("direction["):
+        """The feature a direction law's change follows (``direction[p]``: p) or opposes
+        (``against[p]``: p), else None."""
+        if self.mode not in DIRECTED:
             return None
-        return self.description.removeprefix("direction[").removesuffix("]")
+        return self.description.split("[", 1)[1].removesuffix("]")
 
     def as_json(self) -> dict[str, Any]:
         """The law as plain data, in the laws.json layout."""

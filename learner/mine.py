@@ -6,7 +6,10 @@ discard the weak one). For every ordered pair of vector features of one
 dimension (p_j, p_k): a ``direction[p_k]`` candidate for p_j, searched only
 where the threshold eps' on 1 - cos(dp_j, p_k) is natural: the changes
 follow p_k more often than directions unrelated to it would
-(``alignment_threshold``). For each
+(``alignment_threshold``); and the opposite mode, an ``against[p_k]``
+candidate, searched only where eps' on 1 - cos(dp_j, -p_k) is natural by the
+same test (a robot that reverses moves against its heading; the paper's
+robot could not, and its data hold no such mode). For each
 candidate the greedy conjunction over the scalar features (context) and the
 motors (result) isolates the labelled changes; a candidate with fewer than
 ``spec.min_positives`` labelled changes, or whose conjunction found no atom,
@@ -25,7 +28,7 @@ import numpy as np
 from learner.conjunction import grow_conjunction, sort_orders
 from learner.deltas import Examples, examples
 from learner.edges import tighten_edges
-from learner.labels import direction, direction_misalignment, down, up
+from learner.labels import direction_misalignment, down, labelled, up
 from learner.laws import ControlLaw, TrainFigures
 from learner.specs import LearnSpec
 from learner.step import fit_step
@@ -33,6 +36,10 @@ from learner.thresholds import Threshold, alignment_threshold, change_threshold
 from learner.trace import FeatureTrace
 
 __all__ = ["change_thresholds", "mine_laws", "relearn_law"]
+
+_DIRECTED = (("direction", 1.0), ("against", -1.0))
+"""The modes of a vector's change relative to another's, and the sign the other is
+read with: along it (the paper's ``direction[p_k]``), and opposite to it."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -202,29 +209,30 @@ def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[Contro
             moved = usable & measured & (magnitude > epsilon)
             if moved.sum() < 2:
                 continue
-            prime = alignment_threshold(
-                direction_misalignment(delta[moved], reference[moved]),
-                dim=dims[prop],
-                bins=spec.bins,
-                sigma=spec.sigma,
-                min_mass=spec.min_mass,
-                z=spec.z,
-                overlap=overlap,
-            )
-            if not prime.natural:
-                continue
-            positive = direction(delta, reference, epsilon, prime.value)
-            law = _law(
-                search,
-                prop,
-                f"direction[{other}]",
-                positive,
-                usable,
-                epsilon,
-                prime.value,
-            )
-            if law is not None:
-                laws.append(law)
+            for mode, sign in _DIRECTED:
+                prime = alignment_threshold(
+                    direction_misalignment(delta[moved], sign * reference[moved]),
+                    dim=dims[prop],
+                    bins=spec.bins,
+                    sigma=spec.sigma,
+                    min_mass=spec.min_mass,
+                    z=spec.z,
+                    overlap=overlap,
+                )
+                if not prime.natural:
+                    continue
+                positive = labelled(mode, delta, epsilon, prime.value, reference)
+                law = _law(
+                    search,
+                    prop,
+                    f"{mode}[{other}]",
+                    positive,
+                    usable,
+                    epsilon,
+                    prime.value,
+                )
+                if law is not None:
+                    laws.append(law)
     return laws
 
 
@@ -251,13 +259,11 @@ def relearn_law(
     if spec.lost_is_failure:
         valid |= ex.lost[law.property]
     reference = law.reference
-    if law.description == "up":
-        positive = up(delta, law.epsilon)
-    elif law.description == "down":
-        positive = down(delta, law.epsilon)
+    if reference is None:
+        positive = labelled(law.mode, delta, law.epsilon)
     elif reference in ex.features and law.epsilon_prime is not None:
         valid &= np.isfinite(ex.features[reference]).all(axis=1)
-        positive = direction(delta, ex.features[reference], law.epsilon, law.epsilon_prime)
+        positive = labelled(law.mode, delta, law.epsilon, law.epsilon_prime, ex.features[reference])
     else:
         return None
     return _law(

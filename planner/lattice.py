@@ -1,14 +1,16 @@
-"""The pose domain's lattice: cells, offsets and sectors, the abstract state, and the
-ids of the laws the domain's actions come from.
+"""The pose domain's lattice: cells, offsets and sectors, the abstract state and its
+successor under each kind of action.
 
 The object stands in a cell of a square lattice of side ``cell`` anchored at
 the goal; the robot's position is an offset in cells from the object, its
 heading one of :data:`SECTORS` sectors of 45 degrees (sector ``s`` centred
 on ``s * 45`` degrees, a step to one of the eight neighbouring cells:
 :data:`DIRECTIONS`). :class:`PoseGeometry` holds the sizes,
-:class:`PoseState` a state and its successor under each action. The ids
-(:data:`MOVE_LAW`, :data:`TURN_LAWS`, :data:`PUSH_LAW`) are the one place the
-application, the exporter and the robot's push episode read them from.
+:class:`PoseState` a state and its successor under each action: a ``move``
+one cell along the heading, a ``back`` one cell against it, a ``push`` the
+object one cell along it, ``turn-up`` / ``turn-down`` one sector
+counter-clockwise / clockwise. Which law each action runs is the compiled
+domain's (:mod:`planner.roles`, :attr:`planner.pose.PoseDomain.law_of`).
 Nothing here needs a planner (:mod:`planner.pose` builds the PDDL).
 
 >>> geometry = PoseGeometry(cell=0.1, contact=0.34, reach=1.0)
@@ -27,11 +29,9 @@ from planner.errors import PlannerError
 
 __all__ = [
     "DIRECTIONS",
-    "MOVE_LAW",
-    "PUSH_LAW",
     "SECTORS",
     "STEPS",
-    "TURN_LAWS",
+    "TURNS",
     "Cell",
     "PoseGeometry",
     "PoseState",
@@ -57,15 +57,11 @@ DIRECTIONS: tuple[tuple[int, int], ...] = (
 )
 """The cell step of each sector (sector s points at s * 45 degrees)."""
 
-MOVE_LAW = "robot-position:direction[robot-heading]"
-"""The law of ``move``: the self-model's drive law."""
-STEPS = ("move", "push")
+STEPS = ("move", "back", "push")
 """The actions the domain has one of per sector (``move-s0`` ... ``push-s7``): each
 names its sector, so that the static facts it reads are its sector's alone."""
-TURN_LAWS = {"turn-up": "robot-heading-angle:up", "turn-down": "robot-heading-angle:down"}
-"""The laws of ``turn-up`` and ``turn-down``, by action."""
-PUSH_LAW = "object-position:direction[robot-heading]"
-"""The law of ``push``: the object moves along the robot's heading, in contact."""
+TURNS = ("turn-up", "turn-down")
+"""The turning actions: one sector counter-clockwise, one clockwise."""
 
 Cell = tuple[int, int]
 
@@ -81,13 +77,14 @@ def sector_number(name: str) -> int:
 
 
 def action_name(kind: str, sector: int) -> str:
-    """The name of the ``kind`` action (``move`` or ``push``) of ``sector``: ``push-s3``."""
+    """The name of the ``kind`` action (``move``, ``back`` or ``push``) of ``sector``:
+    ``push-s3``."""
     return f"{kind}-{sector_name(sector)}"
 
 
 def action_kind(action: str) -> tuple[str, int | None]:
-    """What an action name is: its kind (move, push, turn-up, turn-down) and, for a
-    per-sector action, its sector.
+    """What an action name is: its kind (move, back, push, turn-up, turn-down) and, for
+    a per-sector action, its sector.
 
     >>> action_kind("push-s3"), action_kind("turn-up"), action_kind("move")
     (('push', 3), ('turn-up', None), ('move', None))
@@ -121,12 +118,12 @@ def shortest_turns(
     out: list[tuple[str, tuple[str, ...]]] = []
     i = 0
     while i < len(steps):
-        if steps[i][0] not in TURN_LAWS:
+        if steps[i][0] not in TURNS:
             out.append(steps[i])
             i += 1
             continue
         j = i
-        while j < len(steps) and steps[j][0] in TURN_LAWS:
+        while j < len(steps) and steps[j][0] in TURNS:
             j += 1
         run = list(steps[i:j])
         first, last = sector_number(run[0][1][0]), sector_number(run[-1][1][1])
@@ -289,8 +286,8 @@ class PoseState:
 
     def after(self, action: str) -> PoseState:
         """The state one action later (its nominal effect). A per-sector action
-        (``push-s3``) is taken in its own sector; a bare ``move`` or ``push`` in this
-        state's."""
+        (``push-s3``) is taken in its own sector; a bare ``move``, ``back`` or ``push``
+        in this state's."""
         kind, sector = action_kind(action)
         if sector is not None and sector != self.sector:
             raise PlannerError(f"action {action!r}: taken facing sector {self.sector}, not its own")
@@ -298,10 +295,14 @@ class PoseState:
         action = kind
         if action == "move":
             return PoseState(self.cell, (self.offset[0] + dx, self.offset[1] + dy), self.sector)
+        if action == "back":
+            return PoseState(self.cell, (self.offset[0] - dx, self.offset[1] - dy), self.sector)
         if action == "push":
             return PoseState((self.cell[0] + dx, self.cell[1] + dy), self.offset, self.sector)
         if action == "turn-up":
             return PoseState(self.cell, self.offset, (self.sector + 1) % SECTORS)
         if action == "turn-down":
             return PoseState(self.cell, self.offset, (self.sector - 1) % SECTORS)
-        raise PlannerError(f"action: expected move, push, turn-up or turn-down, got {action!r}")
+        raise PlannerError(
+            f"action: expected move, back, push, turn-up or turn-down, got {action!r}"
+        )

@@ -14,36 +14,48 @@ ground problem small (a move names two offsets, not the object's cell as
 well) and makes "the robot is in contact behind the
 object" one static fact per sector.
 
-Actions, each from one accepted law (:attr:`PoseDomain.law_of`), each with
-at most three parameters. The sectors are the domain's constants
-(``s0`` ... ``s7``), and a move or a push is one action per sector, so that
-each reads its own sector's static facts:
+Actions, each from one accepted law (:attr:`PoseDomain.law_of`) by the role
+that law's features give it (:mod:`planner.roles`: what the changed feature
+is of and what kind it is, the kind of change, the reference, the context;
+never the law's id), each with at most three parameters. The sectors are the
+domain's constants (``s0`` ... ``s7``), and a move or a push is one action
+per sector, so that each reads its own sector's static facts:
 
-- ``move-sK(o1, o2)`` from ``robot-position direction[robot-heading]`` (the
-  self-model's drive law): facing sector ``K``, the robot's offset moves
-  from ``o1`` to ``o2``, the next offset along ``K`` (static
-  ``offset-next-sK(o1, o2)``, listed only between offsets not inside the
-  object), and ``o2`` is ``clear`` (static): clear of the object by the
-  geometry's margin beyond the contact distance, or on a line of approach
-  straight behind a contact offset (:meth:`PoseGeometry.clear`). A robot
-  passing a box nearer than its corners drags it along; one found nearer
-  (a push that slid the object) may move out, not about.
-- ``turn-up(s1, s2)`` / ``turn-down(s1, s2)`` from ``robot-heading-angle`` ``up``
-  / ``down``: the heading moves one sector counter-clockwise / clockwise
-  (static ``sector-next``).
-- ``push-sK(behind, c1, c2)`` from ``object-position direction[robot-heading]``:
-  the object moves from cell ``c1`` to the next cell along sector ``K``
-  (static ``cell-next-sK(c1, c2)``), the robot with it (its offset does not
-  change). Its preconditions are the law's context translated into cell
-  relations: ``min-distance <= theta`` becomes "the robot stands at
-  ``behind``, the contact offset of its sector" (static ``contact-sK``; the
-  eight contact offsets are of type ``stance``, a kind of offset), the
-  offset of length ``contact`` straight behind the object, where ``contact``
-  is the robot-to-object centre distance at which the law's context holds
-  (:class:`PoseGeometry`; the application measures it from the run, per
-  object); ``mean-index`` bounds must admit the object dead ahead, which the
-  contact offset puts it at. An atom the domain cannot translate is refused
-  with its name.
+- ``move-sK(o1, o2)`` from the law that moves the robot's position along
+  its heading (the self-model's drive law): facing sector ``K``, the
+  robot's offset moves from ``o1`` to ``o2``, the next offset along ``K``
+  (static ``offset-next-sK(o1, o2)``, listed only between offsets not
+  inside the object), and ``o2`` is ``clear`` (static): clear of the object
+  by the geometry's margin beyond the contact distance, or on a line of
+  approach straight behind a contact offset (:meth:`PoseGeometry.clear`). A
+  robot passing a box nearer than its corners drags it along; one found
+  nearer (a push that slid the object) may move out, not about.
+- ``back-sK(o1, o2)`` from a law that moves the robot's position against its
+  heading (a robot that can reverse): as ``move-sK``, to the next offset
+  along the opposite sector.
+- ``turn-up(s1, s2)`` / ``turn-down(s1, s2)`` from the laws that move the
+  robot's heading angle ``up`` / ``down``: the heading moves one sector
+  counter-clockwise / clockwise (static ``sector-next``). A robot that
+  learned one of them has that one alone, and turns the long way round.
+- ``push-sK(behind, c1, c2)`` from the law that moves the object's position
+  along the robot's heading: the object moves from cell ``c1`` to the next
+  cell along sector ``K`` (static ``cell-next-sK(c1, c2)``), the robot with
+  it (its offset does not change). Its preconditions are the law's context
+  translated into cell relations: an upper bound on the object's distance
+  becomes "the robot stands at ``behind``, the contact offset of its
+  sector" (static ``contact-sK``; the eight contact offsets are of type
+  ``stance``, a kind of offset), the offset of length ``contact`` straight
+  behind the object, where ``contact`` is the robot-to-object centre
+  distance at which the law's context holds (:class:`PoseGeometry`; the
+  application measures it from the run, per object); bounds on the
+  object's bearing must admit it dead ahead, which the contact offset puts
+  it at. An atom the domain cannot translate is refused with its name.
+
+Every other law is listed in :attr:`PoseDomain.untranslated` with why (the
+exporter writes them into the domain's header): a law that turns the
+object (the domain does not yet carry its heading), the approach law (the
+robot runs it to near an object it cannot yet place), the laws on the
+object's bearing and distance (percepts the domain reads from positions).
 
 Only the first four sectors have adjacency facts: sector ``K + 4`` points
 the other way, so its actions read sector ``K``'s backwards (``push-s4``
@@ -66,25 +78,26 @@ Neither domain uses negative preconditions (pyperplan has none).
 domain is the same file from every process.
 
 The lattice itself (sectors, offsets, the abstract state and its nominal
-successors) and the ids of the laws the actions come from are in
-:mod:`planner.lattice`, which needs no planner.
+successors) is in :mod:`planner.lattice`, which needs no planner.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
 from unified_planning.shortcuts import And, BoolType, UserType
 
+from learner.features import Feature
 from learner.laws import ControlLaw
 from planner.errors import PlannerError
 from planner.facts import FactsProblem
 from planner.lattice import (
     DIRECTIONS,
     SECTORS,
+    TURNS,
     Cell,
     PoseGeometry,
     PoseState,
@@ -92,10 +105,14 @@ from planner.lattice import (
     sector_name,
     sector_of,
 )
-from planner.pose_laws import needed_laws
+from planner.pose_laws import pose_roles, untranslated
+from planner.roles import Role, Roles, Untranslated
 
 __all__ = ["Atom", "PoseDomain", "PoseFacts", "pose_domain"]
 
+MOVES = (("move", 1), ("back", -1))
+"""The robot's moves, by the sign of their law's change (:class:`planner.roles.LawRole`):
+along its heading, and against it."""
 STORED = SECTORS // 2
 """The sectors whose adjacency is stored as static facts (the first four); each of the
 others reads its opposite's backwards: half the static facts, the same relation."""
@@ -123,11 +140,15 @@ class PoseFacts:
 class PoseDomain:
     """The pose domain's fluents and actions; :meth:`problem` adds a floor, a start and a goal.
 
-    ``law_of`` maps each action name to the id of the law it came from.
+    ``law_of`` maps each action name to the id of the law it came from;
+    ``roles`` holds what each law does (:mod:`planner.roles`), ``untranslated``
+    the laws the domain has no action for, each with why.
     """
 
     geometry: PoseGeometry
     law_of: dict[str, str]
+    roles: Roles = field(repr=False)
+    untranslated: tuple[Untranslated, ...]
     actions: tuple[InstantaneousAction, ...] = field(repr=False)
     fluents: dict[str, Fluent] = field(repr=False)
     types: dict[str, object] = field(repr=False)
@@ -307,14 +328,17 @@ def _adjacency(f: dict[str, Fluent], kind: str, sector: int, here, there):
     return f[f"{kind}-next-{sector_name(sector - STORED)}"](there, here)
 
 
-def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomain:
-    """Compile the accepted ``laws`` into the pose domain (see the module docstring).
+def pose_domain(
+    laws: Sequence[ControlLaw], geometry: PoseGeometry, features: Mapping[str, Feature]
+) -> PoseDomain:
+    """Compile the accepted ``laws`` into the pose domain (see the module docstring),
+    each law's role read from ``features`` (:mod:`planner.roles`).
 
-    Needs the push law, the self-model's drive law and at least one turning
-    law; a missing one is a :class:`PlannerError` that names it
-    (:func:`planner.pose_laws.needed_laws`).
+    Needs a law that pushes, one that moves the robot and at least one that
+    turns it; a missing one is a :class:`PlannerError` that says which
+    (:func:`planner.pose_laws.pose_roles`).
     """
-    push, move, turns = needed_laws(laws)
+    roles = pose_roles(laws, features)
     cell, offset, sector = UserType("cell"), UserType("offset"), UserType("sector")
     stance = UserType("stance", offset)  # the contact offsets: a push names no other
     sectors = tuple(Object(sector_name(s), sector) for s in range(SECTORS))
@@ -335,30 +359,38 @@ def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomai
     actions: list[InstantaneousAction] = []
     law_of: dict[str, str] = {}
 
-    for s in range(SECTORS):
-        facing = f["facing"](sectors[s])
-        step = InstantaneousAction(action_name("move", s), o1=offset, o2=offset)
-        o1, o2 = step.parameters
-        step.add_precondition(
-            And(f["robot-at"](o1), facing, _adjacency(f, "offset", s, o1, o2), f["clear"](o2))
-        )
-        step.add_effect(f["robot-at"](o1), False)
-        step.add_effect(f["robot-at"](o2), True)
-        actions.append(step)
-        law_of[step.name] = move.id
+    for kind, sign in MOVES:
+        move = roles.law(Role.MOVE, sign)
+        if move is None:
+            continue
+        for s in range(SECTORS):
+            facing = f["facing"](sectors[s])
+            way = s if sign > 0 else (s + STORED) % SECTORS  # a move back steps the other way
+            step = InstantaneousAction(action_name(kind, s), o1=offset, o2=offset)
+            o1, o2 = step.parameters
+            step.add_precondition(
+                And(f["robot-at"](o1), facing, _adjacency(f, "offset", way, o1, o2), f["clear"](o2))
+            )
+            step.add_effect(f["robot-at"](o1), False)
+            step.add_effect(f["robot-at"](o2), True)
+            actions.append(step)
+            law_of[step.name] = move.id
 
-    for name, law in turns.items():
+    for name, sign in zip(TURNS, (1, -1), strict=True):
+        law = roles.law(Role.TURN, sign)
         if law is None:
             continue
         turn = InstantaneousAction(name, s1=sector, s2=sector)
         s1, s2 = turn.parameters
-        link = f["sector-next"](s1, s2) if name == "turn-up" else f["sector-next"](s2, s1)
+        link = f["sector-next"](s1, s2) if sign > 0 else f["sector-next"](s2, s1)
         turn.add_precondition(And(f["facing"](s1), link))
         turn.add_effect(f["facing"](s1), False)
         turn.add_effect(f["facing"](s2), True)
         actions.append(turn)
         law_of[name] = law.id
 
+    push = roles.law(Role.PUSH)
+    assert push is not None  # pose_roles checked it
     for s in range(SECTORS):
         k, facing = sector_name(s), f["facing"](sectors[s])
         shove = InstantaneousAction(action_name("push", s), behind=stance, c1=cell, c2=cell)
@@ -379,6 +411,8 @@ def pose_domain(laws: Sequence[ControlLaw], geometry: PoseGeometry) -> PoseDomai
     return PoseDomain(
         geometry=geometry,
         law_of=law_of,
+        roles=roles,
+        untranslated=untranslated(roles),
         actions=tuple(actions),
         fluents=f,
         types={"cell": cell, "offset": offset, "stance": stance, "sector": sector},

@@ -1,87 +1,71 @@
-"""The laws the pose domain is compiled from, found and checked.
+"""The laws the pose domain is compiled from, found by their roles and checked.
 
-The pose domain (:mod:`planner.pose`) needs the push law, the self-model's
-drive law and at least one turning law (their ids: :mod:`planner.lattice`),
-and it can translate only some contexts into cell relations: the push law's
-must be a contact atom (``min-distance <= theta``) and ``mean-index`` bounds
-that admit the object dead ahead; the drive and turning laws must hold
-anywhere. :func:`needed_laws` finds and checks them, and
-:func:`pose_domain_refusal` says in one line why a run's laws give no pose
-domain. Nothing here needs a planner, so the application can say so
-without loading one.
+The pose domain (:mod:`planner.pose`) needs a law that pushes the object, one
+that moves the robot and at least one that turns it (their roles:
+:mod:`planner.roles`, read from what each law's features are, never from its
+id). :func:`pose_roles` finds and checks them, :func:`pose_domain_refusal`
+says in one line why a run's laws give no pose domain, and
+:func:`untranslated` lists the laws it has no action for, with why. Nothing here needs a
+planner, so the application can say so without loading one.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
+from learner.features import Feature
 from learner.laws import ControlLaw
-from planner.dependency import atom_text
 from planner.errors import PlannerError
-from planner.lattice import MOVE_LAW, PUSH_LAW, TURN_LAWS
+from planner.roles import ACTIONS, Role, Roles, Untranslated, read_roles
 
-__all__ = ["needed_laws", "pose_domain_refusal"]
+__all__ = ["KEPT_OUT", "NEEDED", "pose_domain_refusal", "pose_roles", "untranslated"]
+
+NEEDED: dict[Role, str] = {
+    Role.PUSH: "pushes the object (its position along the robot's heading, in contact)",
+    Role.MOVE: "moves the robot (its position along or against its heading)",
+    Role.TURN: "turns the robot (its heading angle up or down)",
+}
+"""The roles the pose domain needs a law for, and what such a law does."""
+KEPT_OUT: dict[Role, str] = {
+    Role.ROTATE: "it turns the object, and the pose domain does not yet carry the object's heading",
+    Role.APPROACH: "it nears an object the robot sees (the robot runs it while it cannot "
+    "yet tell where the object stands); the pose domain reads distances from positions",
+}
+"""The roles the pose domain has no action for, and why."""
 
 
-def _law(laws: Sequence[ControlLaw], law_id: str) -> ControlLaw | None:
-    return next((law for law in laws if law.id == law_id), None)
+def untranslated(roles: Roles) -> tuple[Untranslated, ...]:
+    """The laws the pose domain has no action for, each with why: those
+    :func:`planner.roles.read_roles` left untranslated, and those whose role is not an
+    action of the domain (:data:`KEPT_OUT`)."""
+    kept_out = (
+        Untranslated(r.law.id, KEPT_OUT[r.role], r.role)
+        for r in roles.roles
+        if r.role not in ACTIONS
+    )
+    return (*roles.untranslated, *kept_out)
 
 
-def _check_push_context(law: ControlLaw) -> None:
-    for atom in law.context:
-        if atom.variable == "min-distance" and atom.op == "<=":
+def pose_roles(laws: Sequence[ControlLaw], features: Mapping[str, Feature]) -> Roles:
+    """The roles of ``laws`` (:func:`planner.roles.read_roles`), checked to hold a law
+    of each role in :data:`NEEDED`; a PlannerError names the role that is missing, and
+    the law that would have filled it but could not be translated, with why."""
+    roles = read_roles(laws, features)
+    for role, does in NEEDED.items():
+        if roles.find(role) is not None:
             continue
-        dead_ahead = atom.threshold >= 0.0 if atom.op == "<=" else atom.threshold <= 0.0
-        if atom.variable == "mean-index" and dead_ahead:
-            continue
-        raise PlannerError(
-            f"law {law.id!r}: cannot translate the context atom "
-            f"{atom_text(atom)} into cell relations"
-        )
-    if not any(a.variable == "min-distance" and a.op == "<=" for a in law.context):
-        raise PlannerError(
-            f"law {law.id!r}: expected a contact atom (min-distance <= theta) in its context"
-        )
+        refused = next((u for u in roles.untranslated if u.role is role), None)
+        if refused is not None:
+            raise PlannerError(f"pose domain: law {refused.law!r} {does}, but {refused.reason}")
+        raise PlannerError(f"pose domain: no accepted law {does}")
+    return roles
 
 
-def _check_free_context(law: ControlLaw) -> None:
-    if law.context:
-        atom = law.context[0]
-        raise PlannerError(
-            f"law {law.id!r}: cannot translate the context atom "
-            f"{atom_text(atom)} into cell relations"
-        )
-
-
-def needed_laws(
-    laws: Sequence[ControlLaw],
-) -> tuple[ControlLaw, ControlLaw, dict[str, ControlLaw | None]]:
-    """The push law, the drive law and the turning laws (by action) among ``laws``, each
-    checked; a PlannerError naming the law that is missing or cannot be translated."""
-    push, move = _law(laws, PUSH_LAW), _law(laws, MOVE_LAW)
-    turns = {name: _law(laws, law_id) for name, law_id in TURN_LAWS.items()}
-    for law_id, law in ((PUSH_LAW, push), (MOVE_LAW, move)):
-        if law is None:
-            raise PlannerError(f"pose domain: no accepted law {law_id!r}")
-    if not any(turns.values()):
-        raise PlannerError(
-            f"pose domain: no accepted turning law ({' or '.join(map(repr, TURN_LAWS.values()))})"
-        )
-    assert push is not None
-    assert move is not None
-    _check_push_context(push)
-    _check_free_context(move)
-    for law in turns.values():
-        if law is not None:
-            _check_free_context(law)
-    return push, move, turns
-
-
-def pose_domain_refusal(laws: Sequence[ControlLaw]) -> str | None:
-    """Why no pose domain can be compiled from ``laws`` (a law it needs is missing, or
-    reads what the domain cannot translate), or None when it can."""
+def pose_domain_refusal(laws: Sequence[ControlLaw], features: Mapping[str, Feature]) -> str | None:
+    """Why no pose domain can be compiled from ``laws`` (a role it needs has no law, or
+    its law reads what the domain cannot translate), or None when it can."""
     try:
-        needed_laws(laws)
+        pose_roles(laws, features)
     except PlannerError as err:
         return str(err)
     return None

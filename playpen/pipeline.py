@@ -45,7 +45,7 @@ from playpen.report.write import write_graph, write_report
 from playpen.rundir import RunDir
 from playpen.stages.evaluate import evaluate_run
 from playpen.stages.explore import run_exploration
-from playpen.stages.export import DEFAULT_GOAL, export_run
+from playpen.stages.export import DEFAULT_GOAL, export_run, untranslated_laws
 from playpen.stages.ground import ground_exploration, grounding_arrays
 from playpen.stages.learn import Learned, learn_run
 from playpen.timings import record_timings
@@ -212,6 +212,9 @@ def export(
     reason = no_pose_reason(run)
     if reason:
         display.warn(f"no pose domain: {reason}")
+    else:
+        for item in untranslated_laws(run):
+            display.say(f"no pose action for law {item.law}: {item.reason}")
     return paths
 
 

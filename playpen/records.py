@@ -1,10 +1,12 @@
 """The run's JSON records: its laws, their evaluation, and its pushes, read and written.
 
-``laws.json`` holds ``{"schema": 1, "laws": [...]}`` in the layout of
-:meth:`learner.laws.ControlLaw.as_json`; ``step.json`` the learner's step those
-laws were mined over (:meth:`learner.step.StepChoice.as_json`, schema-stamped),
-which every later stage takes through :func:`learned_config`, so a run decides,
-counts and pushes over the step its laws were learned at, whatever the
+``laws.json`` holds ``{"schema": 1, "features": [...], "laws": [...]}``: what
+each feature is (:class:`learner.features.Feature`: its dimension, owner and
+kind) and the laws in the layout of :meth:`learner.laws.ControlLaw.as_json`;
+``step.json`` the learner's step those laws were mined over
+(:meth:`learner.step.StepChoice.as_json`, schema-stamped), which every later
+stage takes through :func:`learned_config`, so a run decides, counts and
+pushes over the step its laws were learned at, whatever the
 config's ``learn`` keys say; ``evaluation.json`` the
 :class:`~playpen.verdicts.LawEvaluation` of each law by id; a push record
 (``push-<n>.json``, ``demo-<object>.json``) the figures of an
@@ -23,10 +25,12 @@ from pathlib import Path
 from typing import Any
 
 from agent.push import PushResult
+from grounding.features import FEATURES, KINDS
+from learner.features import Feature, features_from_json, features_json
 from learner.laws import ControlLaw
 from learner.step import StepChoice
-from planner.lattice import PUSH_LAW
 from planner.pose_laws import pose_domain_refusal
+from planner.roles import Role, read_roles
 from playpen.averaging import NOT_AVERAGED, Averaging
 from playpen.config import Config, replace
 from playpen.errors import BadInput, DamagedRunFile
@@ -39,12 +43,14 @@ __all__ = [
     "STEP_SCHEMA",
     "accepted_laws",
     "final_laws",
+    "grounded_features",
     "kept_laws",
     "learned_config",
     "no_pose_reason",
     "push_record",
     "read_averaging",
     "read_evaluation",
+    "read_features",
     "read_laws",
     "read_push",
     "read_step",
@@ -61,10 +67,20 @@ STEP_SCHEMA = 1
 """The schema of ``step.json``."""
 
 
-def write_laws(run: RunDir, laws: Sequence[ControlLaw]) -> None:
-    """Write ``laws.json``."""
-    text = json.dumps({"schema": LAWS_SCHEMA, "laws": [law.as_json() for law in laws]}, indent=2)
-    run.write_text(RunDir.LAWS, text + "\n")
+def grounded_features() -> dict[str, Feature]:
+    """The grounding's features (:data:`grounding.features.KINDS`) as the learner's
+    :class:`~learner.features.Feature` table: each one's dimension, owner and kind."""
+    return {name: Feature(name, dim, *KINDS[name]) for name, dim in FEATURES.items()}
+
+
+def write_laws(
+    run: RunDir, laws: Sequence[ControlLaw], features: Mapping[str, Feature] | None = None
+) -> None:
+    """Write ``laws.json``: the laws, and the table of what each feature is (default
+    :func:`grounded_features`), from which the planning bridge reads their roles."""
+    table = features_json(grounded_features() if features is None else features)
+    data = {"schema": LAWS_SCHEMA, "features": table, "laws": [law.as_json() for law in laws]}
+    run.write_text(RunDir.LAWS, json.dumps(data, indent=2) + "\n")
 
 
 def read_laws(run: RunDir) -> list[ControlLaw]:
@@ -74,6 +90,21 @@ def read_laws(run: RunDir) -> list[ControlLaw]:
         return [ControlLaw.from_json(item) for item in data["laws"]]
     except (KeyError, TypeError, ValueError) as err:
         raise DamagedRunFile(f"{run.file(RunDir.LAWS)}: a law is malformed ({err!r})") from err
+
+
+def read_features(run: RunDir) -> dict[str, Feature]:
+    """What each feature of ``laws.json`` is (its ``features`` table); a file written
+    before laws carried the table gives the grounding's (:func:`grounded_features`),
+    which grounded it."""
+    data = run.read_json(RunDir.LAWS, "laws", LAWS_SCHEMA)
+    if "features" not in data:
+        return grounded_features()
+    try:
+        return features_from_json(data["features"])
+    except (KeyError, TypeError, ValueError) as err:
+        raise DamagedRunFile(
+            f"{run.file(RunDir.LAWS)}: its features table is malformed ({err!r})"
+        ) from err
 
 
 def write_step(run: RunDir, choice: StepChoice, averaging: Averaging) -> None:
@@ -180,45 +211,44 @@ def kept_laws(
 
 def no_pose_reason(run: RunDir) -> str | None:
     """Why the run has no pose domain and no push demo, or None when it can have them:
-    the push law not learned or not accepted, or another law the pose domain needs
-    missing or reading what it cannot translate (:func:`planner.pose_laws.pose_domain_refusal`)."""
+    no law that pushes the object was learned or accepted (its role read from the
+    features table, :mod:`planner.roles`), or another law the pose domain needs is
+    missing or reads what it cannot translate
+    (:func:`planner.pose_laws.pose_domain_refusal`)."""
     if not run.has(RunDir.EVALUATION):
         return None
     evaluation = read_evaluation(run)
-    figures = evaluation.get(PUSH_LAW)
-    if figures is None:
+    features = read_features(run)
+    pushes = read_roles(read_laws(run), features).of(Role.PUSH)
+    if not pushes:
         return (
-            f"the learner found no law {PUSH_LAW!r} in the exploration, so no action of a pose "
-            "domain could move the object"
+            "the learner found no law that moves the object along the robot's heading in "
+            "contact in the exploration, so no action of a pose domain could move the object"
         )
-    if not figures.accepted:
+    figures = evaluation.get(pushes[0].law.id)
+    if figures is not None and not figures.accepted:
         f = figures.counts.f_measure
         return (
-            f"the push law {PUSH_LAW!r} was {figures.verdict.value} by its evaluation (F "
+            f"the push law {pushes[0].law.id!r} was {figures.verdict.value} by its evaluation (F "
             f"{f.estimate:.2f} [{f.low:.2f}, {f.high:.2f}] over {figures.counts.runs} runs), "
             "so no action of a pose domain could move the object"
         )
-    return pose_domain_refusal(accepted_laws(run))
-
-
-ROTATION_FEATURE = "object-heading-angle"
-"""The feature a law that turns the object moves (a yaw goal needs one)."""
+    return pose_domain_refusal(accepted_laws(run), features)
 
 
 def yaw_refusal(run: RunDir) -> str:
-    """Why a goal with a yaw cannot be pushed to in ``run``: no law on
-    :data:`ROTATION_FEATURE` was found, each found was not accepted (its verdict and F
-    named), or one was but the pose domain does not model the object's heading."""
+    """Why a goal with a yaw cannot be pushed to in ``run``: no law that turns the object
+    (its heading angle up or down, :attr:`planner.roles.Role.ROTATE`) was found, each
+    found was not accepted (its verdict and F named), or one was but the pose domain
+    does not model the object's heading."""
     found = {}
     if run.has(RunDir.EVALUATION):
-        found = {
-            law: figures
-            for law, figures in read_evaluation(run).items()
-            if law.startswith(ROTATION_FEATURE + ":")
-        }
+        evaluation = read_evaluation(run)
+        turns = read_roles(read_laws(run), read_features(run)).of(Role.ROTATE)
+        found = {r.law.id: evaluation[r.law.id] for r in turns if r.law.id in evaluation}
     if not found:
         return (
-            f"the learner found no law on {ROTATION_FEATURE}, so nothing turns the object "
+            "the learner found no law that turns the object "
             "(benchmarks/bench_rotation.py shows what its turns looked like)"
         )
     accepted = [law for law, figures in found.items() if figures.accepted]

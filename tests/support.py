@@ -1,4 +1,4 @@
-"""What the tests share: running the command line, and hand-made laws.
+"""What the tests share: running the command line, hand-made laws and the feature table.
 
 Tests import this module, never each other.
 """
@@ -10,11 +10,13 @@ from collections.abc import Sequence
 from learner.conjunction import Atom, Figures
 from learner.laws import ControlLaw
 from playpen.cli import main
+from playpen.records import grounded_features
 
 __all__ = [
     "APPROACH",
     "CHAIN",
     "DOWN",
+    "FEATURES",
     "PUSH",
     "UP",
     "chain_pddl",
@@ -51,7 +53,7 @@ def hand_law(
 ) -> ControlLaw:
     """A law written by hand: ``prop`` changes as ``desc`` says in ``context`` when the
     robot sends (``drive``, ``turn``); a direction law gets eps' 0.3 unless given."""
-    if epsilon_prime is None and desc.startswith("direction["):
+    if epsilon_prime is None and desc.startswith(("direction[", "against[")):
         epsilon_prime = 0.3
     return ControlLaw(
         id=f"{prop}:{desc}",
@@ -91,3 +93,7 @@ def chain_pddl() -> tuple[str, str]:
     )
     writer = PDDLWriter(problem)
     return writer.get_domain(), writer.get_problem()
+
+
+FEATURES = grounded_features()
+"""What each grounded feature is (its owner and kind), as a run's laws.json carries it."""

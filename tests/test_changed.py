@@ -17,15 +17,16 @@ import pytest
 
 from agent.body import Body
 from agent.push import Goal
-from planner.lattice import MOVE_LAW, PUSH_LAW
 from playpen.config import Config, apply_overrides
 from playpen.pipeline import run_pipeline
 from playpen.records import accepted_laws, read_laws
+from playpen.report.findings import PUSH as PUSH_LAW
 from playpen.rundir import RunDir
 from playpen.stages.episode import law_episode
 from playpen.stages.push import push_in_run
 from sim.types import Command
 
+MOVE_LAW = "robot-position:direction[robot-heading]"
 FAST = [0.3, 0.0], [0.0, 0.3], [0.0, -0.3]
 REVERSE_TOO = [0.15, 0.0], [0.0, 0.3], [0.0, -0.3], [-0.15, 0.0]
 

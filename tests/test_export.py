@@ -177,13 +177,16 @@ def test_without_the_drive_law_the_law_domain_is_exported_and_the_missing_law_na
     not (say) must not be silently wrong downstream: export writes the law domain and
     names the missing law; a push is refused (exit 2) naming it too."""
 
-    from planner.lattice import MOVE_LAW
+    from planner.pose_laws import NEEDED
+    from planner.roles import Role
     from playpen.records import no_pose_reason
 
-    run = _with_law_discarded(default_evaluated[0], tmp_path, MOVE_LAW)
+    drive = "robot-position:direction[robot-heading]"
+    run = _with_law_discarded(default_evaluated[0], tmp_path, drive)
+    missing = f"no accepted law {NEEDED[Role.MOVE]}"
     err = _export_law_domain_only(run, capsys)
-    assert MOVE_LAW in err
-    assert MOVE_LAW in no_pose_reason(run)
+    assert missing in err
+    assert missing in no_pose_reason(run)
     assert exit_code(["push", str(run.path), "--object", "bin", "--goal", "0.2,0.1"]) == 2
-    assert MOVE_LAW in capsys.readouterr().err
+    assert missing in capsys.readouterr().err
     assert not list(run.path.glob("push-*.json"))  # refused before anything was simulated

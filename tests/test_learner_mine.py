@@ -48,10 +48,14 @@ def test_laws_load_back_from_json_into_equal_objects():
         assert ControlLaw.from_json(law.as_json()) == law
 
 
-def _moving_trace(seed: int = 0, holds: int = 400, hold: int = 20) -> FeatureTrace:
-    """p moves along h while driving; q wanders; h turns with turn."""
+def _moving_trace(
+    seed: int = 0, holds: int = 400, hold: int = 20, reverse: bool = False
+) -> FeatureTrace:
+    """p moves along h while driving (against it while reversing, with ``reverse``); q
+    wanders; h turns with turn."""
     rng = np.random.default_rng(seed)
-    commands = np.array([(0.15, 0.0), (0.0, 0.3), (0.0, -0.3)])[rng.integers(0, 3, holds)]
+    motors = [(0.15, 0.0), (0.0, 0.3), (0.0, -0.3), *([(-0.15, 0.0)] if reverse else [])]
+    commands = np.array(motors)[rng.integers(0, len(motors), holds)]
     drive, turn = np.repeat(commands, hold, axis=0).T
     n = len(drive)
     angle = np.cumsum(turn * 0.1 + rng.normal(0, 0.003, n))
@@ -76,6 +80,23 @@ def test_a_planted_direction_law_is_mined_and_unrelated_pairs_are_not():
     assert law.train.f_measure > 0.95
     # q follows nothing, and nothing follows q
     assert not [i for i in laws if i.startswith("q:") or i.endswith("[q]")]
+    # p never moves against h here: no such mode in the data, no such label
+    assert not [i for i in laws if "against[" in i]
+
+
+def test_a_reverse_drive_gives_a_law_against_the_heading():
+    laws = {law.id: law for law in mine_laws(_moving_trace(reverse=True), LearnSpec(step="fixed"))}
+    back = laws["p:against[h]"]
+    assert [(a.variable, a.op) for a in back.result] == [("drive", "<=")]
+    assert -0.15 < back.result[0].threshold < 0
+    assert dict(back.command)["drive"] == -0.15
+    assert back.epsilon_prime is not None
+    assert back.epsilon_prime <= 0.1
+    assert back.train.f_measure > 0.95
+    forward = laws["p:direction[h]"]  # the drive forward is still its own law
+    assert dict(forward.command)["drive"] == 0.15
+    assert back.reference == forward.reference == "h"
+    assert (back.mode, forward.mode) == ("against", "direction")
 
 
 def test_pure_noise_yields_no_law():

@@ -11,6 +11,7 @@ from planner.lattice import PoseGeometry
 from planner.pose import pose_domain
 from planner.solve import PlanStep
 from sim.types import Command
+from tests.support import FEATURES
 from tests.test_planner_pose import LAWS, PUSH
 
 CELL = 0.1
@@ -65,7 +66,9 @@ class _World:
     ],
 )
 def test_a_push_step_ends_once_the_object_has_gone_a_cell(aside, seen, frames, outcome):
-    domain = pose_domain(LAWS, PoseGeometry(cell=CELL, contact=CONTACT, reach=0.6, floor=0.6))
+    domain = pose_domain(
+        LAWS, PoseGeometry(cell=CELL, contact=CONTACT, reach=0.6, floor=0.6), FEATURES
+    )
     world = _World(aside, seen)
     view = View(domain, world, world.belief, (0.0, 0.0), PUSH)
     state = view.state()
@@ -96,7 +99,9 @@ def test_a_push_step_ends_once_the_object_has_gone_a_cell(aside, seen, frames, o
 )
 def test_in_contact_on_a_diagonal_the_robot_is_at_the_contact_offset(offset, at_contact):
     contact = 0.356  # a default run's (2026-12-17): the diagonal offset (-3, 3) lies 0.42 m out
-    domain = pose_domain(LAWS, PoseGeometry(cell=CELL, contact=contact, reach=0.6, floor=0.6))
+    domain = pose_domain(
+        LAWS, PoseGeometry(cell=CELL, contact=contact, reach=0.6, floor=0.6), FEATURES
+    )
     features = {
         "robot-position": (offset[0] * CELL, offset[1] * CELL),
         "robot-heading": (1.0, -1.0),  # sector 7, pushing down and to the right

@@ -12,12 +12,13 @@ from unified_planning.io import PDDLReader
 
 from learner.conjunction import Atom
 from planner.errors import PlannerError
-from planner.lattice import DIRECTIONS, MOVE_LAW, PUSH_LAW, PoseGeometry, PoseState, sector_of
+from planner.lattice import DIRECTIONS, PoseGeometry, PoseState, sector_of
 from planner.pose import pose_domain
 from planner.replay import schemas_of
 from planner.sas import _bindings
 from planner.solve import Status, solve
 from planner.writing import pddl_texts
+from tests.support import FEATURES
 from tests.support import hand_law as law
 
 PUSH = law(
@@ -43,12 +44,12 @@ def _action(text: str, name: str) -> str:
 
 
 def test_each_action_comes_from_its_law_and_the_push_keeps_its_context():
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     assert domain.law_of == {
-        **{f"move-s{s}": MOVE_LAW for s in range(8)},
+        **{f"move-s{s}": MOVE.id for s in range(8)},
         "turn-up": LEFT.id,
         "turn-down": RIGHT.id,
-        **{f"push-s{s}": PUSH_LAW for s in range(8)},
+        **{f"push-s{s}": PUSH.id for s in range(8)},
     }
     problem = domain.problem(PoseState((-3, 0), (-6, 0), 0), (0.0, 0.0))
     text, _ = pddl_texts(problem)
@@ -77,7 +78,7 @@ def test_each_action_comes_from_its_law_and_the_push_keeps_its_context():
 
 
 def test_every_action_has_at_most_four_parameters_and_ground_actions_grow_with_the_cells():
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     assert max(len(a.parameters) for a in domain.actions) <= 4
     # pyperplan grounds every combination of the objects each parameter's static facts
     # name there: a push of one sector pairs cells, never cells with offsets and sectors
@@ -85,7 +86,9 @@ def test_every_action_has_at_most_four_parameters_and_ground_actions_grow_with_t
     start = PoseState((-3, 0), (-6, 0), 0)
     counts = []
     for floor in (0.4, 0.8):
-        wide = pose_domain(LAWS, PoseGeometry(cell=0.1, contact=0.34, reach=0.6, floor=floor))
+        wide = pose_domain(
+            LAWS, PoseGeometry(cell=0.1, contact=0.34, reach=0.6, floor=floor), FEATURES
+        )
         problem = wide.problem(start, (0.0, 0.0))
         cells = len(wide.cells((0.0, 0.0), margin=0.34))
         facts = problem.explicit_initial_values
@@ -103,7 +106,7 @@ def _cell(name: str) -> tuple[int, int]:
 
 
 def test_every_sector_steps_one_cell_along_it_in_its_own_facts_or_the_opposite_ones():
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     facts = domain.facts(PoseState((-3, 0), (-6, 0), 0), (0.0, 0.0))
     static: dict[str, list] = {}
     for fact in facts.static:
@@ -140,7 +143,7 @@ def test_the_contact_offset_is_derived_from_the_contact_distance():
 def test_a_robot_kept_clear_of_a_box_goes_around_it_wide_and_into_contact_head_on():
     from agent.pushagent import _finishing
 
-    domain = pose_domain(LAWS, GEOMETRY).kept_clear(0.1)  # a box's corners, 10 cm out
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES).kept_clear(0.1)  # a box's corners, 10 cm out
     wide = domain.geometry
     assert wide.margin == pytest.approx(0.15)
     assert wide.reach == pytest.approx(GEOMETRY.reach + 0.1)
@@ -212,7 +215,7 @@ def test_a_robot_kept_clear_of_a_box_goes_around_it_wide_and_into_contact_head_o
 
 
 def test_states_are_read_off_positions_relative_to_the_goal_and_the_object():
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     goal = (0.3, -0.1)
     state = domain.state_of((-0.62, 0.02), math.radians(50), (-0.2, 0.1), goal)
     assert state == PoseState(cell=(-5, 2), offset=(-4, -1), sector=1)
@@ -230,7 +233,7 @@ def test_states_are_read_off_positions_relative_to_the_goal_and_the_object():
 
 @pytest.mark.parametrize("planner", ["fast-downward", "pyperplan"])
 def test_a_short_push_is_a_move_into_contact_then_pushes(planner):
-    domain = pose_domain(LAWS, SMALL)
+    domain = pose_domain(LAWS, SMALL, FEATURES)
     start = domain.state_of((-0.3, 0.0), 0.0, (-0.1, 0.0), (0.0, 0.0))
     result = solve(domain.problem(start, (0.0, 0.0)), planner=planner, timeout=60)
     assert result.status is Status.SOLVED
@@ -238,7 +241,7 @@ def test_a_short_push_is_a_move_into_contact_then_pushes(planner):
 
 
 def test_a_push_in_the_full_playpen_plans_around_the_object_within_a_second():
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     goal = (-0.3, 0.0)
     # the robot starts on the wrong side: it must go around the object
     start = domain.state_of((-0.6, 0.0), 0.0, (0.2, 0.0), goal)
@@ -254,7 +257,7 @@ def test_a_push_in_the_full_playpen_plans_around_the_object_within_a_second():
 
 
 def test_the_pose_pddl_reads_back_and_parses_independently():
-    domain = pose_domain(LAWS, SMALL)
+    domain = pose_domain(LAWS, SMALL, FEATURES)
     start = domain.state_of((-0.3, 0.0), 0.0, (-0.1, 0.0), (0.0, 0.0))
     domain_text, problem_text = pddl_texts(domain.problem(start, (0.0, 0.0), name="small"))
     assert (domain_text, problem_text) == pddl_texts(
@@ -274,27 +277,27 @@ def test_the_pose_pddl_reads_back_and_parses_independently():
 
 
 def test_missing_and_untranslatable_laws_are_named():
-    with pytest.raises(PlannerError, match=r"no accepted law 'object-position"):
-        pose_domain([MOVE, LEFT], GEOMETRY)
-    with pytest.raises(PlannerError, match="no accepted turning law"):
-        pose_domain([PUSH, MOVE], GEOMETRY)
+    with pytest.raises(PlannerError, match=r"no accepted law pushes the object"):
+        pose_domain([MOVE, LEFT], GEOMETRY, FEATURES)
+    with pytest.raises(PlannerError, match="no accepted law turns the robot"):
+        pose_domain([PUSH, MOVE], GEOMETRY, FEATURES)
     odd = law(
         "object-position",
         "direction[robot-heading]",
         [Atom("min-distance", "<=", 0.2), Atom("object-heading", ">=", 0.1)],
     )
-    with pytest.raises(PlannerError, match="cannot translate the context atom object-heading"):
-        pose_domain([odd, MOVE, LEFT], GEOMETRY)
+    with pytest.raises(PlannerError, match=r"context atom object-heading >= 0\.1 cannot be"):
+        pose_domain([odd, MOVE, LEFT], GEOMETRY, FEATURES)
     aside = law(
         "object-position",
         "direction[robot-heading]",
         [Atom("min-distance", "<=", 0.2), Atom("mean-index", ">=", 0.3)],
     )
     with pytest.raises(PlannerError, match=r"mean-index >= 0\.3"):
-        pose_domain([aside, MOVE, LEFT], GEOMETRY)
+        pose_domain([aside, MOVE, LEFT], GEOMETRY, FEATURES)
     with pytest.raises(PlannerError, match=r"contact .* shorter than a cell"):
         PoseGeometry(cell=0.2, contact=0.1, reach=1.0)
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     with pytest.raises(PlannerError, match="off the floor"):
         domain.problem(PoseState((0, 0), (-3, 0), 0), (0.9, 0.0))
 
@@ -302,7 +305,7 @@ def test_missing_and_untranslatable_laws_are_named():
 def test_the_finishing_lattice_is_the_same_domain_on_finer_cells():
     from agent.pushagent import _finishing
 
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     fine = _finishing(domain, 0.05)
     assert fine is not None
     assert fine.geometry.cell == 0.05
@@ -327,7 +330,7 @@ def test_the_finishing_lattice_is_the_same_domain_on_finer_cells():
 def test_the_finishing_lattice_plans_on_a_patch_around_the_goal():
     from agent.pushagent import FINISH_AROUND, _finishing
 
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     fine = _finishing(domain, 0.05)
     goal = (0.1, 0.0)
     cells = fine.cells(goal, margin=GEOMETRY.contact)
@@ -346,7 +349,8 @@ def test_the_pose_pddl_is_the_same_text_in_every_process():
 
     script = (
         "from tests.test_planner_pose import LAWS, SMALL, PoseState, pose_domain, pddl_texts\n"
-        "d = pose_domain(LAWS, SMALL)\n"
+        "from tests.support import FEATURES\n"
+        "d = pose_domain(LAWS, SMALL, FEATURES)\n"
         "print(pddl_texts(d.problem(PoseState((-1, 0), (-2, 0), 0), (0.0, 0.0)))[0])\n"
     )
     texts = set()
@@ -363,7 +367,7 @@ def test_a_naive_grounder_tries_few_combinations_of_a_push():
     # pyperplan grounds an action by trying every combination of the objects each of
     # its parameters takes at its place in some static fact; a push that named its
     # sector and offset as parameters gave it 64 times the cells squared
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     facts = domain.facts(PoseState((-3, 0), (-6, 0), 0), (0.0, 0.0))
     cells = sum(1 for _, kind in facts.objects if kind == "cell")
     schemas = schemas_of(domain.actions)

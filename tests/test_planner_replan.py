@@ -24,6 +24,7 @@ from planner.replan import Replanner
 from planner.replay import replay, schemas_of
 from planner.sas import sas_task
 from planner.solve import Status, solve
+from tests.support import FEATURES
 from tests.test_planner_pose import GEOMETRY, LAWS
 from tests.test_planner_solve import _corridor
 
@@ -55,7 +56,7 @@ def _validate(problem, steps) -> ValidationResultStatus:
 
 
 def test_replans_reuse_one_translation_and_find_the_plans_a_fresh_solve_finds():
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     planner = Replanner(domain)
     starts = _starts(domain, 4, seed=3)
     for start in starts:
@@ -87,7 +88,7 @@ def test_a_start_the_kept_task_dropped_is_translated_afresh():
 
 
 def test_the_replay_agrees_with_unified_plannings_validator():
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     start = _starts(domain, 1, seed=5)[0]
     problem = domain.problem(start, GOAL)
     facts = domain.facts(start, GOAL)
@@ -114,7 +115,7 @@ def test_the_replay_agrees_with_unified_plannings_validator():
 
 
 def test_a_goal_off_the_floor_is_unsolvable_with_the_reason():
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     result = Replanner(domain).plan(PoseState((0, 0), (-4, 0), 0), (5.0, 0.0))
     assert result.status is Status.UNSOLVABLE
     assert "off the floor" in result.message
@@ -122,14 +123,16 @@ def test_a_goal_off_the_floor_is_unsolvable_with_the_reason():
 
 @pytest.mark.parametrize("planner", ["fast-downward", "pyperplan"])
 def test_both_planners_plan_through_the_replanner(planner):
-    small = pose_domain(LAWS, GEOMETRY.__class__(cell=0.1, contact=0.1, reach=0.2, floor=0.1))
+    small = pose_domain(
+        LAWS, GEOMETRY.__class__(cell=0.1, contact=0.1, reach=0.2, floor=0.1), FEATURES
+    )
     result = Replanner(small, planner).plan(PoseState((-1, 0), (-2, 0), 0), (0.0, 0.0))
     assert result.status is Status.SOLVED
     assert [s.action for s in result.steps][-1] == "push-s0"
 
 
 def test_the_task_grounded_here_plans_as_long_as_fast_downwards_translation():
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     for start in _starts(domain, 4, seed=11):
         here = Replanner(domain).plan(start, GOAL)
         translated = Replanner(domain, translator=True).plan(start, GOAL)
@@ -161,7 +164,7 @@ def _turn_runs(steps) -> list[int]:
 
 
 def test_the_replanners_plans_turn_the_short_way_and_replay():
-    domain = pose_domain(LAWS, GEOMETRY)
+    domain = pose_domain(LAWS, GEOMETRY, FEATURES)
     planner = Replanner(domain)
     goal = (0.1, 0.05)
     longest = []

@@ -101,15 +101,18 @@ def test_points_parse_or_say_what_was_expected():
 def test_a_yaw_goal_is_refused_naming_the_laws_that_would_turn_the_object(
     default_evaluated, capsys
 ):
-    from playpen.records import ROTATION_FEATURE, read_evaluation
+    from planner.roles import Role, read_roles
+    from playpen.records import read_evaluation, read_features, read_laws
 
     run = default_evaluated[0]
     code = exit_code(["push", str(run.path), "--object", "bin", "--goal", "0.1,0.2,30"])
     err = capsys.readouterr().err.strip()
     assert code == 2
-    turning = {k: v for k, v in read_evaluation(run).items() if k.startswith(ROTATION_FEATURE)}
+    evaluation = read_evaluation(run)
+    turns = read_roles(read_laws(run), read_features(run)).of(Role.ROTATE)
+    turning = {r.law.id: evaluation[r.law.id] for r in turns}
     if not turning:
-        assert "found no law on object-heading-angle" in err
+        assert "found no law that turns the object" in err
     for law, figures in turning.items():  # each named with what its evaluation said
         assert law in err
         assert figures.verdict.value in err

@@ -141,15 +141,14 @@ def test_the_agent_nears_an_object_it_sees_but_cannot_place_and_turns_when_it_se
     default_evaluated,
 ):
     from agent.body import Percept
-    from agent.pushagent import APPROACH_LAW
-    from planner.lattice import TURN_LAWS
-    from playpen.records import accepted_laws
+    from planner.roles import Role, read_roles
+    from playpen.records import accepted_laws, read_features
     from sim.types import Pose2D
 
     run = default_evaluated[0]
-    laws = accepted_laws(run)
-    approach = dict(next(law for law in laws if law.id == APPROACH_LAW).command)
-    turning = dict(next(law for law in laws if law.id in TURN_LAWS.values()).command)
+    roles = read_roles(accepted_laws(run), read_features(run))
+    approach = dict(roles.law(Role.APPROACH).command)
+    turning = dict(roles.of(Role.TURN)[0].law.command)
     assert approach["drive"] > 0  # the learned approach drives; the turning law does not
     assert turning["drive"] == 0
 

@@ -16,11 +16,12 @@ from collections.abc import Mapping, Sequence
 
 from learner.laws import ControlLaw
 from planner.dependency import dependency_graph
-from planner.lattice import PUSH_LAW
 
-__all__ = ["FINDINGS", "paper_findings"]
+__all__ = ["FINDINGS", "PUSH", "paper_findings"]
 
-PUSH = PUSH_LAW
+PUSH = "object-position:direction[robot-heading]"
+"""The paper's push law, by the id the learner gives it (this module compares with the
+paper, so it names the paper's laws; the planning bridge reads roles instead)."""
 APPROACH = "min-distance:down"
 TURN_UP, TURN_DOWN = "mean-index:up", "mean-index:down"
 

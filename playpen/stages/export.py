@@ -18,13 +18,14 @@
 
 The text is deterministic: the same run gives the same bytes, in any
 process. Each file starts with a comment naming the run's seed and, for
-each action, the law it came from.
+each action, the law it came from; the pose domain's also names each
+accepted law it has no action for, and why (:mod:`planner.roles`).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -32,14 +33,16 @@ import networkx as nx
 
 from agent.push import Goal
 from learner.conjunction import Atom
+from learner.features import ROBOT, Feature
 from learner.laws import ControlLaw
 from planner.compile import LawDomain, law_domain
 from planner.dependency import dependency_graph
 from planner.errors import PlannerError
-from planner.lattice import PUSH_LAW
+from planner.pose_laws import untranslated
+from planner.roles import Role, Untranslated, read_roles
 from planner.writing import pddl_texts
 from playpen.errors import BadInput
-from playpen.records import accepted_laws, no_pose_reason, yaw_refusal
+from playpen.records import accepted_laws, no_pose_reason, read_features, yaw_refusal
 from playpen.rundir import RunDir
 from playpen.stages.push import run_pose_domain
 
@@ -55,6 +58,7 @@ __all__ = [
     "law_problem_start",
     "object_laws",
     "pddl_files",
+    "untranslated_laws",
 ]
 
 EXPORTS = (*RunDir.LAW_EXPORTS, *RunDir.POSE_EXPORTS)
@@ -65,8 +69,6 @@ DEFAULT_ROBOT = (-0.7, -0.3, 0.0)
 DEFAULT_GOAL = Goal(0.3, -0.1)
 """The exported pose problem's goal (m)."""
 
-_ROBOT_PROPERTIES = ("robot-position", "robot-heading", "robot-heading-angle")
-
 
 @dataclass(frozen=True)
 class PddlFiles:
@@ -75,9 +77,12 @@ class PddlFiles:
     texts: dict[str, str]
 
 
-def object_laws(laws: Sequence[ControlLaw]) -> list[ControlLaw]:
-    """The laws on the object's features (the law domain's): the self-model's are left out."""
-    return [law for law in laws if law.property not in _ROBOT_PROPERTIES]
+def object_laws(laws: Sequence[ControlLaw], features: Mapping[str, Feature]) -> list[ControlLaw]:
+    """The laws on the object's features (the law domain's): the self-model's (laws on
+    features of the robot, by the features table) are left out."""
+    return [
+        law for law in laws if law.property not in features or features[law.property].of != ROBOT
+    ]
 
 
 def law_problem_start(domain: LawDomain) -> dict[str, float]:
@@ -114,13 +119,14 @@ def law_problem_start(domain: LawDomain) -> dict[str, float]:
     return start
 
 
-def _top_law(laws: Sequence[ControlLaw]) -> ControlLaw:
-    """The push law if it is among ``laws``, else the law that calls the most others
-    (the top of their dependency graph; the first such in ``laws`` on a tie)."""
+def _top_law(laws: Sequence[ControlLaw], features: Mapping[str, Feature]) -> ControlLaw:
+    """The law that pushes the object (:mod:`planner.roles`) if it is among ``laws``,
+    else the law that calls the most others (the top of their dependency graph; the
+    first such in ``laws`` on a tie)."""
     graph = dependency_graph(laws)
-    push = [law for law in laws if law.id == PUSH_LAW]
-    if push:
-        return push[0]
+    push = read_roles(laws, features).law(Role.PUSH)
+    if push is not None:
+        return push
     return max(laws, key=lambda law: len(nx.descendants(graph, law.id)))
 
 
@@ -137,7 +143,7 @@ def _law_goal(domain: LawDomain, law: ControlLaw) -> tuple[tuple[Atom, ...], tup
     return tuple(law.context), ()
 
 
-def _header(seed: int, law_of: dict[str, str]) -> str:
+def _header(seed: int, law_of: dict[str, str], untranslated: Sequence[Untranslated] = ()) -> str:
     lines = [f"; exported by playpen from a run with seed {seed}"]
     by_law: dict[str, list[str]] = {}
     for action, law in sorted(law_of.items()):
@@ -145,6 +151,8 @@ def _header(seed: int, law_of: dict[str, str]) -> str:
     for law, actions in sorted(by_law.items(), key=lambda item: item[1][0]):
         word = "action" if len(actions) == 1 else "actions"
         lines.append(f"; {word} {' '.join(actions)}: law {law}")
+    for item in untranslated:
+        lines.append(f"; no action: law {item.law}: {item.reason}")
     return "\n".join(lines) + "\n"
 
 
@@ -161,12 +169,13 @@ def pddl_files(
         raise BadInput(f"{run.path}: expected {RunDir.EVALUATION}; run `playpen evaluate` first")
     config = run.read_config()
     laws = accepted_laws(run)
+    features = read_features(run)
     texts: dict[str, str] = {}
-    on_object = object_laws(laws)
+    on_object = object_laws(laws, features)
     if not on_object:
         raise BadInput(f"{run.path}: no accepted law on the object's features to export")
     domain = law_domain(on_object, name="playpen-laws")
-    context, ran = _law_goal(domain, _top_law(on_object))
+    context, ran = _law_goal(domain, _top_law(on_object, features))
     problem = domain.problem(law_problem_start(domain), context, ran, name="playpen-laws")
     domain_text, problem_text = pddl_texts(problem)
     header = _header(config.seed, domain.law_of)
@@ -186,7 +195,7 @@ def pddl_files(
         raise BadInput(f"--goal: {str(err).removeprefix('goal: ')}") from err
     domain_text, problem_text = pddl_texts(problem)
     geometry = pose.geometry
-    header = _header(config.seed, pose.law_of) + (
+    header = _header(config.seed, pose.law_of, pose.untranslated) + (
         f"; cells of {geometry.cell:g} m; contact at {geometry.contact:.3f} m (the push law's "
         f"context, measured); floor radius {geometry.floor:g} m\n"
     )
@@ -212,6 +221,13 @@ def example_files(run: RunDir) -> dict[str, str]:
     for name, start, robot, goal in EXAMPLES:
         texts[name] = pddl_files(run, goal, start, robot).texts[RunDir.POSE_EXPORTS[1]]
     return dict(sorted(texts.items()))
+
+
+def untranslated_laws(run: RunDir) -> tuple[Untranslated, ...]:
+    """The run's accepted laws that the pose domain has no action for, each with why
+    (:func:`planner.pose_laws.untranslated`); the pose domain's header lists them."""
+    roles = read_roles(accepted_laws(run), read_features(run))
+    return untranslated(roles)
 
 
 def export_run(

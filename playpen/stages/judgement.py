@@ -19,7 +19,7 @@ import numpy as np
 from grounding.features import FEATURES
 from learner.deltas import Examples, examples
 from learner.evidence import Counts
-from learner.labels import direction, down, up
+from learner.labels import labelled
 from learner.laws import ControlLaw
 from playpen.config import Config
 from playpen.stages.learn import learner_trace
@@ -30,16 +30,14 @@ __all__ = ["count", "law_labels"]
 def law_labels(law: ControlLaw, ex: Examples) -> np.ndarray:
     """Where the law's change (its label, with its own eps and eps') happened in ``ex``."""
     delta = ex.deltas[law.property]
-    if law.description == "up":
-        return up(delta, law.epsilon)
-    if law.description == "down":
-        return down(delta, law.epsilon)
     reference = law.reference
+    if reference is None:
+        return labelled(law.mode, delta, law.epsilon)
     if law.epsilon_prime is None:
         raise ValueError(f"law {law.id!r}: a direction law needs eps'")
     if reference not in ex.features:  # never perceived in this episode: never labelled
         return np.zeros(ex.count, dtype=bool)
-    return direction(delta, ex.features[reference], law.epsilon, law.epsilon_prime)
+    return labelled(law.mode, delta, law.epsilon, law.epsilon_prime, ex.features[reference])
 
 
 def count(config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]) -> Counts:

@@ -25,14 +25,22 @@ from agent.body import Perception
 from agent.errors import BadRequest
 from agent.push import Goal, PushResult, pose_geometry, push_episode
 from agent.streams import Stream, generators
+from grounding.features import OBJECT, POSITION, ROBOT, named
 from learner.laws import ControlLaw
 from planner.errors import PlannerError
-from planner.lattice import PUSH_LAW
 from planner.pose import PoseDomain, pose_domain
+from planner.pose_laws import pose_roles
+from planner.roles import Role, read_roles
 from planner.solve import Status
 from playpen.config import Config
 from playpen.errors import BadInput, PlanningFailed
-from playpen.records import accepted_laws, learned_config, write_push, yaw_refusal
+from playpen.records import (
+    accepted_laws,
+    learned_config,
+    read_features,
+    write_push,
+    yaw_refusal,
+)
 from playpen.rundir import RunDir
 from playpen.stages.learn import disturbed
 
@@ -65,10 +73,11 @@ def parse_point(text: str, what: str, allow_yaw: bool = False) -> Goal:
 def contact_distance(config: Config, trace: dict[str, np.ndarray], law: ControlLaw) -> float:
     """Median robot-to-object centre distance in the trace's frames where ``law``'s context
     held, but those the experimenter's hand disturbed (:func:`disturbed`)."""
-    held = np.ones(len(trace["robot-position"]), dtype=bool)
+    robot, obj = named(ROBOT, POSITION), named(OBJECT, POSITION)
+    held = np.ones(len(trace[robot]), dtype=bool)
     for atom in law.context:
         held &= atom.holds(np.asarray(trace[atom.variable])[:, 0])
-    gap = np.linalg.norm(trace["object-position"] - trace["robot-position"], axis=1)
+    gap = np.linalg.norm(trace[obj] - trace[robot], axis=1)
     held &= np.isfinite(gap) & ~disturbed(config, trace)
     if not held.any():
         raise BadInput(f"law {law.id!r}: its context never held in the exploration trace")
@@ -76,17 +85,21 @@ def contact_distance(config: Config, trace: dict[str, np.ndarray], law: ControlL
 
 
 def run_pose_domain(run: RunDir, config: Config, laws: Sequence[ControlLaw]) -> PoseDomain:
-    """The run's pose domain: its accepted laws, its contact distance, the config's cell."""
-    push = next((law for law in laws if law.id == PUSH_LAW), None)
+    """The run's pose domain: its accepted laws by their roles (read from the features
+    table of ``laws.json``), its contact distance, the config's cell."""
+    features = read_features(run)
+    push = read_roles(laws, features).law(Role.PUSH)
     if push is None:
-        raise BadInput(
-            f"{run.path}: no accepted law {PUSH_LAW!r}, so nothing can push "
-            "(see the run's evaluation.json)"
-        )
+        try:
+            pose_roles(laws, features)
+        except PlannerError as err:
+            raise BadInput(f"{run.path}: {err}; so nothing can push") from err
+    assert push is not None
     arrays = run.read_trace()
     contact = contact_distance(config, arrays, push)
     try:
-        return pose_domain(laws, pose_geometry(config.plan, config.world.playpen_radius, contact))
+        geometry = pose_geometry(config.plan, config.world.playpen_radius, contact)
+        return pose_domain(laws, geometry, features)
     except PlannerError as err:
         raise BadInput(f"{run.path}: {err}") from err
 

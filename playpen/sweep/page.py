@@ -21,9 +21,8 @@ from statistics import median
 from typing import Any
 
 from learner.evidence import wilson
-from planner.lattice import PUSH_LAW
 from playpen.report.figures import pyplot
-from playpen.report.findings import FINDINGS
+from playpen.report.findings import FINDINGS, PUSH
 from playpen.report.webpage import markdown_page
 from playpen.sweep.results import RunResult
 
@@ -64,7 +63,7 @@ def _findings_section(groups: Mapping[str, list[RunResult]], folder: Path) -> li
     ]
     for name, runs in groups.items():
         held = sum(r.all_findings for r in runs)
-        push = sum(_accepted(r, PUSH_LAW) for r in runs)
+        push = sum(_accepted(r, PUSH) for r in runs)
         lines.append(
             f"| {name} | {len(runs)} | {_rate(held, len(runs))} | {_rate(push, len(runs))} |"
         )
@@ -87,7 +86,7 @@ def _draw_findings(groups: Mapping[str, list[RunResult]], path: Path) -> None:
     for offset, (label, test, colour) in enumerate(
         [
             ("all findings", lambda r: r.all_findings, "#246"),
-            ("push law accepted", lambda r: _accepted(r, PUSH_LAW), "#d80"),
+            ("push law accepted", lambda r: _accepted(r, PUSH), "#d80"),
         ]
     ):
         for row, name in enumerate(names):
