@@ -42,13 +42,30 @@ class Belief(Protocol):
 @dataclass(frozen=True)
 class StepOutcome:
     """One plan step as it went: ``outcome`` is ``done`` (its effect was observed),
-    ``deviated`` (it ended in a state the plan did not expect) or ``budget``."""
+    ``deviated`` (it ended in a state the plan did not expect) or ``budget``.
+
+    The model's fidelity: ``predicted`` is the abstract state the domain said
+    the step leads to, ``perceived`` the one the robot read off its percepts
+    when it ended (each as object cell x, y; robot offset x, y; sector);
+    ``came_true`` whether the predicted effect came true (the step is ``done``:
+    its effect observed, the percepts within the monitor's slack of
+    ``predicted``), ``replanned`` whether the step led to a new plan (one whose
+    effect did not come true, unless the push reached its goal on it).
+    """
 
     action: str
     arguments: tuple[str, ...]
     law: str
     outcome: str
     sim_seconds: float
+    predicted: tuple[int, ...] = ()
+    perceived: tuple[int, ...] = ()
+    came_true: bool = False
+    replanned: bool = False
+
+
+def _cells(state: PoseState) -> tuple[int, ...]:
+    return (*state.cell, *state.offset, state.sector)
 
 
 @dataclass(frozen=True, eq=False)
@@ -166,12 +183,13 @@ def execute(
     view: View,
     plan: Sequence[PlanStep],
     state: PoseState,
-    run_law: Callable[[str, Callable[[], bool]], Generator[Command, None, bool]],
+    run_law: Callable[[str, Callable[[], bool], str], Generator[Command, None, bool]],
     steps: list[StepOutcome],
     reached: Callable[[], bool],
 ) -> Generator[Command, None, bool]:
     """Run ``plan`` from ``state``, each step's outcome appended to ``steps``: yields the
-    commands of its frames (``run_law``'s, :meth:`agent.runner.LawRunner.steps`) and
+    commands of its frames (``run_law``'s, :meth:`agent.runner.LawRunner.steps`, given
+    the law's id, when the step is done, and the action, whose budget it runs for) and
     returns whether it deviated (and needs a new plan)."""
     body = view.body
     for step in plan:
@@ -210,15 +228,24 @@ def execute(
                 )
             return view.centred(expected.sector)
 
-        done = yield from run_law(law_id, arrived)
+        done = yield from run_law(law_id, arrived, step.action)
         fine = view.near(expected)
         outcome = "done" if done and fine else ("deviated" if done else "budget")
+        ended = reached()
         steps.append(
             StepOutcome(
-                step.action, step.arguments, law_id, outcome, round(body.seconds - began, 3)
+                step.action,
+                step.arguments,
+                law_id,
+                outcome,
+                round(body.seconds - began, 3),
+                predicted=_cells(expected),
+                perceived=_cells(view.state()),
+                came_true=outcome == "done",
+                replanned=not ended and outcome != "done",
             )
         )
-        if reached():
+        if ended:
             return False
         if not (done and fine):
             return True

@@ -23,7 +23,7 @@ from agent.pushenv import JUDGED_AT, Goal, PushEnv, check_request
 from agent.specs import BodySpec, PlanSpec
 from learner.laws import ControlLaw
 from planner.executive import PAPER, Chaining
-from planner.lattice import PoseGeometry
+from planner.lattice import PoseGeometry, action_kind
 from planner.pose import PoseDomain
 from sim.faults import FaultEvent
 from sim.types import Pose2D
@@ -35,6 +35,7 @@ __all__ = [
     "Policy",
     "PushResult",
     "check_request",
+    "fidelity",
     "pose_geometry",
     "push_episode",
     "run_episode",
@@ -49,7 +50,8 @@ class PushResult:
     ``faults``: what the world's faults did during it (none unless configured);
     ``within``: whether the object ended within each of :data:`JUDGED_AT` of the goal
     (keys in metres, as text: ``"0.05"``, ``"0.10"``), whatever ``plan.tolerance`` the
-    push stopped at."""
+    push stopped at; ``fidelity``: per action kind, how often the domain's predicted
+    effect came true (:func:`fidelity`)."""
 
     object: str
     goal: tuple[float, float]
@@ -66,14 +68,32 @@ class PushResult:
     ending: str = ""
     faults: tuple[FaultEvent, ...] = ()
     within: dict[str, bool] = field(default_factory=dict, hash=False)
+    fidelity: dict[str, dict[str, float]] = field(default_factory=dict, hash=False)
     frames: tuple[np.ndarray, ...] = field(default=(), repr=False, compare=False)
 
 
-def pose_geometry(plan: PlanSpec, playpen_radius: float, contact: float) -> PoseGeometry:
-    """The pose domain's sizes: the config's cell, the run's contact, the playpen's floor."""
-    return PoseGeometry(
-        cell=plan.cell, contact=contact, reach=contact + 3 * plan.cell, floor=playpen_radius
-    )
+def fidelity(steps: Sequence[StepOutcome]) -> dict[str, dict[str, float]]:
+    """The model's fidelity per action kind (move, back, turn-up, turn-down, push) over a
+    push's ``steps``: how many steps it took, how many of their predicted effects came
+    true (:attr:`StepOutcome.came_true`) and that share, how many ended in exactly the
+    predicted abstract state, and how many replans the kind's steps caused."""
+    found: dict[str, dict[str, float]] = {}
+    for step in steps:
+        kind, _ = action_kind(step.action)
+        row = found.setdefault(kind, {"steps": 0, "came_true": 0, "exact": 0, "replans": 0})
+        row["steps"] += 1
+        row["came_true"] += step.came_true
+        row["exact"] += step.predicted == step.perceived
+        row["replans"] += step.replanned
+    for row in found.values():
+        row["share"] = row["came_true"] / row["steps"]
+    return dict(sorted(found.items()))
+
+
+def pose_geometry(cell: float, playpen_radius: float, contact: float) -> PoseGeometry:
+    """The pose domain's sizes: the ``cell`` chosen (:mod:`planner.sizing`), the run's
+    contact, the playpen's floor."""
+    return PoseGeometry(cell=cell, contact=contact, reach=contact + 3 * cell, floor=playpen_radius)
 
 
 class Policy(Protocol):
@@ -186,5 +206,6 @@ def push_episode(
         ending=outcome.ending.value,
         faults=faults,
         within=within,
+        fidelity=fidelity(outcome.steps),
         frames=film,
     )

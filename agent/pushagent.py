@@ -12,9 +12,10 @@ few sightings, the last one kept while the object is out of view), plans in
 the pose domain (:mod:`planner.pose`, :mod:`planner.replan`) and runs the
 plan step by step (:mod:`agent.monitor`): a step runs the law its action came
 from through the :class:`~agent.runner.LawRunner`, and ends when its effect
-is observed or after ``plan.step_budget`` learner steps. When the state after
-a step is not the one the plan expected, the robot replans from what it
-observes; a step also ends at once when the robot sees the object moved (its
+is observed or after its action's step budget (``plan.step_budget`` learner
+steps, or more where the law's measured rate needs more: :mod:`planner.sizing`).
+When the state after a step is not the one the plan expected, the robot
+replans from what it observes; a step also ends at once when the robot sees the object moved (its
 track broke where no motion explains it: the old sightings are forgotten) or
 has, for ``plan.lost_seconds``, neither recognised it nor seen it where it
 believes it is. The push ends when the robot sees the object in the goal
@@ -261,7 +262,6 @@ class PushAgent:
         roles = domain.roles
         push = roles.law(Role.PUSH)
         assert push is not None  # the domain was compiled with one
-        budget = plan.step_budget * self.decide_every
         limit = self.limit
         target = (goal.x, goal.y)
         steps: list[StepOutcome] = []
@@ -270,15 +270,19 @@ class PushAgent:
         replans = 0
         status, message = Status.SOLVED, ""
 
-        def run_law(law: str, done: Callable[[], bool]) -> Generator[Command, None, bool]:
+        def run_law(
+            law: str, done: Callable[[], bool], action: str | None = None
+        ) -> Generator[Command, None, bool]:
             # a step ends early when the robot sees the object moved, or cannot
-            # recognise it any more: the state is not what its plan expects
+            # recognise it any more: the state is not what its plan expects; it may
+            # run for its action's budget (planner.sizing), at least plan.step_budget
             moves = belief.moves
 
             def over() -> bool:
                 return done() or belief.moves != moves or lost()
 
-            return self.runner.steps(frames, law, over, budget, limit)
+            steps = plan.step_budget if action is None else domain.budget(action, plan.step_budget)
+            return self.runner.steps(frames, law, over, steps * self.decide_every, limit)
 
         def lost() -> bool:
             return belief.unrecognised >= plan.lost_seconds

@@ -160,13 +160,18 @@ class EvaluateSpec:
 class PlanSpec:
     """Planning in the pose domain and carrying plans out (``playpen push``).
 
-    ``cell`` is the side of the floor's cells (m): at 0.1 the goal cell's
-    centre, which is the goal, is within 7 cm (half the cell's diagonal) of
-    anything in the cell, inside the default ``tolerance`` (m) of a push demo; the robot's drive
-    law covers about one cell per learner step. ``planner`` is the engine
+    ``cell`` is the side of the floor's cells (m); 0, the default, takes the
+    drive law's per-step displacement as measured when it ran, rounded to a
+    centimetre (:mod:`planner.sizing`): 0.10 m on the default robot, whose
+    drive law moves it 0.105 m a learner step. At 0.1 the goal cell's centre,
+    which is the goal, is within 7 cm (half the cell's diagonal) of anything
+    in the cell, inside the default ``tolerance`` (m) of a push demo. ``planner`` is the engine
     (``fast-downward`` or ``pyperplan``, which is only fit for small
     problems), ``timeout`` its limit per plan (s). A plan step runs its law
-    for at most ``step_budget`` learner steps; a push ends after
+    for at least ``step_budget`` learner steps, and for twice the steps its
+    action needs at its law's measured rate where that is more
+    (:mod:`planner.sizing`: a robot turning at half the speed gets twice the
+    steps for a sector); a push ends after
     ``max_seconds`` of simulated time or ``max_replans`` replans, or when for
     ``lost_seconds`` the robot has neither recognised the object nor seen it
     where it believes it is (knocked over, say).
@@ -189,7 +194,7 @@ class PlanSpec:
     reached 85 % of the goals (the can's 75 %) against 92 % (90 %) off.
     """
 
-    cell: PositiveFloat = 0.1
+    cell: NonNegativeFloat = 0.0
     planner: Annotated[str, OneOf(PLANNERS)] = "fast-downward"
     timeout: PositiveFloat = 10.0
     tolerance: PositiveFloat = 0.10

@@ -101,18 +101,17 @@ from planner.lattice import (
     Cell,
     PoseGeometry,
     PoseState,
+    action_kind,
     action_name,
     sector_name,
     sector_of,
 )
-from planner.pose_laws import pose_roles, untranslated
-from planner.roles import Role, Roles, Untranslated
+from planner.pose_laws import action_laws, pose_roles, untranslated
+from planner.roles import Roles, Untranslated
+from planner.sizing import Sizing
 
 __all__ = ["Atom", "PoseDomain", "PoseFacts", "pose_domain"]
 
-MOVES = (("move", 1), ("back", -1))
-"""The robot's moves, by the sign of their law's change (:class:`planner.roles.LawRole`):
-along its heading, and against it."""
 STORED = SECTORS // 2
 """The sectors whose adjacency is stored as static facts (the first four); each of the
 others reads its opposite's backwards: half the static facts, the same relation."""
@@ -142,17 +141,26 @@ class PoseDomain:
 
     ``law_of`` maps each action name to the id of the law it came from;
     ``roles`` holds what each law does (:mod:`planner.roles`), ``untranslated``
-    the laws the domain has no action for, each with why.
+    the laws the domain has no action for, each with why; ``sizing`` the figures
+    its cell and step budgets were chosen from (:mod:`planner.sizing`; None: the
+    geometry as given, every step the caller's budget).
     """
 
     geometry: PoseGeometry
     law_of: dict[str, str]
     roles: Roles = field(repr=False)
     untranslated: tuple[Untranslated, ...]
+    sizing: Sizing | None = field(repr=False)
     actions: tuple[InstantaneousAction, ...] = field(repr=False)
     fluents: dict[str, Fluent] = field(repr=False)
     types: dict[str, object] = field(repr=False)
     constants: tuple[Object, ...] = field(repr=False, default=())
+
+    def budget(self, action: str, floor: int) -> int:
+        """The learner steps a step of ``action`` may run for: its kind's measured budget
+        (:class:`planner.sizing.Sizing`), or ``floor``."""
+        kind, _ = action_kind(action)
+        return floor if self.sizing is None else self.sizing.budget(kind, floor)
 
     def kept_clear(self, spread: float) -> PoseDomain:
         """This domain with the robot's moves ending ``spread`` (m) farther clear of the
@@ -329,10 +337,14 @@ def _adjacency(f: dict[str, Fluent], kind: str, sector: int, here, there):
 
 
 def pose_domain(
-    laws: Sequence[ControlLaw], geometry: PoseGeometry, features: Mapping[str, Feature]
+    laws: Sequence[ControlLaw],
+    geometry: PoseGeometry,
+    features: Mapping[str, Feature],
+    sizing: Sizing | None = None,
 ) -> PoseDomain:
     """Compile the accepted ``laws`` into the pose domain (see the module docstring),
-    each law's role read from ``features`` (:mod:`planner.roles`).
+    each law's role read from ``features`` (:mod:`planner.roles`), its sizes chosen as
+    ``sizing`` says (None: ``geometry`` as it is, every step the caller's budget).
 
     Needs a law that pushes, one that moves the robot and at least one that
     turns it; a missing one is a :class:`PlannerError` that says which
@@ -359,38 +371,36 @@ def pose_domain(
     actions: list[InstantaneousAction] = []
     law_of: dict[str, str] = {}
 
-    for kind, sign in MOVES:
-        move = roles.law(Role.MOVE, sign)
+    by_kind = action_laws(roles)
+    for kind, way in (("move", 0), ("back", STORED)):  # a move back steps the other way
+        move = by_kind.get(kind)
         if move is None:
             continue
         for s in range(SECTORS):
             facing = f["facing"](sectors[s])
-            way = s if sign > 0 else (s + STORED) % SECTORS  # a move back steps the other way
             step = InstantaneousAction(action_name(kind, s), o1=offset, o2=offset)
             o1, o2 = step.parameters
-            step.add_precondition(
-                And(f["robot-at"](o1), facing, _adjacency(f, "offset", way, o1, o2), f["clear"](o2))
-            )
+            along = _adjacency(f, "offset", (s + way) % SECTORS, o1, o2)
+            step.add_precondition(And(f["robot-at"](o1), facing, along, f["clear"](o2)))
             step.add_effect(f["robot-at"](o1), False)
             step.add_effect(f["robot-at"](o2), True)
             actions.append(step)
             law_of[step.name] = move.id
 
-    for name, sign in zip(TURNS, (1, -1), strict=True):
-        law = roles.law(Role.TURN, sign)
+    for name in TURNS:
+        law = by_kind.get(name)
         if law is None:
             continue
         turn = InstantaneousAction(name, s1=sector, s2=sector)
         s1, s2 = turn.parameters
-        link = f["sector-next"](s1, s2) if sign > 0 else f["sector-next"](s2, s1)
+        link = f["sector-next"](s1, s2) if name == "turn-up" else f["sector-next"](s2, s1)
         turn.add_precondition(And(f["facing"](s1), link))
         turn.add_effect(f["facing"](s1), False)
         turn.add_effect(f["facing"](s2), True)
         actions.append(turn)
         law_of[name] = law.id
 
-    push = roles.law(Role.PUSH)
-    assert push is not None  # pose_roles checked it
+    push = by_kind["push"]  # pose_roles checked there is one
     for s in range(SECTORS):
         k, facing = sector_name(s), f["facing"](sectors[s])
         shove = InstantaneousAction(action_name("push", s), behind=stance, c1=cell, c2=cell)
@@ -413,6 +423,7 @@ def pose_domain(
         law_of=law_of,
         roles=roles,
         untranslated=untranslated(roles),
+        sizing=sizing,
         actions=tuple(actions),
         fluents=f,
         types={"cell": cell, "offset": offset, "stance": stance, "sector": sector},

@@ -18,7 +18,15 @@ from learner.laws import ControlLaw
 from planner.errors import PlannerError
 from planner.roles import ACTIONS, Role, Roles, Untranslated, read_roles
 
-__all__ = ["KEPT_OUT", "NEEDED", "pose_domain_refusal", "pose_roles", "untranslated"]
+__all__ = [
+    "KEPT_OUT",
+    "KINDS",
+    "NEEDED",
+    "action_laws",
+    "pose_domain_refusal",
+    "pose_roles",
+    "untranslated",
+]
 
 NEEDED: dict[Role, str] = {
     Role.PUSH: "pushes the object (its position along the robot's heading, in contact)",
@@ -32,6 +40,22 @@ KEPT_OUT: dict[Role, str] = {
     "yet tell where the object stands); the pose domain reads distances from positions",
 }
 """The roles the pose domain has no action for, and why."""
+
+
+KINDS: dict[str, tuple[Role, int]] = {
+    "move": (Role.MOVE, 1),
+    "back": (Role.MOVE, -1),
+    "turn-up": (Role.TURN, 1),
+    "turn-down": (Role.TURN, -1),
+    "push": (Role.PUSH, 1),
+}
+"""The pose domain's kinds of action, each with the role and sign of the law it runs."""
+
+
+def action_laws(roles: Roles) -> dict[str, ControlLaw]:
+    """The law each kind of action runs (:data:`KINDS`), for the kinds some law fills."""
+    found = {kind: roles.law(role, sign) for kind, (role, sign) in KINDS.items()}
+    return {kind: law for kind, law in found.items() if law is not None}
 
 
 def untranslated(roles: Roles) -> tuple[Untranslated, ...]:

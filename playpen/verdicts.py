@@ -3,8 +3,10 @@
 :class:`LawEvaluation` is one law's line of ``evaluation.json`` (schema 3):
 the verdict (``accepted``, ``discarded`` or ``undecided``), the counts, the
 point estimates with their 95 % intervals, the episode's length, the protocol
-that judged it, and for a refined law the refined law and its first
-evaluation beside it.
+that judged it, the law's measured effect (the size of its change per step
+where it happened, :class:`learner.effects.Effect`; ``null`` in files written
+before effects were measured), and for a refined law the refined law and its
+first evaluation beside it.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from learner.effects import Effect
 from learner.evidence import Counts, Interval, Judgement, Verdict
 from learner.laws import ControlLaw
 from planner.dependency import atom_text
@@ -41,14 +44,28 @@ class LawEvaluation:
     protocol: str
     refined: ControlLaw | None = None
     first: LawEvaluation | None = None
+    effect: Effect | None = None
 
     @classmethod
     def of(
-        cls, law: str, counts: Counts, judgement: Judgement, frames: int, protocol: str
+        cls,
+        law: str,
+        counts: Counts,
+        judgement: Judgement,
+        frames: int,
+        protocol: str,
+        effect: Effect | None = None,
     ) -> LawEvaluation:
         """The evaluation of ``law`` from its counts and their judgement."""
         return cls(
-            law, judgement.verdict, counts, judgement.decided, judgement.marginal, frames, protocol
+            law,
+            judgement.verdict,
+            counts,
+            judgement.decided,
+            judgement.marginal,
+            frames,
+            protocol,
+            effect=effect,
         )
 
     @property
@@ -109,6 +126,7 @@ class LawEvaluation:
         }
         data["refined"] = None if self.refined is None else self.refined.as_json()
         data["first"] = None if self.first is None else self.first.as_json()
+        data["effect"] = None if self.effect is None else self.effect.as_json()
         return data
 
 
@@ -117,6 +135,7 @@ def from_json(law: str, data: Mapping[str, Any]) -> LawEvaluation:
     ValueError when malformed)."""
     refined = data["refined"]
     first = data["first"]
+    effect = data.get("effect")
     counts = Counts(**{key: int(data["counts"][key]) for key in Counts.__dataclass_fields__})
     for name in ("decided", "marginal", "accepted"):
         if not isinstance(data[name], bool):
@@ -131,6 +150,7 @@ def from_json(law: str, data: Mapping[str, Any]) -> LawEvaluation:
         protocol=str(data["protocol"]),
         refined=None if refined is None else ControlLaw.from_json(refined),
         first=None if first is None else from_json(law, first),
+        effect=None if effect is None else Effect.from_json(effect),
     )
     if result.accepted != data["accepted"]:
         raise ValueError(f"accepted: {data['accepted']} disagrees with {result.verdict.value}")

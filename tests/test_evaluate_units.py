@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -13,7 +15,7 @@ from learner.specs import LearnSpec
 from playpen.config import Config
 from playpen.stages.episode import _reads_object_pose, is_new_law, left_out_share
 from playpen.stages.evaluate import evaluation_order
-from playpen.stages.judgement import count
+from playpen.stages.judgement import explored_effect, measure
 from tests.support import hand_law
 
 
@@ -50,8 +52,13 @@ def test_precision_is_the_share_of_runs_that_changed_the_feature(works):
     config = Config(learn=LearnSpec(step="fixed"))
     step = round(config.learn.step_seconds * config.rate_hz)
     episode = _episode(7000, step, 2, works, np.random.default_rng(1))
-    counts = count(config, _law("mean-index", "up"), episode)
+    counts, effect = measure(config, _law("mean-index", "up"), episode)
     assert counts.precision.estimate == pytest.approx(works, abs=0.06)
+    # the effect: the rise of 0.2 a step, over the runs in which it happened
+    assert effect.mean == pytest.approx(0.2, abs=0.005)
+    assert effect.sd < 0.005
+    assert effect.steps == counts.hits
+    assert effect.source == "evaluation"
     assert counts.recall.estimate == pytest.approx(1.0)  # nothing else makes it rise
     assert counts.applicability.estimate == pytest.approx(0.5, abs=0.01)
     f = counts.f_measure.estimate
@@ -64,11 +71,11 @@ def test_a_run_whose_feature_is_lost_is_a_miss_not_a_blank():
     step = round(config.learn.step_seconds * config.rate_hz)
     episode = _episode(7000, step, 2, 1.0, np.random.default_rng(1))
     law = _law("mean-index", "up")
-    before = count(config, law, episode)
+    before, _ = measure(config, law, episode)
     runs = np.flatnonzero(episode["ran"])
     for start in runs[::4]:  # the object slides out of view in every fourth run
         episode["mean-index"][start + 3] = np.nan
-    after = count(config, law, episode)
+    after, _ = measure(config, law, episode)
     assert after.runs == before.runs  # still runs of the law
     assert after.lost == pytest.approx(before.runs / 4, abs=2)
     assert after.hits == before.hits - after.lost
@@ -76,7 +83,7 @@ def test_a_run_whose_feature_is_lost_is_a_miss_not_a_blank():
     # a run that starts without the feature tells nothing: it is no run
     for start in runs[1::4]:
         episode["mean-index"][start] = np.nan
-    assert count(config, law, episode).runs < after.runs
+    assert measure(config, law, episode)[0].runs < after.runs
 
 
 def test_a_law_whose_feature_was_never_perceived_scores_nothing():
@@ -84,9 +91,25 @@ def test_a_law_whose_feature_was_never_perceived_scores_nothing():
     step = round(config.learn.step_seconds * config.rate_hz)
     episode = _episode(700, step, 2, 1.0, np.random.default_rng(1))
     episode["min-distance"][:] = np.nan
-    counts = count(config, _law("min-distance", "down"), episode)
+    counts, effect = measure(config, _law("min-distance", "down"), episode)
     assert (counts.runs, counts.hits, counts.f_measure.estimate) == (0, 0, 0.0)
+    assert effect.steps == 0
     assert counts.in_context > 0  # the law's context held: it was tried, but nothing was seen
+
+
+def test_the_exploration_gives_the_effect_of_a_law_in_its_context_and_result():
+    """The fallback: where the law's context held, its command lay in its result and its
+    change happened, over steps starting at every frame."""
+    config = Config(learn=LearnSpec(step="fixed"))
+    step = round(config.learn.step_seconds * config.rate_hz)
+    episode = _episode(7000, step, 2, 1.0, np.random.default_rng(1))
+    law = dataclasses.replace(_law("mean-index", "up"), result=(Atom("turn", "<=", -0.15),))
+    effect = explored_effect(config, law, episode)
+    assert effect.source == "exploration"
+    assert effect.mean == pytest.approx(0.2, abs=0.03)  # whole steps within a command
+    assert effect.steps > 0
+    never = dataclasses.replace(law, result=(Atom("turn", ">=", 0.15),))  # never sent
+    assert explored_effect(config, never, episode).steps == 0
 
 
 def test_a_refinement_is_a_new_law_only_when_it_changes_more_than_noise():

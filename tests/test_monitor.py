@@ -41,7 +41,7 @@ class _World:
         }
         self.percept = SimpleNamespace(features=features)
 
-    def run_law(self, law: str, done, budget: int = 200):
+    def run_law(self, law: str, done, action: str, budget: int = 200):
         for _ in range(budget):
             if done():
                 return True

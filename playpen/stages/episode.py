@@ -31,11 +31,12 @@ from agent.streams import Stream, generators
 from grounding.occupancy import OccupancyGrid
 from grounding.shapes import ShapeModel
 from learner.deltas import Examples, examples, join_examples, select
+from learner.effects import Effect
 from learner.evidence import Counts, Judgement, judge
 from learner.laws import ControlLaw
 from learner.mine import change_thresholds, relearn_law
 from playpen.config import Config
-from playpen.stages.judgement import count
+from playpen.stages.judgement import measure
 from playpen.stages.learn import learner_trace, perceived_features
 from playpen.verdicts import LawEvaluation
 
@@ -82,11 +83,11 @@ def law_episode(
     # the objects take turns; the paper's single episode gives each an equal share
     turn = round(spec.turn_seconds * config.rate_hz) if spec.sequential else n // len(names)
     turn = max(turn, 1)
-    found: list[tuple[Counts, Judgement | None]] = []
+    found: list[tuple[Counts, Effect, Judgement | None]] = []
 
     def decides(episode: dict[str, np.ndarray]) -> bool:
         found.append(_judge(config, target, episode, at_cap=False))
-        return found[-1][1] is not None
+        return found[-1][2] is not None
 
     schedule = EvaluationSchedule(
         frames=n,
@@ -108,22 +109,24 @@ def law_episode(
         spec.chaining,
     )
     frames = len(episode["motor"])
-    if found and found[-1][1] is not None:
-        counts, judgement = found[-1]
+    if found and found[-1][2] is not None:
+        counts, effect, judgement = found[-1]
     else:
-        counts, judgement = _judge(config, target, episode, at_cap=True)
+        counts, effect, judgement = _judge(config, target, episode, at_cap=True)
     assert judgement is not None
-    return episode, LawEvaluation.of(target.id, counts, judgement, frames, spec.protocol)
+    result = LawEvaluation.of(target.id, counts, judgement, frames, spec.protocol, effect)
+    return episode, result
 
 
 def _judge(
     config: Config, law: ControlLaw, episode: dict[str, np.ndarray], at_cap: bool
-) -> tuple[Counts, Judgement | None]:
-    """The law's counts over ``episode`` and what they decide (None: go on)."""
+) -> tuple[Counts, Effect, Judgement | None]:
+    """The law's counts and effect over ``episode`` and what they decide (None: go on)."""
     spec = config.evaluate
     min_runs = spec.min_runs if spec.sequential else 0
-    counts = count(config, law, episode)
-    return counts, judge(counts, spec.min_f_measure, spec.min_applicability, min_runs, at_cap)
+    counts, effect = measure(config, law, episode)
+    judgement = judge(counts, spec.min_f_measure, spec.min_applicability, min_runs, at_cap)
+    return counts, effect, judgement
 
 
 def _reads_object_pose(laws: Sequence[ControlLaw]) -> bool:

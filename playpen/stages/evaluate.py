@@ -66,11 +66,16 @@ from playpen.pool import worker_pool
 from playpen.records import learned_config, read_laws, read_step, write_evaluation
 from playpen.rundir import RunDir
 from playpen.stages.episode import law_episode, refine
+from playpen.stages.judgement import explored_effect
 from playpen.verdicts import LawEvaluation, from_json
 
 __all__ = ["evaluate_run", "evaluation_order"]
 
-KEPT_SCHEMA = 2
+EFFECT_MIN_STEPS = 10
+"""The fewest steps in which a law's change happened in its evaluation for its effect to be
+measured there; with fewer, it is measured over the exploration's steps in its context
+and result (:func:`playpen.stages.judgement.explored_effect`)."""
+KEPT_SCHEMA = 3
 """The schema of the figures ``evaluate_run`` keeps while it works (``keep``)."""
 
 Progress = Callable[[int], None]
@@ -101,6 +106,12 @@ def _evaluate_one(args: tuple[str, int, tuple[int, ...], dict[int, dict]]) -> La
         episode, again = law_episode(config, laws, index, grid, models, available, attempt)
         episodes.append(episode)
         result = dataclasses.replace(again, refined=better, first=first)
+    effect = result.effect
+    if effect is None or effect.steps < EFFECT_MIN_STEPS:
+        if exploration is None:
+            exploration = run.read_trace()
+        final = laws[index]
+        result = dataclasses.replace(result, effect=explored_effect(config, final, exploration))
     return result
 
 

@@ -195,7 +195,11 @@ def pddl_files(
         raise BadInput(f"--goal: {str(err).removeprefix('goal: ')}") from err
     domain_text, problem_text = pddl_texts(problem)
     geometry = pose.geometry
-    header = _header(config.seed, pose.law_of, pose.untranslated) + (
+    sizes = () if pose.sizing is None else pose.sizing.notes
+    header = _header(config.seed, pose.law_of, pose.untranslated) + "".join(
+        f"; {note}\n" for note in sizes
+    )
+    header += (
         f"; cells of {geometry.cell:g} m; contact at {geometry.contact:.3f} m (the push law's "
         f"context, measured); floor radius {geometry.floor:g} m\n"
     )

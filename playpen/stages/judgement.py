@@ -1,6 +1,7 @@
 """Counting a law's runs in its evaluation episode.
 
-:func:`count` turns an episode's arrays into :class:`learner.evidence.Counts`,
+:func:`measure` turns an episode's arrays into :class:`learner.evidence.Counts`
+(and the law's :class:`learner.effects.Effect`: how far its change went per step),
 by the rules the learner uses for its examples (a step that crosses a hand
 move or a change of command is no example; the change is the law's label
 with the law's own eps and eps'), with one rule of its own: a run in which
@@ -18,13 +19,16 @@ import numpy as np
 
 from grounding.features import FEATURES
 from learner.deltas import Examples, examples
+from learner.effects import SOURCES, Effect
 from learner.evidence import Counts
 from learner.labels import labelled
 from learner.laws import ControlLaw
 from playpen.config import Config
 from playpen.stages.learn import learner_trace
 
-__all__ = ["count", "law_labels"]
+EVALUATION, EXPLORATION = SOURCES
+
+__all__ = ["explored_effect", "law_labels", "measure"]
 
 
 def law_labels(law: ControlLaw, ex: Examples) -> np.ndarray:
@@ -40,8 +44,12 @@ def law_labels(law: ControlLaw, ex: Examples) -> np.ndarray:
     return labelled(law.mode, delta, law.epsilon, law.epsilon_prime, ex.features[reference])
 
 
-def count(config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]) -> Counts:
-    """The law's counts over the decisions of ``episode`` (see the module docstring).
+def measure(
+    config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]
+) -> tuple[Counts, Effect]:
+    """The law's counts over the decisions of ``episode`` (see the module docstring), and
+    its effect: the size of its property's change per step over the runs in which the
+    change happened (:class:`learner.effects.Effect`).
 
     ``episode`` holds each feature by name, ``motor``, ``hand_moved``,
     ``episode``, ``decided`` (a command was chosen at this frame) and ``ran``
@@ -56,7 +64,7 @@ def count(config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]) ->
     if law.property not in present or n <= step:
         decisions = int(episode["decided"][: max(n - step, 0)].sum())
         in_context = int((episode["decided"] & episode["ran"])[: max(n - step, 0)].sum())
-        return Counts(decisions, in_context, 0, 0, 0, 0)
+        return Counts(decisions, in_context, 0, 0, 0, 0), Effect.of(np.empty(0), EVALUATION)
     ex = examples(learner_trace(config, dict(episode), present), step, stride=1)
     at = episode["decided"][ex.start]
     delta = ex.deltas[law.property][at]
@@ -65,7 +73,7 @@ def count(config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]) ->
     happened = law_labels(law, ex)[at] & defined
     in_context = episode["ran"][ex.start][at]
     runs = in_context & (defined | lost)
-    return Counts(
+    counts = Counts(
         decisions=int(at.sum()),
         in_context=int(in_context.sum()),
         runs=int(runs.sum()),
@@ -73,3 +81,28 @@ def count(config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]) ->
         hits=int((runs & happened).sum()),
         changes=int(happened.sum()),
     )
+    return counts, Effect.of(delta[runs & happened], EVALUATION)
+
+
+def explored_effect(
+    config: Config, law: ControlLaw, exploration: Mapping[str, np.ndarray]
+) -> Effect:
+    """``law``'s effect over the exploration's steps (the learner's examples, one starting
+    every frame) in which its context held, its command lay within its result and its
+    change happened: the fallback where its evaluation ran it too few times."""
+    names = [law.property, law.reference]
+    present = tuple(
+        name for name in FEATURES if name in names and not np.isnan(exploration[name]).all()
+    )
+    if law.property not in present:
+        return Effect.of(np.empty(0), EXPLORATION)
+    context = {atom.variable for atom in law.context} - set(present)
+    present = (*present, *(n for n in FEATURES if n in context))
+    step, _ = config.learn.frames(config.rate_hz)
+    ex = examples(learner_trace(config, dict(exploration), present), step, stride=1)
+    held = np.isfinite(ex.deltas[law.property]).all(axis=1) & law_labels(law, ex)
+    for atom in law.context:
+        held &= atom.holds(ex.features[atom.variable][:, 0])
+    for atom in law.result:
+        held &= atom.holds(ex.motors[atom.variable])
+    return Effect.of(ex.deltas[law.property][held], EXPLORATION)

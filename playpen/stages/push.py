@@ -16,7 +16,7 @@ executive's random commands and grounding.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -26,22 +26,25 @@ from agent.errors import BadRequest
 from agent.push import Goal, PushResult, pose_geometry, push_episode
 from agent.streams import Stream, generators
 from grounding.features import OBJECT, POSITION, ROBOT, named
+from learner.effects import Effect
 from learner.laws import ControlLaw
 from planner.errors import PlannerError
 from planner.pose import PoseDomain, pose_domain
-from planner.pose_laws import pose_roles
-from planner.roles import Role, read_roles
+from planner.pose_laws import action_laws, pose_roles
+from planner.sizing import size_lattice
 from planner.solve import Status
 from playpen.config import Config
 from playpen.errors import BadInput, PlanningFailed
 from playpen.records import (
     accepted_laws,
     learned_config,
+    read_evaluation,
     read_features,
     write_push,
     yaw_refusal,
 )
 from playpen.rundir import RunDir
+from playpen.stages.judgement import explored_effect
 from playpen.stages.learn import disturbed
 
 __all__ = [
@@ -84,22 +87,41 @@ def contact_distance(config: Config, trace: dict[str, np.ndarray], law: ControlL
     return float(np.median(gap[held]))
 
 
+def run_effects(
+    run: RunDir, config: Config, laws: Mapping[str, ControlLaw], trace: dict[str, np.ndarray]
+) -> dict[str, Effect]:
+    """The measured effect of each law in ``laws`` (by action kind): the one
+    ``evaluation.json`` records, or, for a run evaluated before effects were recorded,
+    the exploration's (:func:`playpen.stages.judgement.explored_effect`)."""
+    evaluation = read_evaluation(run)
+    found = {}
+    for kind, law in laws.items():
+        figures = evaluation.get(law.id)
+        effect = None if figures is None else figures.effect
+        found[kind] = explored_effect(config, law, trace) if effect is None else effect
+    return found
+
+
 def run_pose_domain(run: RunDir, config: Config, laws: Sequence[ControlLaw]) -> PoseDomain:
     """The run's pose domain: its accepted laws by their roles (read from the features
-    table of ``laws.json``), its contact distance, the config's cell."""
+    table of ``laws.json``), its contact distance, and its cell and step budgets chosen
+    from the laws' measured effects (:mod:`planner.sizing`) unless ``plan.cell`` fixes
+    the cell."""
     features = read_features(run)
-    push = read_roles(laws, features).law(Role.PUSH)
-    if push is None:
-        try:
-            pose_roles(laws, features)
-        except PlannerError as err:
-            raise BadInput(f"{run.path}: {err}; so nothing can push") from err
-    assert push is not None
-    arrays = run.read_trace()
-    contact = contact_distance(config, arrays, push)
     try:
-        geometry = pose_geometry(config.plan, config.world.playpen_radius, contact)
-        return pose_domain(laws, geometry, features)
+        roles = pose_roles(laws, features)
+    except PlannerError as err:
+        raise BadInput(f"{run.path}: {err}; so nothing can push") from err
+    by_kind = action_laws(roles)
+    arrays = run.read_trace()
+    contact = contact_distance(config, arrays, by_kind["push"])
+    effects = run_effects(run, config, by_kind, arrays)
+    fixed = config.plan.cell if config.plan.cell > 0 else None
+    ids = {kind: law.id for kind, law in by_kind.items()}
+    try:
+        sizing = size_lattice(effects, ids, fixed, config.plan.step_budget)
+        geometry = pose_geometry(sizing.cell, config.world.playpen_radius, contact)
+        return pose_domain(laws, geometry, features, sizing)
     except PlannerError as err:
         raise BadInput(f"{run.path}: {err}") from err
 
