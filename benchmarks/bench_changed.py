@@ -20,11 +20,22 @@ noisier, so its threshold of significant change is larger than the same
 seed's default run's, while ``min-distance``, averaged over a window that
 widens with the noise, keeps its noise nearer the default's than three times
 it (the learner's own measure of a feature's noise, its jitter); a robot that
-can reverse can drive away from the object.
+can reverse can drive away from the object, and has a move back among its
+pose domain's actions; one that can only turn right has one turning action;
+a faster drive's lattice has cells one step of its travel wide; a robot
+turning at half the speed learns turning laws at that speed.
 
     .venv/bin/python benchmarks/bench_changed.py                       # 5 seeds, ~70 min
     .venv/bin/python benchmarks/bench_changed.py --seeds 310-310 --variants "reverse too"
     .venv/bin/python benchmarks/bench_changed.py --out runs/changed    # keep (and reuse) the runs
+    .venv/bin/python benchmarks/bench_changed.py --seeds 410-412 --push-goals 20 \\
+        --variants "half-speed turning" "reverse too" "faster drive" "right turn only"
+
+With ``--push-goals N`` every run whose pose domain compiled pushes N goals per
+object (``bench_push.py``'s seeded starts and goals), and each variant's
+shares within 5 and 10 cm, plan times, model fidelity per action kind and the
+pushes whose plans backed the robot up are printed. The raw figures are kept
+in ``benchmarks/results/bench_changed-<time>.json`` (``keep.py``).
 
 The aim (issue 14): each variant's expectations hold on at least 4 of 5
 seeds, and the push law is accepted in every variant. The method was
@@ -42,17 +53,34 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import multiprocessing
 import os
+import statistics
 import tempfile
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
+from bench_push import backs_up, fidelity_table, one, tasks
+from keep import keep_result
+
+from agent.push import JUDGED_AT
 from learner.laws import ControlLaw
+from planner.lattice import action_kind
 from playpen.config import Config, apply_overrides
-from playpen.records import final_laws, learned_config, read_evaluation, read_laws, read_step
+from playpen.records import (
+    accepted_laws,
+    final_laws,
+    learned_config,
+    no_pose_reason,
+    read_evaluation,
+    read_laws,
+    read_step,
+)
 from playpen.report.findings import PUSH as PUSH_LAW
 from playpen.rundir import RunDir
+from playpen.stages.push import run_pose_domain
 from playpen.sweep import SweepSpec, Variant, parse_seeds, run_sweep
 
 MOVE_LAW = "robot-position:direction[robot-heading]"
@@ -64,14 +92,19 @@ FOUR = ("mean-index:up", "mean-index:down", "min-distance:down", PUSH_LAW)
 @dataclass(frozen=True)
 class Outcome:
     """One run of a variant: its config (with the learner step the run recorded), its
-    laws as evaluated, which were accepted, the push demos' successes, and each
-    feature's jitter as the learner's step record measured it (``step.json``)."""
+    laws as evaluated, which were accepted, the push demos' successes, each
+    feature's jitter as the learner's step record measured it (``step.json``), its
+    folder, and the kinds of action and the cell of the pose domain compiled from its
+    accepted laws (none where it has no pose domain)."""
 
     config: Config
     laws: dict[str, ControlLaw]
     accepted: frozenset[str]
     pushes: dict[str, bool]
     jitter: dict[str, float]
+    folder: Path | None = None
+    actions: frozenset[str] = frozenset()
+    cell: float | None = None
 
 
 Expectation = Callable[[Outcome, Outcome | None], bool]
@@ -165,19 +198,53 @@ def _reverses_away(run: Outcome, _: Outcome | None) -> bool:
     return law is not None and law.id in run.accepted and (_command(run, law.id, "drive") or 0) < 0
 
 
+def _turning_speed(run: Outcome, _: Outcome | None) -> bool:
+    """The accepted turning laws turn at the new, slower rate: their command's turn is
+    the motor set's (0.15 rad/s), not the default's 0.3."""
+    slowest = max(abs(turn) for _, turn in run.config.explore.motor_commands)
+    turns = [i for i in ("robot-heading-angle:up", "robot-heading-angle:down") if i in run.accepted]
+    return bool(turns) and all(abs(_command(run, i, "turn") or 0) == slowest for i in turns)
+
+
+def _one_turning_action(run: Outcome, _: Outcome | None) -> bool:
+    """A robot that can only turn right has one turning action: turn-down (clockwise)."""
+    return bool(run.actions) and {"turn-up", "turn-down"} & run.actions == {"turn-down"}
+
+
+def _backs_up_in_the_domain(run: Outcome, _: Outcome | None) -> bool:
+    """A robot that can reverse has a move back among its pose domain's actions."""
+    return "back" in run.actions
+
+
+def _cell_follows_the_drive(run: Outcome, _: Outcome | None) -> bool:
+    """The cell side is one learner step's travel at the drive's speed, within 20 %: the
+    lattice is sized from the drive law's measured per-step displacement."""
+    fastest = max(drive for drive, _ in run.config.explore.motor_commands)
+    travel = fastest * _step(run.config)
+    return run.cell is not None and abs(run.cell - travel) <= 0.2 * travel
+
+
 _MOTORS = "explore.motor_commands"
 VARIANTS: dict[str, tuple[tuple[str, ...], dict[str, Expectation]]] = {
     "default": ((), {"the four laws accepted": lambda r, _: set(FOUR) <= r.accepted}),
     "right turn only": (
         (f"{_MOTORS}=[[0.15, 0.0], [0.0, -0.3]]",),
-        {"no law lowers mean-index by turning": _no_lowering_turn},
+        {
+            "no law lowers mean-index by turning": _no_lowering_turn,
+            "one turning action in the pose domain": _one_turning_action,
+        },
     ),
     "faster drive": (
         (f"{_MOTORS}=[[0.3, 0.0], [0.0, 0.3], [0.0, -0.3]]",),
         {
             "the drive law sends 0.3 m/s": _drive_law_sends_the_new_speed,
             "eps of robot-position follows the speed": _eps_follows_the_speed,
+            "the cell follows the drive's step": _cell_follows_the_drive,
         },
+    ),
+    "half-speed turning": (
+        (f"{_MOTORS}=[[0.15, 0.0], [0.0, 0.15], [0.0, -0.15]]",),
+        {"the turning laws turn at 0.15 rad/s": _turning_speed},
     ),
     "wider robot": (("robot.radius=0.3",), {"contact at the body's edge": _contact_at_the_body}),
     "120-degree laser": (
@@ -194,7 +261,10 @@ VARIANTS: dict[str, tuple[tuple[str, ...], dict[str, Expectation]]] = {
     ),
     "reverse too": (
         (f"{_MOTORS}=[[0.15, 0.0], [0.0, 0.3], [0.0, -0.3], [-0.15, 0.0]]",),
-        {"min-distance up by reversing": _reverses_away},
+        {
+            "min-distance up by reversing": _reverses_away,
+            "a move back in the pose domain": _backs_up_in_the_domain,
+        },
     ),
 }
 
@@ -212,7 +282,14 @@ def read_outcome(out: Path, config: Config) -> Outcome:
         pushes[name] = bool(json.loads(run.file(name).read_text())["success"])
     accepted = frozenset(law for law, figures in evaluation.items() if figures.accepted)
     jitter = {g.feature: g.jitter for g in read_step(run).growth}
-    return Outcome(learned_config(run, config), laws, accepted, pushes, jitter)
+    learned = learned_config(run, config)
+    actions: frozenset[str] = frozenset()
+    cell = None
+    if no_pose_reason(run) is None:
+        domain = run_pose_domain(run, learned, accepted_laws(run))
+        actions = frozenset(action_kind(name)[0] for name in domain.law_of)
+        cell = domain.geometry.cell
+    return Outcome(learned, laws, accepted, pushes, jitter, out, actions, cell)
 
 
 def run_variants(
@@ -237,39 +314,109 @@ def run_variants(
     return results
 
 
+def push_goals(
+    results: dict[str, list[Outcome]], goals: int, workers: int
+) -> dict[str, list[dict]]:
+    """``goals`` pushes per object (``bench_push.py``'s seeded starts and goals) in every
+    run whose pose domain compiled: each variant's push records."""
+    jobs = []
+    for name, runs in results.items():
+        for run in runs:
+            if run.folder is None or not run.actions:
+                continue
+            for obj, index, start, goal in tasks(run.config, ["bin", "can"], goals):
+                jobs.append((name, (str(run.folder), obj, index, start, goal, "planner", ())))
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+        records = list(pool.map(one, [job for _, job in jobs]))
+    found: dict[str, list[dict]] = {name: [] for name in results}
+    for (name, job), record in zip(jobs, records, strict=True):
+        record["folder"] = job[0]
+        found[name].append(record)
+    return found
+
+
+def _push_lines(records: list[dict]) -> tuple[list[str], dict]:
+    """The summary lines of a variant's pushes, and their figures."""
+    if not records:
+        return ["  pushes: none (no pose domain)"], {"pushes": 0}
+    near = {t: sum(r["final_error"] <= t for r in records) / len(records) for t in JUDGED_AT}
+    plans = [s for r in records for s in r["planner_seconds"]]
+    table = fidelity_table(records)
+    back = sum(backs_up(r) for r in records)
+    lines = [
+        f"  pushes: {len(records)}, within 5 cm {near[0.05]:.0%}, within 10 cm {near[0.10]:.0%}; "
+        f"plans median {statistics.median(plans):.3f} s, max {max(plans):.3f} s; "
+        f"backed the robot up in {back}",
+        "  fidelity: "
+        + ", ".join(
+            f"{kind} {row['share']:.0%} of {row['steps']:.0f} ({row['replans']:.0f} replans)"
+            for kind, row in table.items()
+        ),
+    ]
+    figures = {
+        "pushes": len(records),
+        **{f"within_{t:.2f}": share for t, share in near.items()},
+        "plan_seconds": {"median": statistics.median(plans), "max": max(plans)},
+        "fidelity": table,
+        "backed_up": back,
+    }
+    return lines, figures
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=parse_seeds, default=parse_seeds("310-314"))
     parser.add_argument("--variants", nargs="+", default=list(VARIANTS), choices=list(VARIANTS))
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", type=Path, help="keep the runs here (and reuse them)")
+    parser.add_argument(
+        "--push-goals",
+        type=int,
+        default=0,
+        help="goals per object to push in every run with a pose domain (bench_push's)",
+    )
     args = parser.parse_args()
     root = args.out or Path(tempfile.mkdtemp(prefix="bench-changed-"))
     names = list(dict.fromkeys(["default", *args.variants]))  # the default is the reference
     results = run_variants(names, args.seeds, root, args.workers)
+    pushes = push_goals(results, args.push_goals, args.workers) if args.push_goals else {}
     first, last = args.seeds[0], args.seeds[-1]
     print(f"\n{len(args.seeds)} seeds ({first}-{last}), runs in {root}")
+    kept = {}
     for name in names:
-        print(_summary(name, results[name], results["default"]))
+        text, figures = _summary(name, results[name], results["default"])
+        if args.push_goals:
+            lines, figures["pushes"] = _push_lines(pushes[name])
+            text += "\n" + "\n".join(lines)
+        print(text)
+        kept[name] = figures
+    path = keep_result("bench_changed", args.seeds, {"variants": kept})
+    print(f"\nkept {path}")
 
 
-def _summary(name: str, runs: list[Outcome], defaults: list[Outcome]) -> str:
+def _summary(name: str, runs: list[Outcome], defaults: list[Outcome]) -> tuple[str, dict]:
     n = len(runs)
     counts: dict[str, int] = {}
     for run in runs:
         for law in run.accepted:
             counts[law] = counts.get(law, 0) + 1
     lines = [f"\n{name} ({', '.join(VARIANTS[name][0]) or 'the default config'})"]
+    figures: dict = {"runs": n, "expectations": {}}
     for label, holds in VARIANTS[name][1].items():
         held = sum(holds(run, default) for run, default in zip(runs, defaults, strict=True))
         verdict = "met" if held >= math.ceil(0.8 * n) else "NOT MET"
         lines.append(f"  expected: {label}: {held}/{n} ({verdict})")
+        figures["expectations"][label] = held
     push = sum(PUSH_LAW in run.accepted for run in runs)
     lines.append(f"  push law accepted: {push}/{n}")
     done = [ok for run in runs for ok in run.pushes.values()]
     lines.append(f"  push demos reached: {sum(done)}/{len(done)}")
     lines.append("  accepted: " + ", ".join(f"{law} {c}/{n}" for law, c in sorted(counts.items())))
-    return "\n".join(lines)
+    cells = sorted({run.cell for run in runs if run.cell is not None})
+    lines.append(f"  pose domain cells: {', '.join(f'{c:g} m' for c in cells) or 'none'}")
+    figures.update({"push_law": push, "demos": [sum(done), len(done)], "accepted": counts})
+    return "\n".join(lines), figures
 
 
 if __name__ == "__main__":

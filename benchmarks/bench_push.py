@@ -11,7 +11,8 @@ time to the goal, replans, planner time per plan, and the ratio of the two
 success rates. Pushes run in a process pool.
 
     .venv/bin/python benchmarks/bench_push.py --run runs/default
-    .venv/bin/python benchmarks/bench_push.py          # makes the default run first (~4 min)
+    .venv/bin/python benchmarks/bench_push.py          # makes the default run of seed 0 first
+    .venv/bin/python benchmarks/bench_push.py --seeds 0,400-402 --no-greedy
     .venv/bin/python benchmarks/bench_push.py --run runs/default --set grounding.pose_source=truth
 
 ``--set`` changes the run's config for the pushes only (the laws stay the
@@ -24,6 +25,13 @@ Every push, the planner's too, runs on that environment: the planner and the
 greedy executive are :class:`agent.pushagent.PushAgent` on it.
 
     .venv/bin/python benchmarks/bench_push.py --run runs/default --policy random
+
+With ``--seeds`` it makes the default run of each seed and pushes in each.
+Per run it also prints the model's fidelity: for each action kind, the share
+of plan steps whose predicted abstract successor came true
+(:func:`agent.push.fidelity`), and the replans each kind caused. The raw
+figures are kept in ``benchmarks/results/bench_push-<time>.json`` with the
+command, the seeds and the commit (``keep.py``).
 
 Aims: at least 90 % success with the planner (issue 6); planner time per plan
 (build, solve, check) median <= 0.1 s and max <= 0.5 s (issue 16), printed
@@ -46,6 +54,7 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
+from keep import keep_result
 
 from agent.push import JUDGED_AT, Goal, run_episode
 from playpen.config import Config, apply_overrides
@@ -54,15 +63,17 @@ from playpen.pipeline import run_pipeline
 from playpen.records import push_record
 from playpen.rundir import RunDir
 from playpen.stages.push import push_in_run
+from playpen.sweep import parse_seeds
 from sim.placements import point_in_disc
 
 BENCH_STREAM = 4
 MIN_TRAVEL = 0.25
 
 
-def make_default_run(path: Path, workers: int) -> RunDir:
-    """The default run, explored, learned and evaluated by the pipeline of ``playpen run``."""
-    run_pipeline(path, Config(), workers, stages=("explore", "learn", "evaluate"))
+def make_default_run(path: Path, workers: int, seed: int = 0) -> RunDir:
+    """The default run of ``seed``, explored, learned and evaluated by the pipeline of
+    ``playpen run``."""
+    run_pipeline(path, Config(seed=seed), workers, stages=("explore", "learn", "evaluate"))
     return RunDir(path)
 
 
@@ -151,49 +162,32 @@ def _within(records: list[dict], tolerance: float) -> float:
     return sum(r["final_error"] <= tolerance for r in records) / len(records)
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--run", type=Path, help="an evaluated run (default: make one)")
-    parser.add_argument("--goals", type=int, default=20, help="goals per object")
-    parser.add_argument("--objects", nargs="+", default=["bin", "can"])
-    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
-    parser.add_argument("--no-greedy", action="store_true", help="skip the greedy baseline")
-    parser.add_argument(
-        "--policy",
-        action="append",
-        default=[],
-        help="another policy on the same goals: random, or module:function (env -> policy)",
-    )
-    parser.add_argument("--out", type=Path, help="write every push record here (JSON)")
-    parser.add_argument(
-        "--set", dest="overrides", action="append", default=[], help="a config override"
-    )
-    args = parser.parse_args()
-    if args.run is None:
-        folder = Path(tempfile.mkdtemp(prefix="bench-push-")) / "run"
-        print(f"making the default run in {folder} ...", flush=True)
-        run = make_default_run(folder, args.workers)
-    else:
-        run = RunDir(args.run)
-    config = apply_overrides(run.read_config(), args.overrides)
-    policies = ["planner", *([] if args.no_greedy else ["greedy"]), *args.policy]
-    for spec in args.policy:
-        load_policy(spec)  # a bad name is refused before anything runs
-    jobs = [
-        (str(run.path), name, index, start, goal, policy, tuple(args.overrides))
-        for policy in policies
-        for name, index, start, goal in tasks(config, args.objects, args.goals)
-    ]
-    began = time.perf_counter()
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=args.workers, mp_context=context) as pool:
-        records = list(pool.map(one, jobs))
-    wall = time.perf_counter() - began
-    if args.out:
-        args.out.write_text(json.dumps(records, indent=1) + "\n")
-    rates = {}
+def fidelity_table(records: list[dict]) -> dict[str, dict[str, float]]:
+    """The model's fidelity per action kind over the planner's push ``records``: steps,
+    how many of their predicted effects came true, that share, and the replans the
+    kind's steps caused (each record's ``fidelity``, summed)."""
+    total: dict[str, dict[str, float]] = {}
+    for record in records:
+        for kind, row in record.get("fidelity", {}).items():
+            into = total.setdefault(kind, {"steps": 0, "came_true": 0, "exact": 0, "replans": 0})
+            for key in into:
+                into[key] += row[key]
+    for row in total.values():
+        row["share"] = row["came_true"] / row["steps"] if row["steps"] else float("nan")
+    return dict(sorted(total.items()))
+
+
+def backs_up(record: dict) -> bool:
+    """Whether a push's plans ever moved the robot back (a ``back`` step)."""
+    return any(step["action"].startswith("back-") for step in record.get("steps", []))
+
+
+def summary(
+    run: RunDir, config: Config, records: list[dict], policies: list[str], args, wall: float
+) -> dict:
+    """Print one run's table and figures; the figures, for the kept result."""
     print(
-        f"run {run.path} (seed {config.seed}), {args.goals} goals per object, "
+        f"\nrun {run.path} (seed {config.seed}), {args.goals} goals per object, "
         f"pose {config.grounding.pose_source}, wall {wall:.0f} s"
     )
     header = (
@@ -201,6 +195,7 @@ def main() -> None:
         "plan s median / max"
     )
     print(header)
+    figures: dict = {"seed": config.seed, "run": str(run.path), "wall_seconds": wall}
     for policy in policies:
         for name in args.objects:
             mine = [r for r in records if r["policy"] == policy and r["object"] == name]
@@ -217,11 +212,17 @@ def main() -> None:
                 f"{policy[:8]:8s} {name:6s}  {rate:6.0%}   {near[0]:6.0%} / {near[1]:4.0%}   "
                 f"{sim:10.1f}              {replans:6.0f}          {plan}"
             )
+    rates = {}
     for policy in policies:
         mine = [r for r in records if r["policy"] == policy]
         rates[policy] = sum(r["success"] for r in mine) / len(mine)
         judged = ", ".join(f"{_within(mine, t):.0%} within {t * 100:g} cm" for t in JUDGED_AT)
         print(f"{policy}: {judged}")
+        figures[policy] = {
+            "pushes": len(mine),
+            "success": rates[policy],
+            **{f"within_{t:.2f}": _within(mine, t) for t in JUDGED_AT},
+        }
     planner_rate = rates["planner"]
     greedy_rate = rates.get("greedy", float("nan"))
     greedy_text = "not run" if math.isnan(greedy_rate) else f"{greedy_rate:.0%}"
@@ -230,7 +231,8 @@ def main() -> None:
         print(f"ratio planner / greedy success: {planner_rate / greedy_rate:.1f}x")
     elif greedy_rate == 0:
         print("ratio planner / greedy success: greedy reached no goal")
-    planned = [r["planner_seconds"] for r in records if r["policy"] == "planner"]
+    planner = [r for r in records if r["policy"] == "planner"]
+    planned = [r["planner_seconds"] for r in planner]
     plans = [s for seconds in planned for s in seconds]
     if plans:
         print(
@@ -239,6 +241,86 @@ def main() -> None:
         )
         print(f"  first plans of a push: {_spread([s[0] for s in planned if s])}")
         print(f"  replans: {_spread([x for s in planned for x in s[1:]])}")
+        figures["plan_seconds"] = {
+            "median": statistics.median(plans),
+            "max": max(plans),
+            "plans": len(plans),
+        }
+    table = fidelity_table(planner)
+    if table:
+        print("model fidelity (share of plan steps whose predicted effect came true):")
+        for kind, row in table.items():
+            print(
+                f"  {kind:9s} {row['share']:5.0%} of {row['steps']:.0f} steps "
+                f"({row['exact']:.0f} in exactly the predicted state), "
+                f"{row['replans']:.0f} replans caused"
+            )
+    figures["fidelity"] = table
+    back = sum(backs_up(r) for r in planner)
+    if any(kind == "back" for kind in table):
+        print(f"pushes whose plans backed the robot up: {back} of {len(planner)}")
+    figures["backed_up"] = back
+    return figures
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--run", type=Path, help="an evaluated run (default: make one)")
+    parser.add_argument(
+        "--seeds", help="make a run of each of these seeds (0-2,7) instead of --run"
+    )
+    parser.add_argument("--goals", type=int, default=20, help="goals per object")
+    parser.add_argument("--objects", nargs="+", default=["bin", "can"])
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--no-greedy", action="store_true", help="skip the greedy baseline")
+    parser.add_argument(
+        "--policy",
+        action="append",
+        default=[],
+        help="another policy on the same goals: random, or module:function (env -> policy)",
+    )
+    parser.add_argument("--out", type=Path, help="write every push record here (JSON)")
+    parser.add_argument(
+        "--set", dest="overrides", action="append", default=[], help="a config override"
+    )
+    args = parser.parse_args()
+    if args.run is not None and args.seeds:
+        raise SystemExit("--run and --seeds: give one of them")
+    policies = ["planner", *([] if args.no_greedy else ["greedy"]), *args.policy]
+    for spec in args.policy:
+        load_policy(spec)  # a bad name is refused before anything runs
+    if args.run is not None:
+        runs = [RunDir(args.run)]
+    else:
+        seeds = parse_seeds(args.seeds) if args.seeds else (0,)
+        root = Path(tempfile.mkdtemp(prefix="bench-push-"))
+        runs = []
+        for seed in seeds:
+            folder = root / f"seed-{seed}"
+            print(f"making the default run of seed {seed} in {folder} ...", flush=True)
+            runs.append(make_default_run(folder, args.workers, seed))
+    kept, everything = [], []
+    for run in runs:
+        config = apply_overrides(run.read_config(), args.overrides)
+        jobs = [
+            (str(run.path), name, index, start, goal, policy, tuple(args.overrides))
+            for policy in policies
+            for name, index, start, goal in tasks(config, args.objects, args.goals)
+        ]
+        began = time.perf_counter()
+        context = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(max_workers=args.workers, mp_context=context) as pool:
+            records = list(pool.map(one, jobs))
+        wall = time.perf_counter() - began
+        for record in records:
+            record["seed"] = config.seed
+        everything.extend(records)
+        kept.append(summary(run, config, records, policies, args, wall))
+    if args.out:
+        args.out.write_text(json.dumps(everything, indent=1) + "\n")
+    seeds = [figures["seed"] for figures in kept]
+    path = keep_result("bench_push", seeds, {"runs": kept, "overrides": args.overrides})
+    print(f"\nkept {path}")
 
 
 def _spread(seconds: list[float]) -> str:

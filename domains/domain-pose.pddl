@@ -6,7 +6,10 @@
 ; no action: law mean-index:up: it changes the object's bearing, a percept the pose domain reads from the robot's and the object's positions
 ; no action: law mean-index:down: it changes the object's bearing, a percept the pose domain reads from the robot's and the object's positions
 ; no action: law min-distance:down: it nears an object the robot sees (the robot runs it while it cannot yet tell where the object stands); the pose domain reads distances from positions
-; cells of 0.1 m; contact at 0.376 m (the push law's context, measured); floor radius 0.6 m
+; cells of 0.1 m: the drive law robot-position:direction[robot-heading] moved the robot 0.105 m a step (sd 0.002, over 66 steps of its evaluation), rounded to a centimetre
+; 8 sectors of 45 deg, one per neighbouring cell: the turning law robot-heading-angle:up turned the robot 12 deg a step (sd 0.085, over 171 steps of its evaluation), 3.7 steps a sector
+; step budgets (learner steps): move 8, push 8, turn-up 8, turn-down 8: twice the steps a cell's diagonal or a sector needs at the measured rate, at least plan.step_budget (8)
+; contact at 0.376 m (the push law's context, measured); floor radius 0.6 m
 (define (domain playpen-pose-domain)
  (:requirements :strips :typing)
  (:types

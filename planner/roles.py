@@ -165,7 +165,8 @@ def _role(law: ControlLaw, features: Mapping[str, Feature]) -> LawRole | str:
         return LawRole(law, Role.PUSH)
     if (of, kind) == (OBJECT, HEADING_ANGLE) and mode in ("up", "down"):
         return LawRole(law, Role.ROTATE, 1 if mode == "up" else -1)
-    change = mode if law.reference is None else f"{mode} the {_kind_text(features, law)}"
+    way = {"direction": "along", "against": "against"}.get(mode, mode)
+    change = mode if law.reference is None else f"{way} the {_kind_text(features, law)}"
     return f"no action moves the {of}'s {kind} {change}"
 
 

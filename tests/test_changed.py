@@ -48,6 +48,13 @@ def test_a_new_motor_gives_a_new_law_that_its_evaluation_runs_enough(tmp_path):
     index = next((i for i, law in enumerate(laws) if law.id == "min-distance:up"), None)
     assert index is not None, f"no law drives away from the object among {[law.id for law in laws]}"
     assert dict(laws[index].command)["drive"] < 0  # the new motor: the reverse drive
+    # and the robot's position moves against its heading when it reverses: a law of its
+    # own, which the pose domain makes a move back (planner.roles)
+    by_id = {law.id: law for law in laws}
+    back = by_id.get("robot-position:against[robot-heading]")
+    assert back is not None, f"no law moves the robot back among {sorted(by_id)}"
+    assert dict(back.command)["drive"] < 0
+    assert "robot-position:direction[robot-heading]" in by_id  # the forward drive still
     grid, models = run.read_perception()
     _, figures = law_episode(config, laws, index, grid, models)
     assert figures.counts.runs >= config.evaluate.min_runs

@@ -18,7 +18,7 @@ from tests.support import exit_code
 @pytest.mark.parametrize(
     ("goal", "words"),
     [
-        ("0.1,0.2,30", "object-heading"),
+        ("0.1,0.2,30", "turns the object"),
         ("0.9,0.0", "outside the reachable floor"),
         ("0.1", "expected X,Y"),
         ("a,b", "as numbers"),

@@ -195,13 +195,13 @@ def pddl_files(
         raise BadInput(f"--goal: {str(err).removeprefix('goal: ')}") from err
     domain_text, problem_text = pddl_texts(problem)
     geometry = pose.geometry
-    sizes = () if pose.sizing is None else pose.sizing.notes
+    sizes = (f"cells of {geometry.cell:g} m",) if pose.sizing is None else pose.sizing.notes
     header = _header(config.seed, pose.law_of, pose.untranslated) + "".join(
         f"; {note}\n" for note in sizes
     )
     header += (
-        f"; cells of {geometry.cell:g} m; contact at {geometry.contact:.3f} m (the push law's "
-        f"context, measured); floor radius {geometry.floor:g} m\n"
+        f"; contact at {geometry.contact:.3f} m (the push law's context, measured); "
+        f"floor radius {geometry.floor:g} m\n"
     )
     domain_file, problem_file = RunDir.POSE_EXPORTS
     texts[domain_file] = header + domain_text

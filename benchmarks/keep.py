@@ -1,0 +1,53 @@
+"""Keeping a benchmark's raw result: its figures, with the command, seeds and commit.
+
+Every figure a benchmark prints can be traced: :func:`keep_result` writes
+``benchmarks/results/<name>-<UTC time>.json`` holding the command line, the
+seeds, the commit the code was at (and whether the tree had changes not yet
+committed), the date, and the figures themselves. A benchmark script imports
+it as a sibling module (``from keep import keep_result``).
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+__all__ = ["RESULTS", "commit", "keep_result"]
+
+RESULTS = Path(__file__).resolve().parent / "results"
+"""Where the raw results are kept."""
+
+
+def commit() -> dict[str, Any]:
+    """The commit the code is at, and whether the tree has changes not committed."""
+    root = Path(__file__).resolve().parent.parent
+
+    def git(*args: str) -> str:
+        done = subprocess.run(["git", *args], cwd=root, capture_output=True, text=True)
+        return done.stdout.strip() if done.returncode == 0 else ""
+
+    return {"commit": git("rev-parse", "HEAD") or None, "dirty": bool(git("status", "--porcelain"))}
+
+
+def keep_result(name: str, seeds: Sequence[int], figures: dict[str, Any]) -> Path:
+    """Write the raw result of benchmark ``name`` on ``seeds``; the path written."""
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    stamp = time.strftime("%Y%m%dT%H%M%SZ", time.gmtime())
+    path = RESULTS / f"{name}-{stamp}.json"
+    data = {
+        "benchmark": name,
+        "command": [Path(sys.executable).name, *sys.argv],
+        "seeds": list(seeds),
+        **commit(),
+        "date": stamp,
+        "figures": figures,
+    }
+    partial = path.with_suffix(".json.partial")
+    partial.write_text(json.dumps(data, indent=1) + "\n")
+    partial.replace(path)
+    return path

@@ -1,0 +1,102 @@
+"""The pose domain's sizes from the laws' measured effects, and the model's fidelity.
+
+:mod:`planner.sizing` takes the cell from the drive law's per-step displacement
+and each action's step budget from its law's rate; :func:`agent.push.fidelity`
+sums a push's steps per action kind. On a real run, the evaluation records the
+effects the sizes come from.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from agent.monitor import StepOutcome
+from agent.push import fidelity
+from learner.effects import Effect
+from planner.errors import PlannerError
+from planner.sizing import size_lattice
+
+DRIVE = Effect(0.105, 0.002, 66, "evaluation")
+TURN = Effect(0.21, 0.0015, 171, "evaluation")
+PUSH = Effect(0.059, 0.02, 39, "evaluation")
+IDS = {"move": "drive-law", "turn-up": "left-law", "turn-down": "right-law", "push": "push-law"}
+
+
+def test_the_cell_is_the_drive_laws_step_and_every_figure_is_named():
+    sizing = size_lattice({"move": DRIVE, "turn-up": TURN, "push": PUSH}, IDS, None, 8)
+    assert sizing.cell == 0.1
+    assert "drive-law moved the robot 0.105 m a step" in sizing.notes[0]
+    assert "left-law turned the robot 12 deg a step" in sizing.notes[1]
+    # a turn needs 3.7 steps a sector: twice that is under the floor of 8
+    assert sizing.budgets == {"move": 8, "push": 8, "turn-up": 8}
+
+
+def test_a_faster_drive_widens_the_cell_and_a_fixed_cell_wins():
+    fast = Effect(0.21, 0.004, 60, "evaluation")
+    assert size_lattice({"move": fast}, IDS, None, 8).cell == 0.21
+    fixed = size_lattice({"move": fast}, IDS, 0.1, 8)
+    assert fixed.cell == 0.1
+    assert "fixed by the config (plan.cell)" in fixed.notes[0]
+
+
+def test_a_slower_turn_gets_more_steps_for_a_sector():
+    slow = Effect(0.105, 0.001, 170, "exploration")
+    sizing = size_lattice({"move": DRIVE, "turn-down": slow}, IDS, None, 8)
+    assert sizing.budgets["turn-down"] == math.ceil(2 * (math.pi / 4) / 0.105)  # 15
+    assert sizing.budget("turn-up", 8) == 8  # unmeasured: the floor
+    assert "of its exploration" in sizing.notes[1]
+
+
+def test_an_unmeasured_drive_is_refused_unless_the_cell_is_fixed():
+    never = Effect(math.nan, math.nan, 0, "exploration")
+    with pytest.raises(PlannerError, match="never measured; fix the cell"):
+        size_lattice({"move": never}, IDS, None, 8)
+    assert size_lattice({"move": never}, IDS, 0.1, 8).cell == 0.1
+
+
+def test_fidelity_counts_each_kind_and_the_replans_it_caused():
+    def step(action, came_true, replanned, same=True):
+        predicted = (0, 0, -3, 0, 0)
+        perceived = predicted if same else (0, 0, -4, 0, 0)
+        return StepOutcome(
+            action,
+            (),
+            "law",
+            "done" if came_true else "deviated",
+            1.0,
+            predicted,
+            perceived,
+            came_true,
+            replanned,
+        )
+
+    steps = [
+        step("move-s0", True, False),
+        step("move-s0", True, False, same=False),
+        step("move-s1", False, True, same=False),
+        step("turn-up", True, False),
+        step("push-s0", False, False, same=False),  # reached the goal on it: no replan
+    ]
+    table = fidelity(steps)
+    assert table["move"] == {"steps": 3, "came_true": 2, "exact": 1, "replans": 1, "share": 2 / 3}
+    assert table["turn-up"]["share"] == 1.0
+    assert table["push"] == {"steps": 1, "came_true": 0, "exact": 0, "replans": 0, "share": 0.0}
+
+
+def test_the_evaluation_records_the_effects_the_lattice_is_sized_from(default_evaluated):
+    from playpen.records import read_evaluation
+
+    run = default_evaluated[0]
+    config = run.read_config()
+    evaluation = read_evaluation(run)
+    drive = evaluation["robot-position:direction[robot-heading]"].effect
+    step = config.learn.step_seconds
+    # the drive's measured step is its speed times the learner's step, give or take
+    assert drive is not None
+    assert drive.mean == pytest.approx(0.15 * step, rel=0.2)
+    assert drive.steps >= 10
+    assert drive.source == "evaluation"
+    turn = evaluation["robot-heading-angle:up"].effect
+    assert turn.mean == pytest.approx(0.3 * step, rel=0.2)
