@@ -16,8 +16,9 @@ context, never from its name or id:
 
 A move or a turn must hold anywhere (no context). A push's context must
 translate into cell relations: at least one contact atom (the object's
-distance ``<= theta``) and bounds on the object's bearing that admit it
-dead ahead. Every other law is :class:`Untranslated`, with why: a change of
+distance ``<= theta``), bounds on the object's bearing that admit it dead
+ahead, and bounds on the robot's heading angle, which keep the push to the
+sectors whose heading they admit. Every other law is :class:`Untranslated`, with why: a change of
 an egocentric percept (the pose domain reads bearings and distances from the
 robot's and the object's positions), a change with no role, a context that
 does not translate, or a role another law already fills. Nothing is dropped
@@ -126,6 +127,10 @@ class Roles:
             a for a in law.context if a.op == "<=" and self.is_kind(a.variable, OBJECT, DISTANCE)
         )
 
+    def heading_atoms(self, law: ControlLaw) -> tuple[Atom, ...]:
+        """``law``'s context atoms on the robot's heading angle: where it faces."""
+        return tuple(a for a in law.context if self.is_kind(a.variable, ROBOT, HEADING_ANGLE))
+
     def distance_atoms(self, law: ControlLaw) -> tuple[Atom, ...]:
         """``law``'s context atoms on the object's distance."""
         return tuple(a for a in law.context if self.is_kind(a.variable, OBJECT, DISTANCE))
@@ -192,6 +197,8 @@ def _context_refusal(law_role: LawRole, roles: Roles) -> str | None:
             dead_ahead = atom.threshold >= 0.0 if atom.op == "<=" else atom.threshold <= 0.0
             if roles.is_kind(atom.variable, OBJECT, BEARING) and dead_ahead:
                 continue
+            if roles.is_kind(atom.variable, ROBOT, HEADING_ANGLE):
+                continue  # the sectors it holds in (planner.pose: heading_atoms)
             return f"its context atom {_atom_text(atom)} cannot be translated into cell relations"
         if not roles.contact_atoms(law):
             return "expected a contact atom (the object's distance <= theta) in its context"

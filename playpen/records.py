@@ -219,17 +219,20 @@ def no_pose_reason(run: RunDir) -> str | None:
         return None
     evaluation = read_evaluation(run)
     features = read_features(run)
-    pushes = read_roles(read_laws(run), features).of(Role.PUSH)
+    roles = read_roles(final_laws(read_laws(run), evaluation), features)
+    pushes = [r.law.id for r in roles.of(Role.PUSH)]
+    pushes += [u.law for u in roles.untranslated if u.role is Role.PUSH]
     if not pushes:
         return (
             "the learner found no law that moves the object along the robot's heading in "
-            "contact in the exploration, so no action of a pose domain could move the object"
+            "the exploration, so no action of a pose domain could move the object"
         )
-    figures = evaluation.get(pushes[0].law.id)
-    if figures is not None and not figures.accepted:
+    judged = [evaluation[law] for law in pushes if law in evaluation]
+    if judged and not any(figures.accepted for figures in judged):
+        figures = judged[0]
         f = figures.counts.f_measure
         return (
-            f"the push law {pushes[0].law.id!r} was {figures.verdict.value} by its evaluation (F "
+            f"the push law {figures.law!r} was {figures.verdict.value} by its evaluation (F "
             f"{f.estimate:.2f} [{f.low:.2f}, {f.high:.2f}] over {figures.counts.runs} runs), "
             "so no action of a pose domain could move the object"
         )

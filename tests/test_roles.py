@@ -90,6 +90,47 @@ def test_a_robot_that_only_reverses_and_turns_right_still_plans_the_long_way():
     assert state.cell == (0, 0)
 
 
+def test_a_domain_with_moves_back_and_one_turn_is_portable_pddl():
+    from pddl.parser.domain import DomainParser
+    from pddl.parser.problem import ProblemParser
+
+    from planner.writing import pddl_texts
+
+    domain = pose_domain([PUSH, DRIVE, REVERSE, RIGHT], GEOMETRY, FEATURES)
+    problem = domain.problem(PoseState((-2, 0), (-6, 0), 0), (0.0, 0.0))
+    domain_text, problem_text = pddl_texts(problem)
+    parsed = DomainParser()(domain_text)
+    names = {a.name for a in parsed.actions}
+    assert {f"back-s{s}" for s in range(8)} <= names
+    assert "turn-down" in names
+    assert "turn-up" not in names
+    assert ProblemParser()(problem_text).name.startswith("pose-problem")
+
+
+def test_a_push_bound_on_the_robots_heading_keeps_it_to_the_sectors_it_admits():
+    facing = law(
+        "object-position",
+        "direction[robot-heading]",
+        [Atom("min-distance", "<=", 0.5), Atom("robot-heading-angle", ">=", 0.5)],
+        drive=0.15,
+    )
+    domain = pose_domain([facing, DRIVE, LEFT], GEOMETRY, FEATURES)
+    pushes = sorted(a for a in domain.law_of if a.startswith("push-"))
+    # the sectors centred at 45, 90 and 135 degrees; 180 degrees reads as -pi
+    assert pushes == ["push-s1", "push-s2", "push-s3"]
+    never = law(
+        "object-position",
+        "direction[robot-heading]",
+        [
+            Atom("min-distance", "<=", 0.5),
+            Atom("robot-heading-angle", ">=", 0.1),
+            Atom("robot-heading-angle", "<=", 0.2),
+        ],
+    )
+    with pytest.raises(PlannerError, match="holds facing no sector"):
+        pose_domain([never, DRIVE, LEFT], GEOMETRY, FEATURES)
+
+
 def test_a_move_back_steps_against_the_heading():
     state = PoseState((0, 0), (-5, 0), 0)
     assert state.after("back-s0").offset == (-6, 0)
