@@ -9,7 +9,9 @@ follow p_k more often than directions unrelated to it would
 (``alignment_threshold``); and the opposite mode, an ``against[p_k]``
 candidate, searched only where eps' on 1 - cos(dp_j, -p_k) is natural by the
 same test (a robot that reverses moves against its heading; the paper's
-robot could not, and its data hold no such mode). For each
+robot could not, and its data hold no such mode). The against candidates
+come after all the paper's, so that each of those keeps its place, and with
+it its evaluation's random streams (keyed by the law's index). For each
 candidate the greedy conjunction over the scalar features (context) and the
 motors (result) isolates the labelled changes; a candidate with fewer than
 ``spec.min_positives`` labelled changes, or whose conjunction found no atom,
@@ -177,6 +179,7 @@ def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[Contro
     search = _search(ex, overlap, spec)
 
     laws: list[ControlLaw] = []
+    opposed: list[ControlLaw] = []  # the against[] laws, after the paper's candidates
     dims = trace.dims
     for prop in sorted(dims):
         delta = ex.deltas[prop]
@@ -232,8 +235,8 @@ def mine_laws(trace: FeatureTrace, spec: LearnSpec | None = None) -> list[Contro
                     prime.value,
                 )
                 if law is not None:
-                    laws.append(law)
-    return laws
+                    (laws if mode == "direction" else opposed).append(law)
+    return laws + opposed
 
 
 def relearn_law(

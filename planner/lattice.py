@@ -25,6 +25,9 @@ from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
+import numpy as np
+
+from learner.conjunction import Atom
 from planner.errors import PlannerError
 
 __all__ = [
@@ -37,6 +40,7 @@ __all__ = [
     "PoseState",
     "action_kind",
     "action_name",
+    "pushing_sectors",
     "sector_name",
     "sector_number",
     "sector_of",
@@ -141,6 +145,26 @@ def shortest_turns(
         out.extend(run)
         i = j
     return out
+
+
+def pushing_sectors(atoms: Sequence[Atom]) -> list[int]:
+    """The sectors whose heading ``atoms`` (bounds on the robot's heading angle, in
+    [-pi, pi]) admit at the sector's centre: all of them when there are none. The
+    sector facing back reads at both pi and -pi (a robot facing it reads either),
+    and is admitted only where both hold.
+
+    >>> from learner.conjunction import Atom
+    >>> pushing_sectors([Atom("h", ">=", 0.5)]), pushing_sectors([Atom("h", "<=", 2.58)])
+    ([1, 2, 3], [0, 1, 2, 3, 5, 6, 7])
+    """
+    width = 2 * math.pi / SECTORS
+    found = []
+    for s in range(SECTORS):
+        centre = math.remainder(s * width, 2 * math.pi)
+        readings = (math.pi, -math.pi) if abs(abs(centre) - math.pi) < 1e-9 else (centre,)
+        if all(bool(a.holds(np.asarray(r))) for a in atoms for r in readings):
+            found.append(s)
+    return found
 
 
 def sector_of(heading: float) -> int:

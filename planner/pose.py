@@ -50,7 +50,8 @@ per sector, so that each reads its own sector's static facts:
   application measures it from the run, per object); bounds on the
   object's bearing must admit it dead ahead, which the contact offset puts
   it at; bounds on the robot's heading angle keep the push to the sectors
-  whose heading (the sector's centre) they admit (:func:`pushing_sectors`).
+  whose heading (the sector's centre) they admit
+  (:func:`planner.lattice.pushing_sectors`).
   An atom the domain cannot translate is refused with its name.
 
 Every other law is listed in :attr:`PoseDomain.untranslated` with why (the
@@ -89,11 +90,9 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
-import numpy as np
 from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
 from unified_planning.shortcuts import And, BoolType, UserType
 
-from learner.conjunction import Atom as LawAtom
 from learner.features import Feature
 from learner.laws import ControlLaw
 from planner.errors import PlannerError
@@ -107,6 +106,7 @@ from planner.lattice import (
     PoseState,
     action_kind,
     action_name,
+    pushing_sectors,
     sector_name,
     sector_of,
 )
@@ -327,21 +327,6 @@ class PoseDomain:
         return problem
 
 
-def pushing_sectors(atoms: Sequence[LawAtom]) -> list[int]:
-    """The sectors whose heading (the sector's centre, as an angle in [-pi, pi)) the
-    push law's ``atoms`` on the robot's heading angle admit: all of them when it has
-    none."""
-    width = 2 * math.pi / SECTORS
-    return [
-        s
-        for s in range(SECTORS)
-        if all(
-            bool(a.holds(np.asarray((s * width + math.pi) % (2 * math.pi) - math.pi)))
-            for a in atoms
-        )
-    ]
-
-
 def _cell_name(prefix: str, cell: Cell) -> str:
     return prefix + "".join(f"-m{-v}" if v < 0 else f"-p{v}" for v in cell)
 
@@ -420,10 +405,7 @@ def pose_domain(
         law_of[name] = law.id
 
     push = by_kind["push"]  # pose_roles checked there is one
-    pushing = pushing_sectors(roles.heading_atoms(push))
-    if not pushing:
-        atoms = " and ".join(f"{a.variable} {a.op} {a.threshold:.3g}" for a in push.context)
-        raise PlannerError(f"law {push.id!r}: its context ({atoms}) holds facing no sector")
+    pushing = pushing_sectors(roles.heading_atoms(push))  # pose_roles: at least one
     for s in pushing:
         k, facing = sector_name(s), f["facing"](sectors[s])
         shove = InstantaneousAction(action_name("push", s), behind=stance, c1=cell, c2=cell)

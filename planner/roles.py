@@ -18,12 +18,14 @@ A move or a turn must hold anywhere (no context). A push's context must
 translate into cell relations: at least one contact atom (the object's
 distance ``<= theta``), bounds on the object's bearing that admit it dead
 ahead, and bounds on the robot's heading angle, which keep the push to the
-sectors whose heading they admit. Every other law is :class:`Untranslated`, with why: a change of
-an egocentric percept (the pose domain reads bearings and distances from the
-robot's and the object's positions), a change with no role, a context that
-does not translate, or a role another law already fills. Nothing is dropped
-in silence: :attr:`Roles.untranslated` lists them, and the exporter writes
-them into the domain's header.
+sectors whose heading they admit (at least one). Every other law is
+:class:`Untranslated`, with why: a change of an egocentric percept (the pose
+domain reads bearings and distances from the robot's and the object's
+positions), a change with no role, a context that does not translate, or a
+role another law already fills. Nothing is dropped in silence:
+:attr:`Roles.untranslated` lists them, :func:`planner.pose_laws.untranslated`
+adds the laws whose role is no action of the pose domain (a rotation, the
+approach), and the exporter writes the whole list into the domain's header.
 
 >>> from learner.conjunction import Atom, Figures
 >>> from learner.features import Feature
@@ -54,6 +56,7 @@ from learner.features import (
     Feature,
 )
 from learner.laws import ControlLaw
+from planner.lattice import pushing_sectors
 
 __all__ = ["ACTIONS", "LawRole", "Role", "Roles", "Untranslated", "read_roles"]
 
@@ -202,6 +205,9 @@ def _context_refusal(law_role: LawRole, roles: Roles) -> str | None:
             return f"its context atom {_atom_text(atom)} cannot be translated into cell relations"
         if not roles.contact_atoms(law):
             return "expected a contact atom (the object's distance <= theta) in its context"
+        if not pushing_sectors(roles.heading_atoms(law)):
+            atoms = " and ".join(_atom_text(a) for a in roles.heading_atoms(law))
+            return f"its context ({atoms}) holds facing no sector"
     return None
 
 

@@ -4,10 +4,12 @@ A law's :class:`~learner.effects.Effect` is the size of its property's change
 per learner step where the change happened, measured when it ran. From
 them:
 
-- the cell side is the forward drive law's per-step displacement, rounded to
-  a centimetre: one move is about one learner step of the drive (0.10 m on
-  the default robot, whose drive law moves it 0.105 m a step); a cell fixed
-  by the user wins, and is said to;
+- the cell side is the forward drive law's per-step displacement (a robot
+  that only reverses: its reverse's), rounded to a centimetre: one move is
+  about one learner step of the drive (0.10 m on the default robot, whose
+  drive law moves it 0.1049 m a step on seed 0: near the rounding's edge, so
+  another seed's 0.1051 m gives 0.11 m cells); a cell fixed by the user wins,
+  and is said to;
 - the heading keeps eight sectors of 45 degrees, the lattice's eight
   neighbouring cells; the turning laws' per-step turn says how many steps a
   sector takes;
@@ -89,7 +91,8 @@ def size_lattice(
     ``laws`` (their ids, by action kind, for the notes); ``cell`` fixed by the user, or
     None to take the drive's; ``floor`` the least step budget."""
     notes = []
-    drive = effects.get("move")
+    kind = "move" if _measured(effects.get("move")) else "back"
+    drive = effects.get(kind)
     if cell is not None:
         side = cell
         notes.append(f"cells of {side:g} m: fixed by the config (plan.cell)")
@@ -97,7 +100,7 @@ def size_lattice(
         assert drive is not None
         side = max(0.01, round(drive.mean, 2))
         notes.append(
-            f"cells of {side:g} m: the drive law {laws['move']} moved the robot "
+            f"cells of {side:g} m: the drive law {laws[kind]} moved the robot "
             f"{_figure(drive, 'm')}, rounded to a centimetre"
         )
     else:

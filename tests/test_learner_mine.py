@@ -85,7 +85,11 @@ def test_a_planted_direction_law_is_mined_and_unrelated_pairs_are_not():
 
 
 def test_a_reverse_drive_gives_a_law_against_the_heading():
-    laws = {law.id: law for law in mine_laws(_moving_trace(reverse=True), LearnSpec(step="fixed"))}
+    mined = mine_laws(_moving_trace(reverse=True), LearnSpec(step="fixed"))
+    # the against laws come after every one of the paper's candidates, which keep their places
+    modes = ["against" if "against[" in law.id else "paper" for law in mined]
+    assert modes == sorted(modes, key=lambda mode: mode == "against")
+    laws = {law.id: law for law in mined}
     back = laws["p:against[h]"]
     assert [(a.variable, a.op) for a in back.result] == [("drive", "<=")]
     assert -0.15 < back.result[0].threshold < 0

@@ -49,6 +49,13 @@ def test_a_slower_turn_gets_more_steps_for_a_sector():
     assert "of its exploration" in sizing.notes[1]
 
 
+def test_a_robot_that_only_reverses_takes_its_cell_from_the_reverse():
+    ids = {**IDS, "back": "reverse-law"}
+    sizing = size_lattice({"back": Effect(0.104, 0.002, 50, "evaluation")}, ids, None, 8)
+    assert sizing.cell == 0.1
+    assert "reverse-law moved the robot" in sizing.notes[0]
+
+
 def test_an_unmeasured_drive_is_refused_unless_the_cell_is_fixed():
     never = Effect(math.nan, math.nan, 0, "exploration")
     with pytest.raises(PlannerError, match="never measured; fix the cell"):

@@ -74,7 +74,7 @@ __all__ = ["evaluate_run", "evaluation_order"]
 EFFECT_MIN_STEPS = 10
 """The fewest steps in which a law's change happened in its evaluation for its effect to be
 measured there; with fewer, it is measured over the exploration's steps in its context
-and result (:func:`playpen.stages.judgement.explored_effect`)."""
+and result (:func:`playpen.stages.judgement.explored_effect`) where those are more."""
 KEPT_SCHEMA = 3
 """The schema of the figures ``evaluate_run`` keeps while it works (``keep``)."""
 
@@ -110,8 +110,9 @@ def _evaluate_one(args: tuple[str, int, tuple[int, ...], dict[int, dict]]) -> La
     if effect is None or effect.steps < EFFECT_MIN_STEPS:
         if exploration is None:
             exploration = run.read_trace()
-        final = laws[index]
-        result = dataclasses.replace(result, effect=explored_effect(config, final, exploration))
+        explored = explored_effect(config, laws[index], exploration)
+        if effect is None or explored.steps > effect.steps:
+            result = dataclasses.replace(result, effect=explored)
     return result
 
 
