@@ -12,9 +12,10 @@ import math
 import numpy as np
 
 from agent.body import Percept
-from grounding.features import OBJECT, POSITION, named
+from grounding.features import named
 from sim.specs import LaserSpec
 from sim.types import Pose2D, wrap_angle
+from spec.kinds import OBJECT, POSITION
 
 __all__ = ["Belief"]
 

@@ -19,12 +19,13 @@ from typing import Protocol
 import numpy as np
 
 from agent.runner import Senses
-from grounding.features import HEADING, POSITION, ROBOT, named
+from grounding.features import named
 from learner.laws import ControlLaw
 from planner.lattice import DIRECTIONS, SECTORS, PoseState, action_kind
 from planner.pose import PoseDomain
 from planner.solve import PlanStep
 from sim.types import Command, wrap_angle
+from spec.kinds import HEADING, POSITION, ROBOT
 
 __all__ = ["StepOutcome", "View", "execute"]
 

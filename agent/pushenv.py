@@ -54,9 +54,10 @@ from agent.body import Body, Percept, Perception
 from agent.errors import BadRequest
 from agent.specs import BodySpec
 from agent.streams import Stream, generators
-from grounding.features import BEARING, DISTANCE, OBJECT, POSITION, named
+from grounding.features import named
 from sim.placements import point_in_disc
 from sim.types import Command, Pose2D
+from spec.kinds import BEARING, DISTANCE, OBJECT, POSITION
 
 __all__ = [
     "JUDGED_AT",

@@ -26,13 +26,14 @@ from pathlib import Path
 
 import numpy as np
 
-from grounding.features import HEADING_ANGLE, OBJECT, named
+from grounding.features import named
 from learner.deltas import examples
 from learner.mine import change_thresholds
 from playpen.records import learned_config, read_evaluation, read_laws
 from playpen.report.findings import PUSH as PUSH_LAW
 from playpen.rundir import RunDir
 from playpen.stages.learn import learner_trace, perceived_features
+from spec.kinds import HEADING_ANGLE, OBJECT
 
 ROTATION_FEATURE = named(OBJECT, HEADING_ANGLE)
 """The feature a law that turns the object moves."""

@@ -33,21 +33,7 @@ from __future__ import annotations
 
 from spec.kinds import BEARING, DISTANCE, HEADING, HEADING_ANGLE, OBJECT, POSITION, ROBOT
 
-__all__ = [
-    "ANGULAR",
-    "BEARING",
-    "DISTANCE",
-    "FEATURES",
-    "HEADING",
-    "HEADING_ANGLE",
-    "KINDS",
-    "OBJECT",
-    "OBJECT_FEATURES",
-    "POSITION",
-    "ROBOT",
-    "ROBOT_FEATURES",
-    "named",
-]
+__all__ = ["ANGULAR", "FEATURES", "KINDS", "OBJECT_FEATURES", "ROBOT_FEATURES", "named"]
 
 ROBOT_FEATURES: dict[str, int] = {
     "robot-position": 2,

@@ -7,9 +7,8 @@ reads a law's role from it (:mod:`planner.roles`): a law on the robot's
 position whose change follows the robot's heading is a drive, whatever the
 feature is called.
 
-``of`` is ``"robot"`` or ``"object"``; ``kind`` one of
-:data:`spec.kinds.KINDS` (re-exported here, so that the learner's users need
-not know the bottom layer).
+``of`` is ``"robot"`` or ``"object"``, ``kind`` one of :data:`spec.kinds.KINDS`
+(the words every layer shares).
 
 >>> f = Feature("robot-position", 2, "robot", "position")
 >>> Feature.from_json(f.as_json()) == f
@@ -22,32 +21,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from spec.kinds import (
-    BEARING,
-    DISTANCE,
-    HEADING,
-    HEADING_ANGLE,
-    KINDS,
-    OBJECT,
-    OWNERS,
-    POSITION,
-    ROBOT,
-)
+from spec.kinds import KINDS, OWNERS
 
-__all__ = [
-    "BEARING",
-    "DISTANCE",
-    "HEADING",
-    "HEADING_ANGLE",
-    "KINDS",
-    "OBJECT",
-    "OWNERS",
-    "POSITION",
-    "ROBOT",
-    "Feature",
-    "features_from_json",
-    "features_json",
-]
+__all__ = ["Feature", "features_from_json", "features_json"]
 
 
 @dataclass(frozen=True)

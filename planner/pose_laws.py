@@ -19,8 +19,8 @@ from planner.errors import PlannerError
 from planner.roles import ACTIONS, Role, Roles, Untranslated, read_roles
 
 __all__ = [
+    "ACTION_ROLES",
     "KEPT_OUT",
-    "KINDS",
     "NEEDED",
     "action_laws",
     "pose_domain_refusal",
@@ -42,7 +42,7 @@ KEPT_OUT: dict[Role, str] = {
 """The roles the pose domain has no action for, and why."""
 
 
-KINDS: dict[str, tuple[Role, int]] = {
+ACTION_ROLES: dict[str, tuple[Role, int]] = {
     "move": (Role.MOVE, 1),
     "back": (Role.MOVE, -1),
     "turn-up": (Role.TURN, 1),
@@ -53,8 +53,8 @@ KINDS: dict[str, tuple[Role, int]] = {
 
 
 def action_laws(roles: Roles) -> dict[str, ControlLaw]:
-    """The law each kind of action runs (:data:`KINDS`), for the kinds some law fills."""
-    found = {kind: roles.law(role, sign) for kind, (role, sign) in KINDS.items()}
+    """The law each kind of action runs (:data:`ACTION_ROLES`), for the kinds some law fills."""
+    found = {kind: roles.law(role, sign) for kind, (role, sign) in ACTION_ROLES.items()}
     return {kind: law for kind, law in found.items() if law is not None}
 
 

@@ -45,18 +45,10 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from learner.conjunction import Atom
-from learner.features import (
-    BEARING,
-    DISTANCE,
-    HEADING,
-    HEADING_ANGLE,
-    OBJECT,
-    POSITION,
-    ROBOT,
-    Feature,
-)
+from learner.features import Feature
 from learner.laws import ControlLaw
 from planner.lattice import pushing_sectors
+from spec.kinds import BEARING, DISTANCE, HEADING, HEADING_ANGLE, OBJECT, POSITION, ROBOT
 
 __all__ = ["ACTIONS", "LawRole", "Role", "Roles", "Untranslated", "read_roles"]
 

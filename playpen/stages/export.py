@@ -33,7 +33,7 @@ import networkx as nx
 
 from agent.push import Goal
 from learner.conjunction import Atom
-from learner.features import ROBOT, Feature
+from learner.features import Feature
 from learner.laws import ControlLaw
 from planner.compile import LawDomain, law_domain
 from planner.dependency import dependency_graph
@@ -45,6 +45,7 @@ from playpen.errors import BadInput
 from playpen.records import accepted_laws, no_pose_reason, read_features, yaw_refusal
 from playpen.rundir import RunDir
 from playpen.stages.push import run_pose_domain
+from spec.kinds import ROBOT
 
 __all__ = [
     "DEFAULT_GOAL",

@@ -44,6 +44,13 @@ def law_labels(law: ControlLaw, ex: Examples) -> np.ndarray:
     return labelled(law.mode, delta, law.epsilon, law.epsilon_prime, ex.features[reference])
 
 
+def _perceived(law: ControlLaw, arrays: Mapping[str, np.ndarray]) -> tuple[str, ...]:
+    """``law``'s property and reference among the features ``arrays`` perceived at all
+    (not NaN throughout), in the features' order."""
+    names = (law.property, law.reference)
+    return tuple(n for n in FEATURES if n in names and not np.isnan(arrays[n]).all())
+
+
 def measure(
     config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]
 ) -> tuple[Counts, Effect]:
@@ -57,10 +64,7 @@ def measure(
     """
     n = len(episode["motor"])
     step, _ = config.learn.frames(config.rate_hz)
-    names = [law.property, law.reference]
-    present = tuple(
-        name for name in FEATURES if name in names and not np.isnan(episode[name]).all()
-    )
+    present = _perceived(law, episode)
     if law.property not in present or n <= step:
         decisions = int(episode["decided"][: max(n - step, 0)].sum())
         in_context = int((episode["decided"] & episode["ran"])[: max(n - step, 0)].sum())
@@ -90,10 +94,7 @@ def explored_effect(
     """``law``'s effect over the exploration's steps (the learner's examples, one starting
     every frame) in which its context held, its command lay within its result and its
     change happened: the fallback where its evaluation ran it too few times."""
-    names = [law.property, law.reference]
-    present = tuple(
-        name for name in FEATURES if name in names and not np.isnan(exploration[name]).all()
-    )
+    present = _perceived(law, exploration)
     if law.property not in present:
         return Effect.of(np.empty(0), EXPLORATION)
     context = {atom.variable for atom in law.context} - set(present)

@@ -25,7 +25,7 @@ from agent.body import Perception
 from agent.errors import BadRequest
 from agent.push import Goal, PushResult, pose_geometry, push_episode
 from agent.streams import Stream, generators
-from grounding.features import OBJECT, POSITION, ROBOT, named
+from grounding.features import named
 from learner.effects import Effect
 from learner.laws import ControlLaw
 from planner.errors import PlannerError
@@ -46,6 +46,7 @@ from playpen.records import (
 from playpen.rundir import RunDir
 from playpen.stages.judgement import explored_effect
 from playpen.stages.learn import disturbed
+from spec.kinds import OBJECT, POSITION, ROBOT
 
 __all__ = [
     "check_planned",
