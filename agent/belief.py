@@ -83,6 +83,13 @@ class Belief:
             if (percept.object_track >= 0 and not beside) or self._in_view(percept.pose):
                 self.unrecognised += self._frame
 
+    def settled(self, since: float) -> bool:
+        """Whether the belief is made of sightings taken after ``since`` (s): most of the
+        sightings it is the median of are, so that an object at rest since then is
+        believed where it rests, not where it was while it moved."""
+        later = sum(1 for time, _, _ in self._sightings if time > since)
+        return later > len(self._sightings) // 2 and later * 2 > _SIGHTINGS
+
     def within(self, point: tuple[float, float], tolerance: float) -> bool:
         """Whether the object is believed within ``tolerance`` of ``point``."""
         return self.object is not None and math.dist(self.object, point) <= tolerance

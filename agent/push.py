@@ -155,7 +155,7 @@ def push_episode(
         perception,
         object_name,
         lambda _: rngs,
-        plan.max_seconds,
+        domain.seconds(plan.max_seconds),
         tolerance=plan.tolerance,
         film_every=film_every,
     )
@@ -189,7 +189,7 @@ def push_episode(
     within = {f"{t:.2f}": final_error <= t for t in JUDGED_AT}
     message = outcome.message
     if not success and not message and outcome.ending is Ending.OUT_OF_TIME:
-        message = f"out of time after {plan.max_seconds:g} s"
+        message = f"out of time after {domain.seconds(plan.max_seconds):g} s"
     return PushResult(
         object=object_name,
         goal=(goal.x, goal.y),

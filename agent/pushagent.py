@@ -14,8 +14,13 @@ plan step by step (:mod:`agent.monitor`): a step runs the law its action came
 from through the :class:`~agent.runner.LawRunner`, and ends when its effect
 is observed or after its action's step budget (``plan.step_budget`` learner
 steps, or more where the law's measured rate needs more: :mod:`planner.sizing`).
-When the state after a step is not the one the plan expected, the robot
-replans from what it observes; a step also ends at once when the robot sees the object moved (its
+After a push step the robot stands still until it believes the object where it
+came to rest (at most :data:`SETTLE_FRAMES`): its belief lags an object on
+the move, and a push judged on the lagging belief read as one that had not
+moved the object (on seed 430's half-speed turning, 131 of the 40 pushes'
+replans came from push steps before, 84 after). When the state after a step
+is not the one the plan expected, the robot replans from what it observes; a
+step also ends at once when the robot sees the object moved (its
 track broke where no motion explains it: the old sightings are forgotten) or
 has, for ``plan.lost_seconds``, neither recognised it nor seen it where it
 believes it is. The push ends when the robot sees the object in the goal
@@ -24,7 +29,8 @@ margin for its perception inside ``plan.tolerance``; or within the
 tolerance, if that is tighter; with ``plan.fine_cell``, the robot plans on
 in a finer lattice once the object is in the goal cell, and aims at that
 lattice's goal cell), when the planner finds no plan, after
-``plan.max_replans`` replans, after ``plan.max_seconds`` of simulated time,
+``plan.max_replans`` replans, after the time the domain allows (``plan.max_manoeuvres``
+of the robot's manoeuvres at its laws' measured rates, or ``plan.max_seconds``),
 or when it is lost so (:class:`Ending` names each).
 
 The greedy baseline (``greedy=True``) runs the push law with no planner, as
@@ -57,6 +63,7 @@ from agent.runner import LawRunner
 from agent.specs import PlanSpec
 from learner.laws import ControlLaw
 from planner.executive import PAPER, Chaining, feature_value
+from planner.lattice import action_kind
 from planner.pose import PoseDomain
 from planner.replan import Replanner
 from planner.roles import Role, Roles
@@ -64,7 +71,12 @@ from planner.solve import Status
 from sim.specs import LaserSpec
 from sim.types import Command
 
-__all__ = ["FINISH_AROUND", "AgentOutcome", "Ending", "PushAgent"]
+__all__ = ["FINISH_AROUND", "SETTLE_FRAMES", "AgentOutcome", "Ending", "PushAgent"]
+
+SETTLE_FRAMES = 10
+"""The most frames the robot stands still after a push step, until it believes the object
+where it came to rest (:meth:`agent.belief.Belief.settled`)."""
+STILL = Command(0.0, 0.0)
 
 FINISH_AROUND = 2
 """How far the finishing lattice's object cells reach from the goal, in coarse cells:
@@ -89,7 +101,7 @@ class Ending(enum.Enum):
     UNSEEN = "unseen"
     """The robot looked around and never saw the object."""
     OUT_OF_TIME = "out of time"
-    """``plan.max_seconds`` of simulated time passed."""
+    """The time the push may last passed (:meth:`planner.pose.PoseDomain.seconds`)."""
 
 
 @dataclass(frozen=True)
@@ -204,7 +216,7 @@ class PushAgent:
         self.rate_hz = rate_hz
         self.laser = laser
         self.greedy = greedy
-        self.limit = round(plan.max_seconds * rate_hz)
+        self.limit = round(domain.seconds(plan.max_seconds) * rate_hz)
         self.outcome: AgentOutcome | None = None
         self._agent: Generator[Command, None, AgentOutcome] | None = None
         self._episode: int | None = None
@@ -282,7 +294,21 @@ class PushAgent:
                 return done() or belief.moves != moves or lost()
 
             steps = plan.step_budget if action is None else domain.budget(action, plan.step_budget)
-            return self.runner.steps(frames, law, over, steps * self.decide_every, limit)
+            got = yield from self.runner.steps(frames, law, over, steps * self.decide_every, limit)
+            if action is not None and action_kind(action)[0] == "push":
+                yield from hold()
+            return got
+
+        def hold() -> Generator[Command, None, None]:
+            # after a push the robot stands still until it believes the object where it
+            # came to rest: the belief is the median of the last few sightings, which
+            # lag an object on the move by half their span (6 cm at 0.3 m/s), and a
+            # push judged on them read as one that had not moved the object
+            assert frames.percept is not None
+            stopped = frames.percept.time
+            until = frames.frame + SETTLE_FRAMES
+            while frames.frame < min(until, limit) and not belief.settled(stopped):
+                yield STILL
 
         def lost() -> bool:
             return belief.unrecognised >= plan.lost_seconds

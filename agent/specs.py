@@ -171,8 +171,11 @@ class PlanSpec:
     for at least ``step_budget`` learner steps, and for twice the steps its
     action needs at its law's measured rate where that is more
     (:mod:`planner.sizing`: a robot turning at half the speed gets twice the
-    steps for a sector); a push ends after
-    ``max_seconds`` of simulated time or ``max_replans`` replans, or when for
+    steps for a sector). A push ends after ``max_manoeuvres`` of the robot's
+    own manoeuvres (a turn to a heading drawn at random and a cell's move, at
+    its laws' measured rates: 236 s on the default robot, 447 s on one turning at
+    half the speed), or after ``max_seconds`` of simulated time if that is set
+    (0, the default: sized so), or after ``max_replans`` replans, or when for
     ``lost_seconds`` the robot has neither recognised the object nor seen it
     where it believes it is (knocked over, say).
 
@@ -199,7 +202,8 @@ class PlanSpec:
     timeout: PositiveFloat = 10.0
     tolerance: PositiveFloat = 0.10
     step_budget: PositiveInt = 8
-    max_seconds: PositiveFloat = 240.0
+    max_seconds: NonNegativeFloat = 0.0
+    max_manoeuvres: PositiveInt = 40
     max_replans: NonNegativeInt = 60
     lost_seconds: PositiveFloat = 10.0
     fine_cell: NonNegativeFloat = 0.05

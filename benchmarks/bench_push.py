@@ -135,7 +135,6 @@ def other_policy(run, config, name, index, start, goal, policy, overrides) -> di
         run.path,
         name,
         tolerance=config.plan.tolerance,
-        max_seconds=config.plan.max_seconds,
         overrides=overrides,
     )
     try:

@@ -41,7 +41,6 @@ def trace(run: RunDir, name: str, index: int, overrides: list[str]) -> dict:
         run.path,
         name,
         tolerance=config.plan.tolerance,
-        max_seconds=config.plan.max_seconds,
         overrides=overrides,
     )
     agent = planner_agent(env)

@@ -114,7 +114,11 @@ from planner.pose_laws import action_laws, pose_roles, untranslated
 from planner.roles import Roles, Untranslated
 from planner.sizing import Sizing
 
-__all__ = ["Atom", "PoseDomain", "PoseFacts", "pose_domain"]
+__all__ = ["UNSIZED_SECONDS", "Atom", "PoseDomain", "PoseFacts", "pose_domain"]
+
+UNSIZED_SECONDS = 240.0
+"""How long a push in a domain not sized from measured rates (one built by hand) may last,
+unless the user fixes it: about what the default robot's measured rates give."""
 
 STORED = SECTORS // 2
 """The sectors whose adjacency is stored as static facts (the first four); each of the
@@ -165,6 +169,16 @@ class PoseDomain:
         (:class:`planner.sizing.Sizing`), or ``floor``."""
         kind, _ = action_kind(action)
         return floor if self.sizing is None else self.sizing.budget(kind, floor)
+
+    def seconds(self, fixed: float) -> float:
+        """How long a push may last (s of simulated time): ``fixed`` when positive (the
+        user's), else as sized from the laws' measured rates
+        (:attr:`planner.sizing.Sizing.seconds`), else :data:`UNSIZED_SECONDS`."""
+        if fixed > 0:
+            return fixed
+        if self.sizing is not None and self.sizing.seconds is not None:
+            return self.sizing.seconds
+        return UNSIZED_SECONDS
 
     def kept_clear(self, spread: float) -> PoseDomain:
         """This domain with the robot's moves ending ``spread`` (m) farther clear of the

@@ -8,15 +8,26 @@ them:
   that only reverses: its reverse's), rounded to a centimetre: one move is
   about one learner step of the drive (0.10 m on the default robot, whose
   drive law moves it 0.1049 m a step on seed 0: near the rounding's edge, so
-  another seed's 0.1051 m gives 0.11 m cells); a cell fixed by the user wins,
-  and is said to;
+  another seed's 0.1051 m gives 0.11 m cells). Where half that cell's
+  diagonal would exceed the push's tolerance, the step is split in as few
+  equal parts as bring it within: an object anywhere in the goal cell must be
+  within the tolerance of the goal, its centre (a 0.3 m/s drive's 0.21 m step
+  gives 0.10 m cells, two a step; in 0.21 m cells 57 % of fresh seed 430's
+  pushes ended within 5 cm, in 0.10 m cells 100 %). A cell fixed by the user
+  wins, and is said to;
 - the heading keeps eight sectors of 45 degrees, the lattice's eight
   neighbouring cells; the turning laws' per-step turn says how many steps a
   sector takes;
 - each action may run for twice the learner steps its nominal effect needs at
   the measured rate (a move or a push: a cell's diagonal; a turn: a sector),
   and never fewer than the user's floor (``plan.step_budget``): a robot that
-  turns at half the speed gets twice the steps to turn a sector.
+  turns at half the speed gets twice the steps to turn a sector;
+- a push may last ``manoeuvres`` of the robot's own manoeuvres, each a turn
+  to a heading drawn at random (the fewest sectors its turning laws turn to
+  get there, on average, at their measured rates) and a cell's move: 40 of
+  5.9 s, 236 s, on the default robot; 40 of 11 s on one that turns at half
+  the speed, and of 9.8 s on one that only turns right, since it turns the
+  long way round to face left. A time fixed by the user wins.
 
 :attr:`Sizing.notes` says which figure gave each number; the exporter writes
 them into the domain's header.
@@ -25,6 +36,9 @@ them into the domain's header.
 >>> sizing = size_lattice({"move": Effect(0.105, 0.002, 66, "evaluation")},
 ...                       {"move": "drive"}, cell=None, floor=8)
 >>> sizing.cell
+0.1
+>>> size_lattice({"move": Effect(0.21, 0.004, 60, "evaluation")},
+...              {"move": "drive"}, cell=None, floor=8, tolerance=0.1).cell
 0.1
 """
 
@@ -38,7 +52,7 @@ from learner.effects import Effect
 from planner.errors import PlannerError
 from planner.lattice import SECTORS
 
-__all__ = ["NOMINAL", "Sizing", "size_lattice"]
+__all__ = ["MANOEUVRES", "NOMINAL", "Sizing", "size_lattice"]
 
 NOMINAL = {
     "move": "cell",
@@ -50,16 +64,20 @@ NOMINAL = {
 """What one action of each kind must achieve: a cell's diagonal (a move, a move back, a
 push) or a sector (a turn)."""
 _MARGIN = 2.0  # an action may take this many times the steps its nominal effect needs
+MANOEUVRES = 40
+"""The manoeuvres a push may last, unless the user fixes its time (``plan.max_seconds``)."""
 
 
 @dataclass(frozen=True)
 class Sizing:
-    """The lattice's cell side (m), each action kind's step budget (learner steps), and
-    the notes that say which figure gave each number."""
+    """The lattice's cell side (m), each action kind's step budget (learner steps), how
+    long a push may last, and the notes that say which figure gave each number."""
 
     cell: float
     budgets: Mapping[str, int] = field(default_factory=dict)
     notes: tuple[str, ...] = ()
+    seconds: float | None = None
+    """How long a push may last (s of simulated time; None: not sized)."""
 
     def budget(self, kind: str, floor: int) -> int:
         """The learner steps an action of ``kind`` may take (``floor`` when unmeasured)."""
@@ -85,11 +103,19 @@ def size_lattice(
     laws: Mapping[str, str],
     cell: float | None,
     floor: int,
+    tolerance: float | None = None,
+    step_seconds: float | None = None,
+    seconds: float | None = None,
+    manoeuvres: int = MANOEUVRES,
 ) -> Sizing:
     """The sizes of the pose domain from ``effects`` (by action kind: ``move``, ``back``,
     ``turn-up``, ``turn-down``, ``push``; None or absent where unmeasured) of the laws
     ``laws`` (their ids, by action kind, for the notes); ``cell`` fixed by the user, or
-    None to take the drive's; ``floor`` the least step budget."""
+    None to take the drive's; ``floor`` the least step budget; ``tolerance`` (m) the
+    push's, which half the goal cell's diagonal must not exceed (None: no bound);
+    ``step_seconds`` the learner's step, which times the push (None: the push is not
+    timed here), or ``seconds``, fixed by the user; ``manoeuvres`` the ones a push may
+    last."""
     notes = []
     kind = "move" if _measured(effects.get("move")) else "back"
     drive = effects.get(kind)
@@ -98,10 +124,19 @@ def size_lattice(
         notes.append(f"cells of {side:g} m: fixed by the config (plan.cell)")
     elif _measured(drive):
         assert drive is not None
-        side = max(0.01, round(drive.mean, 2))
+        parts = 1
+        if tolerance is not None:
+            parts = max(1, math.ceil(drive.mean * math.sqrt(0.5) / tolerance - 1e-9))
+        side = max(0.01, round(drive.mean / parts, 2))
+        split = (
+            ""
+            if parts == 1
+            else f", in {parts} so that the goal cell lies within the tolerance "
+            f"(half its diagonal within {tolerance:g} m)"
+        )
         notes.append(
             f"cells of {side:g} m: the drive law {laws[kind]} moved the robot "
-            f"{_figure(drive, 'm')}, rounded to a centimetre"
+            f"{_figure(drive, 'm')}{split}, rounded to a centimetre"
         )
     else:
         raise PlannerError(
@@ -132,4 +167,46 @@ def size_lattice(
             f"step budgets (learner steps): {listed}: twice the steps a cell's diagonal or a "
             f"sector needs at the measured rate, at least plan.step_budget ({floor})"
         )
-    return Sizing(side, budgets, tuple(notes))
+    timed = None
+    if seconds is not None:
+        timed = seconds
+        notes.append(f"a push lasts at most {seconds:g} s: fixed by the config (plan.max_seconds)")
+    elif step_seconds is not None:
+        steps = _manoeuvre(effects, side, floor)
+        timed = round(manoeuvres * steps * step_seconds, 1)
+        notes.append(
+            f"a push lasts at most {timed:g} s: {manoeuvres} manoeuvres of "
+            f"{steps * step_seconds:.2g} s (a turn to a heading drawn at random and a "
+            f"cell's move, {steps:.3g} learner steps of {step_seconds:g} s at the "
+            "measured rates)"
+        )
+    return Sizing(side, budgets, tuple(notes), timed)
+
+
+def _manoeuvre(effects: Mapping[str, Effect | None], side: float, floor: int) -> float:
+    """The learner steps of a manoeuvre: the fewest sectors the turning laws turn to face
+    a sector drawn at random, on average, at their measured rates (an unmeasured law:
+    half the step ``floor`` a sector, its budget's nominal need), and a cell's move at
+    the drive's (or the reverse's)."""
+    width = 2 * math.pi / SECTORS
+
+    def per_unit(kind: str, unit: float) -> float | None:
+        if kind not in effects:
+            return None
+        effect = effects[kind]
+        if effect is None or not _measured(effect):
+            return floor / _MARGIN
+        return unit / effect.mean
+
+    up, down = per_unit("turn-up", width), per_unit("turn-down", width)
+    turns = []
+    for sectors in range(SECTORS):
+        ways = []
+        if up is not None:
+            ways.append(sectors * up)
+        if down is not None:
+            ways.append((SECTORS - sectors) % SECTORS * down)
+        turns.append(min(ways) if ways else 0.0)
+    move = per_unit("move", side)
+    move = per_unit("back", side) if move is None else move
+    return sum(turns) / SECTORS + (floor / _MARGIN if move is None else move)

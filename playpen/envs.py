@@ -13,7 +13,8 @@ robot observes is what it perceives; episode ``k`` (``reset(seed=k)``)
 draws from push ``k``'s random streams of the run's seed, the streams
 ``playpen push --index k`` draws from. ``tolerance`` is success's and the
 reward's threshold (default 5 cm, as Fetch's push), ``max_seconds`` the
-episode's length (default the run's ``plan.max_seconds``).
+episode's length (default: how long the run's pushes may last, ``plan.max_seconds``
+if fixed, else as its pose domain sizes it from the laws' measured rates).
 
 :func:`planner_agent` is the robot's own agent on it: the run's accepted
 laws, planned in its pose domain (or, ``greedy=True``, the paper's
@@ -32,7 +33,9 @@ import gymnasium
 from agent.body import Perception
 from agent.pushagent import PushAgent
 from agent.pushenv import JUDGED_AT, PushEnv, push_streams
-from playpen.config import apply_overrides
+from planner.pose import UNSIZED_SECONDS
+from playpen.config import Config, apply_overrides
+from playpen.errors import BadInput
 from playpen.records import accepted_laws, learned_config
 from playpen.rundir import RunDir
 from playpen.stages.push import run_pose_domain
@@ -70,11 +73,23 @@ def make_push_env(
         perception=Perception(grid, tuple(models), config.grounding),
         object_name=object_name,
         streams=push_streams(config.seed),
-        max_seconds=config.plan.max_seconds if max_seconds is None else max_seconds,
+        max_seconds=_seconds(folder, config) if max_seconds is None else max_seconds,
         tolerance=tolerance,
         render_mode=render_mode,
         overrides=tuple(overrides),
     )
+
+
+def _seconds(run: RunDir, config: Config) -> float:
+    """How long the run's pushes may last: ``plan.max_seconds`` if fixed, else as its
+    pose domain sizes them (:meth:`planner.pose.PoseDomain.seconds`); a run with no
+    pose domain gives the unsized default."""
+    if config.plan.max_seconds > 0:
+        return config.plan.max_seconds
+    try:
+        return run_pose_domain(run, config, accepted_laws(run)).seconds(0.0)
+    except BadInput:
+        return UNSIZED_SECONDS
 
 
 def planner_agent(env: gymnasium.Env, greedy: bool = False) -> PushAgent:

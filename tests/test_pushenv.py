@@ -137,6 +137,30 @@ def test_the_belief_rides_out_one_misread_frame_and_forgets_old_sightings():
     assert belief.object_class == 1
 
 
+def test_the_belief_of_a_pushed_object_lags_until_it_has_settled():
+    from agent.body import Percept
+    from agent.pushenv import Belief
+    from sim.specs import LaserSpec
+    from sim.types import Pose2D
+
+    def sighting(t: float, x: float) -> Percept:
+        seen = {"object-position": (x, 0.5)}
+        return Percept(t, Pose2D(0, 0, 0), np.zeros(3), seen, object_track=1)
+
+    belief = Belief(10.0, LaserSpec())
+    for k in range(10):  # pushed at 0.3 m/s: 3 cm a frame
+        belief.see(sighting(0.1 * k, 0.03 * k))
+    assert belief.object[0] == pytest.approx(0.21)  # the median lags the last, 0.27, by 6 cm
+    stopped = 0.9
+    assert not belief.settled(stopped)
+    belief.see(sighting(1.0, 0.27))
+    belief.see(sighting(1.1, 0.27))
+    assert not belief.settled(stopped)  # two of five sightings since it stopped
+    belief.see(sighting(1.2, 0.27))
+    assert belief.settled(stopped)
+    assert belief.object[0] == pytest.approx(0.27)  # where it rests
+
+
 def test_the_agent_nears_an_object_it_sees_but_cannot_place_and_turns_when_it_sees_none(
     default_evaluated,
 ):

@@ -41,6 +41,45 @@ def test_a_faster_drive_widens_the_cell_and_a_fixed_cell_wins():
     assert "fixed by the config (plan.cell)" in fixed.notes[0]
 
 
+def test_a_step_whose_cell_would_outgrow_the_tolerance_is_split():
+    # half a 0.21 m cell's diagonal is 0.148 m: the goal cell would reach beyond a
+    # 0.10 m tolerance, so the step gives two cells; 0.105 m cells fit as they are
+    fast = Effect(0.21, 0.004, 60, "evaluation")
+    split = size_lattice({"move": fast}, IDS, None, 8, tolerance=0.1)
+    assert split.cell == 0.1
+    assert "in 2 so that the goal cell lies within the tolerance" in split.notes[0]
+    assert size_lattice({"move": fast}, IDS, None, 8, tolerance=0.2).cell == 0.21
+    three = size_lattice({"move": Effect(0.45, 0.004, 60, "evaluation")}, IDS, None, 8, 0.1)
+    assert three.cell == 0.11  # in 4: 0.15 m cells would reach 0.106 m from their centre
+    assert size_lattice({"move": DRIVE}, IDS, None, 8, tolerance=0.1).cell == 0.1
+
+
+def test_a_push_lasts_as_many_manoeuvres_as_the_measured_rates_allow():
+    both = {"move": DRIVE, "turn-up": TURN, "turn-down": TURN}
+    default = size_lattice(both, IDS, None, 8, step_seconds=0.7)
+    # a turn to a random heading: (0+1+2+3+4+3+2+1)/8 = 2 sectors of 3.74 steps; a cell
+    # at 0.105 m a step: 0.95 steps; 40 manoeuvres of 0.7 s steps
+    per_sector = (math.pi / 4) / TURN.mean
+    expected = 40 * (2 * per_sector + 0.1 / DRIVE.mean) * 0.7
+    assert default.seconds == pytest.approx(expected, abs=0.05)
+    assert "40 manoeuvres" in default.notes[-1]
+    half = Effect(TURN.mean / 2, 0.001, 100, "evaluation")
+    halves = {"move": DRIVE, "turn-up": half, "turn-down": half}
+    slow = size_lattice(halves, IDS, None, 8, None, 0.7)
+    one_way = size_lattice({"move": DRIVE, "turn-down": TURN}, IDS, None, 8, None, 0.7)
+    # turning at half the speed nearly doubles it; turning one way only, the long way
+    # round to face left, takes 3.5 sectors on average instead of 2
+    assert slow.seconds == pytest.approx(40 * (4 * per_sector + 0.1 / DRIVE.mean) * 0.7, abs=0.05)
+    assert one_way.seconds == pytest.approx(
+        40 * (3.5 * per_sector + 0.1 / DRIVE.mean) * 0.7, abs=0.05
+    )
+    assert default.seconds < one_way.seconds < slow.seconds
+    fixed = size_lattice(both, IDS, None, 8, step_seconds=0.7, seconds=100.0)
+    assert fixed.seconds == 100.0
+    assert "fixed by the config (plan.max_seconds)" in fixed.notes[-1]
+    assert size_lattice(both, IDS, None, 8).seconds is None  # not timed here
+
+
 def test_a_slower_turn_gets_more_steps_for_a_sector():
     slow = Effect(0.105, 0.001, 170, "exploration")
     sizing = size_lattice({"move": DRIVE, "turn-down": slow}, IDS, None, 8)

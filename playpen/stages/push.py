@@ -107,7 +107,9 @@ def run_pose_domain(run: RunDir, config: Config, laws: Sequence[ControlLaw]) -> 
     """The run's pose domain: its accepted laws by their roles (read from the features
     table of ``laws.json``), its contact distance, and its cell and step budgets chosen
     from the laws' measured effects (:mod:`planner.sizing`) unless ``plan.cell`` fixes
-    the cell."""
+    the cell, and so the time a push may last unless ``plan.max_seconds`` fixes it;
+    ``config`` as the run learned (:func:`playpen.records.learned_config`), whose
+    learner step times the manoeuvres."""
     features = read_features(run)
     try:
         roles = pose_roles(laws, features)
@@ -117,10 +119,20 @@ def run_pose_domain(run: RunDir, config: Config, laws: Sequence[ControlLaw]) -> 
     arrays = run.read_trace()
     contact = contact_distance(config, arrays, by_kind["push"])
     effects = run_effects(run, config, by_kind, arrays)
-    fixed = config.plan.cell if config.plan.cell > 0 else None
+    plan = config.plan
+    decide_every, _ = config.learn.frames(config.rate_hz)
     ids = {kind: law.id for kind, law in by_kind.items()}
     try:
-        sizing = size_lattice(effects, ids, fixed, config.plan.step_budget)
+        sizing = size_lattice(
+            effects,
+            ids,
+            plan.cell if plan.cell > 0 else None,
+            plan.step_budget,
+            tolerance=plan.tolerance,
+            step_seconds=decide_every / config.rate_hz,
+            seconds=plan.max_seconds if plan.max_seconds > 0 else None,
+            manoeuvres=plan.max_manoeuvres,
+        )
         geometry = pose_geometry(sizing.cell, config.world.playpen_radius, contact)
         return pose_domain(laws, geometry, features, sizing)
     except PlannerError as err:
