@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 RUN ?= runs/default
 
-.PHONY: install constraints run test test-fast lint format bench domains clean
+.PHONY: install constraints run test test-fast lint format bench domains reference docs clean
 
 install: $(STAMP)
 
@@ -45,9 +45,17 @@ format: install
 domains: run
 	$(BIN)/playpen export $(RUN) --out domains --examples
 
+# docs/reference/cli.md and config.md, generated from the code (a test checks they are current)
+reference: install
+	$(BIN)/python -m playpen.reference docs/reference
+
+# the documentation site into site/; --strict: a broken link or anchor fails the build
+docs: install
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --site-dir site
+
 bench: install
 	$(BIN)/python benchmarks/bench_explore.py
 	$(BIN)/python benchmarks/bench_learn.py
 
 clean:
-	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache
+	rm -rf $(VENV) build site *.egg-info .pytest_cache .ruff_cache

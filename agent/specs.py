@@ -45,7 +45,7 @@ class ExploreSpec:
     default is the paper's {(0.15, 0), (0, 0.3), (0, -0.3)}. The paper babbled
     for 4 episodes; here 8 are the default, because the simulated robot pushes
     its object in ~2 % of frames, and 4 x 5 minutes hold too few pushes for the
-    push law to pass the learner's tests (docs/architecture.md, "Exploration
+    push law to pass the learner's tests (docs/decisions.md, "Exploration
     length").
     """
 
@@ -92,7 +92,7 @@ class EvaluateSpec:
     always works the interval of F is about [0.95, 1], clear of 0.8, so a
     good law is decided as soon as it may; at F 0.9 (precision 0.81, recall
     1) the interval clears 0.8 after 30-60 runs, later when recall is below 1
-    (docs/architecture.md, "Sequential evaluation").
+    (docs/decisions.md, "Sequential evaluation").
 
     ``refine_rounds``: a law that is discarded is learned again from the
     exploration plus its own evaluation episodes (the experience of running
@@ -107,7 +107,7 @@ class EvaluateSpec:
     own, :class:`PlanSpec`). Both false is the paper's
     executive, whose chain ends in a random command wherever no law's
     context holds; both true (the default) make the approach to contact
-    depend far less on the motor set's odds (docs/architecture.md, "Changed
+    depend far less on the motor set's odds (docs/decisions.md, "Changed
     experiments"). ``last_stretch``: a law called to move a feature is run
     where the feature has gone past its own bound the way it was called to
     move it (the approach law, called to bring ``min-distance`` to the push
@@ -165,7 +165,9 @@ class PlanSpec:
     centimetre (:mod:`planner.sizing`): 0.10 m on the default robot, whose
     drive law moves it 0.105 m a learner step. At 0.1 the goal cell's centre,
     which is the goal, is within 7 cm (half the cell's diagonal) of anything
-    in the cell, inside the default ``tolerance`` (m) of a push demo. ``planner`` is the engine
+    in the cell, inside the default ``tolerance`` (m) of a push demo; a step
+    whose cell would reach beyond the tolerance so is split in as few equal
+    parts as bring it within (a 0.3 m/s drive's 0.21 m: 0.10 m cells). ``planner`` is the engine
     (``fast-downward`` or ``pyperplan``, which is only fit for small
     problems), ``timeout`` its limit per plan (s). A plan step runs its law
     for at least ``step_budget`` learner steps, and for twice the steps its
@@ -173,8 +175,8 @@ class PlanSpec:
     (:mod:`planner.sizing`: a robot turning at half the speed gets twice the
     steps for a sector). A push ends after ``max_manoeuvres`` of the robot's
     own manoeuvres (a turn to a heading drawn at random and a cell's move, at
-    its laws' measured rates: 236 s on the default robot, 447 s on one turning at
-    half the speed), or after ``max_seconds`` of simulated time if that is set
+    its laws' measured rates: 236 s on the default robot, about 446 s on one
+    turning at half the speed), or after ``max_seconds`` of simulated time if that is set
     (0, the default: sized so), or after ``max_replans`` replans, or when for
     ``lost_seconds`` the robot has neither recognised the object nor seen it
     where it believes it is (knocked over, say).

@@ -41,7 +41,7 @@ The aim (issue 14): each variant's expectations hold on at least 4 of 5
 seeds, and the push law is accepted in every variant. The method was
 developed on seeds 300 and 301 (and 305, 401 for the noisy laser and the
 learner's step); the default seeds, 310-314, were fresh for the figures of
-2026-12-16 (docs/architecture.md, "Changed experiments"), the thinned shape
+2026-12-16 (docs/decisions.md, "Changed experiments"), the thinned shape
 models included: a change tuned on them needs other fresh seeds
 (``--seeds``) for its claim. The noisy laser's ``min-distance`` expectation
 was rewritten twice after seeing runs, and the wider robot's once (the docs say
@@ -217,11 +217,15 @@ def _backs_up_in_the_domain(run: Outcome, _: Outcome | None) -> bool:
 
 
 def _cell_follows_the_drive(run: Outcome, _: Outcome | None) -> bool:
-    """The cell side is one learner step's travel at the drive's speed, within 20 %: the
-    lattice is sized from the drive law's measured per-step displacement."""
+    """The cell side is one learner step's travel at the drive's speed, within 20 %, split
+    in as few equal parts as keep half the goal cell's diagonal within the push's
+    tolerance (0.21 m at 0.3 m/s: two cells of 0.105 m): the lattice is sized from the
+    drive law's measured per-step displacement."""
     fastest = max(drive for drive, _ in run.config.explore.motor_commands)
     travel = fastest * _step(run.config)
-    return run.cell is not None and abs(run.cell - travel) <= 0.2 * travel
+    parts = max(1, math.ceil(travel * math.sqrt(0.5) / run.config.plan.tolerance))
+    side = travel / parts
+    return run.cell is not None and abs(run.cell - side) <= 0.2 * side
 
 
 _MOTORS = "explore.motor_commands"

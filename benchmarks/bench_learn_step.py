@@ -15,7 +15,7 @@ smoothed histograms at the first run's chosen step (a PNG).
     .venv/bin/python benchmarks/bench_learn_step.py runs/default --table --figure step.png
     .venv/bin/python benchmarks/bench_learn_step.py runs/changed/*/seed-30[01]
 
-The rule (docs/architecture.md, "The learner's step, chosen from the data"):
+The rule (docs/decisions.md, "The learner's step, chosen from the data"):
 the shortest candidate step, up to the median frame's run of one command, at
 which every feature the motors drive stands clear of its noise: at least 0.8
 of its changes above its threshold are its driving commands' doing beyond its

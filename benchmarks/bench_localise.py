@@ -18,7 +18,7 @@ frame next to the simulation's.
 
 Aims (issue 15): position p95 <= 3 cm and heading p95 <= 2 deg on every
 seed, and no divergence (no frame more than 10 cm off). Developed on seed 0
-(the near-returns rule: docs/architecture.md, "The robot's own pose");
+(the near-returns rule: docs/decisions.md, "The robot's own pose");
 seeds 1-5 and 100-105 were not looked at before the figures of 2026-12-16.
 """
 

@@ -19,7 +19,7 @@ exact, as the k-d tree was, and the same point a visit of every point
 finds), and the normal equations are accumulated point by point. Four times faster
 than the numpy version; the poses agree with it to rounding (the sums are
 taken in another order), which is not bit for bit (see
-``docs/architecture.md``, "Where the time of a run goes").
+``docs/decisions.md``, "Where the time of a run goes").
 """
 
 from __future__ import annotations

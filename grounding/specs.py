@@ -2,7 +2,7 @@
 
 Every length is in metres and every time in seconds; nothing here knows the
 simulator's sizes. The defaults were chosen from measurements on exploration
-traces (docs/architecture.md, "Grounding").
+traces (docs/decisions.md, "Grounding").
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Parameters of law mining, as one frozen spec (the config's ``learn`` section).
 
-``step`` says where the learner's own time step comes from (docs/architecture.md,
+``step`` says where the learner's own time step comes from (docs/decisions.md,
 "The learner's step, chosen from the data"): ``"fixed"`` (the default) takes
 ``step_seconds`` as it stands; ``"data"`` chooses it from the trace
 (:func:`learner.step.choose_step`: the shortest step at which, for every feature
@@ -21,7 +21,7 @@ candidate needs, counted in whole steps. The histogram (``bins``, ``sigma``, ``d
 start and then lost (the object slid out of view) is an example without the
 change, a negative, rather than no example at all. Evaluation counts such a
 run as a miss; learning the same way lets the context steer clear of where
-the property is lost (docs/architecture.md, "Evaluation with evidence"). False: such
+the property is lost (docs/decisions.md, "Evaluation with evidence"). False: such
 steps give no example, as before.
 
 ``edge_precision``: each context bound is moved inward until the examples

@@ -3,6 +3,12 @@
 Every failure a user can cause ends in one line on stderr and the exit code
 of its :class:`~playpen.errors.PlaypenError` (see ``playpen.errors``);
 ``--debug`` shows the traceback instead.
+
+Only the config and the command line's own words are imported here; each
+command imports the stages it runs when it runs (:func:`_pipeline`), so
+``playpen --help``, ``playpen config`` and a malformed option answer at once
+(``benchmarks/bench_startup.py``) rather than after the two seconds the
+stages' imports take (pybullet, numba, unified-planning, matplotlib).
 """
 
 from __future__ import annotations
@@ -10,29 +16,58 @@ from __future__ import annotations
 import os
 import sys
 from pathlib import Path
-from typing import Annotated
+from types import ModuleType
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from playpen import pipeline, pushes
 from playpen.config import Config, apply_overrides, load_config, replace, to_toml
-from playpen.display import Display
 from playpen.errors import BadInput, PlaypenError, RunsFailed
-from playpen.progress import progress_bar, working
-from playpen.report.summary import print_summary
-from playpen.rundir import RunDir
-from playpen.stages.export import DEFAULT_GOAL
-from playpen.stages.push import parse_point
 
-__all__ = ["app", "main"]
+if TYPE_CHECKING:
+    from playpen.display import Display
+    from playpen.rundir import RunDir
 
-DISPLAY = Display(
-    say=typer.echo,
-    warn=lambda text: typer.echo(text, err=True),
-    bar=progress_bar,
-    working=working,
-)
-"""The pipeline's words on the terminal: log lines on stdout, notes on stderr, bars."""
+__all__ = ["DEFAULT_GOAL_TEXT", "app", "main"]
+
+DEFAULT_GOAL_TEXT = "0.3,-0.1"
+"""``playpen export``'s default ``--goal``: the goal of the example problems in
+``domains/`` (``playpen.stages.export.DEFAULT_GOAL``; a test holds the two equal)."""
+
+
+def _display() -> Display:
+    """The pipeline's words on the terminal: log lines on stdout, notes on stderr, bars."""
+    from playpen.display import Display
+    from playpen.progress import progress_bar, working
+
+    return Display(
+        say=typer.echo,
+        warn=lambda text: typer.echo(text, err=True),
+        bar=progress_bar,
+        working=working,
+    )
+
+
+def _pipeline(workers: int = 1) -> ModuleType:
+    """The stages' pipeline, imported when a command runs one; with ``workers`` other
+    than 1 the pool's fork server is started first, so that its imports run on the other
+    core beside this process's (:func:`playpen.pool.start_server`). Only a command whose
+    arguments parsed gets here: a malformed one starts nothing."""
+    if workers != 1:
+        from playpen.pool import start_server
+
+        start_server()
+    from playpen import pipeline
+
+    return pipeline
+
+
+def _run(path: Path) -> RunDir:
+    """The run folder ``path``."""
+    from playpen.rundir import RunDir
+
+    return RunDir(path)
+
 
 app = typer.Typer(
     name="playpen",
@@ -95,7 +130,8 @@ def explore_command(
     """Babble the motors in the playpen, ground the scans; write RUN/config.toml, trace.npz
     and perception.npz (the background grid and shape models, for acting later)."""
     cfg = effective_config(config, set_, seed)
-    pipeline.explore(out, cfg, _workers(workers), force, display=DISPLAY)
+    workers = _workers(workers)
+    _pipeline(workers).explore(out, cfg, workers, force, display=_display())
 
 
 @app.command("learn")
@@ -103,7 +139,7 @@ def learn_command(
     run: Annotated[Path, typer.Argument(help="Run folder holding config.toml and trace.npz.")],
 ) -> None:
     """Mine candidate control laws from RUN/trace.npz; write RUN/laws.json."""
-    pipeline.learn(RunDir(run), DISPLAY)
+    _pipeline().learn(_run(run), _display())
 
 
 def _workers(workers: int) -> int:
@@ -118,7 +154,8 @@ def evaluate_command(
     workers: WorkersOption = 0,
 ) -> None:
     """Run every candidate law until the evidence decides; write RUN/evaluation.json."""
-    pipeline.evaluate(RunDir(run), _workers(workers), display=DISPLAY)
+    workers = _workers(workers)
+    _pipeline(workers).evaluate(_run(run), workers, display=_display())
 
 
 @app.command("graph")
@@ -126,7 +163,7 @@ def graph_command(
     run: Annotated[Path, typer.Argument(help="Run folder holding evaluation.json.")],
 ) -> None:
     """Draw the accepted laws' dependency graph: RUN/dependency.dot, .svg and .png."""
-    pipeline.graph(RunDir(run), DISPLAY)
+    _pipeline().graph(_run(run), _display())
 
 
 @app.command("report")
@@ -136,7 +173,7 @@ def report_command(
     """Write RUN/report.md and RUN/report.html (self-contained): the config, the
     thresholds, the laws (the paper's Figures 3 and 4), the graph, the exploration,
     the push demos and the timings."""
-    pipeline.report(RunDir(run), DISPLAY)
+    _pipeline().report(_run(run), _display())
 
 
 @app.command("export")
@@ -144,7 +181,7 @@ def export_command(
     run: Annotated[Path, typer.Argument(help="Run folder holding evaluation.json.")],
     goal: Annotated[
         str, typer.Option("--goal", help="The pose problem's goal for the object, X,Y in m.")
-    ] = f"{DEFAULT_GOAL.x:g},{DEFAULT_GOAL.y:g}",
+    ] = DEFAULT_GOAL_TEXT,
     out: Annotated[
         Path | None, typer.Option("--out", help="Write into this folder instead of RUN.")
     ] = None,
@@ -154,10 +191,12 @@ def export_command(
 ) -> None:
     """Write the accepted laws as PDDL: RUN/domain-laws.pddl, domain-pose.pddl and problems
     (the pose domain only when the push law was accepted)."""
-    folder = RunDir(run)
+    from playpen.stages.push import parse_point
+
+    pipeline, folder = _pipeline(), _run(run)
     pipeline.evaluated(folder)
     target = parse_point(goal, "--goal", allow_yaw=True)
-    pipeline.export(folder, target, out, examples, DISPLAY)
+    pipeline.export(folder, target, out, examples, _display())
 
 
 @app.command("push")
@@ -182,8 +221,11 @@ def push_command(
     ] = None,
 ) -> None:
     """Plan a push in the pose domain and carry it out with the laws; RUN/push-<n>.json."""
-    folder = RunDir(run)
-    config, _, _ = pipeline.evaluated(folder)
+    from playpen import pushes
+    from playpen.stages.push import parse_point
+
+    folder = _run(run)
+    config, _, _ = _pipeline().evaluated(folder)
     target = parse_point(goal, "--goal", allow_yaw=True)
     where = None if start is None else parse_point(start, "--start")
     overrides = [] if tolerance is None else [f"plan.tolerance={tolerance!r}"]
@@ -223,8 +265,11 @@ def run_command(
     run's config is this one); --force redoes them all.
     """
     cfg = effective_config(config, set_, seed)
-    times = pipeline.run_pipeline(out, cfg, _workers(workers), force, DISPLAY)
-    print_summary(RunDir(out), times)
+    from playpen.report.summary import print_summary
+
+    workers = _workers(workers)
+    times = _pipeline(workers).run_pipeline(out, cfg, workers, force, _display())
+    print_summary(_run(out), times)
 
 
 @app.command("sweep")
@@ -272,7 +317,7 @@ def sweep_command(
             scheduler=scheduler,
             workers=_workers(workers),
             retries=retries,
-            display=DISPLAY,
+            display=_display(),
         )
     except KeyboardInterrupt:
         typer.echo(f"finished runs are kept in {out}; the same command continues", err=True)

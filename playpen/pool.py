@@ -11,9 +11,9 @@ names the modules its workers import (:data:`STAGE_MODULES`).
 
 The workers are forked from a *fork server*: a fresh process that imports
 those modules once, holds no thread of this one (the progress display), and
-forks each worker ready to work. The command line starts it first of all
-(:func:`start_server`, from :mod:`playpen.launch`), so that its imports run
-on the other core beside this process's own, and the pool's workers start
+forks each worker ready to work. A command that opens the pool starts it
+before it imports the stages (:func:`start_server`, from :mod:`playpen.cli`),
+so that its imports run on the other core beside this process's own, and the pool's workers start
 at once when the first stage asks for them. Called on their own, the stages
 open a pool of their own from the same server.
 """

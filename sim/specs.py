@@ -49,7 +49,7 @@ class WorldSpec:
     a circle of ``playpen_radius`` around the room's centre with no walls.
     ``physics_hz`` and ``solver_iterations`` trade accuracy for speed: 120 Hz
     with 20 iterations moves the robot within 1 % of 240 Hz with 50 (the
-    default of pybullet) at a third of the cost (docs/architecture.md).
+    default of pybullet) at a third of the cost (docs/decisions.md).
     """
 
     room_size: PositiveFloat = 4.0

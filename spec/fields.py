@@ -62,6 +62,7 @@ __all__ = [
     "OneOf",
     "PositiveFloat",
     "PositiveInt",
+    "accepted",
     "check_fields",
 ]
 
@@ -104,6 +105,13 @@ def check_fields(spec: Any) -> None:
         message = rule.problem(getattr(spec, name))
         if message is not None:
             raise BadField(name, message)
+
+
+def accepted(cls: type) -> tuple[tuple[str, str], ...]:
+    """What each field of the spec class ``cls`` accepts, in the words of its errors
+    (``("hz", "a positive number")``), in declaration order: the config reference
+    is written from these (:mod:`playpen.reference`)."""
+    return tuple((name, rule.text) for name, rule in _rules(cls))
 
 
 # --- rules, built once per spec class from its annotations --------------------

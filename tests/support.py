@@ -7,21 +7,42 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+import numpy as np
+from unified_planning.shortcuts import (
+    BoolType,
+    Fluent,
+    InstantaneousAction,
+    Object,
+    Problem,
+    UserType,
+)
+
 from learner.conjunction import Atom, Figures
 from learner.laws import ControlLaw
+from planner.lattice import PoseGeometry
 from playpen.cli import main
 from playpen.records import grounded_features
 
 __all__ = [
+    "ANGLES",
     "APPROACH",
     "CHAIN",
     "DOWN",
     "FEATURES",
+    "GEOMETRY",
+    "LEFT",
+    "MOVE",
+    "POSE_LAWS",
+    "POSE_PUSH",
     "PUSH",
+    "RIGHT",
+    "SMALL",
     "UP",
     "chain_pddl",
+    "corridor",
     "exit_code",
     "hand_law",
+    "room_scan",
     "run_cli",
 ]
 
@@ -97,3 +118,69 @@ def chain_pddl() -> tuple[str, str]:
 
 FEATURES = grounded_features()
 """What each grounded feature is (its owner and kind), as a run's laws.json carries it."""
+
+
+POSE_PUSH = hand_law(
+    "object-position",
+    "direction[robot-heading]",
+    [
+        Atom("min-distance", "<=", 0.2),
+        Atom("mean-index", ">=", -0.9),
+        Atom("mean-index", "<=", 0.8),
+    ],
+    drive=0.15,
+)
+MOVE = hand_law("robot-position", "direction[robot-heading]", drive=0.15)
+LEFT = hand_law("robot-heading-angle", "up", turn=0.3)
+RIGHT = hand_law("robot-heading-angle", "down", turn=-0.3)
+POSE_LAWS = [POSE_PUSH, MOVE, LEFT, RIGHT]
+"""The pose domain's laws, by hand: a push in contact within bearings, a drive, both turns."""
+GEOMETRY = PoseGeometry(cell=0.1, contact=0.34, reach=0.6, floor=0.6)
+SMALL = PoseGeometry(cell=0.1, contact=0.1, reach=0.2, floor=0.1)
+
+
+def corridor(cells: int, goal_cell: int, linked: bool = True) -> Problem:
+    """A robot at cell 0 of a corridor of ``cells``; the goal: stand in ``goal_cell``."""
+    cell = UserType("cell")
+    at = Fluent("at", BoolType(), c=cell)
+    link = Fluent("link", BoolType(), a=cell, b=cell)
+    move = InstantaneousAction("move", a=cell, b=cell)
+    a, b = move.parameters
+    move.add_precondition(at(a))
+    move.add_precondition(link(a, b))
+    move.add_effect(at(a), False)
+    move.add_effect(at(b), True)
+    problem = Problem("corridor")
+    problem.add_fluent(at, default_initial_value=False)
+    problem.add_fluent(link, default_initial_value=False)
+    problem.add_action(move)
+    objects = [Object(f"c{i}", cell) for i in range(cells)]
+    problem.add_objects(objects)
+    problem.set_initial_value(at(objects[0]), True)
+    for i in range(cells - 1):
+        if linked or i != cells // 2:
+            problem.set_initial_value(link(objects[i], objects[i + 1]), True)
+    problem.add_goal(at(objects[goal_cell]))
+    return problem
+
+
+ANGLES = np.radians(np.arange(180) - 89.5)
+
+
+def room_scan(pose: np.ndarray, half: float = 2.0, disc: tuple | None = None) -> np.ndarray:
+    """Ranges from ``pose`` to the walls of a square room, and to a disc (x, y, r) if given."""
+    heading = ANGLES + pose[2]
+    dx, dy = np.cos(heading), np.sin(heading)
+    with np.errstate(divide="ignore"):
+        tx = np.where(dx > 0, (half - pose[0]) / dx, (-half - pose[0]) / dx)
+        ty = np.where(dy > 0, (half - pose[1]) / dy, (-half - pose[1]) / dy)
+    ranges = np.minimum(np.abs(tx), np.abs(ty))
+    if disc is not None:
+        ox, oy = pose[0] - disc[0], pose[1] - disc[1]
+        b = ox * dx + oy * dy
+        c = ox * ox + oy * oy - disc[2] ** 2
+        root = b * b - c
+        with np.errstate(invalid="ignore"):
+            t = -b - np.sqrt(root)
+        ranges = np.where((root > 0) & (t > 0), np.minimum(ranges, t), ranges)
+    return ranges

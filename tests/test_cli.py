@@ -11,7 +11,6 @@ import numpy as np
 import pytest
 
 from playpen.config import Config, from_mapping
-from playpen.launch import runs_a_pool
 from playpen.rundir import TRACE_KEYS, TRACE_SCHEMA, RunDir
 from tests.support import run_cli
 
@@ -108,20 +107,15 @@ def test_a_trace_of_another_schema_is_named(tmp_path):
         run.read_trace()
 
 
-@pytest.mark.parametrize(
-    ("args", "pool"),
-    [
-        (["run", "--out", "r"], True),
-        (["--debug", "evaluate", "r", "--workers", "2"], True),
-        (["explore", "--out", "r", "--workers", "1"], False),
-        (["run", "--out", "r", "--workers=1"], False),
-        (["explore", "--help"], False),
-        (["learn", "r"], False),
-        ([], False),
-    ],
-)
-def test_the_fork_server_starts_first_only_for_a_command_that_runs_a_pool(args, pool):
-    assert runs_a_pool(args) is pool
+def test_a_malformed_command_or_one_without_a_pool_starts_no_fork_server(monkeypatch, capsys):
+    import playpen.pool
+
+    started = []
+    monkeypatch.setattr(playpen.pool, "start_server", lambda *a: started.append(a))
+    assert run_cli(capsys, "run", "--bogus")[0] == 2
+    assert run_cli(capsys, "config")[0] == 0
+    assert run_cli(capsys, "learn", "/nonexistent/run")[0] == 2
+    assert started == []
 
 
 def test_the_installed_command_runs_without_a_traceback(tmp_path):

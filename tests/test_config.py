@@ -36,7 +36,7 @@ REQUIRED_KEYS = [
 def test_defaults_follow_the_paper_but_for_the_length_of_babbling():
     c = Config()
     assert c.explore.motor_commands == ((0.15, 0.0), (0.0, 0.3), (0.0, -0.3))
-    assert c.explore.episodes == 8  # the paper: 4 (docs/architecture.md, Exploration length)
+    assert c.explore.episodes == 8  # the paper: 4 (docs/decisions.md, Exploration length)
     assert c.explore.minutes == 5.0
     assert c.explore.hold_seconds == 2.0
     assert c.world.playpen_radius == 0.6

@@ -18,28 +18,7 @@ from grounding.segment import find_objects, object_of_interest
 from grounding.specs import GroundingSpec
 from grounding.tracking import Tracker, moved_spans
 from spec.fields import BadField
-
-ANGLES = np.radians(np.arange(180) - 89.5)
-
-
-def _room_scan(pose: np.ndarray, half: float = 2.0, disc: tuple | None = None) -> np.ndarray:
-    """Ranges from ``pose`` to the walls of a square room, and to a disc (x, y, r) if given."""
-    heading = ANGLES + pose[2]
-    dx, dy = np.cos(heading), np.sin(heading)
-    with np.errstate(divide="ignore"):
-        tx = np.where(dx > 0, (half - pose[0]) / dx, (-half - pose[0]) / dx)
-        ty = np.where(dy > 0, (half - pose[1]) / dy, (-half - pose[1]) / dy)
-    ranges = np.minimum(np.abs(tx), np.abs(ty))
-    if disc is not None:
-        ox, oy = pose[0] - disc[0], pose[1] - disc[1]
-        b = ox * dx + oy * dy
-        c = ox * ox + oy * oy - disc[2] ** 2
-        root = b * b - c
-        with np.errstate(invalid="ignore"):
-            t = -b - np.sqrt(root)
-        ranges = np.where((root > 0) & (t > 0), np.minimum(ranges, t), ranges)
-    return ranges
-
+from tests.support import ANGLES, room_scan
 
 # --- scans ----------------------------------------------------------------
 
@@ -72,7 +51,7 @@ def room_grid() -> OccupancyGrid:
     poses = np.column_stack(
         (rng.uniform(-0.5, 0.5, 200), rng.uniform(-0.5, 0.5, 200), rng.uniform(-3, 3, 200))
     )
-    ranges = np.array([_room_scan(p) for p in poses]) + rng.normal(0, 0.01, (200, 180))
+    ranges = np.array([room_scan(p) for p in poses]) + rng.normal(0, 0.01, (200, 180))
     return OccupancyGrid.build(ranges, ANGLES, poses, 4.0, GroundingSpec(map_stride=1))
 
 
@@ -86,19 +65,19 @@ def test_walls_are_static_and_the_open_floor_is_vacant(room_grid):
 
 def test_an_object_in_seen_vacant_space_is_its_own_image(room_grid):
     pose = np.array([-0.5, 0.0, 0.0])
-    scan = _room_scan(pose, disc=(0.3, 0.1, 0.14))
+    scan = room_scan(pose, disc=(0.3, 0.1, 0.14))
     images = find_objects(scan, ANGLES, pose, room_grid, 4.0, 0.08, 3)
     assert len(images) == 1
     image = images[0]
     assert np.allclose(np.hypot(*(image.points - [0.3, 0.1]).T), 0.14, atol=1e-6)
     assert object_of_interest(images) is image
     # the same scan without the disc shows nothing
-    assert find_objects(_room_scan(pose), ANGLES, pose, room_grid, 4.0, 0.08, 3) == []
+    assert find_objects(room_scan(pose), ANGLES, pose, room_grid, 4.0, 0.08, 3) == []
 
 
 def test_missing_rays_never_join_an_object(room_grid):
     pose = np.array([-0.5, 0.0, 0.0])
-    scan = _room_scan(pose, disc=(0.3, 0.1, 0.14))
+    scan = room_scan(pose, disc=(0.3, 0.1, 0.14))
     full = find_objects(scan, ANGLES, pose, room_grid, 4.0, 0.08, 3)[0]
     middle = (full.first + full.last) // 2
     scan[middle] = np.nan
@@ -108,7 +87,7 @@ def test_missing_rays_never_join_an_object(room_grid):
 
 def test_an_image_beside_a_dropped_ray_is_blanked_only_where_a_wall_should_answer(room_grid):
     pose = np.array([-0.5, 0.0, 0.0])
-    scan = _room_scan(pose, disc=(0.3, 0.1, 0.14))
+    scan = room_scan(pose, disc=(0.3, 0.1, 0.14))
     whole = find_objects(scan, ANGLES, pose, room_grid, 4.0, 0.08, 3)[0]
     assert not whole.blanked
     dropped = scan.copy()
@@ -135,8 +114,8 @@ def test_a_seen_move_marks_where_the_object_vanished_and_where_it_turned_up():
 
 def test_two_objects_apart_in_range_are_two_images(room_grid):
     pose = np.array([-0.6, 0.0, 0.0])
-    near = _room_scan(pose, disc=(-0.1, 0.0, 0.12))
-    far = _room_scan(pose, disc=(0.6, 0.25, 0.12))
+    near = room_scan(pose, disc=(-0.1, 0.0, 0.12))
+    far = room_scan(pose, disc=(0.6, 0.25, 0.12))
     scan = np.minimum(near, far)
     images = find_objects(scan, ANGLES, pose, room_grid, 4.0, 0.08, 3)
     assert len(images) == 2
@@ -205,7 +184,7 @@ def test_robot_pose_features_get_the_configured_noise(room_grid):
     from grounding.grounder import Grounder
 
     pose = np.array([0.2, -0.1, 0.7])
-    scan = _room_scan(pose)
+    scan = room_scan(pose)
     quiet = Grounder(room_grid, ANGLES, 4.0, GroundingSpec(), [], np.random.default_rng(0))
     frame = quiet.step(scan, pose, 0.0)
     assert frame.features["robot-position"] == pytest.approx((0.2, -0.1))
@@ -229,7 +208,7 @@ def test_the_range_noise_is_measured_from_the_scans(sigma):
     poses = np.column_stack(
         (rng.uniform(-0.5, 0.5, 100), rng.uniform(-0.5, 0.5, 100), rng.uniform(-3, 3, 100))
     )
-    clean = np.array([_room_scan(p, disc=(0.2, 0.1, 0.14)) for p in poses])
+    clean = np.array([room_scan(p, disc=(0.2, 0.1, 0.14)) for p in poses])
     assert range_noise(clean, 4.0) < 0.002  # only the surfaces' curvature and corners
     noisy = clean + rng.normal(0, sigma, clean.shape)
     assert range_noise(noisy, 4.0) == pytest.approx(sigma, rel=0.05)
@@ -259,7 +238,7 @@ def test_a_noisier_laser_keeps_a_wider_guard_before_the_walls(room_grid):
     poses = np.column_stack(
         (rng.uniform(-0.5, 0.5, 200), rng.uniform(-0.5, 0.5, 200), rng.uniform(-3, 3, 200))
     )
-    ranges = np.array([_room_scan(p) for p in poses]) + rng.normal(0, 0.03, (200, 180))
+    ranges = np.array([room_scan(p) for p in poses]) + rng.normal(0, 0.03, (200, 180))
     grid = OccupancyGrid.build(ranges, ANGLES, poses, 4.0, GroundingSpec(map_stride=1))
     assert grid.range_noise == pytest.approx(0.03, rel=0.05)
     assert room_grid.range_noise == pytest.approx(0.01, rel=0.05)
@@ -304,7 +283,7 @@ def test_a_box_face_seen_whole_pins_its_pose_and_a_face_half_hidden_does_not(roo
     # the robot faces the long face squarely, 0.35 m off: one face is seen, whole, near
     # enough that 4 rays span 2.5 cm of it (a push's contact is nearer still)
     robot = np.array([0.3, -0.39, math.pi / 2])
-    scan = np.minimum(_room_scan(robot), _box_ranges(robot, centre, length, width))
+    scan = np.minimum(room_scan(robot), _box_ranges(robot, centre, length, width))
     grounder = Grounder(room_grid, ANGLES, 4.0, spec, [model], np.random.default_rng(0))
     images = [grounder.perceive(scan, robot) for _ in range(2)]
     assert images[0] is not None
@@ -317,14 +296,14 @@ def test_a_box_face_seen_whole_pins_its_pose_and_a_face_half_hidden_does_not(roo
         assert np.isnan(position).all()
     # from 0.8 m, 4 rays span 5.6 cm of the face: a slide that large would go unseen
     far = np.array([0.3, -0.84, math.pi / 2])
-    scan_far = np.minimum(_room_scan(far), _box_ranges(far, centre, length, width))
+    scan_far = np.minimum(room_scan(far), _box_ranges(far, centre, length, width))
     distant = Grounder(room_grid, ANGLES, 4.0, spec, [model], np.random.default_rng(0))
     for k in range(2):
         frame = distant.step(scan_far, far, 0.1 * k)
     assert frame.rays >= spec.class_min_rays
     assert np.isnan(frame.features["object-position"]).all()
     # a post nearer the robot hides the face's left end: the image is not the whole outline
-    hidden = np.minimum(scan, _room_scan(robot, disc=(0.23, -0.23, 0.02)))
+    hidden = np.minimum(scan, room_scan(robot, disc=(0.23, -0.23, 0.02)))
     other = Grounder(room_grid, ANGLES, 4.0, spec, [model], np.random.default_rng(0))
     image = other.perceive(hidden, robot)
     assert image is not None

@@ -107,7 +107,7 @@ APPLICATION = ("base", "playpen.measure", "playpen.stages", "playpen.report", "p
 """The application's own layers, lowest first: the base modules (config, errors, run
 folder, records, pool), what only tests and benchmarks use (measure), the stages, the
 report, then the pipeline (and its pushes, the Gymnasium registration, the sweeps) and
-the command line (and its entry point)."""
+the command line (and its entry point, and the docs' references generated from it)."""
 
 
 def _application_layer(module: str) -> int:
@@ -121,6 +121,7 @@ def _application_layer(module: str) -> int:
         "playpen.cli",
         "playpen.launch",
         "playpen.__main__",
+        "playpen.reference",
     )
     if module in top or module.startswith("playpen.sweep"):
         return len(APPLICATION) - 1
@@ -142,3 +143,17 @@ def test_the_application_imports_downwards_too():
             elif other.startswith("playpen.measure.") and _application_layer(name) != 1:
                 wrong.append(f"{name} imports {other} (for tests and benchmarks only)")
     assert not wrong, "\n".join(wrong)
+
+
+def test_tests_import_only_the_support_module_and_the_project():
+    here = Path(__file__).resolve().parent
+    for path in sorted(here.glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = []
+            if isinstance(node, ast.ImportFrom) and node.module:
+                names = [node.module]
+            elif isinstance(node, ast.Import):
+                names = [alias.name for alias in node.names]
+            for name in names:
+                if name == "tests" or name.startswith("tests."):
+                    assert name == "tests.support", f"{path.name} imports {name}"

@@ -11,7 +11,7 @@ from grounding.localise import BackgroundMap, localise_episode, map_points
 from grounding.noise import follow_localise_noise
 from grounding.specs import LocaliseSpec
 from playpen.measure.pose import pose_error
-from tests.test_grounding_units import ANGLES, _room_scan
+from tests.support import ANGLES, room_scan
 
 
 def _drive(frames: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -44,7 +44,7 @@ def _scans(
         disc = None
         if disc_ahead:  # an object pushed along just in front of the robot
             disc = (pose[0] + 0.3 * math.cos(pose[2]), pose[1] + 0.3 * math.sin(pose[2]), 0.1)
-        scans.append(_room_scan(pose, disc=disc) + rng.normal(0, noise, len(ANGLES)))
+        scans.append(room_scan(pose, disc=disc) + rng.normal(0, noise, len(ANGLES)))
     return np.array(scans)
 
 

@@ -12,7 +12,8 @@ from planner.pose import pose_domain
 from planner.solve import PlanStep
 from sim.types import Command
 from tests.support import FEATURES
-from tests.test_planner_pose import LAWS, PUSH
+from tests.support import POSE_LAWS as LAWS
+from tests.support import POSE_PUSH as PUSH
 
 CELL = 0.1
 CONTACT = 0.34

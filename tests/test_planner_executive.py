@@ -188,7 +188,7 @@ def test_memory_never_makes_the_target_run_on_what_it_cannot_see():
 def test_the_stretch_passes_only_the_bound_a_law_has_gone_past():
     # a turning law learned inside the view by a margin (|mean-index| <= 1.1), called to
     # bring in an object at the very edge (1.3), has yet to reach its bound: not passed
-    # (measured: passing it too lowered the push law's precision, docs/architecture.md)
+    # (measured: passing it too lowered the push law's precision, docs/decisions.md)
     down = law(
         "mean-index",
         "down",

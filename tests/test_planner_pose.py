@@ -18,25 +18,10 @@ from planner.replay import schemas_of
 from planner.sas import _bindings
 from planner.solve import Status, solve
 from planner.writing import pddl_texts
-from tests.support import FEATURES
+from tests.support import FEATURES, GEOMETRY, LEFT, MOVE, RIGHT, SMALL
+from tests.support import POSE_LAWS as LAWS
+from tests.support import POSE_PUSH as PUSH
 from tests.support import hand_law as law
-
-PUSH = law(
-    "object-position",
-    "direction[robot-heading]",
-    [
-        Atom("min-distance", "<=", 0.2),
-        Atom("mean-index", ">=", -0.9),
-        Atom("mean-index", "<=", 0.8),
-    ],
-    drive=0.15,
-)
-MOVE = law("robot-position", "direction[robot-heading]", drive=0.15)
-LEFT = law("robot-heading-angle", "up", turn=0.3)
-RIGHT = law("robot-heading-angle", "down", turn=-0.3)
-LAWS = [PUSH, MOVE, LEFT, RIGHT]
-GEOMETRY = PoseGeometry(cell=0.1, contact=0.34, reach=0.6, floor=0.6)
-SMALL = PoseGeometry(cell=0.1, contact=0.1, reach=0.2, floor=0.1)
 
 
 def _action(text: str, name: str) -> str:
@@ -348,9 +333,10 @@ def test_the_pose_pddl_is_the_same_text_in_every_process():
     import sys
 
     script = (
-        "from tests.test_planner_pose import LAWS, SMALL, PoseState, pose_domain, pddl_texts\n"
-        "from tests.support import FEATURES\n"
-        "d = pose_domain(LAWS, SMALL, FEATURES)\n"
+        "from planner.lattice import PoseState\nfrom planner.pose import pose_domain\n"
+        "from planner.writing import pddl_texts\n"
+        "from tests.support import FEATURES, POSE_LAWS, SMALL\n"
+        "d = pose_domain(POSE_LAWS, SMALL, FEATURES)\n"
         "print(pddl_texts(d.problem(PoseState((-1, 0), (-2, 0), 0), (0.0, 0.0)))[0])\n"
     )
     texts = set()

@@ -24,9 +24,8 @@ from planner.replan import Replanner
 from planner.replay import replay, schemas_of
 from planner.sas import sas_task
 from planner.solve import Status, solve
-from tests.support import FEATURES
-from tests.test_planner_pose import GEOMETRY, LAWS
-from tests.test_planner_solve import _corridor
+from tests.support import FEATURES, GEOMETRY, corridor
+from tests.support import POSE_LAWS as LAWS
 
 GOAL = (0.1, -0.1)
 
@@ -72,7 +71,7 @@ def test_replans_reuse_one_translation_and_find_the_plans_a_fresh_solve_finds():
 
 def test_a_start_the_kept_task_dropped_is_translated_afresh():
     # a one-way corridor c0 -> c1 -> c2, started from c1: c0 is unreachable
-    problem = _corridor(3, 2)
+    problem = corridor(3, 2)
     at = problem.fluent("at")
     problem.set_initial_value(at(problem.object("c0")), False)
     problem.set_initial_value(at(problem.object("c1")), True)

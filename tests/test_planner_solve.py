@@ -9,44 +9,16 @@ import pytest
 from unified_planning.shortcuts import (
     BoolType,
     Fluent,
-    InstantaneousAction,
-    Object,
-    Problem,
-    UserType,
 )
 
 from planner.errors import PlannerError
 from planner.solve import PlanStep, Status, solve
-
-
-def _corridor(cells: int, goal_cell: int, linked: bool = True) -> Problem:
-    """A robot at cell 0 of a corridor of ``cells``; the goal: stand in ``goal_cell``."""
-    cell = UserType("cell")
-    at = Fluent("at", BoolType(), c=cell)
-    link = Fluent("link", BoolType(), a=cell, b=cell)
-    move = InstantaneousAction("move", a=cell, b=cell)
-    a, b = move.parameters
-    move.add_precondition(at(a))
-    move.add_precondition(link(a, b))
-    move.add_effect(at(a), False)
-    move.add_effect(at(b), True)
-    problem = Problem("corridor")
-    problem.add_fluent(at, default_initial_value=False)
-    problem.add_fluent(link, default_initial_value=False)
-    problem.add_action(move)
-    objects = [Object(f"c{i}", cell) for i in range(cells)]
-    problem.add_objects(objects)
-    problem.set_initial_value(at(objects[0]), True)
-    for i in range(cells - 1):
-        if linked or i != cells // 2:
-            problem.set_initial_value(link(objects[i], objects[i + 1]), True)
-    problem.add_goal(at(objects[goal_cell]))
-    return problem
+from tests.support import corridor
 
 
 @pytest.mark.parametrize("planner", ["fast-downward", "pyperplan"])
 def test_a_solvable_problem_gets_a_validated_plan(planner):
-    result = solve(_corridor(4, 3), planner=planner)
+    result = solve(corridor(4, 3), planner=planner)
     assert result.status is Status.SOLVED
     assert result.solved
     assert result.steps == tuple(PlanStep("move", (f"c{i}", f"c{i + 1}")) for i in range(3))
@@ -55,22 +27,22 @@ def test_a_solvable_problem_gets_a_validated_plan(planner):
 
 @pytest.mark.parametrize("planner", ["fast-downward", "pyperplan"])
 def test_a_broken_corridor_is_unsolvable(planner):
-    result = solve(_corridor(6, 5, linked=False), planner=planner)
+    result = solve(corridor(6, 5, linked=False), planner=planner)
     assert result.status is Status.UNSOLVABLE
     assert result.steps == ()
 
 
 @pytest.mark.parametrize("planner", ["fast-downward", "pyperplan"])
 def test_running_out_of_time_is_a_timeout(planner):
-    result = solve(_corridor(4, 3), planner=planner, timeout=0.005)
+    result = solve(corridor(4, 3), planner=planner, timeout=0.005)
     assert result.status is Status.TIMEOUT
 
 
 def test_bad_arguments_are_named():
     with pytest.raises(PlannerError, match="planner: expected one of fast-downward, pyperplan"):
-        solve(_corridor(2, 1), planner="lama")
+        solve(corridor(2, 1), planner="lama")
     with pytest.raises(PlannerError, match="timeout"):
-        solve(_corridor(2, 1), timeout=0)
+        solve(corridor(2, 1), timeout=0)
 
 
 def test_fast_downward_runs_outside_the_working_directory(tmp_path, monkeypatch):
@@ -88,7 +60,7 @@ def test_fast_downward_runs_outside_the_working_directory(tmp_path, monkeypatch)
 
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(subprocess, "Popen", spy)
-    assert solve(_corridor(4, 3)).status is Status.SOLVED
+    assert solve(corridor(4, 3)).status is Status.SOLVED
     assert seen
     assert all(Path(where).resolve() != tmp_path.resolve() for where in seen)
     assert list(tmp_path.iterdir()) == []
@@ -97,7 +69,7 @@ def test_fast_downward_runs_outside_the_working_directory(tmp_path, monkeypatch)
 def test_a_problem_read_as_its_true_facts_plans_the_same_and_refuses_a_true_default():
     from planner.facts import facts_only
 
-    problem = _corridor(5, 4)
+    problem = corridor(5, 4)
     facts = facts_only(problem)
     assert set(facts.initial_values) == set(problem.explicit_initial_values)
     assert len(problem.initial_values) > len(facts.initial_values)  # every false grounding
