@@ -7,10 +7,12 @@ frame (what the robot perceives, and apart from it the truth kept for
 records), one acts (a command held for one frame, the physics stepped, the
 experimenter tending). The :class:`~agent.runner.LawRunner` decides a command
 every learner step through the back-chaining executive and holds it.
-Exploration (:mod:`agent.explore`), evaluation episodes
-(:mod:`agent.evaluation`) and pushes (:mod:`agent.push`) are short policies
-over these. Two Gymnasium environments run on the same body: the bare
-playpen (:mod:`agent.env`) and the push task (:mod:`agent.pushenv`),
+:mod:`agent.loop` is the one place a frame is sensed, decided on, acted on
+and recorded: exploration (:mod:`agent.explore`) and evaluation episodes
+(:mod:`agent.evaluation`) are policies and recorders over its
+:func:`~agent.loop.run`, and two Gymnasium environments step through its
+single-frame form (:func:`~agent.loop.advance`): the bare playpen
+(:mod:`agent.env`) and the push task (:mod:`agent.pushenv`),
 goal-conditioned, on which the push's planner-and-laws agent
 (:class:`agent.pushagent.PushAgent`) is one policy among any.
 

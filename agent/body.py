@@ -34,7 +34,7 @@ then the only error on it). The truth is in :class:`Truth` either way.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Self
 
@@ -216,7 +216,6 @@ class Body:
         self._placed: str | None = None
         self._moved = True
         self._last: Command | None = None
-        self._watchers: list[Callable[[Sensed], None]] = []
 
     def __enter__(self) -> Self:
         return self
@@ -282,11 +281,7 @@ class Body:
             return None
         return self.spec.localise.start_error, self.spec.localise.start_heading_error
 
-    def watch(self, watcher: Callable[[Sensed], None]) -> None:
-        """Call ``watcher`` with every frame sensed from now on (a belief kept over time)."""
-        self._watchers.append(watcher)
-
-    # --- the loop ---------------------------------------------------------
+    # --- a frame: sensed, then acted on (agent.loop runs them) ---------------
 
     def sense(self) -> Sensed:
         """Sense the present frame: scan, ground (with perception), and note the truth."""
@@ -311,8 +306,6 @@ class Body:
             self.seconds, pose, ranges, features, odometry, track, moved, ago, cut, named
         )
         sensed = Sensed(self.percept, Truth(true, object_id, object_pose, self._moved))
-        for watcher in self._watchers:
-            watcher(sensed)
         return sensed
 
     def act(self, command: Command) -> None:

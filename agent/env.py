@@ -29,6 +29,7 @@ import gymnasium as gym
 import numpy as np
 
 from agent.body import Body, Sensed
+from agent.loop import advance
 from agent.specs import BodySpec
 from grounding.specs import DEFAULT_POSE_SOURCE
 from sim.specs import (
@@ -94,7 +95,6 @@ class PlaypenEnv(gym.Env):
         limits = np.array([robot_spec.max_drive, robot_spec.max_turn], dtype=np.float32)
         self.action_space = gym.spaces.Box(-limits, limits, dtype=np.float32)
         self._body: Body | None = None
-        self._sensed: Sensed | None = None
         self._frame = 0
         self._resets = 0
 
@@ -119,7 +119,7 @@ class PlaypenEnv(gym.Env):
         self._body.present(objects[self._resets % len(objects)])
         self._resets += 1
         self._frame = 0
-        return self._sense()
+        return self._observe(self._body.sense())
 
     def step(
         self, action: np.ndarray
@@ -127,10 +127,10 @@ class PlaypenEnv(gym.Env):
         if self._body is None:
             raise RuntimeError("call reset() before step()")
         drive, turn = np.clip(action, self.action_space.low, self.action_space.high)
-        self._body.act(Command(float(drive), float(turn)))
+        sensed = advance(self._body, Command(float(drive), float(turn)))
         self._frame += 1
         truncated = self._frame >= self._max_frames
-        observation, info = self._sense()
+        observation, info = self._observe(sensed)
         return observation, 0.0, False, truncated, info
 
     def inject(self, kind: str) -> None:
@@ -158,9 +158,8 @@ class PlaypenEnv(gym.Env):
             self._body.close()
             self._body = None
 
-    def _sense(self) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+    def _observe(self, sensed: Sensed) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         assert self._body is not None
-        sensed = self._body.sense()
         truth = sensed.truth
         observation = {
             "ranges": sensed.percept.ranges.astype(np.float32),

@@ -5,7 +5,9 @@ take turns (``turn`` frames each, cycling), and outside the playpen the robot
 homes until it is ``reentry`` inside the edge again. Inside, the
 :class:`~agent.runner.LawRunner` runs the target law through the
 back-chaining executive over the laws in play, deciding every learner step;
-the robot perceives online (:class:`~agent.body.Perception`).
+the robot perceives online (:class:`~agent.body.Perception`). The episode
+runs in the robot's frame loop (:func:`agent.loop.run`): the law under test
+is its policy, :class:`EpisodeArrays` its recorder.
 
 How long the episode runs is the caller's: at most ``frames``, and when a
 ``look`` is given it is asked, between two decisions, every ``look_every``
@@ -21,12 +23,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from agent.body import Body, Perception, Sensed
+from agent.loop import run
 from agent.runner import LawRunner
 from agent.specs import BodySpec
 from grounding.features import FEATURES
 from learner.laws import ControlLaw
 from planner.executive import PAPER, Chaining
 from sim.policies import ExplorationPolicy
+from sim.types import Command
 
 __all__ = ["EvaluationSchedule", "evaluation_episode", "homing_reentry"]
 
@@ -81,12 +85,7 @@ def evaluation_episode(
     chosen), meaningful where ``decided``.
     """
     noise_rng, hand_rng, choice_rng, grounding_rng, odometry_rng, faults_rng = rngs
-    n = schedule.frames
-    turn = max(schedule.turn, 1)
-    names = spec.experimenter.objects
-    reentry = homing_reentry(spec, motors, schedule.decide_every)
-    arrays = EpisodeArrays(n)
-    stop = n
+    arrays = EpisodeArrays(schedule.frames)
     runner = LawRunner(laws, motors, schedule.decide_every, choice_rng, chaining)
     with Body(
         spec,
@@ -97,41 +96,64 @@ def evaluation_episode(
         odometry_rng=odometry_rng,
         faults_rng=faults_rng,
     ) as body:
-        # the policy only homes here (inside, the runner chooses): it draws nothing
-        policy = ExplorationPolicy(
+        # the babbling policy only homes here (inside, the runner chooses): it draws nothing
+        reentry = homing_reentry(spec, motors, schedule.decide_every)
+        homing = ExplorationPolicy(
             motors, hold_frames, spec.world.playpen_radius, spec.rate_hz, choice_rng, reentry
         )
-        made = looked = 0  # decisions so far, and when the evidence was last looked at
-        for k in range(n):
-            if k % turn == 0 and (k == 0 or len(names) > 1):
-                body.present(names[(k // turn) % len(names)])
-                runner.release()
-                runner.forget()
-            if (
-                schedule.look is not None
-                and k >= schedule.earliest
-                and made >= looked + schedule.look_every
-                and runner.idle
-            ):
-                looked = made
-                if schedule.look(arrays.upto(k)):
-                    stop = k
-                    break
-            sensed = body.sense()
-            arrays.record(k, sensed)
-            pose = sensed.percept.pose
-            if not policy.returning(pose):
-                command, decision = runner.step(target, sensed.percept.features)
-                if decision is not None:
-                    arrays.decided[k] = True
-                    arrays.ran[k] = decision.law == target
-                    made += 1
-            else:
-                runner.release()
-                command = policy.homing(pose)
-            arrays.motor[k] = command
-            body.act(command)
+        trial = _Trial(body, runner, homing, target, schedule, arrays, spec.experimenter.objects)
+        stop = run(body, trial, arrays, schedule.frames)
     return arrays.upto(stop)
+
+
+class _Trial:
+    """The law under test as a frame policy (:class:`agent.loop.FramePolicy`): the
+    objects take turns, the evidence is looked at between decisions, the robot homes
+    outside the playpen and runs the target law (back-chaining) inside it."""
+
+    def __init__(
+        self,
+        body: Body,
+        runner: LawRunner,
+        homing: ExplorationPolicy,
+        target: str,
+        schedule: EvaluationSchedule,
+        arrays: EpisodeArrays,
+        names: Sequence[str],
+    ) -> None:
+        self.body, self.runner, self.homing, self.target = body, runner, homing, target
+        self.schedule, self.arrays, self.names = schedule, arrays, names
+        self.turn = max(schedule.turn, 1)
+        self.made = self.looked = 0  # decisions so far, and when the evidence was last looked at
+
+    def begin(self, frame: int) -> bool:
+        schedule, runner = self.schedule, self.runner
+        if frame % self.turn == 0 and (frame == 0 or len(self.names) > 1):
+            self.body.present(self.names[(frame // self.turn) % len(self.names)])
+            runner.release()
+            runner.forget()
+        if (
+            schedule.look is not None
+            and frame >= schedule.earliest
+            and self.made >= self.looked + schedule.look_every
+            and runner.idle
+        ):
+            self.looked = self.made
+            if schedule.look(self.arrays.upto(frame)):
+                return False
+        return True
+
+    def decide(self, frame: int, sensed: Sensed) -> Command:
+        pose = sensed.percept.pose
+        if self.homing.returning(pose):
+            self.runner.release()
+            return self.homing.homing(pose)
+        command, decision = self.runner.step(self.target, sensed.percept.features)
+        if decision is not None:
+            self.arrays.decided[frame] = True
+            self.arrays.ran[frame] = decision.law == self.target
+            self.made += 1
+        return command
 
 
 class EpisodeArrays:
@@ -149,8 +171,10 @@ class EpisodeArrays:
         self.decided = np.zeros(n, dtype=bool)
         self.ran = np.zeros(n, dtype=bool)
 
-    def record(self, k: int, sensed: Sensed) -> None:
-        """Frame ``k``'s percept and truth."""
+    def record(self, k: int, sensed: Sensed, command: Command, struck: int = 0) -> None:
+        """Frame ``k``'s percept and truth, and the command then held
+        (:class:`agent.loop.Recorder`; a fault that struck is not kept here)."""
+        self.motor[k] = command
         self.robot_pose[k] = sensed.percept.pose
         self.truth_robot_pose[k] = sensed.truth.robot
         if sensed.truth.object_pose is not None:

@@ -1,11 +1,12 @@
 """Exploration: the robot babbles its motors while the experimenter tends the playpen.
 
-Each frame the body senses, the babbling policy
-(:class:`~sim.policies.ExplorationPolicy`: a random command of the motor set
-held for ``hold_frames``, homing outside the playpen) picks a command from the
-robot's pose, and the body acts. The episode's arrays record what was sensed,
-the command then sent, and the truth (the object's pose, the experimenter's
-hand) for records.
+The babbling policy (:class:`~sim.policies.ExplorationPolicy`: a random
+command of the motor set held for ``hold_frames``, homing outside the
+playpen) runs in the robot's frame loop (:func:`agent.loop.run`), picking a
+command from the robot's pose each frame; :class:`ExplorationRecord` keeps
+what was sensed, the command then sent, and the truth (the object's pose,
+the experimenter's hand) for records, in the arrays
+:data:`EXPLORATION_COLUMNS` declares.
 """
 
 from __future__ import annotations
@@ -14,14 +15,68 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from agent.body import Body
+from agent.body import Body, Sensed
+from agent.loop import run
 from agent.specs import BodySpec
 from sim.policies import ExplorationPolicy
-from sim.specs import FAULT_KINDS
+from sim.types import Command
 
-__all__ = ["explore_episode"]
+__all__ = ["EXPLORATION_COLUMNS", "ExplorationRecord", "explore_episode"]
 
 _REPORT_EVERY = 100  # frames between progress reports
+
+EXPLORATION_COLUMNS: dict[str, tuple[type, tuple[str, ...]]] = {
+    "ranges": (np.float32, ("rays",)),
+    "robot_pose": (np.float64, ("3",)),
+    "odometry_pose": (np.float64, ("3",)),
+    "truth_robot_pose": (np.float64, ("3",)),
+    "motor": (np.float64, ("2",)),
+    "hand_moved": (np.bool_, ()),
+    "object_id": (np.int8, ()),
+    "truth_object_pose": (np.float64, ("3",)),
+    "fault_struck": (np.int8, ()),
+}
+"""What an exploration episode records per frame, declared once: each array's dtype and
+its dimensions after the frames (``rays``: the laser's)."""
+
+
+class ExplorationRecord:
+    """An exploration episode's frames, in the arrays :data:`EXPLORATION_COLUMNS` declares."""
+
+    def __init__(self, frames: int, rays: int) -> None:
+        sizes = {"rays": rays}
+        self.arrays = {
+            name: np.zeros((frames, *(sizes.get(d) or int(d) for d in dims)), dtype=dtype)
+            for name, (dtype, dims) in EXPLORATION_COLUMNS.items()
+        }
+        self.arrays["truth_object_pose"][:] = np.nan  # NaN while no object is down
+
+    def record(self, frame: int, sensed: Sensed, command: Command, struck: int) -> None:
+        """Keep frame ``frame`` (:class:`agent.loop.Recorder`)."""
+        percept, true, arrays = sensed.percept, sensed.truth, self.arrays
+        arrays["robot_pose"][frame] = percept.pose
+        arrays["odometry_pose"][frame] = percept.odometry
+        arrays["truth_robot_pose"][frame] = true.robot
+        arrays["ranges"][frame] = percept.ranges
+        arrays["hand_moved"][frame] = true.hand_moved
+        arrays["object_id"][frame] = true.object_id
+        if true.object_pose is not None:
+            arrays["truth_object_pose"][frame] = true.object_pose
+        arrays["motor"][frame] = command
+        arrays["fault_struck"][frame] = struck
+
+
+class _Babbling:
+    """The babbling policy as a frame policy (:class:`agent.loop.FramePolicy`)."""
+
+    def __init__(self, policy: ExplorationPolicy) -> None:
+        self.policy = policy
+
+    def begin(self, frame: int) -> bool:
+        return True
+
+    def decide(self, frame: int, sensed: Sensed) -> Command:
+        return self.policy.act(sensed.percept.pose)
 
 
 def explore_episode(
@@ -47,15 +102,7 @@ def explore_episode(
     ``progress`` is called with a number of frames just done.
     """
     noise_rng, hand_rng, policy_rng, odometry_rng, faults_rng = rngs
-    ranges = np.empty((frames, spec.laser.rays), dtype=np.float32)
-    robot_pose = np.empty((frames, 3))
-    odometry_pose = np.empty((frames, 3))
-    truth_robot_pose = np.empty((frames, 3))
-    motor = np.empty((frames, 2))
-    hand_moved = np.zeros(frames, dtype=bool)
-    object_id = np.empty(frames, dtype=np.int8)
-    truth = np.full((frames, 3), np.nan)
-    struck = np.zeros(frames, dtype=np.int8)
+    record = ExplorationRecord(frames, spec.laser.rays)
     with Body(
         spec, noise_rng, hand_rng=hand_rng, odometry_rng=odometry_rng, faults_rng=faults_rng
     ) as body:
@@ -63,39 +110,7 @@ def explore_episode(
         policy = ExplorationPolicy(
             motors, hold_frames, spec.world.playpen_radius, spec.rate_hz, policy_rng
         )
-        for k in range(frames):
-            sensed = body.sense()
-            percept, true = sensed.percept, sensed.truth
-            robot_pose[k] = percept.pose
-            odometry_pose[k] = percept.odometry
-            truth_robot_pose[k] = true.robot
-            ranges[k] = percept.ranges
-            hand_moved[k] = true.hand_moved
-            object_id[k] = true.object_id
-            if true.object_pose is not None:
-                truth[k] = true.object_pose
-            command = policy.act(percept.pose)
-            motor[k] = command
-            events = len(body.faults.events)
-            body.act(command)
-            if len(body.faults.events) > events:
-                struck[k] = 1 + FAULT_KINDS.index(body.faults.events[events].kind)
-            if progress is not None and (k + 1) % _REPORT_EVERY == 0:
-                progress(_REPORT_EVERY)
+        run(body, _Babbling(policy), record, frames, progress, _REPORT_EVERY)
         angles = body.world.angles.copy()
         object_names = np.array(body.world.object_names)
-    if progress is not None:
-        progress(frames % _REPORT_EVERY)
-    return {
-        "ranges": ranges,
-        "angles": angles,
-        "robot_pose": robot_pose,
-        "odometry_pose": odometry_pose,
-        "truth_robot_pose": truth_robot_pose,
-        "motor": motor,
-        "hand_moved": hand_moved,
-        "object_id": object_id,
-        "object_names": object_names,
-        "truth_object_pose": truth,
-        "fault_struck": struck,
-    }
+    return {**record.arrays, "angles": angles, "object_names": object_names}

@@ -50,8 +50,9 @@ import gymnasium as gym
 import numpy as np
 
 from agent.belief import Belief
-from agent.body import Body, Percept, Perception
+from agent.body import Body, Percept, Perception, Sensed
 from agent.errors import BadRequest
+from agent.loop import advance
 from agent.specs import BodySpec
 from agent.streams import Stream, generators
 from grounding.features import named
@@ -243,10 +244,9 @@ class PushEnv(gym.Env):
         )
         self.body.stage(self.object_name, Pose2D(start[0], start[1], yaw), Pose2D(*robot))
         self.belief = Belief(spec.rate_hz, spec.laser)
-        percepts = [self._sense()]
+        percepts = [self._see(self.body.sense())]
         for _ in range(SETTLE_FRAMES):
-            self.body.act(Command(0.0, 0.0))
-            percepts.append(self._sense())
+            percepts.append(self._see(advance(self.body, Command(0.0, 0.0))))
         return self._observation(), self._info(percepts)
 
     def step(
@@ -257,8 +257,7 @@ class PushEnv(gym.Env):
             raise BadRequest("step: call reset() first")
         low, high = self.action_space.low, self.action_space.high
         drive, turn = (float(v) for v in np.clip(np.asarray(action, dtype=float), low, high))
-        self.body.act(Command(drive, turn))
-        percept = self._sense()
+        percept = self._see(advance(self.body, Command(drive, turn)))
         observation = self._observation()
         info = self._info([percept])
         reward = float(
@@ -309,12 +308,11 @@ class PushEnv(gym.Env):
         truth = self.body.world.object_pose(self.object_name)
         return math.dist((truth.x, truth.y), (self.goal.x, self.goal.y))
 
-    def _sense(self) -> Percept:
-        assert self.body is not None
+    def _see(self, sensed: Sensed) -> Percept:
+        """Feed a frame's percept to the belief; the percept."""
         assert self.belief is not None
-        percept = self.body.sense().percept
-        self.belief.see(percept)
-        return percept
+        self.belief.see(sensed.percept)
+        return sensed.percept
 
     def _observation(self) -> dict[str, np.ndarray]:
         assert self.body is not None

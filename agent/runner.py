@@ -7,8 +7,8 @@ features, the command is held for ``decide_every`` frames, then the next one
 is chosen. Evaluation episodes and plan execution both run their laws through
 this one loop; :meth:`LawRunner.steps` is the plan step's form of it (run one
 law until a condition holds or its budget is spent), a generator of commands
-so that the same code runs a body directly (:func:`drive`) or answers an
-environment's observations one frame at a time (:class:`agent.pushagent.PushAgent`).
+that answers an environment's observations one frame at a time
+(:class:`agent.pushagent.PushAgent`).
 
 The motors are named ``drive`` and ``turn`` (:data:`agent.specs.MOTORS`): the
 order of a command's values and of the learner's motor arrays.
@@ -18,19 +18,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Generator, Mapping, Sequence
-from typing import Protocol, TypeVar
+from typing import Protocol
 
 import numpy as np
 
-from agent.body import Body, Percept
+from agent.body import Percept
 from agent.specs import MOTORS
 from learner.laws import ControlLaw
 from planner.executive import PAPER, Chaining, Decision, Executive, feature_value
 from sim.types import Command
 
-__all__ = ["LawRunner", "Senses", "drive"]
-
-T = TypeVar("T")
+__all__ = ["LawRunner", "Senses"]
 
 
 class LawRunner:
@@ -107,11 +105,6 @@ class LawRunner:
             used += 1
         return done()
 
-    def run(self, body: Body, law: str, done: Callable[[], bool], budget: int, limit: int) -> bool:
-        """:meth:`steps` on ``body``: each command acted out, then sensed; whether it got
-        done. The body must have sensed its present frame."""
-        return drive(body, self.steps(body, law, done, budget, limit))
-
 
 class Senses(Protocol):
     """What a law's run reads of the robot between commands: the frame's number, its
@@ -125,16 +118,3 @@ class Senses(Protocol):
 
     @property
     def seconds(self) -> float: ...
-
-
-def drive(body: Body, commands: Generator[Command, None, T]) -> T:
-    """Act out each command ``commands`` yields on ``body`` (one frame, then sense) until
-    it returns; its return value."""
-    try:
-        command = next(commands)
-        while True:
-            body.act(command)
-            body.sense()
-            command = commands.send(None)
-    except StopIteration as stop:
-        return stop.value

@@ -305,6 +305,8 @@ def run_variants(
     spec = SweepSpec(Config(), variants, seeds, STAGES)
     results: dict[str, list[Outcome]] = {name: [] for name in names}
     for result in run_sweep(spec, root, workers=workers).results:
+        if result.variant not in results:
+            continue  # a variant of an earlier command into the same folder
         config = apply_overrides(Config(), (f"seed={result.seed}", *VARIANTS[result.variant][0]))
         if not result.ok:
             print(f"seed {result.seed} {result.variant}: FAILED: {result.error}", flush=True)

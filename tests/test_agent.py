@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from agent.body import Body, Percept, Truth
+from agent.loop import advance
 from agent.runner import LawRunner
 from agent.specs import BodySpec
 from agent.streams import Stream, generator, generators
@@ -92,16 +93,29 @@ def test_the_runner_holds_a_decision_for_one_learner_step():
     assert decision.law == UP.id
 
 
+def _run(body, commands):
+    """Each command ``commands`` yields acted out in the frame loop's step form until it
+    returns (:func:`agent.loop.advance`); its return value."""
+    try:
+        command = next(commands)
+        while True:
+            advance(body, command)
+            command = commands.send(None)
+    except StopIteration as stop:
+        return stop.value
+
+
 def test_the_runner_runs_a_law_until_done_or_out_of_budget(spec):
     runner = LawRunner([UP], [(0.0, 0.3), (0.0, -0.3)], 2, np.random.default_rng(0))
     with Body(spec, np.random.default_rng(0)) as body:
         body.stage("bin", Pose2D(0.4, 0.0, 0.0), Pose2D(0.0, 0.0, 0.0))
         body.sense()
-        assert not runner.run(body, UP.id, lambda: False, budget=5, limit=100)
+        assert not _run(body, runner.steps(body, UP.id, lambda: False, budget=5, limit=100))
         assert body.frame == 5
-        assert runner.run(body, UP.id, lambda: body.frame >= 7, budget=5, limit=100)
+        done = runner.steps(body, UP.id, lambda: body.frame >= 7, budget=5, limit=100)
+        assert _run(body, done)
         assert body.frame == 7
-        assert not runner.run(body, UP.id, lambda: False, budget=50, limit=12)
+        assert not _run(body, runner.steps(body, UP.id, lambda: False, budget=50, limit=12))
         assert body.frame == 12  # the body's limit stops it first
 
 
