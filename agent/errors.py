@@ -2,8 +2,11 @@
 
 :class:`BadRequest` is a task the robot cannot be asked to do as given: a goal
 outside the floor, an object the world does not have, a start no robot fits
-beside. It also is a ``ValueError``; the message names the argument and says
-what was expected.
+beside. It also is a ``ValueError``; it names the request's part that was
+wrong (``field``: ``object``, ``goal``, ``start``, ...) and says what was
+expected (``message``), in words for any caller: the command line puts its
+own flag before the message (``--goal: ...``), a Gymnasium user reads
+``goal: ...``.
 """
 
 from __future__ import annotations
@@ -16,4 +19,13 @@ class AgentError(Exception):
 
 
 class BadRequest(AgentError, ValueError):
-    """A task that cannot be asked for; the message names what was wrong."""
+    """A task that cannot be asked for: ``field`` names the part that was wrong,
+    ``message`` says what was expected and what came."""
+
+    def __init__(self, field: str, message: str) -> None:
+        super().__init__(field, message)
+        self.field = field
+        self.message = message
+
+    def __str__(self) -> str:
+        return f"{self.field}: {self.message}"

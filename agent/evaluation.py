@@ -26,6 +26,7 @@ from agent.body import Body, Perception, Sensed
 from agent.loop import run
 from agent.runner import LawRunner
 from agent.specs import BodySpec
+from agent.streams import EvaluateStreams
 from grounding.features import FEATURES
 from learner.laws import ControlLaw
 from planner.executive import PAPER, Chaining
@@ -69,13 +70,13 @@ def evaluation_episode(
     motors: Sequence[tuple[float, float]],
     hold_frames: int,
     schedule: EvaluationSchedule,
-    rngs: tuple[np.random.Generator, ...],
+    streams: EvaluateStreams,
     chaining: Chaining = PAPER,
 ) -> dict[str, np.ndarray]:
     """Run law ``target`` among ``laws`` for one episode; its per-frame arrays.
 
-    ``rngs``: laser noise, the experimenter's hand, the executive's random
-    commands, grounding, the wheel encoders' errors, the faults. The arrays:
+    ``streams``: the episode's generators (:class:`agent.streams.EvaluateStreams`).
+    The arrays:
     each feature by name, ``motor``, ``hand_moved`` (the experimenter's flag,
     for records), ``perceived_move`` (the robot saw the object moved by a hand),
     ``object_track`` (-1: not seen), ``episode``, ``robot_pose`` (as the robot
@@ -84,22 +85,21 @@ def evaluation_episode(
     frame) and ``ran`` (the target's own context held, so its command was
     chosen), meaningful where ``decided``.
     """
-    noise_rng, hand_rng, choice_rng, grounding_rng, odometry_rng, faults_rng = rngs
     arrays = EpisodeArrays(schedule.frames)
-    runner = LawRunner(laws, motors, schedule.decide_every, choice_rng, chaining)
+    runner = LawRunner(laws, motors, schedule.decide_every, streams.choice, chaining)
     with Body(
         spec,
-        noise_rng,
-        hand_rng,
+        streams.noise,
+        streams.hand,
         perception,
-        grounding_rng,
-        odometry_rng=odometry_rng,
-        faults_rng=faults_rng,
+        streams.grounding,
+        odometry_rng=streams.odometry,
+        faults_rng=streams.faults,
     ) as body:
         # the babbling policy only homes here (inside, the runner chooses): it draws nothing
         reentry = homing_reentry(spec, motors, schedule.decide_every)
         homing = ExplorationPolicy(
-            motors, hold_frames, spec.world.playpen_radius, spec.rate_hz, choice_rng, reentry
+            motors, hold_frames, spec.world.playpen_radius, spec.rate_hz, streams.choice, reentry
         )
         trial = _Trial(body, runner, homing, target, schedule, arrays, spec.experimenter.objects)
         stop = run(body, trial, arrays, schedule.frames)

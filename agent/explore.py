@@ -18,6 +18,7 @@ import numpy as np
 from agent.body import Body, Sensed
 from agent.loop import run
 from agent.specs import BodySpec
+from agent.streams import ExploreStreams
 from sim.policies import ExplorationPolicy
 from sim.types import Command
 
@@ -85,13 +86,12 @@ def explore_episode(
     hold_frames: int,
     frames: int,
     object_name: str,
-    rngs: tuple[np.random.Generator, ...],
+    streams: ExploreStreams,
     progress: Callable[[int], None] | None = None,
 ) -> dict[str, np.ndarray]:
     """``frames`` frames of babbling with ``object_name`` in the playpen.
 
-    ``rngs``: the laser's noise, the experimenter's hand, the policy's choices,
-    the wheel encoders' errors, the faults.
+    ``streams``: the episode's generators (:class:`agent.streams.ExploreStreams`).
     Returns per-frame ``ranges``, ``robot_pose`` (the pose the robot
     perceived: ``pose_source``), ``odometry_pose`` (dead reckoning from the
     wheel encoders), ``truth_robot_pose`` (the simulator's), ``motor``, ``hand_moved``,
@@ -101,14 +101,17 @@ def explore_episode(
     laser's ``angles`` and the world's ``object_names``.
     ``progress`` is called with a number of frames just done.
     """
-    noise_rng, hand_rng, policy_rng, odometry_rng, faults_rng = rngs
     record = ExplorationRecord(frames, spec.laser.rays)
     with Body(
-        spec, noise_rng, hand_rng=hand_rng, odometry_rng=odometry_rng, faults_rng=faults_rng
+        spec,
+        streams.noise,
+        hand_rng=streams.hand,
+        odometry_rng=streams.odometry,
+        faults_rng=streams.faults,
     ) as body:
         body.present(object_name)
         policy = ExplorationPolicy(
-            motors, hold_frames, spec.world.playpen_radius, spec.rate_hz, policy_rng
+            motors, hold_frames, spec.world.playpen_radius, spec.rate_hz, streams.policy
         )
         run(body, _Babbling(policy), record, frames, progress, _REPORT_EVERY)
         angles = body.world.angles.copy()

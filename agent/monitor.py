@@ -34,7 +34,7 @@ _SLACK = 0.75  # cells (or sectors) off the plan's state before a step counts as
 _CENTRED = 0.3  # a turn ends this near (in sectors) its sector's centre
 
 
-class Belief(Protocol):
+class ObjectBelief(Protocol):
     """Where the robot believes the object is (None: not seen yet)."""
 
     object: tuple[float, float] | None
@@ -75,7 +75,7 @@ class View:
 
     domain: PoseDomain
     body: Senses
-    belief: Belief
+    belief: ObjectBelief
     target: tuple[float, float]
     push: ControlLaw
 

@@ -18,9 +18,11 @@ import numpy as np
 
 from agent.body import Perception
 from agent.monitor import StepOutcome
-from agent.pushagent import Ending, PushAgent
+from agent.outcome import Ending
+from agent.pushagent import PushAgent
 from agent.pushenv import JUDGED_AT, Goal, PushEnv, check_request
 from agent.specs import BodySpec, PlanSpec
+from agent.streams import PushStreams
 from learner.laws import ControlLaw
 from planner.executive import PAPER, Chaining
 from planner.lattice import PoseGeometry, action_kind
@@ -132,7 +134,7 @@ def push_episode(
     decide_every: int,
     object_name: str,
     goal: Goal,
-    rngs: tuple[np.random.Generator, ...],
+    streams: PushStreams,
     start: tuple[float, float] | None = None,
     robot_start: Pose2D | None = None,
     greedy: bool = False,
@@ -143,8 +145,7 @@ def push_episode(
     compiled from them (see the module docstring): :class:`PushAgent` on
     :class:`~agent.pushenv.PushEnv`.
 
-    ``rngs``: placements, laser noise, the executive's random commands,
-    grounding, the wheel encoders' errors, the faults. ``start``: the
+    ``streams``: the push's generators (:class:`agent.streams.PushStreams`). ``start``: the
     object's (else a seeded free place in the playpen,
     ``experimenter.place_margin`` inside its edge); ``robot_start``: the
     robot's (else a seeded free place clear of the object).
@@ -154,7 +155,7 @@ def push_episode(
         spec,
         perception,
         object_name,
-        lambda _: rngs,
+        lambda _: streams,
         domain.seconds(plan.max_seconds),
         tolerance=plan.tolerance,
         film_every=film_every,
@@ -167,7 +168,7 @@ def push_episode(
         decide_every,
         spec.rate_hz,
         spec.laser,
-        rngs[2],
+        streams.choice,
         chaining,
         greedy,
         perception.spreads,

@@ -46,11 +46,8 @@ same code that ran a body directly answers one frame at a time.
 
 from __future__ import annotations
 
-import dataclasses
-import enum
 import math
 from collections.abc import Callable, Generator, Mapping, Sequence
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -58,6 +55,7 @@ import numpy as np
 from agent.belief import Belief
 from agent.body import Percept
 from agent.monitor import StepOutcome, View, execute
+from agent.outcome import AgentOutcome, Ending
 from agent.pushenv import Goal
 from agent.runner import LawRunner
 from agent.specs import PlanSpec
@@ -71,7 +69,7 @@ from planner.solve import Status
 from sim.specs import LaserSpec
 from sim.types import Command
 
-__all__ = ["FINISH_AROUND", "SETTLE_FRAMES", "AgentOutcome", "Ending", "PushAgent"]
+__all__ = ["FINISH_AROUND", "SETTLE_FRAMES", "PushAgent"]
 
 SETTLE_FRAMES = 10
 """The most frames the robot stands still after a push step, until it believes the object
@@ -82,41 +80,6 @@ FINISH_AROUND = 2
 """How far the finishing lattice's object cells reach from the goal, in coarse cells:
 the object is in the coarse goal cell when the finish begins, and a push that
 overshoots by a cell stays on the patch."""
-
-
-class Ending(enum.Enum):
-    """How a push ended (its record's ``ending``)."""
-
-    REACHED = "reached"
-    """The robot saw the object within its aim of the goal."""
-    IN_CELL = "in cell"
-    """The object is in the goal cell, so no plan has a step, but not within the aim."""
-    NO_PLAN = "no plan"
-    """The planner found no plan from the state the robot observed (``status`` says why)."""
-    REPLANS = "gave up"
-    """More than ``plan.max_replans`` replans."""
-    LOST = "lost"
-    """For ``plan.lost_seconds`` the robot neither recognised the object nor saw it
-    where it believed it was."""
-    UNSEEN = "unseen"
-    """The robot looked around and never saw the object."""
-    OUT_OF_TIME = "out of time"
-    """The time the push may last passed (:meth:`planner.pose.PoseDomain.seconds`)."""
-
-
-@dataclass(frozen=True)
-class AgentOutcome:
-    """What :class:`PushAgent` did in an episode: its first plan, every step's outcome,
-    its replans, the planner's seconds per plan, how its last planning ended
-    (``status``, ``message``) and how the push ended (:class:`Ending`)."""
-
-    plan: tuple[str, ...]
-    steps: tuple[StepOutcome, ...]
-    replans: int
-    planner_seconds: tuple[float, ...]
-    status: str
-    message: str
-    ending: Ending
 
 
 def _may_near(law: ControlLaw, roles: Roles, percept: Percept | None) -> bool:
@@ -133,28 +96,6 @@ def _may_near(law: ControlLaw, roles: Roles, percept: Percept | None) -> bool:
     if not math.isfinite(distance):
         return False
     return all(bool(atom.holds(np.asarray(distance))) for atom in roles.distance_atoms(law))
-
-
-def _finishing(domain: PoseDomain, cell: float) -> PoseDomain | None:
-    """``domain`` on a lattice of side ``cell`` (the finishing lattice of
-    ``plan.fine_cell``): the robot stands as far clear of the object as in the
-    coarse lattice (in metres), its offsets reach as many of its cells beyond
-    that as the coarse lattice's do, and its object's cells cover two coarse
-    cells around the goal (:data:`FINISH_AROUND`), so that its task is no larger
-    than the coarse one; None when ``cell`` is 0 or no finer."""
-    coarse = domain.geometry
-    if not 0 < cell < coarse.cell:
-        return None
-    clear = coarse.contact + coarse.margin
-    reach = clear + (coarse.reach - clear) * cell / coarse.cell
-    geometry = dataclasses.replace(
-        coarse,
-        cell=cell,
-        reach=reach,
-        around=FINISH_AROUND * coarse.cell,
-        clearance=coarse.margin,
-    )
-    return dataclasses.replace(domain, geometry=geometry)
 
 
 class _Frames:
@@ -341,7 +282,7 @@ class PushAgent:
         # lattice's goal cell
         if 0 <= belief.object_class < len(self.spreads):
             domain = domain.kept_clear(self.spreads[belief.object_class])
-        finish = _finishing(domain, plan.fine_cell)
+        finish = domain.finishing(plan.fine_cell, FINISH_AROUND)
         finest = domain if finish is None else finish
         aim = min(plan.tolerance, finest.geometry.cell * math.sqrt(0.5))
         # each lattice's planner (its tasks kept) and view of the state

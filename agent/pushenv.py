@@ -35,7 +35,7 @@ Fetch); it is *truncated* at ``max_seconds`` of simulated time. Episode
 from ``streams(k)``: placements, laser noise, grounding, the wheel
 encoders, the faults, and the goal, so an episode is a pure function of the
 experiment's seed and ``k`` (an agent that draws takes its own generator,
-the third of the push stream's: :func:`push_streams`). Each episode has a body of its own (a fresh
+the push stream's ``choice``: :func:`push_streams`). Each episode has a body of its own (a fresh
 pybullet world), closed at the next reset or :meth:`PushEnv.close`.
 """
 
@@ -54,7 +54,7 @@ from agent.body import Body, Percept, Perception, Sensed
 from agent.errors import BadRequest
 from agent.loop import advance
 from agent.specs import BodySpec
-from agent.streams import Stream, generators
+from agent.streams import PushStreams
 from grounding.features import named
 from sim.placements import point_in_disc
 from sim.types import Command, Pose2D
@@ -95,17 +95,19 @@ def check_request(spec: BodySpec, object_name: str, goal: Goal) -> None:
     """Refuse, with BadRequest naming why, a push that cannot be asked for."""
     names = spec.objects.names
     if object_name not in names:
-        raise BadRequest(f"--object: expected one of {', '.join(names)}, got {object_name!r}")
+        raise BadRequest("object", f"expected one of {', '.join(names)}, got {object_name!r}")
     if goal.yaw is not None:
         raise BadRequest(
-            "--goal: a yaw was given, but no accepted law turns the object "
-            "(the pose domain moves the object's position only); give X,Y"
+            "goal",
+            "a yaw was given, but no accepted law turns the object "
+            "(the pose domain moves the object's position only); give X,Y",
         )
     floor = spec.world.playpen_radius
     if math.hypot(goal.x, goal.y) > floor:
         raise BadRequest(
-            f"--goal: ({goal.x:g}, {goal.y:g}) is outside the reachable floor, "
-            f"the playpen of radius {floor} m around (0, 0)"
+            "goal",
+            f"({goal.x:g}, {goal.y:g}) is outside the reachable floor, "
+            f"the playpen of radius {floor} m around (0, 0)",
         )
 
 
@@ -117,15 +119,15 @@ def free_place(
         x, y = point_in_disc(rng, radius)
         if keep_off is None or math.hypot(x - keep_off[0], y - keep_off[1]) >= gap:
             return (x, y)
-    raise BadRequest(f"found no free place within {radius} m in {_PLACE_TRIES} draws")
+    raise BadRequest("start", f"found no free place within {radius} m in {_PLACE_TRIES} draws")
 
 
-def push_streams(seed: int) -> Callable[[int], tuple[np.random.Generator, ...]]:
+def push_streams(seed: int) -> Callable[[int], PushStreams]:
     """Episode ``k``'s generators for an experiment of ``seed``: push ``k``'s stream
-    (:attr:`agent.streams.Stream.PUSH`), its six and a seventh for the goal."""
+    (:attr:`agent.streams.Stream.PUSH`, :class:`agent.streams.PushStreams`)."""
 
-    def streams(episode: int) -> tuple[np.random.Generator, ...]:
-        return generators(seed, Stream.PUSH, episode, count=7)
+    def streams(episode: int) -> PushStreams:
+        return PushStreams.of(seed, episode)
 
     return streams
 
@@ -140,9 +142,9 @@ class PushEnv(gym.Env):
 
     ``spec``: the body; ``perception``: what the robot perceives with (its
     learned grid and shape library); ``streams(k)``: episode ``k``'s
-    generators, in the order of a push's stream (:class:`agent.streams.Stream`:
-    placements, laser noise, the agent's own (not drawn here), grounding, the
-    wheel encoders, the faults) and a seventh for the goal when none is given;
+    generators (:class:`agent.streams.PushStreams`: placements, laser noise,
+    the agent's own, not drawn here, grounding, the wheel encoders, the
+    faults, and the goal's when none is given);
     ``max_seconds``: the episode's length in simulated time; ``tolerance``:
     success, and the reward's threshold (m); ``film_every``: keep a picture
     from above every that many frames (:attr:`film`); ``render_mode``:
@@ -164,9 +166,9 @@ class PushEnv(gym.Env):
     ) -> None:
         if object_name not in spec.objects.names:
             names = ", ".join(spec.objects.names)
-            raise BadRequest(f"--object: expected one of {names}, got {object_name!r}")
+            raise BadRequest("object", f"expected one of {names}, got {object_name!r}")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise BadRequest(f"render_mode: expected 'rgb_array' or None, got {render_mode!r}")
+            raise BadRequest("render_mode", f"expected 'rgb_array' or None, got {render_mode!r}")
         self.body_spec = spec
         self.perception = perception
         self.object_name = object_name
@@ -204,8 +206,8 @@ class PushEnv(gym.Env):
         self.episode = self.episode + 1 if seed is None else int(seed)
         options = options or {}
         spec = self.body_spec
-        rngs = self.streams(self.episode)
-        place_rng, noise_rng, _, grounding_rng, odometry_rng, faults_rng = rngs[:6]
+        streams = self.streams(self.episode)
+        place_rng = streams.place
         floor = spec.world.playpen_radius
         margin = spec.experimenter.place_margin
         start = options.get("start")
@@ -213,8 +215,9 @@ class PushEnv(gym.Env):
             start = free_place(place_rng, floor - margin, None, 0.0)
         elif math.hypot(*start) > floor:
             raise BadRequest(
-                f"--start: ({start[0]:g}, {start[1]:g}) is outside the playpen "
-                f"(radius {floor} m around (0, 0))"
+                "start",
+                f"({start[0]:g}, {start[1]:g}) is outside the playpen "
+                f"(radius {floor} m around (0, 0))",
             )
         start = (float(start[0]), float(start[1]))
         yaw = place_rng.uniform(-math.pi, math.pi)
@@ -226,21 +229,19 @@ class PushEnv(gym.Env):
             robot = (xy[0], xy[1], place_rng.uniform(-math.pi, math.pi))
         goal = options.get("goal")
         if goal is None:
-            if len(rngs) < 7:
-                raise BadRequest("reset: no goal given, and the episode has no goal stream")
-            goal = free_place(rngs[6], floor - margin, start, MIN_TRAVEL)
+            goal = free_place(streams.goal, floor - margin, start, MIN_TRAVEL)
         self.goal = goal if isinstance(goal, Goal) else Goal(*goal)
         check_request(spec, self.object_name, self.goal)
         self.start = {"object": [start[0], start[1], yaw], "robot": [float(v) for v in robot]}
         self._close_body()
         self.body = Body(
             spec,
-            noise_rng,
+            streams.noise,
             perception=self.perception,
-            grounding_rng=grounding_rng,
+            grounding_rng=streams.grounding,
             film_every=self.film_every,
-            odometry_rng=odometry_rng,
-            faults_rng=faults_rng,
+            odometry_rng=streams.odometry,
+            faults_rng=streams.faults,
         )
         self.body.stage(self.object_name, Pose2D(start[0], start[1], yaw), Pose2D(*robot))
         self.belief = Belief(spec.rate_hz, spec.laser)
@@ -254,7 +255,7 @@ class PushEnv(gym.Env):
     ) -> tuple[dict[str, np.ndarray], float, bool, bool, dict[str, Any]]:
         """Hold ``action`` (drive m/s, turn rad/s; clipped to the body's limits) one frame."""
         if self.body is None:
-            raise BadRequest("step: call reset() first")
+            raise BadRequest("step", "call reset() first")
         low, high = self.action_space.low, self.action_space.high
         drive, turn = (float(v) for v in np.clip(np.asarray(action, dtype=float), low, high))
         percept = self._see(advance(self.body, Command(drive, turn)))

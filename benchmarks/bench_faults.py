@@ -9,7 +9,7 @@ simulated minute on average, once per push at most (``faults.max_strikes =
 back, so a fault that corrupts a record shows. Prints per fault: how many
 pushes it struck, push success (the object within ``plan.tolerance`` of the
 goal, by the simulator's truth), median replans, and how the pushes ended
-(``agent.pushagent.Ending``: reached, gave up, lost, out of time, ...), then the
+(``agent.outcome.Ending``: reached, gave up, lost, out of time, ...), then the
 success of each fault as a ratio to the baseline's, measured in the same run.
 
     .venv/bin/python benchmarks/bench_faults.py --run runs/default

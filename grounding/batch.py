@@ -12,7 +12,7 @@ The work of :func:`learn_perception` that does not depend on the rest
 through a ``mapper`` (``map``'s signature) the caller may give, a process
 pool's, say; the result is the same with any, bit for bit. This package
 starts no processes. The object image of every frame, found once while
-learning, is handed on (:attr:`Perception.images`) so that
+learning, is handed on (:attr:`LearnedPerception.images`) so that
 :func:`ground_frames` does not look for it again: finding an image reads
 only the scan, the pose, the grid and the range jump, none of which the
 library changes.
@@ -37,11 +37,17 @@ from grounding.shapes import ShapeModel
 from grounding.specs import GroundingSpec
 from grounding.tracking import Tracker
 
-__all__ = ["Perception", "TraceGrounding", "ground_frames", "ground_trace", "learn_perception"]
+__all__ = [
+    "LearnedPerception",
+    "TraceGrounding",
+    "ground_frames",
+    "ground_trace",
+    "learn_perception",
+]
 
 
 @dataclass(frozen=True, eq=False)
-class Perception:
+class LearnedPerception:
     """What grounding learns from a trace: the background grid, the shape library, and
     the object image (or None) it found in each frame, in the trace's order."""
 
@@ -110,9 +116,9 @@ def learn_perception(
     spec: GroundingSpec,
     session: np.ndarray | None = None,
     mapper: Mapper = map,
-) -> Perception:
+) -> LearnedPerception:
     """What grounding learns from a recorded trace: the background grid and shape library
-    (and each frame's object image, :class:`Perception`).
+    (and each frame's object image, :class:`LearnedPerception`).
 
     Builds the grid from the trace's scans, finds and tracks the object
     images (no track spans two sessions; tracks are numbered on across
@@ -146,7 +152,7 @@ def learn_perception(
     ]
     compare = replace(configured, thin_radius=spec.thin_radius) if spec.thin_radius > 0 else spec
     models = build_library(built, spec, compare, surface_radius(spec, grid.range_noise))
-    return Perception(grid, models, tuple(images))
+    return LearnedPerception(grid, models, tuple(images))
 
 
 def ground_frames(
@@ -166,7 +172,7 @@ def ground_frames(
 
     Track ids start at 0; a caller grounding a trace in parts offsets them.
     ``images``: each frame's object image as :func:`learn_perception` found
-    it (:attr:`Perception.images`), not looked for again.
+    it (:attr:`LearnedPerception.images`), not looked for again.
     """
     ranges, angles, poses, t, sessions = _check_frames(ranges, angles, poses, t, session)
     n = len(ranges)

@@ -24,12 +24,11 @@ per sector, so that each reads its own sector's static facts:
 - ``move-sK(o1, o2)`` from the law that moves the robot's position along
   its heading (the self-model's drive law): facing sector ``K``, the
   robot's offset moves from ``o1`` to ``o2``, the next offset along ``K``
-  (static ``offset-next-sK(o1, o2)``, listed only between offsets not
-  inside the object), and ``o2`` is ``clear`` (static): clear of the object
-  by the geometry's margin beyond the contact distance, or on a line of
-  approach straight behind a contact offset (:meth:`PoseGeometry.clear`). A
-  robot passing a box nearer than its corners drags it along; one found
-  nearer (a push that slid the object) may move out, not about.
+  (static ``offset-next-sK``), and ``o2`` is ``clear`` (static): clear of
+  the object by the geometry's margin beyond the contact distance, or on a
+  line of approach straight behind a contact offset
+  (:meth:`PoseGeometry.clear`: a robot passing a box nearer than its corners
+  drags it along).
 - ``back-sK(o1, o2)`` from a law that moves the robot's position against its
   heading (a robot that can reverse): as ``move-sK``, to the next offset
   along the opposite sector.
@@ -42,16 +41,13 @@ per sector, so that each reads its own sector's static facts:
   cell along sector ``K`` (static ``cell-next-sK(c1, c2)``), the robot with
   it (its offset does not change). Its preconditions are the law's context
   translated into cell relations: an upper bound on the object's distance
-  becomes "the robot stands at ``behind``, the contact offset of its
-  sector" (static ``contact-sK``; the eight contact offsets are of type
-  ``stance``, a kind of offset), the offset of length ``contact`` straight
-  behind the object, where ``contact`` is the robot-to-object centre
-  distance at which the law's context holds (:class:`PoseGeometry`; the
-  application measures it from the run, per object); bounds on the
-  object's bearing must admit it dead ahead, which the contact offset puts
-  it at; bounds on the robot's heading angle keep the push to the sectors
-  whose heading (the sector's centre) they admit
-  (:func:`planner.lattice.pushing_sectors`).
+  becomes "the robot stands at ``behind``, the contact offset of its sector"
+  (static ``contact-sK``; contact offsets are of type ``stance``), the
+  offset of length ``contact`` straight behind the object, the
+  robot-to-object centre distance at which the law's context holds, measured
+  from the run; bounds on the object's bearing must admit it dead ahead;
+  bounds on the robot's heading angle keep the push to the sectors they
+  admit (:func:`planner.lattice.pushing_sectors`).
   An atom the domain cannot translate is refused with its name.
 
 Every other law is listed in :attr:`PoseDomain.untranslated` with why (the
@@ -60,23 +56,12 @@ object (the domain does not yet carry its heading), the approach law (the
 robot runs it to near an object it cannot yet place), the laws on the
 object's bearing and distance (percepts the domain reads from positions).
 
-Only the first four sectors have adjacency facts: sector ``K + 4`` points
-the other way, so its actions read sector ``K``'s backwards (``push-s4``
-needs ``cell-next-s0(c2, c1)``). The cells, offsets and the problem's
-adjacency are the problem's objects and static facts, one per cell (or
-offset) and pair of opposite sectors, so the ground actions grow linearly
-with the cells: ``move-sK`` one per offset, ``push-sK`` one per cell.
-
-The shape is for planners that ground naively. pyperplan tries every
-combination of the objects each parameter's static facts name, and for
-each parameter it scans the whole initial state: an earlier model whose
-``push(o, c1, c2, s)`` named its sector and offset as parameters gave it
-5.8 million combinations to try and 13.5 s of grounding on a default run's
-problem; one push per sector, its stance a type of eight objects, and half
-the adjacency facts bring that to 0.66 million and about 5 s. (A model
-before that named cells by two coordinates: its ``move`` had seven
-parameters, and pyperplan did not finish grounding it in two minutes.)
-Neither domain uses negative preconditions (pyperplan has none).
+Only the first four sectors have adjacency facts (sector ``K + 4`` reads
+sector ``K``'s backwards), and cells and offsets are the problem's objects,
+so the ground actions grow linearly with the cells and no action has more
+than three parameters: the shape is for planners that ground naively, as
+pyperplan does (why, with the measurements: docs/decisions.md, "The planning
+bridge"). Neither domain uses negative preconditions, and
 :mod:`planner.writing` writes the constants in order, so that the exported
 domain is the same file from every process.
 
@@ -91,7 +76,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
-from unified_planning.shortcuts import And, BoolType, UserType
 
 from learner.features import Feature
 from learner.laws import ControlLaw
@@ -100,16 +84,15 @@ from planner.facts import FactsProblem
 from planner.lattice import (
     DIRECTIONS,
     SECTORS,
-    TURNS,
     Cell,
     PoseGeometry,
     PoseState,
     action_kind,
-    action_name,
     pushing_sectors,
     sector_name,
     sector_of,
 )
+from planner.pose_actions import STORED, move_actions, pose_fluents, push_actions, turn_actions
 from planner.pose_laws import action_laws, pose_roles, untranslated
 from planner.roles import Roles, Untranslated
 from planner.sizing import Sizing
@@ -119,10 +102,6 @@ __all__ = ["UNSIZED_SECONDS", "Atom", "PoseDomain", "PoseFacts", "pose_domain"]
 UNSIZED_SECONDS = 240.0
 """How long a push in a domain not sized from measured rates (one built by hand) may last,
 unless the user fixes it: about what the default robot's measured rates give."""
-
-STORED = SECTORS // 2
-"""The sectors whose adjacency is stored as static facts (the first four); each of the
-others reads its opposite's backwards: half the static facts, the same relation."""
 
 
 Atom = tuple[str, ...]
@@ -194,6 +173,22 @@ class PoseDomain:
         geometry = self.geometry
         wider = replace(geometry, clearance=geometry.margin + spread, reach=geometry.reach + spread)
         return replace(self, geometry=wider)
+
+    def finishing(self, cell: float, around: int) -> PoseDomain | None:
+        """This domain on a finer lattice of side ``cell`` (a push's finish): the robot
+        stands as far clear of the object as here (in metres), its offsets reach as many
+        of its cells beyond that as this lattice's do, and the object's cells cover
+        ``around`` of this lattice's cells around the goal, so that its task is no
+        larger than this one's; None when ``cell`` is 0 or no finer."""
+        coarse = self.geometry
+        if not 0 < cell < coarse.cell:
+            return None
+        clear = coarse.contact + coarse.margin
+        reach = clear + (coarse.reach - clear) * cell / coarse.cell
+        geometry = replace(
+            coarse, cell=cell, reach=reach, around=around * coarse.cell, clearance=coarse.margin
+        )
+        return replace(self, geometry=geometry)
 
     def cells(self, goal: tuple[float, float], margin: float = 0.0) -> list[Cell]:
         """The lattice cells (anchored at ``goal``) whose centres lie on the floor, or
@@ -345,15 +340,6 @@ def _cell_name(prefix: str, cell: Cell) -> str:
     return prefix + "".join(f"-m{-v}" if v < 0 else f"-p{v}" for v in cell)
 
 
-def _adjacency(f: dict[str, Fluent], kind: str, sector: int, here, there):
-    """``there`` is the next ``kind`` (cell or offset) from ``here`` along ``sector``: the
-    sector's static fact for a :data:`STORED` sector, else the opposite sector's read
-    backwards."""
-    if sector < STORED:
-        return f[f"{kind}-next-{sector_name(sector)}"](here, there)
-    return f[f"{kind}-next-{sector_name(sector - STORED)}"](there, here)
-
-
 def pose_domain(
     laws: Sequence[ControlLaw],
     geometry: PoseGeometry,
@@ -369,74 +355,19 @@ def pose_domain(
     (:func:`planner.pose_laws.pose_roles`).
     """
     roles = pose_roles(laws, features)
-    cell, offset, sector = UserType("cell"), UserType("offset"), UserType("sector")
-    stance = UserType("stance", offset)  # the contact offsets: a push names no other
-    sectors = tuple(Object(sector_name(s), sector) for s in range(SECTORS))
-    f = {
-        "object-at": Fluent("object-at", BoolType(), c=cell),
-        "robot-at": Fluent("robot-at", BoolType(), o=offset),
-        "facing": Fluent("facing", BoolType(), s=sector),
-        "sector-next": Fluent("sector-next", BoolType(), s1=sector, s2=sector),
-        "clear": Fluent("clear", BoolType(), o=offset),
-    }
-    for s in range(STORED):
-        k = sector_name(s)
-        f[f"cell-next-{k}"] = Fluent(f"cell-next-{k}", BoolType(), c1=cell, c2=cell)
-        f[f"offset-next-{k}"] = Fluent(f"offset-next-{k}", BoolType(), o1=offset, o2=offset)
-    for s in range(SECTORS):
-        k = sector_name(s)
-        f[f"contact-{k}"] = Fluent(f"contact-{k}", BoolType(), o=offset)
-    actions: list[InstantaneousAction] = []
-    law_of: dict[str, str] = {}
-
     by_kind = action_laws(roles)
-    for kind, way in (("move", 0), ("back", STORED)):  # a move back steps the other way
-        move = by_kind.get(kind)
-        if move is None:
-            continue
-        for s in range(SECTORS):
-            facing = f["facing"](sectors[s])
-            step = InstantaneousAction(action_name(kind, s), o1=offset, o2=offset)
-            o1, o2 = step.parameters
-            along = _adjacency(f, "offset", (s + way) % SECTORS, o1, o2)
-            step.add_precondition(And(f["robot-at"](o1), facing, along, f["clear"](o2)))
-            step.add_effect(f["robot-at"](o1), False)
-            step.add_effect(f["robot-at"](o2), True)
-            actions.append(step)
-            law_of[step.name] = move.id
-
-    for name in TURNS:
-        law = by_kind.get(name)
-        if law is None:
-            continue
-        turn = InstantaneousAction(name, s1=sector, s2=sector)
-        s1, s2 = turn.parameters
-        link = f["sector-next"](s1, s2) if name == "turn-up" else f["sector-next"](s2, s1)
-        turn.add_precondition(And(f["facing"](s1), link))
-        turn.add_effect(f["facing"](s1), False)
-        turn.add_effect(f["facing"](s2), True)
-        actions.append(turn)
-        law_of[name] = law.id
-
-    push = by_kind["push"]  # pose_roles checked there is one
-    pushing = pushing_sectors(roles.heading_atoms(push))  # pose_roles: at least one
-    for s in pushing:
-        k, facing = sector_name(s), f["facing"](sectors[s])
-        shove = InstantaneousAction(action_name("push", s), behind=stance, c1=cell, c2=cell)
-        behind, c1, c2 = shove.parameters
-        shove.add_precondition(
-            And(
-                f["robot-at"](behind),
-                f[f"contact-{k}"](behind),
-                facing,
-                f["object-at"](c1),
-                _adjacency(f, "cell", s, c1, c2),
-            )
-        )
-        shove.add_effect(f["object-at"](c1), False)
-        shove.add_effect(f["object-at"](c2), True)
-        actions.append(shove)
-        law_of[shove.name] = push.id
+    types, sectors, f = pose_fluents()
+    actions, law_of = [], {}
+    for built in (
+        move_actions(by_kind, types, sectors, f),
+        turn_actions(by_kind, types, f),
+        push_actions(
+            by_kind, pushing_sectors(roles.heading_atoms(by_kind["push"])), types, sectors, f
+        ),
+    ):
+        for action, law in built:
+            actions.append(action)
+            law_of[action.name] = law.id
     return PoseDomain(
         geometry=geometry,
         law_of=law_of,
@@ -445,6 +376,6 @@ def pose_domain(
         sizing=sizing,
         actions=tuple(actions),
         fluents=f,
-        types={"cell": cell, "offset": offset, "stance": stance, "sector": sector},
+        types=types,
         constants=sectors,
     )

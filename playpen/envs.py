@@ -113,7 +113,7 @@ def planner_agent(env: gymnasium.Env, greedy: bool = False) -> PushAgent:
         decide_every,
         config.rate_hz,
         config.laser,
-        lambda episode: streams(episode)[2],
+        lambda episode: streams(episode).choice,
         config.plan.chaining,
         greedy,
         push_env.perception.spreads,

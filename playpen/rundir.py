@@ -1,7 +1,8 @@
 """The run folder: where every stage of an experiment reads and writes.
 
-Files are written atomically (a temporary file in the same folder, then
-``os.replace``), so an interrupted write never leaves half a file behind. A
+Files are written atomically (:mod:`playpen.atomic`: a temporary file in the
+same folder, flushed to the disk, then ``os.replace``), so an interrupted
+write never leaves half a file behind. A
 folder counts as a run when it holds ``config.toml``; a folder that holds
 anything else is refused rather than written into, so nothing of the user's is
 overwritten. Loading a damaged file, or one of another schema version, raises
@@ -11,9 +12,7 @@ overwritten. Loading a damaged file, or one of another schema version, raises
 from __future__ import annotations
 
 import json
-import os
 import re
-import secrets
 import tomllib
 import zipfile
 import zlib
@@ -27,6 +26,7 @@ from grounding.features import FEATURES
 from grounding.occupancy import OccupancyGrid
 from grounding.shapes import ShapeModel
 from grounding.store import perception_arrays, perception_from_arrays
+from playpen.atomic import write_atomic
 from playpen.config import Config, ConfigError, from_mapping, to_toml
 from playpen.errors import BadInput, DamagedRunFile
 
@@ -155,19 +155,9 @@ class RunDir:
     # --- atomic writing ------------------------------------------------------
 
     def write_atomic(self, name: str, write: Callable[[IO[bytes]], None]) -> Path:
-        """Write run file ``name`` through ``write(stream)``, all or nothing."""
-        target = self.file(name)
-        tmp = self.path / f".{name}.{os.getpid()}.{secrets.token_hex(4)}.tmp"
-        try:
-            with open(tmp, "xb") as stream:
-                write(stream)
-                stream.flush()
-                os.fsync(stream.fileno())
-            os.replace(tmp, target)
-        except BaseException:
-            tmp.unlink(missing_ok=True)
-            raise
-        return target
+        """Write run file ``name`` through ``write(stream)``, all or nothing
+        (:func:`playpen.atomic.write_atomic`)."""
+        return write_atomic(self.file(name), write)
 
     def write_text(self, name: str, text: str) -> Path:
         """Write a text run file atomically."""

@@ -9,7 +9,7 @@ import pytest
 
 from playpen.config import apply_overrides, replace
 from playpen.rundir import EXPLORATION_KEYS
-from playpen.stages.explore import run_episode, run_exploration
+from playpen.stages.explore import explore_one, run_exploration
 from sim.policies import ExplorationPolicy
 from sim.types import Command, Pose2D
 from spec.fields import BadField
@@ -32,8 +32,8 @@ def test_same_config_and_seed_give_a_bit_identical_trace(short_config):
 
 
 def test_different_seeds_give_different_traces(short_config):
-    a = run_episode(short_config, 0)
-    b = run_episode(replace(short_config, seed=1), 0)
+    a = explore_one(short_config, 0)
+    b = explore_one(replace(short_config, seed=1), 0)
     assert not np.array_equal(a["robot_pose"], b["robot_pose"])
     assert not np.array_equal(a["ranges"], b["ranges"])
 
@@ -46,7 +46,7 @@ def test_a_process_pool_gives_the_same_trace(short_config):
 
 
 def test_an_episode_does_not_depend_on_the_others(short_config):
-    alone = run_episode(short_config, 1)
+    alone = explore_one(short_config, 1)
     together = run_exploration(short_config)
     mask = together["episode"] == 1
     assert np.array_equal(alone["ranges"], together["ranges"][mask])

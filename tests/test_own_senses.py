@@ -11,9 +11,9 @@ import pytest
 
 from agent.explore import explore_episode
 from agent.push import Goal
+from agent.streams import ExploreStreams
 from playpen.config import apply_overrides
 from playpen.measure.pose import pose_error
-from playpen.stages.explore import explore_rngs
 from playpen.stages.learn import disturbed
 from playpen.stages.push import push_in_run
 from sim.world import World
@@ -56,7 +56,7 @@ def test_what_the_robot_decides_with_never_reads_the_simulators_poses(
         own.hold_frames,
         300,
         "can",
-        explore_rngs(own.seed, 0),
+        ExploreStreams.of(own.seed, 0),
     )
     push = push_in_run(run, own, "can", Goal(0.1, 0.05), index=7, start=(-0.15, 0.05))
     callers = {(file, function) for _, file, function in truth_readers}

@@ -126,7 +126,7 @@ def test_the_contact_offset_is_derived_from_the_contact_distance():
 
 
 def test_a_robot_kept_clear_of_a_box_goes_around_it_wide_and_into_contact_head_on():
-    from agent.pushagent import _finishing
+    from agent.pushagent import FINISH_AROUND
 
     domain = pose_domain(LAWS, GEOMETRY, FEATURES).kept_clear(0.1)  # a box's corners, 10 cm out
     wide = domain.geometry
@@ -176,7 +176,7 @@ def test_a_robot_kept_clear_of_a_box_goes_around_it_wide_and_into_contact_head_o
             break
     assert wide.clear(state.offset)
     # the finish keeps the coarse lattice's clearance, in metres
-    fine = _finishing(domain, 0.05)
+    fine = domain.finishing(0.05, FINISH_AROUND)
     assert fine is not None
     assert fine.geometry.margin == pytest.approx(0.15)
     # there the band is two cells deep: the robot moves out straight, along the
@@ -288,10 +288,10 @@ def test_missing_and_untranslatable_laws_are_named():
 
 
 def test_the_finishing_lattice_is_the_same_domain_on_finer_cells():
-    from agent.pushagent import _finishing
+    from agent.pushagent import FINISH_AROUND
 
     domain = pose_domain(LAWS, GEOMETRY, FEATURES)
-    fine = _finishing(domain, 0.05)
+    fine = domain.finishing(0.05, FINISH_AROUND)
     assert fine is not None
     assert fine.geometry.cell == 0.05
     assert fine.geometry.contact == GEOMETRY.contact
@@ -308,15 +308,15 @@ def test_the_finishing_lattice_is_the_same_domain_on_finer_cells():
     assert fine.cell_of((0.52, 0.0), (0.5, 0.0)) == (0, 0)
     assert fine.cell_of((0.53, 0.0), (0.5, 0.0)) == (1, 0)
     assert domain.cell_of((0.53, 0.0), (0.5, 0.0)) == (0, 0)
-    assert _finishing(domain, 0.0) is None
-    assert _finishing(domain, 0.1) is None
+    assert domain.finishing(0.0, FINISH_AROUND) is None
+    assert domain.finishing(0.1, FINISH_AROUND) is None
 
 
 def test_the_finishing_lattice_plans_on_a_patch_around_the_goal():
-    from agent.pushagent import FINISH_AROUND, _finishing
+    from agent.pushagent import FINISH_AROUND
 
     domain = pose_domain(LAWS, GEOMETRY, FEATURES)
-    fine = _finishing(domain, 0.05)
+    fine = domain.finishing(0.05, FINISH_AROUND)
     goal = (0.1, 0.0)
     cells = fine.cells(goal, margin=GEOMETRY.contact)
     assert max(math.hypot(i, j) * 0.05 for i, j in cells) <= FINISH_AROUND * 0.1 + 1e-9

@@ -197,3 +197,16 @@ def test_the_agent_nears_an_object_it_sees_but_cannot_place_and_turns_when_it_se
     # seen nothing, or a scrap at the edge of the view: it looks around
     assert first_command({"object-position": (float("nan"), float("nan"))}, track=-1) == turn
     assert first_command(unplaced, track=3, cut=True) == turn
+
+
+def test_a_bad_request_names_its_part_in_words_for_any_caller(default_evaluated):
+    from agent.errors import BadRequest
+
+    with pytest.raises(BadRequest, match=r"^object: expected one of bin, can, got 'cup'$"):
+        playpen.envs.make_push_env(default_evaluated[0].path, "cup", max_seconds=5.0)
+    env = playpen.envs.make_push_env(default_evaluated[0].path, "can", max_seconds=5.0)
+    try:
+        with pytest.raises(BadRequest, match=r"^start: \(2, 0\) is outside the playpen"):
+            env.reset(seed=1, options={"start": (2.0, 0.0), "goal": (0.2, 0.0)})
+    finally:
+        env.close()

@@ -38,13 +38,13 @@ def test_a_killed_exploration_continues_to_the_same_trace_and_laws(capsys, tmp_p
     assert not (killed / "trace.npz").exists()
     done = len(list(kept.parent.glob("episode-*.npz")))
     ran = []
-    real = explore.run_episode
+    real = explore.explore_one
 
     def counted(config, episode, progress=None):
         ran.append(episode)
         return real(config, episode, progress)
 
-    monkeypatch.setattr(explore, "run_episode", counted)
+    monkeypatch.setattr(explore, "explore_one", counted)
     code, _, err = run_cli(capsys, "explore", "--out", str(killed), *SHORT)
     assert code == 0, err
     assert len(ran) == 3 - done  # the kept episodes were read back, not run again

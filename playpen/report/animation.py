@@ -10,6 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from playpen.atomic import write_atomic
 from playpen.config import Config
 from playpen.errors import BadInput
 
@@ -52,14 +53,14 @@ def write_gif(path: Path, result: PushResult, config: Config) -> Path:
         # the fast octree finds a picture's 256 colours in a third of the median cut's time
         pictures.append(picture.quantize(colors=256, method=Image.Quantize.FASTOCTREE))
     path.parent.mkdir(parents=True, exist_ok=True)
-    temp = path.with_name(path.name + ".part")
-    pictures[0].save(
-        temp,
-        format="GIF",
-        save_all=True,
-        append_images=pictures[1:],
-        duration=round(1000 * GIF_EVERY / config.rate_hz / 4),  # 4x real time
-        loop=0,
+    return write_atomic(
+        path,
+        lambda stream: pictures[0].save(
+            stream,
+            format="GIF",
+            save_all=True,
+            append_images=pictures[1:],
+            duration=round(1000 * GIF_EVERY / config.rate_hz / 4),  # 4x real time
+            loop=0,
+        ),
     )
-    temp.replace(path)
-    return path

@@ -27,7 +27,7 @@ import numpy as np
 
 from agent.body import Perception
 from agent.evaluation import EvaluationSchedule, evaluation_episode
-from agent.streams import Stream, generators
+from agent.streams import EvaluateStreams
 from grounding.occupancy import OccupancyGrid
 from grounding.shapes import ShapeModel
 from learner.deltas import Examples, examples, join_examples, select
@@ -40,20 +40,12 @@ from playpen.stages.judgement import measure
 from playpen.stages.learn import learner_trace, perceived_features
 from playpen.verdicts import LawEvaluation
 
-__all__ = ["CHECK_EVERY", "is_new_law", "law_episode", "law_rngs", "left_out_share", "refine"]
+__all__ = ["CHECK_EVERY", "is_new_law", "law_episode", "left_out_share", "refine"]
 
 CHECK_EVERY = 5
 """Decisions between two looks at the evidence (3.5 simulated seconds at the default step)."""
 _POSE_FEATURES = frozenset({"object-position", "object-heading", "object-heading-angle"})
 """The features read off the fitted shape model (the others need only the image)."""
-
-
-def law_rngs(seed: int, index: int, attempt: int = 0) -> tuple[np.random.Generator, ...]:
-    """The (laser noise, experimenter, executive, grounding, wheel encoders, faults)
-    generators of law ``index``
-    (``attempt`` > 0: the episode of its ``attempt``-th refinement)."""
-    key = (index,) if attempt == 0 else (index, attempt)
-    return generators(seed, Stream.EVALUATE, *key, count=6)
 
 
 def law_episode(
@@ -105,7 +97,7 @@ def law_episode(
         config.explore.motor_commands,
         config.hold_frames,
         schedule,
-        law_rngs(config.seed, index, attempt),
+        EvaluateStreams.of(config.seed, index, attempt),
         spec.chaining,
     )
     frames = len(episode["motor"])

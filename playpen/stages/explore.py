@@ -3,12 +3,12 @@
 The robot's loop is :func:`agent.explore.explore_episode`; this stage runs
 the config's episodes and keeps them. An episode is a pure function of
 (config, episode index): its random streams come from the exploration stream
-(:class:`agent.streams.Stream`), ``SeedSequence(config.seed, spawn_key=(0,
-episode))``, split into the laser's noise, the experimenter's hand and the
-policy's choices, so episodes are independent and can run in any order or
-process. ``hand_moved[k]`` is True when the experimenter moved the object
-between frames ``k - 1`` and ``k`` (and at every episode's first frame, when
-it put the object down).
+(:class:`agent.streams.ExploreStreams`: ``SeedSequence(config.seed,
+spawn_key=(0, episode))`` split into the laser's noise, the experimenter's
+hand, the policy's choices, the wheel encoders and the faults), so episodes
+are independent and can run in any order or process. ``hand_moved[k]`` is
+True when the experimenter moved the object between frames ``k - 1`` and
+``k`` (and at every episode's first frame, when it put the object down).
 """
 
 from __future__ import annotations
@@ -20,27 +20,18 @@ from pathlib import Path
 import numpy as np
 
 from agent.explore import explore_episode
-from agent.streams import Stream, generators
+from agent.streams import ExploreStreams
 from playpen.config import Config
 from playpen.pool import worker_pool
 from playpen.rundir import TRACE_SCHEMA, RunDir
 
-__all__ = ["explore_rngs", "run_episode", "run_exploration"]
+__all__ = ["explore_one", "run_exploration"]
 
 Progress = Callable[[int], None]
 """Called with a number of frames just finished."""
 
 
-def explore_rngs(seed: int, episode: int) -> tuple[np.random.Generator, ...]:
-    """The (laser noise, experimenter, policy, wheel encoders, faults) generators of one
-    episode.
-
-    Spawned children do not depend on how many are spawned, so the first three
-    are those of the runs made before the encoders and the faults drew."""
-    return generators(seed, Stream.EXPLORE, episode, count=5)
-
-
-def run_episode(
+def explore_one(
     config: Config, episode: int, progress: Progress | None = None
 ) -> dict[str, np.ndarray]:
     """Run exploration episode ``episode`` and return its per-frame arrays."""
@@ -52,7 +43,7 @@ def run_episode(
         config.hold_frames,
         n,
         names[episode % len(names)],
-        explore_rngs(config.seed, episode),
+        ExploreStreams.of(config.seed, episode),
         progress,
     )
     return {
@@ -64,7 +55,7 @@ def run_episode(
 
 def _episode_job(args: tuple[Config, int]) -> dict[str, np.ndarray]:
     config, episode = args
-    return run_episode(config, episode)
+    return explore_one(config, episode)
 
 
 def _kept(keep: Path, episode: int) -> Path:
@@ -125,7 +116,7 @@ def run_exploration(
     with worker_pool(workers, pool) as executor:
         if executor is None:
             for e in todo:
-                finished(e, run_episode(config, e, progress))
+                finished(e, explore_one(config, e, progress))
         else:
             futures = {executor.submit(_episode_job, (config, e)): e for e in todo}
             for future in as_completed(futures):

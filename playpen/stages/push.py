@@ -24,7 +24,7 @@ import numpy as np
 from agent.body import Perception
 from agent.errors import BadRequest
 from agent.push import Goal, PushResult, pose_geometry, push_episode
-from agent.streams import Stream, generators
+from agent.streams import PushStreams
 from grounding.features import named
 from learner.effects import Effect
 from learner.laws import ControlLaw
@@ -171,14 +171,14 @@ def push_in_run(
             decide_every,
             object_name,
             goal,
-            generators(config.seed, Stream.PUSH, index, count=6),
+            PushStreams.of(config.seed, index),
             start=start,
             greedy=greedy,
             film_every=film_every,
             chaining=config.plan.chaining,
         )
     except BadRequest as err:
-        raise BadInput(str(err)) from err
+        raise BadInput(f"--{err.field}: {err.message}") from err
 
 
 def push_run(

@@ -18,13 +18,12 @@ from __future__ import annotations
 import csv
 import io
 import json
-import os
-import secrets
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import IO, Any
+from typing import Any
 
+from playpen.atomic import write_text
 from playpen.errors import BadInput, DamagedRunFile
 from playpen.records import final_laws, read_evaluation, read_laws
 from playpen.report.findings import FINDINGS, paper_findings
@@ -199,16 +198,6 @@ def _law_result(law, figures) -> LawResult:
     )
 
 
-def _write_atomic(path: Path, write: Callable[[IO[str]], None]) -> None:
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
-    try:
-        with open(tmp, "x", encoding="utf-8", newline="") as stream:
-            write(stream)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-
-
 def write_json(path: Path, description: Mapping[str, Any], results: Sequence[RunResult]) -> None:
     """``sweep.json``: the sweep's ``description`` and its results, in task order."""
     data = {
@@ -216,7 +205,7 @@ def write_json(path: Path, description: Mapping[str, Any], results: Sequence[Run
         "sweep": dict(description),
         "runs": [result.as_json() for result in results],
     }
-    _write_atomic(path, lambda stream: stream.write(json.dumps(data, indent=1) + "\n"))
+    write_text(path, json.dumps(data, indent=1) + "\n")
 
 
 def read_results(path: Path) -> tuple[dict[str, Any], list[RunResult]]:
@@ -255,7 +244,7 @@ def write_csv(path: Path, results: Sequence[RunResult]) -> None:
         row += [f"{result.times[s]:.3f}" if s in result.times else "" for s in stages]
         row += [f"{result.wall_seconds:.1f}", result.folder, result.error or ""]
         writer.writerow(row)
-    _write_atomic(path, lambda stream: stream.write(buffer.getvalue()))
+    write_text(path, buffer.getvalue())
 
 
 def check_description(path: Path, mine: Mapping[str, Any], theirs: Mapping[str, Any]) -> None:
