@@ -4,14 +4,17 @@
 ``perception.npz``), ``learn`` (``step.json``, ``laws.json``), ``evaluate``
 (``evaluation.json``), ``graph`` (``dependency.*``), ``export`` (the PDDL
 files), ``push demos`` (``demo-<object>.json`` and ``.gif``) and ``report``
-(``report.md``, ``report.html``, the plots). :func:`run_pipeline` runs them
-in that order into one run folder, as ``playpen run`` does; a stage is
-skipped when its outputs are newer than its inputs (and the run's config is
-this one), and one process pool, whose workers import every stage's modules
-as they start, serves every stage. Each stage is also a function of its own
-here, which ``playpen <stage>``, the tests and the benchmarks call, so the
-stages are wired together in this one place (the pushes, ``playpen push``
-and the demos, in :mod:`playpen.pushes`).
+(``report.md``, ``report.html``, the plots). After exploration each stage is
+a declaration (:class:`Stage`: its name, the run files it reads and writes,
+its work; :data:`DECLARED`), so a new stage is a function and one line.
+:func:`run_pipeline` runs them in that order into one run folder, as
+``playpen run`` does; a stage is skipped when its outputs are newer than its
+inputs (and the run's config is this one), and one process pool, whose
+workers import every stage's modules as they start, serves every stage.
+Each stage is also a function of its own here, which ``playpen <stage>``,
+the tests and the benchmarks call, so the stages are wired together in this
+one place (the pushes, ``playpen push`` and the demos, in
+:mod:`playpen.pushes`).
 
 What the pipeline has to say goes through a :class:`~playpen.display.Display`:
 the command line's prints lines and draws progress bars, ``QUIET`` says
@@ -22,8 +25,9 @@ from __future__ import annotations
 
 import shutil
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from agent.push import Goal
@@ -52,7 +56,10 @@ from playpen.timings import record_timings
 from playpen.verdicts import LawEvaluation, evaluation_line
 
 __all__ = [
+    "DECLARED",
     "STAGES",
+    "Call",
+    "Stage",
     "evaluate",
     "evaluated",
     "explore",
@@ -62,8 +69,6 @@ __all__ = [
     "report",
     "run_pipeline",
 ]
-
-STAGES = ("explore", "learn", "evaluate", "graph", "export", "push demos", "report")
 
 
 def explore(
@@ -239,6 +244,96 @@ def stale(run: RunDir, outputs: Sequence[str], inputs: Sequence[str]) -> bool:
     return min(run.file(name).stat().st_mtime for name in outputs) < newest
 
 
+@dataclass(frozen=True)
+class Call:
+    """What a stage's work is handed: the run folder, its config, the workers and the
+    pool (None for one worker, or once the pool is closed), whether to redo it all,
+    and the display."""
+
+    run: RunDir
+    config: Config
+    workers: int
+    force: bool
+    pool: Executor | None
+    display: Display
+
+
+@dataclass(frozen=True)
+class Stage:
+    """A stage of the pipeline after exploration, declared: its ``name``, the run files
+    it reads (``inputs``) and writes (``outputs``), each a function of the run's
+    config (the demos are one per object), and its ``work``. ``bar``: it draws its
+    own progress bar; ``needs_push``: a run without the laws a pose domain needs skips
+    it with a note; ``pooled``: it runs while the pool is open. A stage is skipped when
+    its outputs are newer than its inputs. A new stage is a function of a
+    :class:`Call` and one line in :data:`DECLARED`."""
+
+    name: str
+    inputs: Callable[[Config], Sequence[str]]
+    outputs: Callable[[Config], Sequence[str]]
+    work: Callable[[Call], object]
+    bar: bool = False
+    needs_push: bool = False
+    pooled: bool = True
+
+
+def _demos(config: Config) -> list[str]:
+    return [RunDir.demo(name) for name in config.objects.names]
+
+
+def _evaluate(call: Call) -> None:
+    if call.force:
+        shutil.rmtree(call.run.file(RunDir.EVALUATIONS), ignore_errors=True)  # redo, not resume
+    evaluate(call.run, call.workers, call.pool, call.display)
+
+
+def _push_demos(call: Call) -> None:
+    # a demo finished before an interruption is kept (it depends only on the run)
+    run = call.run
+    todo = [
+        name
+        for name in call.config.objects.names
+        if call.force
+        or stale(run, [RunDir.demo(name), RunDir.demo(name, ".gif")], [RunDir.EVALUATION])
+    ]
+    push_demos(run, call.workers, todo, call.pool, call.display)
+
+
+_EXPLORED = (RunDir.CONFIG, RunDir.TRACE, RunDir.PERCEPTION)
+_EVALUATED = (RunDir.EVALUATION,)
+
+DECLARED: tuple[Stage, ...] = (
+    Stage(
+        "learn",
+        lambda _: _EXPLORED,
+        lambda _: (RunDir.LAWS, RunDir.STEP),
+        lambda call: learn(call.run, call.display),
+    ),
+    Stage("evaluate", lambda _: (RunDir.LAWS, RunDir.STEP), lambda _: _EVALUATED, _evaluate, True),
+    Stage("graph", lambda _: _EVALUATED, lambda _: RunDir.GRAPH, lambda c: graph(c.run, c.display)),
+    Stage(
+        "export",
+        lambda _: _EVALUATED,
+        lambda _: RunDir.LAW_EXPORTS,
+        lambda call: export(call.run, display=call.display),
+        needs_push=True,
+    ),
+    Stage("push demos", lambda _: _EVALUATED, _demos, _push_demos, needs_push=True),
+    Stage(
+        "report",
+        lambda config: (RunDir.EVALUATION, *_demos(config)),
+        lambda _: (RunDir.REPORT, RunDir.REPORT_HTML, *RunDir.FIGURES),
+        lambda call: report(call.run, call.display),
+        pooled=False,
+    ),
+)
+"""The stages after exploration, in the order they run."""
+
+STAGES = ("explore", *(stage.name for stage in DECLARED))
+"""Every stage's name, in order: exploration (:func:`explore`, which judges itself
+whether its trace is up to date for the config), then :data:`DECLARED`'s."""
+
+
 def run_pipeline(
     out: Path,
     config: Config,
@@ -261,59 +356,46 @@ def run_pipeline(
     times: dict[str, float] = {}
     run = RunDir(out)
 
-    def stage(name, outputs, inputs, work, needs_push=False, bar=False) -> None:
-        if name not in stages:
+    def perform(stage: Stage, call: Call) -> None:
+        if stage.name not in stages:
             return
+        outputs, inputs = stage.outputs(call.config), stage.inputs(call.config)
         if not force and not stale(run, outputs, inputs):
-            display.say(f"{name}: up to date")
+            display.say(f"{stage.name}: up to date")
             return
         began = time.perf_counter()
         try:
-            if bar:  # the stage draws its own progress bar
-                work()
+            if stage.bar:  # the stage draws its own progress bar
+                stage.work(call)
             else:
-                with display.working(name):
-                    work()
+                with display.working(stage.name):
+                    stage.work(call)
         except BadInput as err:
-            if not needs_push or no_pose_reason(run) is None:
+            if not stage.needs_push or no_pose_reason(run) is None:
                 raise
             # a run without the laws a pose domain needs has nothing to push with
-            display.warn(f"{name}: skipped: {err}")
+            display.warn(f"{stage.name}: skipped: {err}")
             return
-        times[name] = time.perf_counter() - began
-
-    def demos_todo() -> None:
-        # a demo finished before an interruption is kept (it depends only on the run)
-        todo = [
-            name
-            for name in config.objects.names
-            if force
-            or stale(run, [RunDir.demo(name), RunDir.demo(name, ".gif")], [RunDir.EVALUATION])
-        ]
-        push_demos(run, workers, todo, pool, display)
+        times[stage.name] = time.perf_counter() - began
 
     # one pool for every stage: its workers import what the stages need once
     with worker_pool(workers, warm=STAGE_MODULES) as pool:
         if "explore" in stages:
             times.update(explore(out, config, workers, force, pool, display))
         _needs(run, [(RunDir.CONFIG, f"explore --out {out}")])
-        config = run.read_config()
-        demos = [RunDir.demo(name) for name in config.objects.names]
-        explored = (RunDir.CONFIG, RunDir.TRACE, RunDir.PERCEPTION)
-        stage("learn", [RunDir.LAWS, RunDir.STEP], explored, lambda: learn(run, display))
-        if force and "evaluate" in stages:
-            shutil.rmtree(run.file(RunDir.EVALUATIONS), ignore_errors=True)  # redo, not resume
-        evaluation = [RunDir.EVALUATION]
-        work = lambda: evaluate(run, workers, pool, display)  # noqa: E731
-        stage("evaluate", evaluation, [RunDir.LAWS, RunDir.STEP], work, bar=True)
-        stage("graph", RunDir.GRAPH, evaluation, lambda: graph(run, display))
-        work = lambda: export(run, display=display)  # noqa: E731
-        stage("export", RunDir.LAW_EXPORTS, evaluation, work, needs_push=True)
-        stage("push demos", demos, evaluation, demos_todo, needs_push=True)
+        call = Call(run, run.read_config(), workers, force, pool, display)
+        for stage in DECLARED:
+            if stage.pooled:
+                perform(stage, call)
         if times:
             record_timings(run, times)
-    reported = [RunDir.REPORT, RunDir.REPORT_HTML, *RunDir.FIGURES]
-    stage("report", reported, [RunDir.EVALUATION, *demos], lambda: report(run, display))
-    if "report" in times:
-        record_timings(run, {"report": times["report"]})
+    unpooled = {}
+    for stage in DECLARED:
+        if not stage.pooled:
+            ran = len(times)
+            perform(stage, replace(call, pool=None))
+            if len(times) > ran:
+                unpooled[stage.name] = times[stage.name]
+    if unpooled:
+        record_timings(run, unpooled)
     return times
