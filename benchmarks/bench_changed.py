@@ -67,16 +67,9 @@ from keep import keep_result
 from agent.push import JUDGED_AT
 from planner.lattice import action_kind
 from playpen.config import Config, apply_overrides
-from playpen.records import (
-    accepted_laws,
-    final_laws,
-    learned_config,
-    no_pose_reason,
-    read_evaluation,
-    read_laws,
-    read_step,
-)
+from playpen.records import learned_config, read_evaluation, read_laws, read_step
 from playpen.report.findings import PUSH as PUSH_LAW
+from playpen.run_laws import accepted_laws, final_laws, no_pose_reason
 from playpen.rundir import RunDir
 from playpen.stages.push import run_pose_domain
 from playpen.sweep import SweepSpec, Variant, parse_seeds, run_sweep

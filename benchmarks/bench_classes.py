@@ -12,7 +12,8 @@ a round one, the object-position error per object (median, p90, and the
 share more than 3 cm off), the share of in-view frames without a position,
 and the seconds the grounding took.
 Then per class: ``R`` round or ``B`` boxy, frames, can share, points and
-views (track models merged into it).
+views (track models merged into it). The raw figures are kept in
+``benchmarks/results/bench_classes-<time>.json``.
 
     .venv/bin/python benchmarks/bench_classes.py runs/default runs/seed-1
     .venv/bin/python benchmarks/bench_classes.py runs/default --set grounding.pin_constraint=0.1
@@ -31,6 +32,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from keep import keep_result
 
 from playpen.config import apply_overrides
 from playpen.measure.accuracy import grounding_accuracy
@@ -43,8 +45,9 @@ PURE_BOXY, PURE_ROUND = 0.1, 0.9  # the test's bounds on a class's can share
 OFF = 0.03  # a position farther than this (m) from the truth is counted as off
 
 
-def reground(path: Path, overrides: list[str], workers: int) -> str:
-    """One run's line of figures and its classes, grounded afresh."""
+def reground(path: Path, overrides: list[str], workers: int) -> tuple[str, dict]:
+    """One run's line of figures and its classes, grounded afresh; its figures, for the
+    kept result."""
     run = RunDir(path)
     config = apply_overrides(run.read_config(), overrides)
     trace = run.read_trace()
@@ -57,7 +60,7 @@ def reground(path: Path, overrides: list[str], workers: int) -> str:
     oid, cls = trace["object_id"], trace["object_class"]
     rays = object_truth(config, trace).rays
     round_class = np.array([m.symmetric for m in grounded.models] + [False])
-    boxy, rounds, parts = [0.0], [1.0], []
+    boxy, rounds, parts, classes = [0.0], [1.0], [], []
     for index, model in enumerate(grounded.models):
         share = float(np.mean(oid[cls == index] == can)) if (cls == index).any() else np.nan
         if np.isfinite(share):
@@ -66,6 +69,16 @@ def reground(path: Path, overrides: list[str], workers: int) -> str:
             f"{index}{'R' if model.symmetric else 'B'}:{int((cls == index).sum())}/"
             f"{share:.0%}/{len(model.points)}p/{model.views}v"
         )
+        classes.append(
+            {
+                "class": index,
+                "round": bool(model.symmetric),
+                "frames": int((cls == index).sum()),
+                "can_share": share,
+                "points": len(model.points),
+                "views": int(model.views),
+            }
+        )
     judged = (rays >= RECOGNITION_RAYS) & (oid >= 0)
     right = round_class[cls[judged]] == (oid[judged] == can)  # class -1 reads boxy
     seen = rays >= 5
@@ -73,14 +86,32 @@ def reground(path: Path, overrides: list[str], workers: int) -> str:
     met = acc.recognition >= 0.95 and max(boxy) < PURE_BOXY and min(rounds) > PURE_ROUND
     position = " ".join(f"{k} {v * 100:.1f}" for k, v in acc.position_median_m.items())
     p90 = " ".join(f"{k} {v * 100:.1f}" for k, v in acc.position_p90_m.items())
-    off = " ".join(f"{k} {v:.1%}" for k, v in _far_off(trace, OFF).items())
-    return (
+    far_off = _far_off(trace, OFF)
+    off = " ".join(f"{k} {v:.1%}" for k, v in far_off.items())
+    figures = {
+        "run": str(path),
+        "seed": config.seed,
+        "recognition": float(acc.recognition),
+        "roundness_right": float(right.mean()),
+        "boxy_can_share_max": float(max(boxy)),
+        "round_can_share_min": float(min(rounds)),
+        "position_median_m": dict(acc.position_median_m),
+        "position_p90_m": dict(acc.position_p90_m),
+        "off_limit_m": OFF,
+        "off_share": far_off,
+        "unposed": unposed,
+        "seconds": seconds,
+        "meets_aims": bool(met),
+        "classes": classes,
+    }
+    text = (
         f"seed {config.seed}: recognition {acc.recognition:.1%}, roundness right "
         f"{right.mean():.1%}, boxy class can share max {max(boxy):.0%}, round min "
         f"{min(rounds):.0%}; position median (cm) {position}, p90 {p90}, more than "
         f"{OFF * 100:g} cm off {off}; unposed {unposed:.1%}; "
         f"{seconds:.1f} s; {'meets' if met else 'FAILS'} the aims\n  {' '.join(parts)}"
     )
+    return text, figures
 
 
 def _far_off(trace: dict, limit: float) -> dict[str, float]:
@@ -100,8 +131,18 @@ def main() -> None:
     parser.add_argument("--set", action="append", default=[], help="a config override")
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
+    runs = []
     for path in args.runs:
-        print(reground(path, args.set, args.workers), flush=True)
+        text, figures = reground(path, args.set, args.workers)
+        print(text, flush=True)
+        runs.append(figures)
+    seeds = [figures["seed"] for figures in runs]
+    path = keep_result(
+        "bench_classes",
+        seeds,
+        {"overrides": args.set, "workers": args.workers, "runs": runs},
+    )
+    print(f"\nkept {path}")
 
 
 if __name__ == "__main__":

@@ -16,7 +16,8 @@ same dimension, over the steps whose change exceeds eps:
   examples), which keeps whatever preferred directions each has.
 
 Prints one line per seed and pair. The baseline is ``uniform`` (the learner's
-rule), measured in the same run.
+rule), measured in the same run. The raw figures are kept in
+``benchmarks/results/bench_direction_threshold-<time>.json``.
 
     .venv/bin/python benchmarks/bench_direction_threshold.py runs/bench/fresh/seed-10*
 """
@@ -27,6 +28,7 @@ import argparse
 from pathlib import Path
 
 import numpy as np
+from keep import keep_result
 
 from learner.deltas import examples
 from learner.labels import direction_misalignment
@@ -53,9 +55,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("runs", nargs="+", type=Path)
     args = parser.parse_args()
+    rows, seeds = [], []
     for path in args.runs:
         run = RunDir(path)
         config = learned_config(run)
+        seeds.append(config.seed)
         arrays = run.read_trace()
         trace = learner_trace(config, arrays, perceived_features(arrays))
         step, stride = config.learn.frames(config.rate_hz)
@@ -81,6 +85,22 @@ def main() -> None:
                     mis, null=shifted(delta[moved], reference[moved]), **kw
                 )
                 steps = moved.sum() // (step // stride)
+                rows.append(
+                    {
+                        "run": str(path),
+                        "seed": config.seed,
+                        "property": prop,
+                        "reference": ref,
+                        "steps": int(steps),
+                        "valley": float(valley.value),
+                        "below_valley": below,
+                        "null_below_valley": null_below,
+                        "uniform": float(uniform.value),
+                        "uniform_natural": bool(uniform.natural),
+                        "shifted": float(empirical.value),
+                        "shifted_natural": bool(empirical.natural),
+                    }
+                )
                 print(
                     f"seed {config.seed} {prop} direction[{ref}]: n {steps} steps; "
                     f"valley {valley.value:.2f} ({below:.2f} below it, null "
@@ -89,6 +109,8 @@ def main() -> None:
                     f"{'*' if empirical.natural else ''}",
                     flush=True,
                 )
+    path = keep_result("bench_direction_threshold", seeds, {"shifts": SHIFTS, "rows": rows})
+    print(f"\nkept {path}")
 
 
 if __name__ == "__main__":

@@ -21,7 +21,8 @@ times), then per set the rate of seeds where all findings held and the push
 law was accepted, and per finding the rate in each set. The baseline, from
 the same runs, is the exploration stage: evaluation's time is reported as a
 multiple of exploring (stage times summed over runs, each run on one
-worker process), beside each set's wall time.
+worker process), beside each set's wall time. The raw figures are kept in
+``benchmarks/results/bench_evaluate-<time>.json``.
 
 Each set is one ``playpen sweep`` (``playpen.sweep.run_sweep``: a Dask
 local cluster, a whole run per worker) into ``OUT/<set>``, so its figures
@@ -46,6 +47,8 @@ import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+
+from keep import keep_result
 
 from playpen.config import Config, apply_overrides
 from playpen.report.findings import FINDINGS, PUSH
@@ -132,10 +135,12 @@ def main() -> None:
     summary: dict[str, dict[str, int]] = {}
     totals: dict[str, float] = {}
     wall: dict[str, float] = {}
+    kept: dict[str, dict] = {}
     base = apply_overrides(Config(), args.overrides)
     for name, (seeds, extra) in sets.items():
         counts = {"seeds": 0, "all": 0, "push": 0, **dict.fromkeys(FINDINGS, 0)}
         outcomes, wall[name] = run_set(name, seeds, extra, base, root / name, args.workers)
+        per_seed = []
         for seed, outcome in outcomes:
             failed = [f for f, ok in outcome.found.items() if not ok]
             counts["seeds"] += 1
@@ -152,7 +157,24 @@ def main() -> None:
                 f"{name} seed {seed}: {verdict}; push law {outcome.push}{extra_text}  ({stages})",
                 flush=True,
             )
+            per_seed.append(
+                {
+                    "seed": seed,
+                    "findings": dict(outcome.found),
+                    "failed": failed,
+                    "push": outcome.push,
+                    "open": list(outcome.open),
+                    "times": dict(outcome.times),
+                }
+            )
         summary[name] = counts
+        kept[name] = {
+            "seeds": [int(seed) for seed in seeds],
+            "overrides": list(extra),
+            "counts": dict(counts),
+            "wall_seconds": wall[name],
+            "runs": per_seed,
+        }
     names = list(summary)
     print()
     print(f"{'':52s}" + "".join(f"{n:>12s}" for n in names))
@@ -161,8 +183,16 @@ def main() -> None:
     for label, key in rows:
         cells = "".join(f"{summary[n][key]:>6d} / {summary[n]['seeds']:<3d}" for n in names)
         print(f"{label:52s}{cells}")
+    figures = {
+        "sets": kept,
+        "overrides": args.overrides,
+        "workers": args.workers,
+        "out": str(root),
+        "stage_seconds": totals,
+    }
     if totals.get("explore") and "evaluate" in totals:
         ratio = totals["evaluate"] / totals["explore"]
+        figures["evaluate_over_explore"] = ratio
         print(
             f"stage times over runs: explore {totals['explore']:.0f} s, "
             f"ground {totals['ground']:.0f} s, "
@@ -171,6 +201,9 @@ def main() -> None:
         )
     print("wall time: " + ", ".join(f"{name} {seconds:.0f} s" for name, seconds in wall.items()))
     print(f"runs in {root} (each set's sweep.html draws its figures)")
+    seeds = list(dict.fromkeys(seed for set_ in kept.values() for seed in set_["seeds"]))
+    path = keep_result("bench_evaluate", seeds, figures)
+    print(f"\nkept {path}")
 
 
 if __name__ == "__main__":

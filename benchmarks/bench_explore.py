@@ -10,7 +10,8 @@ closed-form cast (``exact``) the exploration's laser is cheaper than the
 baseline's, and the ratio can fall below 1. Prints both wall times and their
 ratio, and the whole `playpen explore` command's time too (start-up, the
 exploration, grounding the trace, writing the run; grounding has its own
-benchmark, bench_grounding.py).
+benchmark, bench_grounding.py). The raw figures are kept in
+``benchmarks/results/bench_explore-<time>.json``.
 
     .venv/bin/python benchmarks/bench_explore.py --episodes 4   # the paper's 4 x 5 minutes
     .venv/bin/python benchmarks/bench_explore.py                # the default 8 x 5 minutes
@@ -30,6 +31,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from keep import keep_result
 
 from playpen.config import Config, apply_overrides
 from playpen.measure.truth import true_robot_pose
@@ -128,6 +130,21 @@ def main() -> None:
     if math.isclose(sim_seconds, 1200.0):
         print(f"20 simulated minutes: {explore:.1f} s  (aim <= 30 s)")
     print(f"whole `playpen explore --workers 1`, incl. grounding: {command:6.2f} s wall")
+    figures = {
+        "episodes": config.explore.episodes,
+        "minutes": config.explore.minutes,
+        "simulated_seconds": sim_seconds,
+        "frames": frames,
+        "physics_steps": steps,
+        "rays_per_scan": config.laser.rays,
+        "explore_seconds": explore,
+        "real_time_factor": sim_seconds / explore,
+        "bare_seconds": bare,
+        "ratio": explore / bare,
+        "command_seconds": command,
+    }
+    path = keep_result("bench_explore", [config.seed], figures)
+    print(f"\nkept {path}")
 
 
 if __name__ == "__main__":

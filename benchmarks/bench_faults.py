@@ -11,6 +11,7 @@ pushes it struck, push success (the object within ``plan.tolerance`` of the
 goal, by the simulator's truth), median replans, and how the pushes ended
 (``agent.outcome.Ending``: reached, gave up, lost, out of time, ...), then the
 success of each fault as a ratio to the baseline's, measured in the same run.
+The raw figures are kept in ``benchmarks/results/bench_faults-<time>.json``.
 
     .venv/bin/python benchmarks/bench_faults.py --run runs/default
     .venv/bin/python benchmarks/bench_faults.py --run runs/default \\
@@ -37,6 +38,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from bench_push import make_default_run, tasks
+from keep import keep_result
 
 from agent.push import Goal
 from playpen.config import Config, apply_overrides
@@ -122,6 +124,18 @@ def main() -> None:
     )
     print(f"{'fault':38s} struck  success  replans  crashes  endings")
     rates = {}
+    figures: dict = {
+        "run": str(source),
+        "seed": base.seed,
+        "pose_source": base.grounding.pose_source,
+        "goals": args.goals,
+        "objects": args.objects,
+        "rate": args.rate,
+        "overrides": args.overrides,
+        "workers": args.workers,
+        "wall_seconds": wall,
+        "faults": {},
+    }
     for fault in args.faults:
         mine = [r for r in records if r["fault"] == fault]
         crashes = [r for r in mine if "crash" in r]
@@ -138,6 +152,15 @@ def main() -> None:
         )
         for crash in crashes[:1]:
             print("  crash:", crash["crash"].strip().splitlines()[-1])
+        figures["faults"][fault] = {
+            "pushes": len(mine),
+            "struck": struck,
+            "success": rate,
+            "median_replans": float(replans),
+            "crashes": len(crashes),
+            "endings": dict(endings.most_common()),
+            "first_crash": crashes[0]["crash"].strip().splitlines()[-1] if crashes else None,
+        }
     if rates.get("none"):
         ratios = ", ".join(
             f"{fault} {rates[fault] / rates['none']:.2f}"
@@ -145,7 +168,12 @@ def main() -> None:
             if fault != "none"
         )
         print(f"success as a ratio to no fault ({rates['none']:.0%}): {ratios}")
+        figures["success_ratio_to_none"] = {
+            fault: rates[fault] / rates["none"] for fault in args.faults if fault != "none"
+        }
     shutil.rmtree(scratch, ignore_errors=True)
+    path = keep_result("bench_faults", [base.seed], figures)
+    print(f"\nkept {path}")
 
 
 if __name__ == "__main__":

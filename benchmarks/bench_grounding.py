@@ -17,7 +17,8 @@ object-position median <= 3 cm, bin heading median <= 10 deg, recognition
 >= 95 %; online grounding <= 1 ms per frame median. It also prints the error
 of the robot's dead-reckoned pose (wheel odometry, ``robot.odometry``) against
 the truth: the figure localisation (issue 15) has to bring to a position p95
-of 3 cm and a heading p95 of 2 deg.
+of 3 cm and a heading p95 of 2 deg. The raw figures are kept in
+``benchmarks/results/bench_grounding-<time>.json``.
 """
 
 from __future__ import annotations
@@ -25,9 +26,11 @@ from __future__ import annotations
 import argparse
 import tempfile
 import time
+from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
+from keep import keep_result
 
 from grounding.grounder import Grounder
 from playpen.config import Config, apply_overrides
@@ -68,7 +71,7 @@ def main() -> None:
     parser.add_argument("--minutes", type=float, help="simulated minutes per episode")
     parser.add_argument("--set", action="append", default=[], help="a config override")
     args = parser.parse_args()
-    rows = []
+    rows, kept = [], []
     for seed in args.seeds:
         overrides = [f"seed={seed}", *args.set]
         if args.minutes is not None:
@@ -83,6 +86,12 @@ def main() -> None:
             acc = grounding_accuracy(config, trace)
             online = online_step_times(config, trace, run)
         rows.append((seed, acc, sim, batch, online))
+        figures: dict = {
+            "seed": seed,
+            "episodes": config.explore.episodes,
+            "minutes": config.explore.minutes,
+            "accuracy": asdict(acc),
+        }
         print(
             f"seed {seed}: {acc.frames} frames, object in view (>= 5 rays) on {acc.frames_in_view}"
         )
@@ -112,6 +121,12 @@ def main() -> None:
         )
         if "perceived_move" in trace:
             seen = intervention_agreement(trace)
+            figures["interventions"] = {
+                "hand_moves": seen.hand_moves,
+                "seen": seen.seen,
+                "perceived": seen.perceived,
+                "explained": seen.explained,
+            }
             print(
                 f"  the experimenter's moves seen by the robot (a track broken where no motion "
                 f"explains it): {seen.seen} of {seen.hand_moves}; of its {seen.perceived} seen "
@@ -120,6 +135,7 @@ def main() -> None:
         truth = true_robot_pose(trace)
         if config.grounding.pose_source == "estimate":
             own = pose_error(trace["robot_pose"], truth)
+            figures["pose_localised"] = asdict(own)
             print(
                 f"  robot pose as the robot localised it: position median "
                 f"{own.position_median_m * 100:.1f} cm, p95 {own.position_p95_m * 100:.1f} cm, "
@@ -128,6 +144,7 @@ def main() -> None:
             )
             if config.grounding.localise.smooth:
                 smooth = pose_error(exploration_poses(config, trace), truth)
+                figures["pose_smoothed"] = asdict(smooth)
                 print(
                     f"  robot pose smoothed for learning: position median "
                     f"{smooth.position_median_m * 100:.1f} cm, p95 "
@@ -138,6 +155,7 @@ def main() -> None:
                 )
         if "odometry_pose" in trace:
             odo = pose_error(trace["odometry_pose"], truth)
+            figures["pose_odometry"] = asdict(odo)
             print(
                 f"  robot pose by dead reckoning (wheel odometry from where the robot was set "
                 f"down): position median {odo.position_median_m * 100:.1f} cm, p95 "
@@ -150,6 +168,14 @@ def main() -> None:
             f"ratio {np.median(online) / sim:.2f}; whole batch incl. grid and library "
             f"{batch * 1e3:.2f} ms"
         )
+        figures["seconds_per_frame"] = {
+            "simulation": sim,
+            "online_median": float(np.median(online)),
+            "online_p90": float(np.quantile(online, 0.9)),
+            "online_ratio": float(np.median(online) / sim),
+            "batch": batch,
+        }
+        kept.append(figures)
     met = [
         acc.mean_index_within_2deg >= 0.99
         and acc.min_distance_p95_m <= 0.02
@@ -161,6 +187,19 @@ def main() -> None:
         for _, acc, *_ in rows
     ]
     print(f"seeds meeting every accuracy aim: {sum(met)} of {len(met)}")
+    for figures, ok in zip(kept, met, strict=True):
+        figures["meets_aims"] = bool(ok)
+    path = keep_result(
+        "bench_grounding",
+        args.seeds,
+        {
+            "minutes": args.minutes,
+            "overrides": args.set,
+            "seeds_meeting_aims": sum(met),
+            "seeds": kept,
+        },
+    )
+    print(f"\nkept {path}")
 
 
 if __name__ == "__main__":

@@ -7,7 +7,8 @@ times ``mine_laws`` on it with the default ``LearnSpec``. The baseline,
 measured in the same run, is the floor of any sort-based learner: one
 ``argsort`` of every variable over the same examples. Prints time per size,
 the ratio to the baseline, and the growth exponent (the slope of log time
-against log n) next to n log n's over the same range.
+against log n) next to n log n's over the same range. The raw figures are kept
+in ``benchmarks/results/bench_learn-<time>.json``.
 
     .venv/bin/python benchmarks/bench_learn.py                  # 10^4, 10^5, 10^6 frames
     .venv/bin/python benchmarks/bench_learn.py --sizes 10000 100000
@@ -22,6 +23,7 @@ import math
 import time
 
 import numpy as np
+from keep import keep_result
 
 from learner.deltas import examples
 from learner.mine import mine_laws
@@ -93,14 +95,30 @@ def main() -> None:
             f"{size:>9} frames: {took:7.2f} s  ({len(laws)} laws)   "
             f"baseline (one sort per variable) {baseline:6.3f} s   ratio {took / baseline:6.1f}"
         )
+    figures: dict = {
+        "seed": args.seed,
+        "sizes": [
+            {
+                "frames": size,
+                "seconds": took,
+                "laws": laws,
+                "baseline_seconds": baseline,
+                "ratio": took / baseline,
+            }
+            for size, took, baseline, laws in rows
+        ],
+    }
     if len(rows) >= 2:
         (n1, t1, _, _), (n2, t2, _, _) = rows[0], rows[-1]
         exponent = math.log(t2 / t1) / math.log(n2 / n1)
         nlogn = math.log(n2 * math.log(n2) / (n1 * math.log(n1))) / math.log(n2 / n1)
         print(f"growth exponent {n1} -> {n2}: {exponent:.2f}  (n log n: {nlogn:.2f})")
+        figures["growth"] = {"from": n1, "to": n2, "exponent": exponent, "nlogn": nlogn}
     for size, took, _, _ in rows:
         if size == 1_000_000:
             print(f"10^6 frames: {took:.2f} s  (aim <= 10 s)")
+    path = keep_result("bench_learn", [args.seed], figures)
+    print(f"\nkept {path}")
 
 
 if __name__ == "__main__":

@@ -9,7 +9,8 @@ natural threshold. ``--table`` adds, per candidate step, each driven feature's
 share of labelled changes its driving commands make (``+`` where it stands
 clear) and its threshold, marked ``*`` where it sits at a significant valley
 (natural) rather than at the two-sigma fallback. ``--figure`` draws the
-smoothed histograms at the first run's chosen step (a PNG).
+smoothed histograms at the first run's chosen step (a PNG). The raw figures
+are kept in ``benchmarks/results/bench_learn_step-<time>.json``.
 
     .venv/bin/python benchmarks/bench_learn_step.py                 # explores first (~1.5 min)
     .venv/bin/python benchmarks/bench_learn_step.py runs/default --table --figure step.png
@@ -34,6 +35,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+from keep import keep_result
 
 from grounding.features import FEATURES
 from learner.mine import change_thresholds
@@ -46,18 +48,21 @@ from playpen.rundir import RunDir
 from playpen.stages.learn import learner_trace, perceived_features
 
 
-def load_or_explore(run: Path | None) -> tuple[Config, dict[str, np.ndarray]]:
+def load_or_explore(run: Path | None) -> tuple[Config, dict[str, np.ndarray], float | None]:
+    """A run's config and trace (and None), or the default config's, explored and
+    grounded afresh, and the seconds that took."""
     if run is not None:
         folder = RunDir(run)
-        return folder.read_config(), folder.read_trace()
+        return folder.read_config(), folder.read_trace(), None
     config = Config()
     start = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="bench-learn-step-") as scratch:
         folder = RunDir(Path(scratch) / "run")
         run_pipeline(folder.path, config, workers=2, stages=("explore",))
         trace = folder.read_trace()
-    print(f"explored and grounded the default config in {time.perf_counter() - start:.0f} s")
-    return config, trace
+    seconds = time.perf_counter() - start
+    print(f"explored and grounded the default config in {seconds:.0f} s")
+    return config, trace, seconds
 
 
 def chosen(config: Config, trace: FeatureTrace) -> StepChoice:
@@ -65,9 +70,10 @@ def chosen(config: Config, trace: FeatureTrace) -> StepChoice:
     return choose_step(trace, replace(config.learn, step="data"))
 
 
-def print_choice(name: str, choice: StepChoice) -> None:
+def print_choice(name: str, choice: StepChoice) -> list[dict]:
+    """Print the step chosen and each feature's evidence; the latter, for the kept result."""
     print(f"{name}: {choice.seconds:g} s  ({choice.reason})")
-    cells = []
+    cells, features = [], []
     for growth in choice.growth:
         first, clear = choice.first_natural(growth.feature), choice.first_clear(growth.feature)
         mark = "driven" if growth.driven else "not driven"
@@ -80,11 +86,25 @@ def print_choice(name: str, choice: StepChoice) -> None:
             f"{growth.feature} {growth.exponent:.2f} {mark} (by {driving or 'none'}), "
             f"clear {cleared}, natural from {natural}"
         )
+        features.append(
+            {
+                "feature": growth.feature,
+                "exponent": float(growth.exponent),
+                "driven": growth.driven,
+                "driving": [dict(c) for c in growth.driving],
+                "clear_from_seconds": clear,
+                "natural_from_seconds": first,
+            }
+        )
     print("    " + "\n    ".join(cells))
+    return features
 
 
-def print_table(choice: StepChoice) -> None:
+def print_table(choice: StepChoice) -> list[dict]:
+    """Print every candidate step's readings of the counted features; them, for the kept
+    result."""
     names = [n for n in FEATURES if n in choice.counted]
+    rows = []
     print(f"{'step s':>7} " + " ".join(f"{n[:22]:>23}" for n in names))
     for candidate in choice.candidates:
         found = {r.feature: r for r in candidate.readings}
@@ -97,8 +117,27 @@ def print_table(choice: StepChoice) -> None:
         )
         mark = "  <- chosen" if candidate.frames == choice.frames else ""
         print(f"{candidate.seconds:>7.2f} {cells}{mark}")
+        readings = {
+            n: {
+                "share": float(found[n].share),
+                "clear": bool(found[n].clear),
+                "threshold": float(found[n].threshold),
+                "natural": bool(found[n].natural),
+            }
+            for n in names
+            if n in found
+        }
+        rows.append(
+            {
+                "seconds": candidate.seconds,
+                "frames": candidate.frames,
+                "chosen": candidate.frames == choice.frames,
+                "readings": readings,
+            }
+        )
     print("share of labelled changes the driving commands make, + where clear; threshold,")
     print("* where natural (a significant valley), otherwise mean + 2 sigma")
+    return rows
 
 
 def main() -> None:
@@ -110,13 +149,23 @@ def main() -> None:
     parser.add_argument("--figure", type=Path, help="where to draw the first run's histograms")
     args = parser.parse_args()
     first: tuple[Config, FeatureTrace, StepChoice] | None = None
+    kept = []
     for run in args.runs or [None]:
-        config, arrays = load_or_explore(run)
+        config, arrays, explored = load_or_explore(run)
         trace = learner_trace(config, arrays, perceived_features(arrays))
         choice = chosen(config, trace)
-        print_choice(str(run or "the default config"), choice)
+        figures = {
+            "run": str(run or "the default config"),
+            "seed": config.seed,
+            "explore_seconds": explored,
+            "step_seconds": choice.seconds,
+            "step_frames": choice.frames,
+            "reason": choice.reason,
+        }
+        figures["features"] = print_choice(str(run or "the default config"), choice)
         if args.table:
-            print_table(choice)
+            figures["table"] = print_table(choice)
+        kept.append(figures)
         first = first or (config, trace, choice)
     if args.figure is not None and first is not None:
         config, trace, choice = first
@@ -124,6 +173,9 @@ def main() -> None:
         with args.figure.open("wb") as handle:
             draw_thresholds(found, choice.seconds, handle)
         print(f"histograms at the chosen step: {args.figure}")
+    seeds = [figures["seed"] for figures in kept]
+    path = keep_result("bench_learn_step", seeds, {"with_table": args.table, "runs": kept})
+    print(f"\nkept {path}")
 
 
 if __name__ == "__main__":

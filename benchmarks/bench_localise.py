@@ -10,7 +10,8 @@ is localised against what exploration learned.
 Per seed it prints the position error (median, p95, max) and heading error
 (p95, max) against the simulator's truth for dead reckoning and for both
 localisations, the share of scans registered, and localisation's time per
-frame next to the simulation's.
+frame next to the simulation's. The raw figures are kept in
+``benchmarks/results/bench_localise-<time>.json``.
 
     .venv/bin/python benchmarks/bench_localise.py                   # seeds 0-5 and 100-105
     .venv/bin/python benchmarks/bench_localise.py --seeds 0 --minutes 2
@@ -26,8 +27,10 @@ from __future__ import annotations
 
 import argparse
 import time
+from dataclasses import asdict
 
 import numpy as np
+from keep import keep_result
 
 from grounding.localise import BackgroundMap, grid_map, localise_episode
 from grounding.occupancy import OccupancyGrid
@@ -104,6 +107,7 @@ def main() -> None:
     )
     args = parser.parse_args()
     met = 0
+    kept = []
     for seed in args.seeds:
         overrides = [*args.set, f"seed={seed}"]
         if args.minutes is not None:
@@ -118,8 +122,9 @@ def main() -> None:
         localised = (time.perf_counter() - began) / len(trace["t"])
         again, again_registered = localise_trace(config, trace, held_out_maps(config, trace, poses))
         slam, known = pose_error(poses, truth), pose_error(again, truth)
+        odometry = pose_error(trace["odometry_pose"], truth)
         print(f"seed {seed}: {len(truth)} frames")
-        print(_line("dead reckoning", pose_error(trace["odometry_pose"], truth)))
+        print(_line("dead reckoning", odometry))
         print(_line("mapping as it goes", slam) + f"; registered {registered.mean():.1%}")
         print(
             _line("against the others' map", known) + f"; registered {again_registered.mean():.1%}"
@@ -133,8 +138,32 @@ def main() -> None:
             for e in (slam, known)
         )
         met += good
+        kept.append(
+            {
+                "seed": seed,
+                "frames": len(truth),
+                "dead_reckoning": asdict(odometry),
+                "mapping": {**asdict(slam), "registered": float(registered.mean())},
+                "against_others": {**asdict(known), "registered": float(again_registered.mean())},
+                "seconds_per_frame": {
+                    "localisation": localised,
+                    "simulation": simulated,
+                    "ratio": localised / simulated,
+                },
+                "meets_aims": bool(good),
+            }
+        )
     aims = "p95 <= 3 cm, <= 2 deg, never > 10 cm off"
     print(f"seeds meeting the aims ({aims}): {met} of {len(args.seeds)}")
+    figures = {
+        "minutes": args.minutes,
+        "workers": args.workers,
+        "overrides": args.set,
+        "seeds_meeting_aims": met,
+        "seeds": kept,
+    }
+    path = keep_result("bench_localise", args.seeds, figures)
+    print(f"\nkept {path}")
 
 
 if __name__ == "__main__":

@@ -27,6 +27,8 @@ optimal searches through unified-planning (``fast-downward-opt``,
 satisficing searches of the first table need not agree (greedy search takes
 the first plan its heuristic leads to). pyperplan's A* takes minutes a problem.
 
+The raw figures are kept in ``benchmarks/results/bench_planners-<time>.json``.
+
 Aims (issue 16): pyperplan's command line solves the default run's exported pose
 and law problems in under 10 s each; the optimal plans are of one length.
 """
@@ -42,6 +44,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from keep import keep_result
 from pyperplan.heuristics.relaxation import hFFHeuristic
 from pyperplan.planner import _ground, _parse
 from pyperplan.search import greedy_best_first_search
@@ -91,6 +94,13 @@ def main() -> None:
     if not problems:
         sys.exit(f"--domains: no problem-*.pddl in {args.domains}")
     print(f"{'problem':28s} {'pyperplan CLI':>16s} {'FD (up)':>14s} {'pyperplan (up)':>16s} ratio")
+    figures: dict = {
+        "domains": str(args.domains),
+        "timeout": args.timeout,
+        "optimal": args.optimal,
+        "planners": [],
+        "search": [],
+    }
     for problem in problems:
         kind = "laws" if problem.name.startswith("problem-laws") else "pose"
         domain = args.domains / f"domain-{kind}.pddl"
@@ -107,6 +117,18 @@ def main() -> None:
             f"{cell(fd.seconds, len(fd.steps) if fd.solved else None):>14s} "
             f"{cell(pp.seconds, len(pp.steps) if pp.solved else None):>16s} "
             f"{cli_s / fd.seconds:5.1f}"
+        )
+        figures["planners"].append(
+            {
+                "problem": problem.name,
+                "pyperplan_cli_seconds": cli_s,
+                "pyperplan_cli_length": cli_n,
+                "fast_downward_seconds": fd.seconds,
+                "fast_downward_length": len(fd.steps) if fd.solved else None,
+                "pyperplan_seconds": pp.seconds,
+                "pyperplan_length": len(pp.steps) if pp.solved else None,
+                "ratio": cli_s / fd.seconds,
+            }
         )
     print("(seconds and plan length; ratio: pyperplan's command line against Fast Downward)")
     print()
@@ -126,8 +148,22 @@ def main() -> None:
             f"{problem.name:28s} {grounded:16.2f} s {in_process:9.3f} s {length:>6} "
             f"{fd_s:9.3f} s {'-' if fd_n is None else fd_n:>6} {in_process / fd_s:5.1f}"
         )
+        figures["search"].append(
+            {
+                "problem": problem.name,
+                "pyperplan_ground_seconds": grounded,
+                "pyperplan_search_seconds": in_process,
+                "pyperplan_length": length,
+                "fast_downward_search_seconds": fd_s,
+                "fast_downward_length": fd_n,
+                "ratio": in_process / fd_s,
+            }
+        )
     if args.optimal:
-        optimal_table(args.domains, [p for p in problems if not p.name.startswith("problem-laws")])
+        pose = [p for p in problems if not p.name.startswith("problem-laws")]
+        figures["optimal_searches"] = optimal_table(args.domains, pose)
+    path = keep_result("bench_planners", [], figures)
+    print(f"\nkept {path}")
 
 
 def optimal(problem, name: str, timeout: float) -> tuple[float, int | None]:
@@ -140,8 +176,10 @@ def optimal(problem, name: str, timeout: float) -> tuple[float, int | None]:
     return time.perf_counter() - start, length
 
 
-def optimal_table(domains: Path, problems: list[Path]) -> None:
-    """Both planners' optimal searches on each pose problem: their plans' lengths agree."""
+def optimal_table(domains: Path, problems: list[Path]) -> list[dict]:
+    """Both planners' optimal searches on each pose problem: their plans' lengths agree.
+    Each problem's figures, for the kept result."""
+    rows = []
     print()
     print("optimal searches through unified-planning (A*)")
     print(f"{'problem':28s} {'fast-downward-opt':>18s} {'pyperplan-opt':>16s} same length")
@@ -155,6 +193,17 @@ def optimal_table(domains: Path, problems: list[Path]) -> None:
             f"{problem.name:28s} {fd_s:9.2f} s {fd_n!s:>6} {pp_s:9.2f} s {pp_n!s:>4} "
             f"{'yes' if fd_n is not None and fd_n == pp_n else 'NO'}"
         )
+        rows.append(
+            {
+                "problem": problem.name,
+                "fast_downward_opt_seconds": fd_s,
+                "fast_downward_opt_length": fd_n,
+                "pyperplan_opt_seconds": pp_s,
+                "pyperplan_opt_length": pp_n,
+                "same_length": fd_n is not None and fd_n == pp_n,
+            }
+        )
+    return rows
 
 
 def pyperplan_search(domain: Path, problem: Path) -> tuple[float, float, int]:

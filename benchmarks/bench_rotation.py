@@ -16,6 +16,7 @@ histograms (``rotation.png`` in the run folder, or ``--png``).
     .venv/bin/python benchmarks/bench_rotation.py --run runs/default
 
 The run must have been grounded with ``object-heading-angle`` (2026-12-17 on).
+The raw figures are kept in ``benchmarks/results/bench_rotation-<time>.json``.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+from keep import keep_result
 
 from grounding.features import named
 from learner.deltas import examples
@@ -66,6 +68,16 @@ def main() -> None:
     contact = held & straight & seen
     apart = ~held & straight & seen
     eps_deg = math.degrees(eps)
+    kept: dict = {
+        "run": str(run.path),
+        "seed": config.seed,
+        "feature": ROTATION_FEATURE,
+        "step_frames": step,
+        "eps_deg": eps_deg,
+        "driving_straight": {},
+        "in_contact_by_bearing": {},
+        "candidates": [],
+    }
     print(
         f"run {run.path} (seed {config.seed}): {ROTATION_FEATURE} over the learner's step "
         f"({step} frames), eps {eps_deg:.1f} deg"
@@ -74,12 +86,22 @@ def main() -> None:
         f"{'examples (driving straight on)':34s} {'n':>6s} {'median |d|':>11s} "
         f"{'p90 |d|':>8s} {'> eps':>6s} {'up':>5s} {'down':>5s}"
     )
+    keys = {"in the push law's context": "in_push_context", "out of it": "out_of_push_context"}
     for name, sel in (("in the push law's context", contact), ("out of it", apart)):
         d = change[sel]
         if d.size == 0:
             print(f"{name:34s} {0:6d}")
+            kept["driving_straight"][keys[name]] = {"n": 0}
             continue
         size = np.abs(d)
+        kept["driving_straight"][keys[name]] = {
+            "n": int(d.size),
+            "median_abs_deg": float(np.median(size)),
+            "p90_abs_deg": float(np.quantile(size, 0.9)),
+            "beyond_eps": float((size > eps_deg).mean()),
+            "up": float((d > eps_deg).mean()),
+            "down": float((d < -eps_deg).mean()),
+        }
         print(
             f"{name:34s} {d.size:6d} {np.median(size):9.1f} ° {np.quantile(size, 0.9):6.1f} ° "
             f"{(size > eps_deg).mean():6.0%} {(d > eps_deg).mean():5.0%} "
@@ -96,7 +118,14 @@ def main() -> None:
         d = change[contact & sel]
         if d.size == 0:
             print(f"  {name:16s} no examples")
+            kept["in_contact_by_bearing"][name] = {"n": 0}
             continue
+        kept["in_contact_by_bearing"][name] = {
+            "n": int(d.size),
+            "mean_deg": float(d.mean()),
+            "up": float((d > eps_deg).mean()),
+            "down": float((d < -eps_deg).mean()),
+        }
         print(
             f"  {name:16s} n {d.size:5d}  mean {d.mean():+6.1f} °  up {(d > eps_deg).mean():4.0%}"
             f"  down {(d < -eps_deg).mean():4.0%}"
@@ -114,6 +143,14 @@ def main() -> None:
             f"candidate {law.id}: context {context or 'none'}, command {dict(law.command)}, "
             f"train F {law.train.f_measure:.2f}; {verdict}{f}"
         )
+        row = {
+            "id": law.id,
+            "context": context,
+            "command": dict(law.command),
+            "train_f": float(law.train.f_measure),
+            "verdict": verdict,
+            "f": None if figures is None else float(figures.counts.f_measure.estimate),
+        }
         if figures is not None and figures.refined is not None and figures.first is not None:
             again = " and ".join(
                 f"{a.variable} {a.op} {a.threshold:.3f}" for a in figures.refined.context
@@ -123,7 +160,14 @@ def main() -> None:
                 f"  first evaluated as learned: {figures.first.verdict.value}, F {first:.2f}; "
                 f"refined from its own runs to the context {again}, which got the verdict above"
             )
-    _draw(args.png or run.file("rotation.png"), change, contact, apart, eps_deg)
+            row["first"] = {"verdict": figures.first.verdict.value, "f": float(first)}
+            row["refined_context"] = again
+        kept["candidates"].append(row)
+    png = args.png or run.file("rotation.png")
+    _draw(png, change, contact, apart, eps_deg)
+    kept["png"] = str(png)
+    path = keep_result("bench_rotation", [config.seed], kept)
+    print(f"\nkept {path}")
 
 
 def _draw(path: Path, change: np.ndarray, contact: np.ndarray, apart: np.ndarray, eps: float):

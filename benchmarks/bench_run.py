@@ -13,7 +13,8 @@ ratio says how much the rest costs.
     .venv/bin/python benchmarks/bench_run.py                 # default config, 2 workers
     .venv/bin/python benchmarks/bench_run.py --keep runs/bench --set explore.episodes=4
 
-Each stage's share is of the command's wall time. Aim: the whole default
+Each stage's share is of the command's wall time. The raw figures are kept in
+``benchmarks/results/bench_run-<time>.json``. Aim: the whole default
 experiment in at most 60 s of wall time on this 2-core machine (issue 16;
 issue 7's was 90 s).
 """
@@ -32,6 +33,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from bench_explore import time_bare_loop
+from keep import keep_result
 
 from playpen.rundir import RunDir
 
@@ -90,9 +92,11 @@ def main() -> None:
         f"{args.workers} workers"
     )
     print(f"{'stage':<12} {'wall s':>8} {'share':>6} {'simulated s':>12}")
+    rows = {}
     for name, seconds in stages.items():
         sim = simulated.get(name)
         share = seconds / wall
+        rows[name] = {"seconds": seconds, "share": share, "simulated_seconds": sim}
         print(f"{name:<12} {seconds:>8.1f} {share:>6.0%} {'' if sim is None else f'{sim:>12.0f}'}")
     print(f"{'stages':<12} {sum(stages.values()):>8.1f} {'':>6} {sum(simulated.values()):>12.0f}")
     print(f"{'command':<12} {wall:>8.1f}   (with start-up and the summary)")
@@ -106,6 +110,22 @@ def main() -> None:
     demos = stages.get("push demos", 0.0)
     print(f"push demos: {demos:.1f} s, {demos / wall:.0%} of the command's wall time")
     print(f"aim: <= {AIM_SECONDS:.0f} s: {'met' if wall <= AIM_SECONDS else 'not met'}")
+    figures = {
+        "workers": args.workers,
+        "overrides": args.set,
+        "stages": rows,
+        "stages_seconds": sum(stages.values()),
+        "simulated_seconds": sum(simulated.values()),
+        "command_seconds": wall,
+        "baseline_seconds_per_simulated_second": per_second,
+        "baseline_seconds": floor,
+        "ratio": wall / floor,
+        "push_demos_seconds": demos,
+        "push_demos_share": demos / wall,
+        "aim_met": wall <= AIM_SECONDS,
+    }
+    path = keep_result("bench_run", [config.seed], figures)
+    print(f"\nkept {path}")
 
 
 if __name__ == "__main__":

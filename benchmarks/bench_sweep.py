@@ -7,7 +7,8 @@ runs the same seeds with ``playpen sweep``'s engine (a ``LocalCluster`` of
 nothing, on the same machine, one after the other. Prints both wall times,
 their ratio (aim, issue 17: the sweep at most 1.10 x the pool) and whether
 every run's result files are byte for byte the same in both
-(``playpen.fingerprints``).
+(``playpen.fingerprints``). The raw figures are kept in
+``benchmarks/results/bench_sweep-<time>.json``.
 
     .venv/bin/python benchmarks/bench_sweep.py                  # 10 seeds, ~20 min
     .venv/bin/python benchmarks/bench_sweep.py --seeds 200-201 --set explore.episodes=2
@@ -20,6 +21,8 @@ import os
 import tempfile
 import time
 from pathlib import Path
+
+from keep import keep_result
 
 from playpen.config import Config, apply_overrides, replace
 from playpen.fingerprints import fingerprints
@@ -40,6 +43,7 @@ def main() -> None:
     root = args.out or Path(tempfile.mkdtemp(prefix="bench-sweep-"))
     base = apply_overrides(Config(), args.overrides)
     began = time.perf_counter()
+    done_at = {}
     for seed in args.seeds:
         run_pipeline(
             root / "pool" / f"seed-{seed}",
@@ -47,7 +51,8 @@ def main() -> None:
             args.workers,
             stages=args.stages,
         )
-        print(f"pool: seed {seed} done at {time.perf_counter() - began:.0f} s", flush=True)
+        done_at[str(seed)] = time.perf_counter() - began
+        print(f"pool: seed {seed} done at {done_at[str(seed)]:.0f} s", flush=True)
     pool = time.perf_counter() - began
     spec = SweepSpec(base, (Variant("default"),), args.seeds, args.stages)
     outcome = run_sweep(spec, root / "sweep", workers=args.workers)
@@ -67,6 +72,22 @@ def main() -> None:
     print(f"playpen sweep (Dask):        {sweep:7.1f} s   ratio {sweep / pool:.3f} (aim <= 1.10)")
     print(f"runs with the same result files in both: {same}/{n}")
     print(f"all findings held: {held}/{n}; failed runs: {len(outcome.failed)}")
+    figures = {
+        "runs": n,
+        "stages": list(args.stages),
+        "workers": args.workers,
+        "overrides": args.overrides,
+        "out": str(root),
+        "pool_done_at_seconds": done_at,
+        "pool_seconds": pool,
+        "sweep_seconds": sweep,
+        "ratio": sweep / pool,
+        "same_result_files": same,
+        "all_findings_held": held,
+        "failed_runs": len(outcome.failed),
+    }
+    path = keep_result("bench_sweep", args.seeds, figures)
+    print(f"\nkept {path}")
 
 
 if __name__ == "__main__":

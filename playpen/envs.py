@@ -36,7 +36,8 @@ from agent.pushenv import JUDGED_AT, PushEnv, push_streams
 from planner.pose import UNSIZED_SECONDS
 from playpen.config import Config, apply_overrides
 from playpen.errors import BadInput
-from playpen.records import accepted_laws, learned_config
+from playpen.records import learned_config
+from playpen.run_laws import accepted_laws
 from playpen.rundir import RunDir
 from playpen.stages.push import run_pose_domain
 

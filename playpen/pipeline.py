@@ -38,14 +38,9 @@ from playpen.display import QUIET, Display
 from playpen.errors import BadInput
 from playpen.pool import STAGE_MODULES, worker_pool
 from playpen.pushes import push_demos
-from playpen.records import (
-    final_laws,
-    learned_config,
-    no_pose_reason,
-    read_evaluation,
-    read_laws,
-)
+from playpen.records import learned_config, read_evaluation, read_laws
 from playpen.report.write import write_graph, write_report
+from playpen.run_laws import final_laws, no_pose_reason
 from playpen.rundir import RunDir
 from playpen.stages.evaluate import evaluate_run
 from playpen.stages.explore import run_exploration
@@ -347,7 +342,7 @@ def run_pipeline(
 
     A stage is skipped when its outputs are newer than its inputs; ``force``
     redoes every one. The push demos are skipped, with a note, when the run
-    lacks a law the pose domain needs (:func:`playpen.records.no_pose_reason`);
+    lacks a law the pose domain needs (:func:`playpen.run_laws.no_pose_reason`);
     export then writes the law domain alone and says why.
     """
     unknown = [name for name in stages if name not in STAGES]

@@ -17,8 +17,8 @@ from playpen.config import Config
 from playpen.display import QUIET, Display
 from playpen.errors import BadInput
 from playpen.pool import worker_pool
-from playpen.records import no_pose_reason
 from playpen.report.animation import GIF_EVERY, write_gif
+from playpen.run_laws import no_pose_reason
 from playpen.rundir import RunDir
 from playpen.stages.demos import run_demo
 from playpen.stages.push import check_planned, push_run

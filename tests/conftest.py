@@ -65,7 +65,8 @@ def default_evaluated(default_run):
     Made once per session (about 20 s more on two cores).
     """
     from playpen.pipeline import run_pipeline
-    from playpen.records import final_laws, read_evaluation, read_laws
+    from playpen.records import read_evaluation, read_laws
+    from playpen.run_laws import final_laws
 
     config, _, run = default_run
     run_pipeline(run.path, config, workers=2, stages=("learn", "evaluate"))

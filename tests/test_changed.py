@@ -19,8 +19,9 @@ from agent.body import Body
 from agent.push import Goal
 from playpen.config import Config, apply_overrides
 from playpen.pipeline import run_pipeline
-from playpen.records import accepted_laws, read_laws
+from playpen.records import read_laws
 from playpen.report.findings import PUSH as PUSH_LAW
+from playpen.run_laws import accepted_laws
 from playpen.rundir import RunDir
 from playpen.stages.episode import law_episode
 from playpen.stages.push import push_in_run

@@ -148,8 +148,8 @@ def test_without_the_push_law_the_law_domain_is_exported_and_the_reason_given(
     default_evaluated, tmp_path, capsys
 ):
 
-    from playpen.records import no_pose_reason
     from playpen.report.sections import demos_section
+    from playpen.run_laws import no_pose_reason
 
     # as a seed whose push law failed
     run = _with_law_discarded(
@@ -179,7 +179,7 @@ def test_without_the_drive_law_the_law_domain_is_exported_and_the_missing_law_na
 
     from planner.pose_laws import NEEDED
     from planner.roles import Role
-    from playpen.records import no_pose_reason
+    from playpen.run_laws import no_pose_reason
 
     drive = "robot-position:direction[robot-heading]"
     run = _with_law_discarded(default_evaluated[0], tmp_path, drive)

@@ -166,7 +166,8 @@ def test_the_agent_nears_an_object_it_sees_but_cannot_place_and_turns_when_it_se
 ):
     from agent.body import Percept
     from planner.roles import Role, read_roles
-    from playpen.records import accepted_laws, read_features
+    from playpen.records import read_features
+    from playpen.run_laws import accepted_laws
     from sim.types import Pose2D
 
     run = default_evaluated[0]

@@ -23,8 +23,9 @@ from learner.thresholds import Threshold
 from planner.dependency import atom_text
 from planner.lattice import action_kind
 from playpen.config import Config, to_toml
-from playpen.records import kept_laws, no_pose_reason, read_push
+from playpen.records import read_push
 from playpen.report.findings import paper_findings
+from playpen.run_laws import kept_laws, no_pose_reason
 from playpen.rundir import RunDir
 from playpen.timings import read_timings
 from playpen.verdicts import LawEvaluation

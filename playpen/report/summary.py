@@ -3,7 +3,8 @@ stage times and where the report is, as tables on the terminal."""
 
 from __future__ import annotations
 
-from playpen.records import no_pose_reason, read_evaluation, read_push
+from playpen.records import read_evaluation, read_push
+from playpen.run_laws import no_pose_reason
 from playpen.rundir import RunDir
 
 __all__ = ["print_summary"]

@@ -19,7 +19,7 @@ from learner.mine import change_thresholds
 from learner.thresholds import Threshold
 from planner.dependency import dependency_graph, draw, to_dot
 from playpen.config import Config
-from playpen.records import kept_laws, read_averaging, read_step
+from playpen.records import read_averaging, read_step
 from playpen.report.figures import draw_exploration, draw_thresholds
 from playpen.report.sections import (
     config_section,
@@ -34,6 +34,7 @@ from playpen.report.sections import (
 )
 from playpen.report.step import step_section
 from playpen.report.webpage import markdown_page
+from playpen.run_laws import kept_laws
 from playpen.rundir import RunDir
 from playpen.stages.learn import learner_trace, perceived_features
 from playpen.verdicts import LawEvaluation

@@ -13,7 +13,7 @@
   from ``start`` to ``goal`` (defaults :data:`DEFAULT_START`,
   :data:`DEFAULT_ROBOT`, :data:`DEFAULT_GOAL`). Only when the laws it needs
   (the push law, the drive law, a turning law) were accepted and read what it
-  can translate: else :func:`playpen.records.no_pose_reason` says which law
+  can translate: else :func:`playpen.run_laws.no_pose_reason` says which law
   and why, for the summary and the report.
 
 The text is deterministic: the same run gives the same bytes, in any
@@ -42,7 +42,8 @@ from planner.pose_laws import untranslated
 from planner.roles import Role, Untranslated, read_roles
 from planner.writing import pddl_texts
 from playpen.errors import BadInput
-from playpen.records import accepted_laws, no_pose_reason, read_features, yaw_refusal
+from playpen.records import read_features
+from playpen.run_laws import accepted_laws, no_pose_reason, yaw_refusal
 from playpen.rundir import RunDir
 from playpen.stages.push import run_pose_domain
 from spec.kinds import ROBOT
@@ -165,7 +166,7 @@ def pddl_files(
 ) -> PddlFiles:
     """The PDDL texts of the run's accepted laws (nothing is written): the law domain's
     two, and the pose domain's two when the laws it needs were accepted
-    (:func:`playpen.records.no_pose_reason` says why not)."""
+    (:func:`playpen.run_laws.no_pose_reason` says why not)."""
     if not run.has(RunDir.EVALUATION):
         raise BadInput(f"{run.path}: expected {RunDir.EVALUATION}; run `playpen evaluate` first")
     config = run.read_config()

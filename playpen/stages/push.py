@@ -35,14 +35,8 @@ from planner.sizing import size_lattice
 from planner.solve import Status
 from playpen.config import Config
 from playpen.errors import BadInput, PlanningFailed
-from playpen.records import (
-    accepted_laws,
-    learned_config,
-    read_evaluation,
-    read_features,
-    write_push,
-    yaw_refusal,
-)
+from playpen.records import learned_config, read_evaluation, read_features, write_push
+from playpen.run_laws import accepted_laws, yaw_refusal
 from playpen.rundir import RunDir
 from playpen.stages.judgement import explored_effect
 from playpen.stages.learn import disturbed

@@ -25,8 +25,9 @@ from typing import Any
 
 from playpen.atomic import write_text
 from playpen.errors import BadInput, DamagedRunFile
-from playpen.records import final_laws, read_evaluation, read_laws
+from playpen.records import read_evaluation, read_laws
 from playpen.report.findings import FINDINGS, paper_findings
+from playpen.run_laws import final_laws
 from playpen.rundir import RunDir
 from playpen.timings import read_timings
 
