@@ -6,7 +6,7 @@ playpen) runs in the robot's frame loop (:func:`agent.loop.run`), picking a
 command from the robot's pose each frame; :class:`ExplorationRecord` keeps
 what was sensed, the command then sent, and the truth (the object's pose,
 the experimenter's hand) for records, in the arrays
-:data:`EXPLORATION_COLUMNS` declares.
+:data:`agent.record.EXPLORATION_COLUMNS` declares.
 """
 
 from __future__ import annotations
@@ -17,54 +17,15 @@ import numpy as np
 
 from agent.body import Body, Sensed
 from agent.loop import run
+from agent.record import ExplorationRecord
 from agent.specs import BodySpec
 from agent.streams import ExploreStreams
 from sim.policies import ExplorationPolicy
 from sim.types import Command
 
-__all__ = ["EXPLORATION_COLUMNS", "ExplorationRecord", "explore_episode"]
+__all__ = ["explore_episode"]
 
 _REPORT_EVERY = 100  # frames between progress reports
-
-EXPLORATION_COLUMNS: dict[str, tuple[type, tuple[str, ...]]] = {
-    "ranges": (np.float32, ("rays",)),
-    "robot_pose": (np.float64, ("3",)),
-    "odometry_pose": (np.float64, ("3",)),
-    "truth_robot_pose": (np.float64, ("3",)),
-    "motor": (np.float64, ("2",)),
-    "hand_moved": (np.bool_, ()),
-    "object_id": (np.int8, ()),
-    "truth_object_pose": (np.float64, ("3",)),
-    "fault_struck": (np.int8, ()),
-}
-"""What an exploration episode records per frame, declared once: each array's dtype and
-its dimensions after the frames (``rays``: the laser's)."""
-
-
-class ExplorationRecord:
-    """An exploration episode's frames, in the arrays :data:`EXPLORATION_COLUMNS` declares."""
-
-    def __init__(self, frames: int, rays: int) -> None:
-        sizes = {"rays": rays}
-        self.arrays = {
-            name: np.zeros((frames, *(sizes.get(d) or int(d) for d in dims)), dtype=dtype)
-            for name, (dtype, dims) in EXPLORATION_COLUMNS.items()
-        }
-        self.arrays["truth_object_pose"][:] = np.nan  # NaN while no object is down
-
-    def record(self, frame: int, sensed: Sensed, command: Command, struck: int) -> None:
-        """Keep frame ``frame`` (:class:`agent.loop.Recorder`)."""
-        percept, true, arrays = sensed.percept, sensed.truth, self.arrays
-        arrays["robot_pose"][frame] = percept.pose
-        arrays["odometry_pose"][frame] = percept.odometry
-        arrays["truth_robot_pose"][frame] = true.robot
-        arrays["ranges"][frame] = percept.ranges
-        arrays["hand_moved"][frame] = true.hand_moved
-        arrays["object_id"][frame] = true.object_id
-        if true.object_pose is not None:
-            arrays["truth_object_pose"][frame] = true.object_pose
-        arrays["motor"][frame] = command
-        arrays["fault_struck"][frame] = struck
 
 
 class _Babbling:

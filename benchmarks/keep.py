@@ -3,13 +3,15 @@
 Every figure a benchmark prints can be traced: :func:`keep_result` writes
 ``benchmarks/results/<name>-<UTC time>.json`` holding the command line, the
 seeds, the commit the code was at (and whether the tree had changes not yet
-committed), the date, and the figures themselves. A benchmark script imports
+committed), the date, and the figures themselves, as strict JSON (a figure with no data, NaN,
+is null). A benchmark script imports
 it as a sibling module (``from keep import keep_result``).
 """
 
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 import time
@@ -48,6 +50,18 @@ def keep_result(name: str, seeds: Sequence[int], figures: dict[str, Any]) -> Pat
         "figures": figures,
     }
     partial = path.with_suffix(".json.partial")
-    partial.write_text(json.dumps(data, indent=1) + "\n")
+    partial.write_text(json.dumps(_strict(data), indent=1, allow_nan=False) + "\n")
     partial.replace(path)
     return path
+
+
+def _strict(value: Any) -> Any:
+    """``value`` with every float that is not finite (NaN: a figure with no data) as null,
+    so that the file is strict JSON."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {key: _strict(item) for key, item in value.items()}
+    if isinstance(value, list | tuple):
+        return [_strict(item) for item in value]
+    return value

@@ -22,6 +22,7 @@ from typing import IO
 
 import numpy as np
 
+from agent.record import EXPLORATION_COLUMNS, column_shape
 from grounding.features import FEATURES
 from grounding.occupancy import OccupancyGrid
 from grounding.shapes import ShapeModel
@@ -239,7 +240,25 @@ class RunDir:
         missing = [key for key in TRACE_KEYS if key not in arrays]
         if missing:
             raise DamagedRunFile(f"{path}: trace lacks the arrays {missing}")
+        _check_columns(path, arrays)
         return arrays
+
+
+def _check_columns(path: Path, arrays: Mapping[str, np.ndarray]) -> None:
+    """Each exploration array the trace holds, against its declaration
+    (:data:`agent.record.EXPLORATION_COLUMNS`): one row per frame, its dimensions and
+    its kind of dtype; DamagedRunFile naming the first that is not."""
+    frames, rays = len(arrays["t"]), len(arrays["angles"])
+    for name, (dtype, dims) in EXPLORATION_COLUMNS.items():
+        if name not in arrays:
+            continue  # an exploration from before the column was recorded
+        found, shape = arrays[name], (frames, *column_shape(dims, rays))
+        kind = np.dtype(dtype)
+        if found.shape != shape or found.dtype.kind != kind.kind:
+            raise DamagedRunFile(
+                f"{path}: {name}: expected {kind.name} of shape {shape}, got "
+                f"{found.dtype.name} of shape {found.shape}"
+            )
 
 
 _NPZ_ERRORS = (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile, zlib.error)

@@ -139,3 +139,18 @@ def test_a_trace_from_before_the_heading_angle_gets_it_from_the_heading(default_
     derived, grounded = old.read_trace()["object-heading-angle"], trace["object-heading-angle"]
     assert np.array_equal(np.isnan(derived), np.isnan(grounded))
     assert np.allclose(derived, grounded, rtol=0, atol=1e-12, equal_nan=True)  # to rounding
+
+
+def test_a_trace_column_of_the_wrong_shape_or_kind_is_named(default_run, tmp_path):
+    from playpen.errors import DamagedRunFile
+    from playpen.rundir import RunDir
+
+    arrays = dict(default_run[1])
+    arrays["motor"] = arrays["motor"][:, :1]
+    np.savez(tmp_path / RunDir.TRACE, **arrays)
+    with pytest.raises(DamagedRunFile, match=r"motor: expected float64 of shape \(\d+, 2\)"):
+        RunDir(tmp_path).read_trace()
+    arrays["motor"] = np.zeros((len(arrays["t"]), 2), dtype=np.int64)
+    np.savez(tmp_path / RunDir.TRACE, **arrays)
+    with pytest.raises(DamagedRunFile, match="motor: expected float64"):
+        RunDir(tmp_path).read_trace()
