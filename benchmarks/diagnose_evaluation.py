@@ -1,7 +1,8 @@
 """Why a candidate law's runs fail in its evaluation episode, by the simulator's truth.
 
 Re-runs the evaluation episode of each ``--law`` (one at a time), takes its runs as
-``playpen.stages.judgement.count`` does and gives each miss a category from the truth over its step:
+``playpen.stages.judgement.measure`` does and gives each miss a category from the truth
+over its step:
 ``lost: FOV edge`` / ``lost: inside FOV`` (true outline past the outermost ray, or not); push law:
 ``robot wedged`` (< 1 cm), ``object moved < eps``, ``moved, off heading`` (1 - cos >= eps'), else
 ``perceived < eps`` / ``perceived off heading``; ``mean-index`` laws: ``true bearing moved < eps``
@@ -30,13 +31,14 @@ from grounding.features import FEATURES
 from learner.deltas import examples
 from learner.labels import direction_misalignment
 from learner.laws import ControlLaw
+from learner.runs import law_labels
 from playpen.config import apply_overrides
 from playpen.measure.truth import true_robot_pose
 from playpen.records import learned_config, read_laws
 from playpen.rundir import RunDir
 from playpen.stages.episode import law_episode
 from playpen.stages.evaluate import evaluation_order
-from playpen.stages.judgement import count, law_labels
+from playpen.stages.judgement import measure
 from playpen.stages.learn import learner_trace
 
 WEDGED = 0.01  # m: a robot that moved less over its step was wedged
@@ -250,7 +252,7 @@ def main() -> None:
         law = used[index]
         available = None if args.all or not raw else recorded_chain(laws, used, raw, index)
         ep, result = law_episode(config, used, index, grid, models, available, args.attempt)
-        c, records = count(config, law, ep), diagnose(config, law, ep)
+        (c, _), records = measure(config, law, ep), diagnose(config, law, ep)
         atoms = [(a.variable, a.op, round(a.threshold, 3)) for a in law.context]
         print(f"\n{law_id}: eps {law.epsilon:.3f}, eps' {law.epsilon_prime}, context {atoms}")
         if law_id in raw:  # this attempt's figures as written, whatever the schema
