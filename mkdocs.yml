@@ -46,3 +46,4 @@ nav:
   - History:
       - Decisions and their measurements: decisions.md
       - Pushes, change by change: history/pushes.md
+      - Earlier result tables: history/results.md
