@@ -45,6 +45,11 @@ PURE_BOXY, PURE_ROUND = 0.1, 0.9  # the test's bounds on a class's can share
 OFF = 0.03  # a position farther than this (m) from the truth is counted as off
 
 
+def _share(shares: list[float], pick) -> str:
+    """``pick`` (max or min) of ``shares`` as a percentage, or "none" when no class was."""
+    return f"{pick(shares):.0%}" if shares else "none"
+
+
 def reground(path: Path, overrides: list[str], workers: int) -> tuple[str, dict]:
     """One run's line of figures and its classes, grounded afresh; its figures, for the
     kept result."""
@@ -60,7 +65,7 @@ def reground(path: Path, overrides: list[str], workers: int) -> tuple[str, dict]
     oid, cls = trace["object_id"], trace["object_class"]
     rays = object_truth(config, trace).rays
     round_class = np.array([m.symmetric for m in grounded.models] + [False])
-    boxy, rounds, parts, classes = [0.0], [1.0], [], []
+    boxy, rounds, parts, classes = [], [], [], []
     for index, model in enumerate(grounded.models):
         share = float(np.mean(oid[cls == index] == can)) if (cls == index).any() else np.nan
         if np.isfinite(share):
@@ -83,7 +88,14 @@ def reground(path: Path, overrides: list[str], workers: int) -> tuple[str, dict]
     right = round_class[cls[judged]] == (oid[judged] == can)  # class -1 reads boxy
     seen = rays >= 5
     unposed = float(np.isnan(trace["object-position"][seen, 0]).mean())
-    met = acc.recognition >= 0.95 and max(boxy) < PURE_BOXY and min(rounds) > PURE_ROUND
+    # a run that learned no class of a kind has none to judge: its aims are not met
+    met = (
+        acc.recognition >= 0.95
+        and bool(boxy)
+        and bool(rounds)
+        and max(boxy) < PURE_BOXY
+        and min(rounds) > PURE_ROUND
+    )
     position = " ".join(f"{k} {v * 100:.1f}" for k, v in acc.position_median_m.items())
     p90 = " ".join(f"{k} {v * 100:.1f}" for k, v in acc.position_p90_m.items())
     far_off = _far_off(trace, OFF)
@@ -93,8 +105,8 @@ def reground(path: Path, overrides: list[str], workers: int) -> tuple[str, dict]
         "seed": config.seed,
         "recognition": float(acc.recognition),
         "roundness_right": float(right.mean()),
-        "boxy_can_share_max": float(max(boxy)),
-        "round_can_share_min": float(min(rounds)),
+        "boxy_can_share_max": float(max(boxy)) if boxy else None,
+        "round_can_share_min": float(min(rounds)) if rounds else None,
         "position_median_m": dict(acc.position_median_m),
         "position_p90_m": dict(acc.position_p90_m),
         "off_limit_m": OFF,
@@ -106,8 +118,8 @@ def reground(path: Path, overrides: list[str], workers: int) -> tuple[str, dict]
     }
     text = (
         f"seed {config.seed}: recognition {acc.recognition:.1%}, roundness right "
-        f"{right.mean():.1%}, boxy class can share max {max(boxy):.0%}, round min "
-        f"{min(rounds):.0%}; position median (cm) {position}, p90 {p90}, more than "
+        f"{right.mean():.1%}, boxy class can share max {_share(boxy, max)}, round min "
+        f"{_share(rounds, min)}; position median (cm) {position}, p90 {p90}, more than "
         f"{OFF * 100:g} cm off {off}; unposed {unposed:.1%}; "
         f"{seconds:.1f} s; {'meets' if met else 'FAILS'} the aims\n  {' '.join(parts)}"
     )

@@ -208,13 +208,15 @@ def optimal_table(domains: Path, problems: list[Path]) -> list[dict]:
 
 def pyperplan_search(domain: Path, problem: Path) -> tuple[float, float, int]:
     """Seconds to ground ``problem`` with pyperplan, seconds of its greedy best-first
-    search with h_FF on the grounded task (in this process), and the plan's length."""
+    search with h_FF on the grounded task (in this process), and the plan's length (-1
+    when it found none)."""
     logging.disable(logging.INFO)  # pyperplan logs every phase
     start = time.perf_counter()
     task = _ground(_parse(str(domain), str(problem)))
     grounded = time.perf_counter()
     plan = greedy_best_first_search(task, hFFHeuristic(task))
-    return grounded - start, time.perf_counter() - grounded, len(plan)
+    length = -1 if plan is None else len(plan)  # -1: no plan found
+    return grounded - start, time.perf_counter() - grounded, length
 
 
 def downward_search(domain: Path, problem: Path, timeout: float):
