@@ -39,7 +39,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Annotated, Any
 
 import numpy as np
 
@@ -48,6 +48,7 @@ from learner.errors import BadTrace
 from learner.specs import STEP_RULES
 from playpen.config import Config
 from playpen.errors import ConfigError
+from spec.fields import NonNegativeFloat, OneOf, PositiveInt, build, check_fields
 
 __all__ = ["AVERAGED", "Averaging", "averaged", "choose_averaging", "stretches"]
 
@@ -64,10 +65,13 @@ class Averaging:
     (``"data"`` or ``"fixed"``), with the reading noise measured (m, sd; None when not
     measured) and the reason in one sentence."""
 
-    rule: str
-    frames: int
-    noise: float | None
+    rule: Annotated[str, OneOf(STEP_RULES)]
+    frames: PositiveInt
+    noise: NonNegativeFloat | None
     reason: str
+
+    def __post_init__(self) -> None:
+        check_fields(self)
 
     def as_json(self) -> dict[str, Any]:
         """Plain data for ``step.json`` (:meth:`from_json` reads it back)."""
@@ -80,19 +84,9 @@ class Averaging:
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> Averaging:
-        """What :meth:`as_json` wrote; KeyError, TypeError or ValueError when malformed."""
-        rule, frames, noise = data["rule"], data["frames"], data["noise"]
-        if rule not in STEP_RULES:
-            raise ValueError(f"average rule: expected one of {STEP_RULES}, got {rule!r}")
-        if not isinstance(frames, int) or isinstance(frames, bool) or frames < 1:
-            raise ValueError(f"average frames: expected a whole number >= 1, got {frames!r}")
-        if noise is not None:
-            if isinstance(noise, bool) or not isinstance(noise, int | float):
-                raise TypeError(f"average noise: expected a number or null, got {noise!r}")
-            if not math.isfinite(noise) or noise < 0:
-                raise ValueError(f"average noise: expected a finite sd >= 0, got {noise!r}")
-            noise = float(noise)
-        return cls(rule, frames, noise, str(data["reason"]))
+        """What :meth:`as_json` wrote; :class:`spec.fields.BadField`, naming the field, when
+        it is malformed (:func:`spec.fields.build`)."""
+        return build(cls, data)
 
 
 NOT_AVERAGED = Averaging(

@@ -37,6 +37,7 @@ from playpen.config import Config, replace
 from playpen.errors import BadInput, DamagedRunFile
 from playpen.rundir import RunDir
 from playpen.verdicts import EVALUATION_SCHEMA, LawEvaluation, from_json
+from spec.fields import BadField
 
 __all__ = [
     "LAWS_SCHEMA",
@@ -137,10 +138,8 @@ def read_averaging(run: RunDir) -> Averaging:
         return NOT_AVERAGED
     try:
         return Averaging.from_json(data["average"])
-    except (KeyError, TypeError, ValueError, AttributeError) as err:
-        raise DamagedRunFile(
-            f"{run.file(RunDir.STEP)}: the averaging is malformed ({err!r})"
-        ) from err
+    except BadField as err:
+        raise DamagedRunFile(f"{run.file(RunDir.STEP)}: average.{err}") from err
 
 
 def learned_config(run: RunDir, config: Config | None = None) -> Config:

@@ -27,8 +27,11 @@ Traceback (most recent call last):
 spec.fields.BadField: share: expected a number in [0, 1), got 1.0
 
 The types a field may have: ``float`` (an int or a float, never a bool, and
-finite), ``int`` (an int, never a bool), ``bool``, ``str``, a dataclass, and
-tuples of these (``tuple[float, float]``, ``tuple[str, ...]``). The messages
+finite), ``int`` (an int, never a bool), ``bool``, ``str``, a dataclass,
+tuples of these (``tuple[float, float]``, ``tuple[str, ...]``), and any of
+them ``| None`` (a record's field that may be empty: JSON's null).
+:func:`build` makes a spec from plain data (a run file's JSON), with the same
+checks and the same error. The messages
 speak the config's language (a tuple is "a list"), since the application turns
 a :class:`BadField` into ``config key 'world.room_size': <message>``.
 Cross-field checks stay hand-written in the specs and raise :class:`BadField`
@@ -40,8 +43,9 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+import types
 import typing
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Annotated, Any
 
@@ -63,6 +67,7 @@ __all__ = [
     "PositiveFloat",
     "PositiveInt",
     "accepted",
+    "build",
     "check_fields",
 ]
 
@@ -107,6 +112,62 @@ def check_fields(spec: Any) -> None:
             raise BadField(name, message)
 
 
+def build(cls: type, data: Any, prefix: str = "") -> Any:
+    """An instance of the spec class ``cls`` from plain data (a JSON or TOML mapping):
+    each key a field (a mapping for a nested spec), an int where a float is declared
+    and a list where a tuple is, taken as one; a field left out keeps its default.
+    Raises :class:`BadField`, named by the dotted key (``prefix`` before it), for a
+    mapping that is not one, a key that is no field, a field without a default left
+    out, or a value its declaration refuses (:func:`check_fields`, in the spec's own
+    ``__post_init__``). The run files' readers build their records so, and say which
+    file a :class:`BadField` came from."""
+    if not isinstance(data, Mapping):
+        raise BadField(prefix.rstrip(".") or cls.__name__, f"expected a mapping, got {_show(data)}")
+    hints = typing.get_type_hints(cls, include_extras=True)
+    names = [f.name for f in dataclasses.fields(cls)]
+    for key in data:
+        if key not in names:
+            raise BadField(prefix + str(key), f"not a field of {cls.__name__}")
+    kwargs = {}
+    for f in dataclasses.fields(cls):
+        if f.name not in data:
+            if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
+                raise BadField(prefix + f.name, "missing")
+            continue
+        kind = _bare(hints[f.name])
+        value = data[f.name]
+        if dataclasses.is_dataclass(kind):
+            kwargs[f.name] = build(kind, value, f"{prefix}{f.name}.")
+        else:
+            kwargs[f.name] = _plain(kind, value)
+    try:
+        return cls(**kwargs)
+    except BadField as err:
+        raise BadField(err.field if "." in err.field else prefix + err.field, err.message) from err
+
+
+def _bare(hint: Any) -> Any:
+    """The type of ``hint`` without its constraints, or its ``X`` where it is ``X | None``."""
+    optional = _optional(hint)
+    hint = hint if optional is None else optional
+    return typing.get_args(hint)[0] if typing.get_origin(hint) is Annotated else hint
+
+
+def _plain(kind: Any, value: Any) -> Any:
+    """``value`` as plain data holds it, in the type ``kind`` declares where it converts:
+    an int for a float, a list for a tuple; anything else is left for the check."""
+    if kind is float and isinstance(value, int) and not isinstance(value, bool):
+        return float(value)
+    if typing.get_origin(kind) is tuple and isinstance(value, list | tuple):
+        args = typing.get_args(kind)
+        if args[-1] is Ellipsis:
+            return tuple(_plain(_bare(args[0]), item) for item in value)
+        if len(args) == len(value):
+            return tuple(_plain(_bare(a), item) for a, item in zip(args, value, strict=True))
+        return tuple(value)
+    return value
+
+
 def accepted(cls: type) -> tuple[tuple[str, str], ...]:
     """What each field of the spec class ``cls`` accepts, in the words of its errors
     (``("hz", "a positive number")``), in declaration order: the config reference
@@ -142,6 +203,14 @@ def _rules(cls: type) -> tuple[tuple[str, _Rule], ...]:
 
 
 def _rule(hint: Any) -> _Rule:
+    optional = _optional(hint)
+    if optional is not None:
+        inner = _rule(optional)
+        return _Rule(
+            f"{inner.text} or null",
+            lambda v: v is None or inner.accepts(v),
+            lambda v: None if v is None else inner.detail(v),
+        )
     kind, marks = hint, []
     if typing.get_origin(hint) is Annotated:
         kind, *found = typing.get_args(hint)
@@ -160,6 +229,15 @@ def _rule(hint: Any) -> _Rule:
         _no_marks(marks)
         return _Rule(f"a {kind.__name__}", lambda v: isinstance(v, kind))
     raise TypeError(f"no rule for fields of type {kind!r}")
+
+
+def _optional(hint: Any) -> Any:
+    """The hint ``X`` of ``X | None`` (a field a record may leave empty), else None."""
+    if typing.get_origin(hint) in (typing.Union, types.UnionType):
+        args = [a for a in typing.get_args(hint) if a is not type(None)]
+        if len(args) == 1 and len(typing.get_args(hint)) == 2:
+            return args[0]
+    return None
 
 
 def _no_marks(marks: list[Any]) -> None:

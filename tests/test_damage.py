@@ -154,3 +154,28 @@ def test_a_trace_column_of_the_wrong_shape_or_kind_is_named(default_run, tmp_pat
     np.savez(tmp_path / RunDir.TRACE, **arrays)
     with pytest.raises(DamagedRunFile, match="motor: expected float64"):
         RunDir(tmp_path).read_trace()
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"frames": 0}, r"average\.frames: expected a whole number >= 1, got 0"),
+        ({"rule": "guess"}, r"average\.rule: expected one of data, fixed, got 'guess'"),
+        ({"noise": -0.1}, r"average\.noise: expected a number >= 0 or null, got -0\.1"),
+        ({"extra": 1}, r"average\.extra: not a field of Averaging"),
+    ],
+)
+def test_a_damaged_averaging_names_its_field_in_the_configs_words(
+    default_evaluated, tmp_path, change, message
+):
+    import json
+
+    from playpen.errors import DamagedRunFile
+    from playpen.records import read_averaging
+    from playpen.rundir import RunDir
+
+    data = json.loads(default_evaluated[0].file(RunDir.STEP).read_text())
+    data["average"] = {**data["average"], **change}
+    (tmp_path / RunDir.STEP).write_text(json.dumps(data))
+    with pytest.raises(DamagedRunFile, match=message):
+        read_averaging(RunDir(tmp_path))
