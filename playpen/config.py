@@ -39,7 +39,7 @@ from sim.specs import (
     WorldSpec,
     check_scene,
 )
-from spec.fields import BadField, NonNegativeInt, PositiveFloat, check_fields
+from spec.fields import BadField, NonNegativeInt, PositiveFloat, check_fields, plain
 
 __all__ = [
     "CONFIG_SCHEMA",
@@ -143,22 +143,6 @@ def _unknown_key(key: str) -> ConfigError:
     return ConfigError(f"unknown config key '{key}'{hint}")
 
 
-def _coerce(kind: Any, value: Any) -> Any:
-    """``value`` as read from TOML, in the type of the hint ``kind`` where it converts:
-    an int for a float field, a list for a tuple. Anything else is left as it came
-    for the spec to check (``spec.fields.check_fields``), so the check is made once."""
-    if kind is float and isinstance(value, int) and not isinstance(value, bool):
-        return float(value)
-    if typing.get_origin(kind) is tuple and isinstance(value, list | tuple):
-        args = typing.get_args(kind)
-        if args[-1] is Ellipsis:
-            return tuple(_coerce(args[0], item) for item in value)
-        if len(args) == len(value):
-            return tuple(_coerce(a, item) for a, item in zip(args, value, strict=True))
-        return tuple(value)
-    return value
-
-
 def _build(cls: type, data: Mapping[str, Any], prefix: str) -> Any:
     hints = typing.get_type_hints(cls)
     names = {f.name for f in fields(cls)}
@@ -177,7 +161,7 @@ def _build(cls: type, data: Mapping[str, Any], prefix: str) -> Any:
                 raise ConfigError(f"config key '{key}': expected a table of keys, got {value!r}")
             kwargs[f.name] = _build(kind, value, key + ".")
         else:
-            kwargs[f.name] = _coerce(kind, value)
+            kwargs[f.name] = plain(kind, value)  # an int for a float, a list for a tuple
     try:
         return cls(**kwargs)
     except BadField as err:

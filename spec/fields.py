@@ -69,6 +69,7 @@ __all__ = [
     "accepted",
     "build",
     "check_fields",
+    "plain",
 ]
 
 
@@ -139,7 +140,7 @@ def build(cls: type, data: Any, prefix: str = "") -> Any:
         if dataclasses.is_dataclass(kind):
             kwargs[f.name] = build(kind, value, f"{prefix}{f.name}.")
         else:
-            kwargs[f.name] = _plain(kind, value)
+            kwargs[f.name] = plain(kind, value)
     try:
         return cls(**kwargs)
     except BadField as err:
@@ -153,7 +154,7 @@ def _bare(hint: Any) -> Any:
     return typing.get_args(hint)[0] if typing.get_origin(hint) is Annotated else hint
 
 
-def _plain(kind: Any, value: Any) -> Any:
+def plain(kind: Any, value: Any) -> Any:
     """``value`` as plain data holds it, in the type ``kind`` declares where it converts:
     an int for a float, a list for a tuple; anything else is left for the check."""
     if kind is float and isinstance(value, int) and not isinstance(value, bool):
@@ -161,9 +162,9 @@ def _plain(kind: Any, value: Any) -> Any:
     if typing.get_origin(kind) is tuple and isinstance(value, list | tuple):
         args = typing.get_args(kind)
         if args[-1] is Ellipsis:
-            return tuple(_plain(_bare(args[0]), item) for item in value)
+            return tuple(plain(_bare(args[0]), item) for item in value)
         if len(args) == len(value):
-            return tuple(_plain(_bare(a), item) for a, item in zip(args, value, strict=True))
+            return tuple(plain(_bare(a), item) for a, item in zip(args, value, strict=True))
         return tuple(value)
     return value
 
