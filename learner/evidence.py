@@ -38,6 +38,8 @@ import enum
 import math
 from dataclasses import dataclass
 
+from spec.fields import NonNegativeInt, check_fields
+
 __all__ = [
     "Counts",
     "Interval",
@@ -133,14 +135,15 @@ class Counts:
     run or not.
     """
 
-    decisions: int
-    in_context: int
-    runs: int
-    lost: int
-    hits: int
-    changes: int
+    decisions: NonNegativeInt
+    in_context: NonNegativeInt
+    runs: NonNegativeInt
+    lost: NonNegativeInt
+    hits: NonNegativeInt
+    changes: NonNegativeInt
 
     def __post_init__(self) -> None:
+        check_fields(self)
         if not (
             0 <= self.hits <= self.runs <= self.in_context <= self.decisions
             and self.lost <= self.runs - self.hits

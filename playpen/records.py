@@ -164,12 +164,21 @@ def write_evaluation(run: RunDir, results: Sequence[LawEvaluation]) -> None:
 def read_evaluation(run: RunDir) -> dict[str, LawEvaluation]:
     """The figures of ``evaluation.json`` by law id; damaged or another schema: an error."""
     data = run.read_json(RunDir.EVALUATION, "evaluation", EVALUATION_SCHEMA)
-    try:
-        return {law: from_json(law, figures) for law, figures in data["laws"].items()}
-    except (KeyError, TypeError, AttributeError, ValueError) as err:
-        raise DamagedRunFile(
-            f"{run.file(RunDir.EVALUATION)}: an evaluation is malformed ({err!r})"
-        ) from err
+    laws = data.get("laws")
+    if not isinstance(laws, dict):
+        path = run.file(RunDir.EVALUATION)
+        raise DamagedRunFile(f"{path}: expected its laws by id, got {laws!r}")
+    found = {}
+    for law, figures in laws.items():
+        try:
+            found[law] = from_json(law, figures)
+        except BadField as err:
+            raise DamagedRunFile(f"{run.file(RunDir.EVALUATION)}: {law}: {err}") from err
+        except (KeyError, TypeError, AttributeError, ValueError) as err:
+            raise DamagedRunFile(
+                f"{run.file(RunDir.EVALUATION)}: an evaluation is malformed ({err!r})"
+            ) from err
+    return found
 
 
 def push_record(result: PushResult) -> dict[str, Any]:

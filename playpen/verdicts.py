@@ -19,6 +19,7 @@ from learner.effects import Effect
 from learner.evidence import Counts, Interval, Judgement, Verdict
 from learner.laws import ControlLaw
 from planner.dependency import atom_text
+from spec.fields import build
 
 __all__ = ["EVALUATION_SCHEMA", "LawEvaluation", "evaluation_line", "from_json"]
 
@@ -132,11 +133,12 @@ class LawEvaluation:
 
 def from_json(law: str, data: Mapping[str, Any]) -> LawEvaluation:
     """A law's figures as :meth:`LawEvaluation.as_json` wrote them (KeyError, TypeError or
-    ValueError when malformed)."""
+    ValueError when malformed; :class:`spec.fields.BadField`, naming the field, for its
+    counts, built with the config's vocabulary: :func:`spec.fields.build`)."""
     refined = data["refined"]
     first = data["first"]
     effect = data.get("effect")
-    counts = Counts(**{key: int(data["counts"][key]) for key in Counts.__dataclass_fields__})
+    counts = build(Counts, data["counts"], "counts.")
     for name in ("decided", "marginal", "accepted"):
         if not isinstance(data[name], bool):
             raise TypeError(f"{name}: expected true or false, got {data[name]!r}")

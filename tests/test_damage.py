@@ -179,3 +179,24 @@ def test_a_damaged_averaging_names_its_field_in_the_configs_words(
     (tmp_path / RunDir.STEP).write_text(json.dumps(data))
     with pytest.raises(DamagedRunFile, match=message):
         read_averaging(RunDir(tmp_path))
+
+
+def test_damaged_counts_in_an_evaluation_name_the_law_and_the_field(default_evaluated, tmp_path):
+    import json
+
+    from playpen.errors import DamagedRunFile
+    from playpen.records import read_evaluation
+    from playpen.rundir import RunDir
+
+    data = json.loads(default_evaluated[0].file(RunDir.EVALUATION).read_text())
+    law = next(iter(data["laws"]))
+    data["laws"][law]["counts"]["runs"] = -1
+    (tmp_path / RunDir.EVALUATION).write_text(json.dumps(data))
+    with pytest.raises(
+        DamagedRunFile, match=rf"{re.escape(law)}: counts\.runs: expected a whole number >= 0"
+    ):
+        read_evaluation(RunDir(tmp_path))
+    data["laws"] = []
+    (tmp_path / RunDir.EVALUATION).write_text(json.dumps(data))
+    with pytest.raises(DamagedRunFile, match="expected its laws by id, got"):
+        read_evaluation(RunDir(tmp_path))
