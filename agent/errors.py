@@ -11,6 +11,8 @@ own flag before the message (``--goal: ...``), a Gymnasium user reads
 
 from __future__ import annotations
 
+from spec.fields import BadField
+
 __all__ = ["AgentError", "BadRequest"]
 
 
@@ -18,14 +20,7 @@ class AgentError(Exception):
     """Root of every error the agent layer raises on purpose."""
 
 
-class BadRequest(AgentError, ValueError):
+class BadRequest(AgentError, BadField):
     """A task that cannot be asked for: ``field`` names the part that was wrong,
-    ``message`` says what was expected and what came."""
-
-    def __init__(self, field: str, message: str) -> None:
-        super().__init__(field, message)
-        self.field = field
-        self.message = message
-
-    def __str__(self) -> str:
-        return f"{self.field}: {self.message}"
+    ``message`` says what was expected and what came (as a config's
+    :class:`spec.fields.BadField` does, which it is)."""

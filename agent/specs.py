@@ -12,6 +12,7 @@ from typing import Annotated
 from grounding.specs import DEFAULT_POSE_SOURCE, POSE_SOURCES, LocaliseSpec
 from planner.engines import PLANNERS
 from planner.executive import PAPER, Chaining
+from planner.sizing import MANOEUVRES
 from sim.specs import (
     ExperimenterSpec,
     FaultSpec,
@@ -205,7 +206,7 @@ class PlanSpec:
     tolerance: PositiveFloat = 0.10
     step_budget: PositiveInt = 8
     max_seconds: NonNegativeFloat = 0.0
-    max_manoeuvres: PositiveInt = 40
+    max_manoeuvres: PositiveInt = MANOEUVRES
     max_replans: NonNegativeInt = 60
     lost_seconds: PositiveFloat = 10.0
     fine_cell: NonNegativeFloat = 0.05

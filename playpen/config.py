@@ -39,7 +39,7 @@ from sim.specs import (
     WorldSpec,
     check_scene,
 )
-from spec.fields import BadField, NonNegativeInt, PositiveFloat, check_fields, plain
+from spec.fields import BadField, NonNegativeInt, PositiveFloat, build, check_fields
 
 __all__ = [
     "CONFIG_SCHEMA",
@@ -143,32 +143,6 @@ def _unknown_key(key: str) -> ConfigError:
     return ConfigError(f"unknown config key '{key}'{hint}")
 
 
-def _build(cls: type, data: Mapping[str, Any], prefix: str) -> Any:
-    hints = typing.get_type_hints(cls)
-    names = {f.name for f in fields(cls)}
-    for key in data:
-        if key not in names:
-            raise _unknown_key(prefix + key)
-    kwargs = {}
-    for f in fields(cls):
-        if f.name not in data:
-            continue
-        kind = hints[f.name]
-        value = data[f.name]
-        key = prefix + f.name
-        if is_dataclass(kind):
-            if not isinstance(value, Mapping):
-                raise ConfigError(f"config key '{key}': expected a table of keys, got {value!r}")
-            kwargs[f.name] = _build(kind, value, key + ".")
-        else:
-            kwargs[f.name] = plain(kind, value)  # an int for a float, a list for a tuple
-    try:
-        return cls(**kwargs)
-    except BadField as err:
-        name = err.field if "." in err.field else prefix + err.field
-        raise ConfigError(f"config key '{name}': {err.message}") from err
-
-
 def _as_data(obj: Any) -> Any:
     if is_dataclass(obj):
         return {f.name: _as_data(getattr(obj, f.name)) for f in fields(obj)}
@@ -195,8 +169,11 @@ def _merge(base: dict[str, Any], update: Mapping[str, Any], prefix: str = "") ->
 
 def from_mapping(data: Mapping[str, Any], base: Config | None = None) -> Config:
     """``base`` (default: the defaults) with the keys of ``data`` replaced."""
-    merged = _merge(_as_data(base or Config()), data)
-    return _build(Config, merged, "")
+    merged = _merge(_as_data(base or Config()), data)  # unknown keys and tables refused here
+    try:
+        return build(Config, merged)
+    except BadField as err:
+        raise ConfigError(f"config key '{err.field}': {err.message}") from err
 
 
 def load_config(path: Path, base: Config | None = None) -> Config:

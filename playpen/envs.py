@@ -33,7 +33,7 @@ import gymnasium
 from agent.body import Perception
 from agent.pushagent import PushAgent
 from agent.pushenv import JUDGED_AT, PushEnv, push_streams
-from planner.pose import UNSIZED_SECONDS
+from planner.pose import UNSIZED_SECONDS, PoseDomain
 from playpen.config import Config, apply_overrides
 from playpen.errors import BadInput
 from playpen.records import learned_config
@@ -47,12 +47,21 @@ ENV_ID = "playpen/Push-v0"
 
 
 class RunPushEnv(PushEnv):
-    """:class:`~agent.pushenv.PushEnv` made from a run, which it keeps (``run``)."""
+    """:class:`~agent.pushenv.PushEnv` made from a run, which it keeps (``run``), with the
+    run's pose domain when it was compiled to time the episodes (``domain``, else None:
+    :func:`planner_agent` compiles it)."""
 
-    def __init__(self, run: RunDir, overrides: tuple[str, ...] = (), **kwargs) -> None:
+    def __init__(
+        self,
+        run: RunDir,
+        overrides: tuple[str, ...] = (),
+        domain: PoseDomain | None = None,
+        **kwargs,
+    ) -> None:
         super().__init__(**kwargs)
         self.run = run
         self.overrides = overrides
+        self.domain = domain
 
 
 def make_push_env(
@@ -68,29 +77,32 @@ def make_push_env(
     folder = RunDir(Path(run))
     config = apply_overrides(learned_config(folder), list(overrides))
     grid, models = folder.read_perception()
+    domain = None
+    if max_seconds is None:
+        max_seconds = config.plan.max_seconds
+        if max_seconds <= 0:  # sized: by the run's pose domain, if it has one
+            domain = _pose_domain(folder, config)
+            max_seconds = UNSIZED_SECONDS if domain is None else domain.seconds(0.0)
     return RunPushEnv(
         folder,
+        domain=domain,
         spec=config.body,
         perception=Perception(grid, tuple(models), config.grounding),
         object_name=object_name,
         streams=push_streams(config.seed),
-        max_seconds=_seconds(folder, config) if max_seconds is None else max_seconds,
+        max_seconds=max_seconds,
         tolerance=tolerance,
         render_mode=render_mode,
         overrides=tuple(overrides),
     )
 
 
-def _seconds(run: RunDir, config: Config) -> float:
-    """How long the run's pushes may last: ``plan.max_seconds`` if fixed, else as its
-    pose domain sizes them (:meth:`planner.pose.PoseDomain.seconds`); a run with no
-    pose domain gives the unsized default."""
-    if config.plan.max_seconds > 0:
-        return config.plan.max_seconds
+def _pose_domain(run: RunDir, config: Config) -> PoseDomain | None:
+    """The run's pose domain, or None for a run that has none."""
     try:
-        return run_pose_domain(run, config, accepted_laws(run)).seconds(0.0)
+        return run_pose_domain(run, config, accepted_laws(run))
     except BadInput:
-        return UNSIZED_SECONDS
+        return None
 
 
 def planner_agent(env: gymnasium.Env, greedy: bool = False) -> PushAgent:
@@ -103,7 +115,7 @@ def planner_agent(env: gymnasium.Env, greedy: bool = False) -> PushAgent:
     folder = push_env.run
     config = apply_overrides(learned_config(folder), list(push_env.overrides))
     laws = accepted_laws(folder)
-    domain = run_pose_domain(folder, config, laws)
+    domain = push_env.domain or run_pose_domain(folder, config, laws)
     streams = push_env.streams
     decide_every, _ = config.learn.frames(config.rate_hz)
     return PushAgent(

@@ -304,7 +304,9 @@ DECLARED: tuple[Stage, ...] = (
         lambda _: (RunDir.LAWS, RunDir.STEP),
         lambda call: learn(call.run, call.display),
     ),
-    Stage("evaluate", lambda _: (RunDir.LAWS, RunDir.STEP), lambda _: _EVALUATED, _evaluate, True),
+    Stage(
+        "evaluate", lambda _: (RunDir.LAWS, RunDir.STEP), lambda _: _EVALUATED, _evaluate, bar=True
+    ),
     Stage("graph", lambda _: _EVALUATED, lambda _: RunDir.GRAPH, lambda c: graph(c.run, c.display)),
     Stage(
         "export",
@@ -384,13 +386,10 @@ def run_pipeline(
                 perform(stage, call)
         if times:
             record_timings(run, times)
-    unpooled = {}
-    for stage in DECLARED:
-        if not stage.pooled:
-            ran = len(times)
-            perform(stage, replace(call, pool=None))
-            if len(times) > ran:
-                unpooled[stage.name] = times[stage.name]
+    later = [stage for stage in DECLARED if not stage.pooled]
+    for stage in later:
+        perform(stage, replace(call, pool=None))
+    unpooled = {stage.name: times[stage.name] for stage in later if stage.name in times}
     if unpooled:
         record_timings(run, unpooled)
     return times

@@ -69,7 +69,6 @@ __all__ = [
     "accepted",
     "build",
     "check_fields",
-    "plain",
 ]
 
 
@@ -120,8 +119,8 @@ def build(cls: type, data: Any, prefix: str = "") -> Any:
     Raises :class:`BadField`, named by the dotted key (``prefix`` before it), for a
     mapping that is not one, a key that is no field, a field without a default left
     out, or a value its declaration refuses (:func:`check_fields`, in the spec's own
-    ``__post_init__``). The run files' readers build their records so, and say which
-    file a :class:`BadField` came from."""
+    ``__post_init__``). The config (:func:`playpen.config.from_mapping`, after its
+    own check of unknown keys) and the run files' readers build their records so."""
     if not isinstance(data, Mapping):
         raise BadField(prefix.rstrip(".") or cls.__name__, f"expected a mapping, got {_show(data)}")
     hints = typing.get_type_hints(cls, include_extras=True)
@@ -140,7 +139,7 @@ def build(cls: type, data: Any, prefix: str = "") -> Any:
         if dataclasses.is_dataclass(kind):
             kwargs[f.name] = build(kind, value, f"{prefix}{f.name}.")
         else:
-            kwargs[f.name] = plain(kind, value)
+            kwargs[f.name] = _plain(kind, value)
     try:
         return cls(**kwargs)
     except BadField as err:
@@ -154,7 +153,7 @@ def _bare(hint: Any) -> Any:
     return typing.get_args(hint)[0] if typing.get_origin(hint) is Annotated else hint
 
 
-def plain(kind: Any, value: Any) -> Any:
+def _plain(kind: Any, value: Any) -> Any:
     """``value`` as plain data holds it, in the type ``kind`` declares where it converts:
     an int for a float, a list for a tuple; anything else is left for the check."""
     if kind is float and isinstance(value, int) and not isinstance(value, bool):
@@ -162,9 +161,9 @@ def plain(kind: Any, value: Any) -> Any:
     if typing.get_origin(kind) is tuple and isinstance(value, list | tuple):
         args = typing.get_args(kind)
         if args[-1] is Ellipsis:
-            return tuple(plain(_bare(args[0]), item) for item in value)
+            return tuple(_plain(_bare(args[0]), item) for item in value)
         if len(args) == len(value):
-            return tuple(plain(_bare(a), item) for a, item in zip(args, value, strict=True))
+            return tuple(_plain(_bare(a), item) for a, item in zip(args, value, strict=True))
         return tuple(value)
     return value
 
