@@ -36,7 +36,7 @@
  )
  (:action mean-index-up
   :parameters ( ?src - mean-index-region ?dst - mean-index-region)
-  :precondition (and (mean-index-in ?src) (mean-index-up-to ?src ?dst) (mean-index-below-5 ?src) (mean-index-from-0 ?src))
+  :precondition (and (mean-index-in ?src) (mean-index-up-to ?src ?dst) (mean-index-below-6 ?src) (mean-index-from-0 ?src))
   :effect (and (not (mean-index-in ?src)) (mean-index-in ?dst)))
  (:action mean-index-down
   :parameters ( ?src - mean-index-region ?dst - mean-index-region)
@@ -48,6 +48,6 @@
   :effect (and (not (min-distance-in ?src_0)) (min-distance-in ?dst_0)))
  (:action object-position-direction-robot-heading
   :parameters ( ?in-mean-index - mean-index-region ?in-min-distance - min-distance-region)
-  :precondition (and (mean-index-in ?in-mean-index) (min-distance-in ?in-min-distance) (min-distance-below-0 ?in-min-distance) (mean-index-below-6 ?in-mean-index) (mean-index-from-1 ?in-mean-index))
+  :precondition (and (mean-index-in ?in-mean-index) (min-distance-in ?in-min-distance) (min-distance-below-0 ?in-min-distance) (mean-index-below-5 ?in-mean-index) (mean-index-from-1 ?in-mean-index))
   :effect (and (ran-object-position-direction-robot-heading)))
 )

@@ -10,7 +10,7 @@
 ; 8 sectors of 45 deg, one per neighbouring cell: the turning law robot-heading-angle:up turned the robot 12 deg a step (sd 0.085, over 171 steps of its evaluation), 3.7 steps a sector
 ; step budgets (learner steps): move 8, push 8, turn-up 8, turn-down 8: twice the steps a cell's diagonal or a sector needs at the measured rate, at least plan.step_budget (8)
 ; a push lasts at most 236.2 s: 40 manoeuvres of 5.9 s (a turn to a heading drawn at random and a cell's move, 8.43 learner steps of 0.7 s at the measured rates)
-; contact at 0.376 m (the push law's context, measured); floor radius 0.6 m
+; contact at 0.377 m (the push law's context, measured); floor radius 0.6 m
 (define (problem playpen-pose-problem)
  (:domain playpen-pose-domain)
  (:objects

@@ -2,10 +2,13 @@
 
 Within a track each model of the library is registered to each image from
 its own previous pose (:func:`grounding.icp.register`), and sought afresh
-(:func:`grounding.library.recognise`) when that fails; the evidence against
-a model is the sum, over the track's frames, of each image point's distance
-to it (capped at ``max_pair``), and the track's class is the model with the
-least. A pose is reported only once the model has been pinned down in the
+(:func:`grounding.library.recognise`) when that fails, and every
+``reseed_frames`` frames while it holds, in case a fresh seek fits clearly
+better (a box model followed a quarter turn off, its short face laid on the
+long one). The evidence against a model is the sum, over the track's frames,
+of each image point's distance to it (capped at ``max_pair``), each frame's
+fading by half over ``_EVIDENCE_HALF_LIFE`` frames, and the track's class is
+the model with the least. A pose is reported only once the model has been pinned down in the
 track (:mod:`grounding.pinning`), and never one the laser saw through
 (:mod:`grounding.visibility`). :class:`ModelFollower` keeps this per-model
 bookkeeping for :class:`grounding.grounder.Grounder`, which keeps the track,
@@ -34,6 +37,12 @@ _TRAILING_EVERY = 5
 # A model whose seek failed is sought again, before reseed_frames, once the image has
 # _RESEEK_GROWTH times the points it was last sought on (ModelFollower._may_seek).
 _RESEEK_GROWTH = 2.0
+# A followed model is sought afresh every reseed_frames frames, and takes the fresh fit
+# when its score is below _AFRESH_RATIO of the followed one's (ModelFollower._checked_afresh).
+_AFRESH_RATIO = 0.8
+# The evidence against a model fades by half every _EVIDENCE_HALF_LIFE frames of its track.
+_EVIDENCE_HALF_LIFE = 20
+_EVIDENCE_DECAY = 0.5 ** (1 / _EVIDENCE_HALF_LIFE)
 
 
 class ModelFollower:
@@ -130,15 +139,45 @@ class ModelFollower:
             hold=self.spec.pin_constraint,
         )
 
+    def _checked_afresh(
+        self, image: ObjectImage, index: int, fit: Fit, pose: np.ndarray, sight: Sight | None
+    ) -> Fit:
+        """The followed ``fit`` of model ``index``, or the fit a fresh seek finds if that
+        one fits the image clearly better (its score below ``_AFRESH_RATIO`` of the
+        followed one's).
+
+        Followed from its previous pose, a model keeps the pose it was first found
+        at; one face of a box, found first, fits a box model turned a quarter, its
+        short face laid on the long one, with the centre 4-5 cm too far (the ends of
+        the image hang beyond the model's face, which the scan does not contradict).
+        The robot pushing it face-on then saw the bin 5 cm from where it stood to
+        the end of the push (fresh seeds 443, 445; 3 of the 7 pushes of seed 443's
+        bin that missed their goal)."""
+        self._since_seed[index] = 0
+        self._sought[index] = len(image.points)
+        found = recognise(
+            image.points, [self.models[index]], self.spec, viewpoint=pose[:2], sight=sight
+        )
+        if found is not None and found[1].score < _AFRESH_RATIO * fit.score:
+            return found[1]
+        return fit
+
     def fit(self, image: ObjectImage, pose: np.ndarray, new_track: bool, cut: bool) -> Fit | None:
         """Register every model; the track's class is the one with least evidence against it.
 
         Evidence against a model is the sum, over the track's frames, of each
-        image point's distance to the model (capped at ``max_pair``). Each model
+        image point's distance to the model (capped at ``max_pair``), fading by
+        half every ``_EVIDENCE_HALF_LIFE`` frames: a model charged in full while
+        its seek failed, or while it followed a wrong pose, is overtaken by
+        nothing worse than how it fits now (on fresh seed 443 a bin model
+        followed a quarter turn off led for the rest of a push on the evidence
+        of the frames before its rival was found right). Each model
         is registered from its own previous pose; a model whose fit fails is
         sought afresh (from a ring of headings) at most every
         ``reseed_frames`` frames, or sooner once the image has grown
-        (:meth:`_may_seek`); a model far behind the leader of a settled
+        (:meth:`_may_seek`), and a model that fits is sought afresh every
+        ``reseed_frames`` frames too, taking the fresh fit if it is clearly
+        better (:meth:`_checked_afresh`); a model far behind the leader of a settled
         track is registered only every few frames. A pose is reported only once it has been pinned
         down in the track, by an image showing surfaces in two directions
         (``pin_constraint``) or by a round model: a single flat face, sought
@@ -165,6 +204,7 @@ class ModelFollower:
             self._frames = 0
             self.widest = 0
         fits: list[Fit | None] = [None] * count
+        self._evidence *= _EVIDENCE_DECAY  # the evidence of older frames fades
         checked, self._checked = self._checked, None
         sight = None if image.scan is None else Sight(pose, image.scan, self.angles, self.max_range)
         leader = self.leader
@@ -191,6 +231,13 @@ class ModelFollower:
                 # followed onto a pose the laser saw through: sought afresh at once
                 fit, resought = None, True
                 self._since_seed[index] = spec.reseed_frames
+            if (
+                fit is not None
+                and not sliver
+                and self._since_seed[index] >= spec.reseed_frames
+                and len(image.points) >= spec.class_min_rays
+            ):
+                fit = self._checked_afresh(image, index, fit, pose, sight)
             if fit is None and sliver and start is not None:
                 # the field of view cuts the image to a sliver, too little to seek the
                 # model from: it keeps its pose, and its pin, for the next whole image

@@ -150,19 +150,25 @@ def recognise(
 
 
 def seen_through(sight: Sight, model: ShapeModel, fit: Fit, spec: GroundingSpec) -> bool:
-    """Whether the laser, in ``sight``, saw through ``model`` at ``fit``'s pose on at
-    least ``spec.see_through_rays`` rays, across at least ``spec.see_through_width``
-    of the model's surface (:mod:`grounding.visibility`).
+    """Whether the laser, in ``sight``, saw through ``model`` at ``fit``'s pose on a
+    stretch of at least ``spec.see_through_rays`` rays, across at least
+    ``spec.see_through_width`` of the model's surface (:meth:`Sight.stretches`).
 
     The width matters up close: in contact, 4 rays span 1.4 cm of a face, about
     what a class model built from noisy views overhangs the object's true end,
     and the bin's right pose was seen through on 1 to 4 rays frame by frame
-    while it was pushed.
+    while it was pushed. The stretch matters farther off: a model that overhangs
+    both ends of a face by a centimetre is passed on 2 or 3 rays beside each,
+    and counted together they rejected the bin's right pose, while a box model
+    turned a quarter, its short face inside the image of the long one, was never
+    seen through (fresh seed 443: 3 of the 7 bin pushes that missed their goal).
+    A model slid along a face overhangs one end, on one stretch.
     """
-    passed = sight.passed(transform(model.points, fit.pose), spec.see_through)
-    if len(passed) < spec.see_through_rays:
-        return False
-    return float(passed.sum()) * sight.step >= spec.see_through_width
+    for passed in sight.stretches(transform(model.points, fit.pose), spec.see_through):
+        wide = float(passed.sum()) * sight.step >= spec.see_through_width
+        if wide and len(passed) >= spec.see_through_rays:
+            return True
+    return False
 
 
 def track_models(frames: Sequence[tuple[np.ndarray, int]], spec: GroundingSpec) -> list[ShapeModel]:

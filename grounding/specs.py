@@ -92,7 +92,7 @@ class GroundingSpec:
     less moves the pose only across the faces it shows
     (:func:`grounding.icp.register`'s ``hold``). A pose is not reported, and
     not taken when an image is recognised, where the laser saw through the
-    model at it: on ``see_through_rays`` rays or more, across at least
+    model at it: on a stretch of ``see_through_rays`` rays or more, across at least
     ``see_through_width`` (m) of the model's surface, it measured farther
     than the model's surface by more than ``see_through``
     (:mod:`grounding.visibility`; a short face fitted along a long one). A

@@ -16,7 +16,11 @@ than a margin: the laser passed through where the model says something
 stands. A pose the laser saw through on ``see_through_rays`` or more rays is
 not the object's (:class:`grounding.specs.GroundingSpec`). On seed 0's
 exploration, a margin of 8 cm and 4 rays flagged 88 % of the bin's positions
-that were more than 3 cm off, and 2.6 % of the others.
+that were more than 3 cm off, and 2.6 % of the others. Those rays now have to
+be one stretch (:meth:`Sight.stretches`): a class model a centimetre longer
+than the bin at each end, at the right pose, is passed on a few rays beside
+each end, and counted together they rejected it (the change and its
+measurements: ``docs/decisions.md``, "Seen through on one stretch").
 """
 
 from __future__ import annotations
@@ -61,10 +65,31 @@ class Sight:
         """The range of the nearest of ``points`` on each ray that passed more than
         ``margin`` beyond it (:meth:`seen_through`): times :attr:`step`, the width
         of the surface the laser saw through on that ray."""
+        if len(self.angles) < 2 or len(points) == 0:
+            return np.zeros(0)
+        nearest = self._nearest(points)
+        return nearest[self._through(nearest, margin)]
+
+    def stretches(self, points: np.ndarray, margin: float) -> list[np.ndarray]:
+        """The rays that passed more than ``margin`` beyond the nearest of ``points``
+        (:meth:`passed`), cut into stretches: runs of them that no ray meeting a point
+        the laser did not pass parts (a ray meeting no point parts nothing). For each
+        stretch, the range of the nearest point on each of its rays. A model a little
+        longer than its object, at the right pose, is passed beside each end: two
+        short stretches, not one long one."""
+        if len(self.angles) < 2 or len(points) == 0:
+            return []
+        nearest = self._nearest(points)
+        held = np.flatnonzero(np.isfinite(nearest))  # the rays that meet a point
+        through = self._through(nearest, margin)[held]
+        # number the runs of passed rays among the rays that meet a point
+        run = np.cumsum(np.r_[True, through[1:] != through[:-1]])
+        return [nearest[held[through & (run == k)]] for k in np.unique(run[through])]
+
+    def _nearest(self, points: np.ndarray) -> np.ndarray:
+        """Per ray, the distance of the nearest of ``points`` on it (inf: none)."""
         angles = self.angles
         count = len(angles)
-        if count < 2 or len(points) == 0:
-            return np.zeros(0)
         x, y, yaw = (float(v) for v in self.pose[:3])
         dx, dy = points[:, 0] - x, points[:, 1] - y
         distance = np.hypot(dx, dy)
@@ -73,5 +98,9 @@ class Sight:
         keep = (ray >= 0) & (ray < count) & (distance < self.max_range)
         nearest = np.full(count, np.inf)
         np.minimum.at(nearest, ray[keep], distance[keep])
+        return nearest
+
+    def _through(self, nearest: np.ndarray, margin: float) -> np.ndarray:
+        """Per ray, whether it passed more than ``margin`` beyond ``nearest``."""
         measured = np.where(returns_mask(self.ranges, self.max_range), self.ranges, np.inf)
-        return nearest[np.isfinite(nearest) & (measured > nearest + margin)]
+        return np.isfinite(nearest) & (measured > nearest + margin)
