@@ -32,6 +32,7 @@ __all__ = ["StepOutcome", "View", "execute"]
 _POSITION, _HEADING = named(ROBOT, POSITION), named(ROBOT, HEADING)
 _SLACK = 0.75  # cells (or sectors) off the plan's state before a step counts as deviated
 _CENTRED = 0.3  # a turn ends this near (in sectors) its sector's centre
+_ARRIVED = 0.3  # a move ends this near (in cells) its offset's centre, or as far as a step goes
 
 
 class ObjectBelief(Protocol):
@@ -123,6 +124,20 @@ class View:
         if self.in_contact() and _gap(offset, geometry.contact_point(state.sector)) <= 1.0:
             state = PoseState(state.cell, geometry.contact_offset(state.sector), state.sector)
         return state
+
+    def at_offset(self, now: PoseState, expected: PoseState) -> bool:
+        """Whether a move has brought the robot to ``expected``'s offset: ``now`` reads it,
+        and the robot stands within :data:`_ARRIVED` of its centre (or at the contact
+        offset, which :meth:`state` reads from the contact itself). Read off the rounded
+        state alone, a move that began on the edge of its cell was done at once: the
+        robot stayed on the edge, a turn in place moved it back across, and on seed 463's
+        right turn only a push went round so, 149 turns in all, until its time ran out."""
+        if now.offset != expected.offset:
+            return False
+        if expected.offset == self.domain.geometry.contact_offset(expected.sector):
+            return True
+        offset, _, _ = self._continuous()
+        return _gap(offset, expected.offset) <= _ARRIVED
 
     def centred(self, sector: int) -> bool:
         """Whether the heading is within :data:`_CENTRED` of ``sector``'s centre."""
@@ -224,7 +239,7 @@ def execute(
                 )
             if action in ("move", "back"):
                 sign = 1 if action == "move" else -1
-                return now.offset == expected.offset or _went(
+                return view.at_offset(now, expected) or _went(
                     view, expected, robot_from, None, sign
                 )
             return view.centred(expected.sector)
