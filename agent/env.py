@@ -32,15 +32,7 @@ from agent.body import Body, Sensed
 from agent.loop import advance
 from agent.specs import BodySpec
 from grounding.specs import DEFAULT_POSE_SOURCE
-from sim.specs import (
-    ExperimenterSpec,
-    FaultSpec,
-    LaserSpec,
-    ObjectsSpec,
-    RobotSpec,
-    WorldSpec,
-    check_scene,
-)
+from sim import specs
 from sim.types import Command
 
 __all__ = ["PlaypenEnv"]
@@ -53,25 +45,25 @@ class PlaypenEnv(gym.Env):
 
     def __init__(
         self,
-        world: WorldSpec | None = None,
-        robot: RobotSpec | None = None,
-        laser: LaserSpec | None = None,
-        objects: ObjectsSpec | None = None,
-        experimenter: ExperimenterSpec | None = None,
+        world: specs.WorldSpec | None = None,
+        robot: specs.RobotSpec | None = None,
+        laser: specs.LaserSpec | None = None,
+        objects: specs.ObjectsSpec | None = None,
+        experimenter: specs.ExperimenterSpec | None = None,
         rate_hz: float = 10.0,
         max_seconds: float = 300.0,
         render_mode: str | None = None,
         pose_source: str = DEFAULT_POSE_SOURCE,
-        faults: FaultSpec | None = None,
+        faults: specs.FaultSpec | None = None,
     ) -> None:
         self._specs = (
-            world or WorldSpec(),
-            robot or RobotSpec(),
-            laser or LaserSpec(),
-            objects or ObjectsSpec(),
-            experimenter or ExperimenterSpec(),
+            world or specs.WorldSpec(),
+            robot or specs.RobotSpec(),
+            laser or specs.LaserSpec(),
+            objects or specs.ObjectsSpec(),
+            experimenter or specs.ExperimenterSpec(),
         )
-        check_scene(*self._specs)
+        specs.check_scene(*self._specs)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(
                 f"render_mode: expected one of {self.metadata['render_modes']}, got {render_mode!r}"
@@ -80,7 +72,7 @@ class PlaypenEnv(gym.Env):
         self.metadata = {**self.metadata, "render_fps": rate_hz}
         self._rate_hz = rate_hz
         self._pose_source = pose_source
-        self._faults = faults or FaultSpec()
+        self._faults = faults or specs.FaultSpec()
         self._body_spec()  # checks it
         self._max_frames = max(1, round(max_seconds * rate_hz))
         world_spec, robot_spec, laser_spec, _, _ = self._specs

@@ -22,8 +22,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, fields
 from enum import IntEnum
+from typing import TypeVar
 
 import numpy as np
+
+_Record = TypeVar("_Record")
 
 __all__ = [
     "EvaluateStreams",
@@ -77,7 +80,7 @@ class ExploreStreams:
     @classmethod
     def of(cls, seed: int, episode: int) -> ExploreStreams:
         """Episode ``episode``'s, for an experiment of ``seed``."""
-        return cls(*generators(seed, Stream.EXPLORE, episode, count=len(fields(cls))))
+        return _spawned(cls, seed, Stream.EXPLORE, episode)
 
 
 @dataclass(frozen=True)
@@ -97,7 +100,7 @@ class EvaluateStreams:
         """Law ``index``'s (``attempt`` > 0: the episode of its ``attempt``-th
         refinement), for an experiment of ``seed``."""
         key = (index,) if attempt == 0 else (index, attempt)
-        return cls(*generators(seed, Stream.EVALUATE, *key, count=len(fields(cls))))
+        return _spawned(cls, seed, Stream.EVALUATE, *key)
 
 
 @dataclass(frozen=True)
@@ -117,4 +120,10 @@ class PushStreams:
     @classmethod
     def of(cls, seed: int, episode: int) -> PushStreams:
         """Push ``episode``'s, for an experiment of ``seed``."""
-        return cls(*generators(seed, Stream.PUSH, episode, count=len(fields(cls))))
+        return _spawned(cls, seed, Stream.PUSH, episode)
+
+
+def _spawned(cls: type[_Record], seed: int, stream: Stream, *key: int) -> _Record:
+    """A record of ``cls``'s generators, spawned from the stream's ``key`` in the order its
+    fields are declared."""
+    return cls(*generators(seed, stream, *key, count=len(fields(cls))))
