@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
@@ -37,7 +37,7 @@ from playpen.config import Config, replace
 from playpen.errors import BadInput, DamagedRunFile
 from playpen.rundir import RunDir
 from playpen.verdicts import EVALUATION_SCHEMA, LawEvaluation, from_json
-from spec.fields import BadField
+from spec.fields import BadField, NonNegativeFloat, NonNegativeInt, build, check_fields
 
 __all__ = [
     "LAWS_SCHEMA",
@@ -196,38 +196,48 @@ def write_push(run: RunDir, name: str, result: PushResult) -> Path:
 
 def read_push(run: RunDir, name: str) -> dict[str, Any]:
     """A push record of ``run`` (``push-<n>.json``, ``demo-<object>.json``) as plain data;
-    a damaged one, or one of another schema, raises DamagedRunFile naming it."""
+    a damaged one, or one of another schema, raises DamagedRunFile naming it and the
+    field (:class:`PushRecordHead`, :class:`PushStepHead`: the fields its readers use)."""
     data = run.read_json(name, "push record", PUSH_SCHEMA)
-    missing = [key for key in _RECORD_FIELDS if key not in data]
-    if missing:
-        raise DamagedRunFile(f"{run.file(name)}: a push record without {', '.join(missing)}")
-    wrong = [key for key, ok in _RECORD_FIELDS.items() if not ok(data[key])]
-    steps = data["steps"]
-    if isinstance(steps, list) and not all(
-        isinstance(step, dict)
-        and isinstance(step.get("action"), str)
-        and isinstance(step.get("law"), str | None)
-        for step in steps
-    ):
-        wrong.append("steps")
-    if wrong:
-        raise DamagedRunFile(f"{run.file(name)}: a push record with malformed {', '.join(wrong)}")
+    head = {f.name: data[f.name] for f in fields(PushRecordHead) if f.name in data}
+    try:
+        build(PushRecordHead, head)
+        steps = data.get("steps")
+        if not isinstance(steps, list):
+            raise BadField("steps", f"expected a list, got {steps!r}")
+        for n, step in enumerate(steps):
+            if isinstance(step, Mapping):
+                step = {f.name: step[f.name] for f in fields(PushStepHead) if f.name in step}
+            build(PushStepHead, step, f"steps[{n}].")
+    except BadField as err:
+        raise DamagedRunFile(f"{run.file(name)}: a malformed push record: {err}") from err
     return data
 
 
-def _number(value: object) -> bool:
-    return isinstance(value, int | float) and not isinstance(value, bool)
+@dataclass(frozen=True)
+class PushRecordHead:
+    """The fields of a push record that its readers (the report, the summary) use, in
+    the config's vocabulary (:mod:`spec.fields`), beside its ``steps`` (a list of
+    :class:`PushStepHead`); the record holds more."""
+
+    object: str
+    goal: tuple[float, ...]
+    plan: tuple[str, ...]
+    success: bool
+    final_error: NonNegativeFloat
+    sim_seconds: NonNegativeFloat
+    replans: NonNegativeInt
+
+    def __post_init__(self) -> None:
+        check_fields(self)
 
 
-_RECORD_FIELDS = {
-    "object": lambda v: isinstance(v, str),
-    "goal": lambda v: isinstance(v, list) and all(_number(x) for x in v),
-    "plan": lambda v: isinstance(v, list) and all(isinstance(x, str) for x in v),
-    "steps": lambda v: isinstance(v, list),
-    "success": lambda v: isinstance(v, bool),
-    "final_error": _number,
-    "sim_seconds": _number,
-    "replans": lambda v: isinstance(v, int) and not isinstance(v, bool),
-}
-"""The fields of a push record that its readers (the report, the summary) use, each
-with the check of its type."""
+@dataclass(frozen=True)
+class PushStepHead:
+    """The fields of a push record's step that its readers use."""
+
+    action: str
+    law: str | None = None
+
+    def __post_init__(self) -> None:
+        check_fields(self)
