@@ -12,14 +12,15 @@ first evaluation beside it.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
-from typing import Any
+from dataclasses import dataclass, fields
+from typing import Annotated, Any
 
+from agent.specs import PROTOCOLS
 from learner.effects import Effect
 from learner.evidence import Counts, Interval, Judgement, Verdict
 from learner.laws import ControlLaw
 from planner.dependency import atom_text
-from spec.fields import build
+from spec.fields import BadField, NonNegativeInt, OneOf, build, check_fields
 
 __all__ = ["EVALUATION_SCHEMA", "LawEvaluation", "evaluation_line", "from_json"]
 
@@ -139,24 +140,39 @@ def from_json(law: str, data: Mapping[str, Any]) -> LawEvaluation:
     first = data["first"]
     effect = data.get("effect")
     counts = build(Counts, data["counts"], "counts.")
-    for name in ("decided", "marginal", "accepted"):
-        if not isinstance(data[name], bool):
-            raise TypeError(f"{name}: expected true or false, got {data[name]!r}")
+    head = build(VerdictHead, {f.name: data[f.name] for f in fields(VerdictHead) if f.name in data})
     result = LawEvaluation(
         law=law,
-        verdict=Verdict(data["verdict"]),
+        verdict=Verdict(head.verdict),
         counts=counts,
-        decided=data["decided"],
-        marginal=data["marginal"],
-        frames=int(data["frames"]),
-        protocol=str(data["protocol"]),
+        decided=head.decided,
+        marginal=head.marginal,
+        frames=head.frames,
+        protocol=head.protocol,
         refined=None if refined is None else ControlLaw.from_json(refined),
         first=None if first is None else from_json(law, first),
         effect=None if effect is None else Effect.from_json(effect),
     )
-    if result.accepted != data["accepted"]:
-        raise ValueError(f"accepted: {data['accepted']} disagrees with {result.verdict.value}")
+    if result.accepted != head.accepted:
+        raise BadField("accepted", f"{head.accepted} disagrees with {result.verdict.value}")
     return result
+
+
+@dataclass(frozen=True)
+class VerdictHead:
+    """The plain fields of a law's figures in ``evaluation.json``, in the config's
+    vocabulary (:mod:`spec.fields`): the verdict, whether it was decided, marginal and
+    accepted, the frames it took and the protocol that judged it."""
+
+    verdict: Annotated[str, OneOf(tuple(v.value for v in Verdict))]
+    decided: bool
+    marginal: bool
+    accepted: bool
+    frames: NonNegativeInt
+    protocol: Annotated[str, OneOf(PROTOCOLS)]
+
+    def __post_init__(self) -> None:
+        check_fields(self)
 
 
 def _atoms(law: ControlLaw) -> str:

@@ -200,3 +200,31 @@ def test_damaged_counts_in_an_evaluation_name_the_law_and_the_field(default_eval
     (tmp_path / RunDir.EVALUATION).write_text(json.dumps(data))
     with pytest.raises(DamagedRunFile, match="expected its laws by id, got"):
         read_evaluation(RunDir(tmp_path))
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "says"),
+    [
+        ("frames", -3, "expected a whole number >= 0"),
+        ("protocol", "fast", "expected one of sequential, paper"),
+        ("decided", "yes", "expected true or false"),
+        ("verdict", "maybe", "expected one of accepted, discarded, undecided"),
+        ("accepted", "flip", "disagrees with"),
+    ],
+)
+def test_a_damaged_verdict_names_the_law_and_the_field(
+    default_evaluated, tmp_path, field, value, says
+):
+    import json
+
+    from playpen.errors import DamagedRunFile
+    from playpen.records import read_evaluation
+    from playpen.rundir import RunDir
+
+    data = json.loads(default_evaluated[0].file(RunDir.EVALUATION).read_text())
+    law = next(iter(data["laws"]))
+    figures = data["laws"][law]
+    figures[field] = (not figures["accepted"]) if value == "flip" else value
+    (tmp_path / RunDir.EVALUATION).write_text(json.dumps(data))
+    with pytest.raises(DamagedRunFile, match=rf"{re.escape(law)}: {field}: .*{says}"):
+        read_evaluation(RunDir(tmp_path))
