@@ -263,9 +263,11 @@ class PushAgent:
         )
 
         def looked() -> bool:
-            # lost() too: a step ends at once when the robot has seen the object and
-            # not recognised it for plan.lost_seconds, so looking on would never end
-            return belief.object is not None or frames.frame >= look_until or lost()
+            # the look is bounded by a whole turn at the turning law's rate, not by
+            # plan.lost_seconds: turning at half speed, a robot that saw a bin's one
+            # face from afar gave up after 10 s, before it had turned to near it (3 of
+            # the 8 misses of fresh seed 480's half-speed turning)
+            return belief.object is not None or frames.frame >= look_until
 
         approach = roles.law(Role.APPROACH)
         while not looked():
