@@ -192,7 +192,10 @@ def test_a_push_whose_object_is_knocked_over_ends_lost_not_out_of_time(default_e
 
 def test_a_push_whose_object_is_seen_and_never_recognised_ends_lost(default_evaluated, monkeypatch):
     # with no shape model the can is seen (tracked) but never recognised: looking around
-    # for it must end when the robot gives it up, not spin on without a frame
+    # for it must end when the robot gives it up (after one whole turn at its turning
+    # rate), not spin on without a frame
+    import math
+
     from agent.push import Goal
     from playpen.stages.push import push_in_run
 
@@ -201,7 +204,8 @@ def test_a_push_whose_object_is_seen_and_never_recognised_ends_lost(default_eval
     monkeypatch.setattr(run, "read_perception", lambda: (grid, []))
     result = push_in_run(run, config, "can", Goal(0.25, 0.2), index=11, start=(-0.2, -0.1))
     assert result.ending == "lost"
-    assert result.sim_seconds < config.plan.lost_seconds + 10
+    turn = max(abs(t) for _, t in config.explore.motor_commands)
+    assert result.sim_seconds < 2 * math.pi / turn + config.plan.lost_seconds
     assert "neither recognised" in result.message
 
 
