@@ -59,22 +59,14 @@ class Sight:
         counted, nor a point beyond the laser's reach. A ray with no return
         passed through everything in reach.
         """
-        return len(self.passed(points, margin))
-
-    def passed(self, points: np.ndarray, margin: float) -> np.ndarray:
-        """The range of the nearest of ``points`` on each ray that passed more than
-        ``margin`` beyond it (:meth:`seen_through`): times :attr:`step`, the width
-        of the surface the laser saw through on that ray."""
-        if len(self.angles) < 2 or len(points) == 0:
-            return np.zeros(0)
-        nearest = self._nearest(points)
-        return nearest[self._through(nearest, margin)]
+        return sum(len(stretch) for stretch in self.stretches(points, margin))
 
     def stretches(self, points: np.ndarray, margin: float) -> list[np.ndarray]:
         """The rays that passed more than ``margin`` beyond the nearest of ``points``
-        (:meth:`passed`), cut into stretches: runs of them that no ray meeting a point
+        (:meth:`seen_through`), cut into stretches: runs of them that no ray meeting a point
         the laser did not pass parts (a ray meeting no point parts nothing). For each
-        stretch, the range of the nearest point on each of its rays. A model a little
+        stretch, the range of the nearest point on each of its rays (times :attr:`step`,
+        the width of the surface the laser saw through on that ray). A model a little
         longer than its object, at the right pose, is passed beside each end: two
         short stretches, not one long one."""
         if len(self.angles) < 2 or len(points) == 0:

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -37,7 +37,7 @@ from playpen.config import Config, replace
 from playpen.errors import BadInput, DamagedRunFile
 from playpen.rundir import RunDir
 from playpen.verdicts import EVALUATION_SCHEMA, LawEvaluation, from_json
-from spec.fields import BadField, NonNegativeFloat, NonNegativeInt, build, check_fields
+from spec.fields import BadField, NonNegativeFloat, NonNegativeInt, build_known, check_fields
 
 __all__ = [
     "LAWS_SCHEMA",
@@ -199,16 +199,13 @@ def read_push(run: RunDir, name: str) -> dict[str, Any]:
     a damaged one, or one of another schema, raises DamagedRunFile naming it and the
     field (:class:`PushRecordHead`, :class:`PushStepHead`: the fields its readers use)."""
     data = run.read_json(name, "push record", PUSH_SCHEMA)
-    head = {f.name: data[f.name] for f in fields(PushRecordHead) if f.name in data}
     try:
-        build(PushRecordHead, head)
+        build_known(PushRecordHead, data)
         steps = data.get("steps")
         if not isinstance(steps, list):
             raise BadField("steps", f"expected a list, got {steps!r}")
         for n, step in enumerate(steps):
-            if isinstance(step, Mapping):
-                step = {f.name: step[f.name] for f in fields(PushStepHead) if f.name in step}
-            build(PushStepHead, step, f"steps[{n}].")
+            build_known(PushStepHead, step, f"steps[{n}].")
     except BadField as err:
         raise DamagedRunFile(f"{run.file(name)}: a malformed push record: {err}") from err
     return data

@@ -12,7 +12,7 @@ first evaluation beside it.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from typing import Annotated, Any
 
 from agent.specs import PROTOCOLS
@@ -20,7 +20,7 @@ from learner.effects import Effect
 from learner.evidence import Counts, Interval, Judgement, Verdict
 from learner.laws import ControlLaw
 from planner.dependency import atom_text
-from spec.fields import BadField, NonNegativeInt, OneOf, build, check_fields
+from spec.fields import BadField, NonNegativeInt, OneOf, build, build_known, check_fields
 
 __all__ = ["EVALUATION_SCHEMA", "LawEvaluation", "evaluation_line", "from_json"]
 
@@ -140,7 +140,7 @@ def from_json(law: str, data: Mapping[str, Any]) -> LawEvaluation:
     first = data["first"]
     effect = data.get("effect")
     counts = build(Counts, data["counts"], "counts.")
-    head = build(VerdictHead, {f.name: data[f.name] for f in fields(VerdictHead) if f.name in data})
+    head = build_known(VerdictHead, data)
     result = LawEvaluation(
         law=law,
         verdict=Verdict(head.verdict),

@@ -68,6 +68,7 @@ __all__ = [
     "PositiveInt",
     "accepted",
     "build",
+    "build_known",
     "check_fields",
 ]
 
@@ -151,6 +152,16 @@ def _bare(hint: Any) -> Any:
     optional = _optional(hint)
     hint = hint if optional is None else optional
     return typing.get_args(hint)[0] if typing.get_origin(hint) is Annotated else hint
+
+
+def build_known(cls: type, data: Any, prefix: str = "") -> Any:
+    """:func:`build` from the fields ``cls`` declares, in a mapping that may hold more (a
+    run file's record, read for the fields its readers use); anything but a mapping is
+    refused as :func:`build` refuses it."""
+    if isinstance(data, Mapping):
+        names = {f.name for f in dataclasses.fields(cls)}
+        data = {key: value for key, value in data.items() if key in names}
+    return build(cls, data, prefix)
 
 
 def _plain(kind: Any, value: Any) -> Any:
