@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 RUN ?= runs/default
 
-.PHONY: install constraints run test test-fast lint format bench domains reference docs clean
+.PHONY: install constraints run test test-fast lint format bench domains reference results docs clean
 
 install: $(STAMP)
 
@@ -48,6 +48,11 @@ domains: run
 # docs/reference/cli.md and config.md, generated from the code (a test checks they are current)
 reference: install
 	$(BIN)/python -m playpen.reference docs/reference
+
+# the README's "Latest figures" and docs/results.md's table, written from the raw results
+# benchmarks/results/cited.toml names (a test checks they are current)
+results: install
+	$(BIN)/python benchmarks/headlines.py
 
 # the documentation site into site/; --strict: a broken link or anchor fails the build
 docs: install

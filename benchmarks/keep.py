@@ -3,15 +3,17 @@
 Every figure a benchmark prints can be traced: :func:`keep_result` writes
 ``benchmarks/results/<name>-<UTC time>.json`` holding the command line, the
 seeds, the commit the code was at (and whether the tree had changes not yet
-committed), the date, and the figures themselves, as strict JSON (a figure with no data, NaN,
-is null). A benchmark script imports
-it as a sibling module (``from keep import keep_result``).
+committed), the machine, the date, and the figures themselves, as strict JSON
+(a figure with no data, NaN, is null). A benchmark script imports it as a
+sibling module (``from keep import keep_result``).
 """
 
 from __future__ import annotations
 
 import json
 import math
+import os
+import platform
 import subprocess
 import sys
 import time
@@ -19,7 +21,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["RESULTS", "commit", "keep_result"]
+from playpen.atomic import write_text
+
+__all__ = ["RESULTS", "commit", "keep_result", "machine"]
 
 RESULTS = Path(__file__).resolve().parent / "results"
 """Where the raw results are kept."""
@@ -36,6 +40,17 @@ def commit() -> dict[str, Any]:
     return {"commit": git("rev-parse", "HEAD") or None, "dirty": bool(git("status", "--porcelain"))}
 
 
+def machine() -> dict[str, Any]:
+    """What the figures were measured on: the system, the processor's kind, its cores and
+    the Python."""
+    return {
+        "system": platform.platform(),
+        "processor": platform.machine(),
+        "cores": os.cpu_count(),
+        "python": platform.python_version(),
+    }
+
+
 def keep_result(name: str, seeds: Sequence[int], figures: dict[str, Any]) -> Path:
     """Write the raw result of benchmark ``name`` on ``seeds``; the path written."""
     RESULTS.mkdir(parents=True, exist_ok=True)
@@ -46,13 +61,11 @@ def keep_result(name: str, seeds: Sequence[int], figures: dict[str, Any]) -> Pat
         "command": [Path(sys.executable).name, *sys.argv],
         "seeds": list(seeds),
         **commit(),
+        "machine": machine(),
         "date": stamp,
         "figures": figures,
     }
-    partial = path.with_suffix(".json.partial")
-    partial.write_text(json.dumps(_strict(data), indent=1, allow_nan=False) + "\n")
-    partial.replace(path)
-    return path
+    return write_text(path, json.dumps(_strict(data), indent=1, allow_nan=False) + "\n")
 
 
 def _strict(value: Any) -> Any:

@@ -16,9 +16,30 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Annotated, Any
 
-__all__ = ["CLEAR", "DRIVEN", "Candidate", "Growth", "Reading", "StepChoice"]
+from spec.fields import (
+    BadField,
+    OneOf,
+    PositiveFloat,
+    PositiveInt,
+    build,
+    build_known,
+    check_fields,
+)
+
+__all__ = [
+    "CLEAR",
+    "DRIVEN",
+    "Candidate",
+    "CandidateHead",
+    "Growth",
+    "GrowthHead",
+    "Reading",
+    "ReadingHead",
+    "StepChoice",
+    "StepHead",
+]
 
 DRIVEN = 0.75
 """A feature is driven when its median |change| grows faster than this power of the
@@ -168,53 +189,128 @@ class StepChoice:
 
     @classmethod
     def from_json(cls, data: Mapping[str, Any]) -> StepChoice:
-        """The choice :meth:`as_json` wrote; KeyError, TypeError or ValueError when malformed."""
-        rule = data["rule"]
-        if rule not in ("data", "fixed"):
-            raise ValueError(f"rule: expected data or fixed, got {rule!r}")
-        frames = data["frames"]
-        if not isinstance(frames, int) or isinstance(frames, bool) or frames < 1:
-            raise ValueError(f"frames: expected a whole number >= 1, got {frames!r}")
-        seconds = float(data["seconds"])
-        if not (math.isfinite(seconds) and seconds > 0):
-            raise ValueError(f"seconds: expected a positive number, got {seconds!r}")
+        """The choice :meth:`as_json` wrote. Each level's fields are declared in the
+        config's vocabulary (:class:`StepHead`, :class:`GrowthHead`,
+        :class:`CandidateHead`, :class:`ReadingHead`); a malformed one raises
+        :class:`spec.fields.BadField` named by its dotted place
+        (``candidates[2].readings[0].threshold``)."""
+        head = build_known(StepHead, data)
         growth = tuple(
-            Growth(
-                str(g["feature"]),
-                math.nan if g["exponent"] is None else float(g["exponent"]),
-                tuple((str(k), float(v)) for k, v in g["command"].items()),
-                tuple(
-                    tuple((str(k), float(v)) for k, v in c.items()) for c in g.get("driving", ())
-                ),
-                _float(g.get("jitter")),
-            )
-            for g in data["growth"]
+            _growth(g, f"growth[{n}].") for n, g in enumerate(_items(data, "growth", ""))
         )
-        candidates = tuple(
-            Candidate(
-                int(c["frames"]),
-                float(c["seconds"]),
-                tuple(
-                    Reading(
-                        str(r["feature"]),
-                        float(r["threshold"]),
-                        bool(r["natural"]),
-                        _float(r.get("share")),
-                        _float(r.get("labelled")),
-                        bool(r.get("clear", False)),
-                    )
-                    for r in c["readings"]
-                ),
+        candidates = []
+        for n, c in enumerate(_items(data, "candidates", "")):
+            place = f"candidates[{n}]."
+            top = build_known(CandidateHead, c, place)
+            readings = tuple(
+                build(ReadingHead, r, f"{place}readings[{m}].").reading()
+                for m, r in enumerate(_items(c, "readings", place))
             )
-            for c in data["candidates"]
+            candidates.append(Candidate(top.frames, top.seconds, readings))
+        return cls(head.rule, head.seconds, head.frames, head.reason, growth, tuple(candidates))
+
+
+@dataclass(frozen=True)
+class StepHead:
+    """``step.json``'s own fields, as its reader checks them."""
+
+    rule: Annotated[str, OneOf(("data", "fixed"))]
+    seconds: PositiveFloat
+    frames: PositiveInt
+    reason: str
+
+    def __post_init__(self) -> None:
+        check_fields(self)
+
+
+@dataclass(frozen=True)
+class GrowthHead:
+    """A :class:`Growth` entry's numbers as written: null for a figure not measured
+    (and, in older records, no ``jitter``)."""
+
+    feature: str
+    exponent: float | None
+    jitter: float | None = None
+
+    def __post_init__(self) -> None:
+        check_fields(self)
+
+
+@dataclass(frozen=True)
+class CandidateHead:
+    """A :class:`Candidate` entry's step, as written."""
+
+    frames: PositiveInt
+    seconds: PositiveFloat
+
+    def __post_init__(self) -> None:
+        check_fields(self)
+
+
+@dataclass(frozen=True)
+class ReadingHead:
+    """A :class:`Reading` as written: null for a share not measured (older records
+    have none, nor ``clear``)."""
+
+    feature: str
+    threshold: float
+    natural: bool
+    share: float | None = None
+    labelled: float | None = None
+    clear: bool = False
+
+    def __post_init__(self) -> None:
+        check_fields(self)
+
+    def reading(self) -> Reading:
+        return Reading(
+            self.feature,
+            self.threshold,
+            self.natural,
+            _nan(self.share),
+            _nan(self.labelled),
+            self.clear,
         )
-        return cls(rule, seconds, frames, str(data["reason"]), growth, candidates)
+
+
+def _items(data: Any, key: str, place: str) -> list[Any]:
+    """The list ``data[key]`` holds; BadField when it is missing or not a list."""
+    items = data.get(key) if isinstance(data, Mapping) else None
+    if not isinstance(items, list):
+        raise BadField(f"{place}{key}", f"expected a list, got {items!r}")
+    return items
+
+
+def _command(data: Any, place: str) -> tuple[tuple[str, float], ...]:
+    """A motor command as written (``{"drive": 0.15, "turn": 0.0}``)."""
+    if not isinstance(data, Mapping) or not all(
+        isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+        for v in data.values()
+    ):
+        raise BadField(place.rstrip("."), f"expected a command (motor: number), got {data!r}")
+    return tuple((str(k), float(v)) for k, v in data.items())
+
+
+def _growth(data: Any, place: str) -> Growth:
+    head = build_known(GrowthHead, data, place)
+    if "command" not in data:
+        raise BadField(f"{place}command", "missing")
+    driving = data.get("driving", [])
+    if not isinstance(driving, list):
+        raise BadField(f"{place}driving", f"expected a list, got {driving!r}")
+    return Growth(
+        head.feature,
+        _nan(head.exponent),
+        _command(data["command"], f"{place}command."),
+        tuple(_command(c, f"{place}driving[{n}].") for n, c in enumerate(driving)),
+        _nan(head.jitter),
+    )
 
 
 def _number(value: float) -> float | None:
     return value if math.isfinite(value) else None
 
 
-def _float(value: Any) -> float:
+def _nan(value: float | None) -> float:
     """A recorded number, NaN where it was written as null or not at all (older records)."""
-    return math.nan if value is None else float(value)
+    return math.nan if value is None else value

@@ -124,8 +124,8 @@ def read_step(run: RunDir) -> StepChoice:
     data = run.read_json(RunDir.STEP, "learner step", STEP_SCHEMA)
     try:
         return StepChoice.from_json(data)
-    except (KeyError, TypeError, ValueError, AttributeError) as err:
-        raise DamagedRunFile(f"{run.file(RunDir.STEP)}: the step is malformed ({err!r})") from err
+    except BadField as err:
+        raise DamagedRunFile(f"{run.file(RunDir.STEP)}: the step is malformed: {err}") from err
 
 
 def read_averaging(run: RunDir) -> Averaging:

@@ -160,7 +160,19 @@ def test_the_choice_loads_back_from_its_record(tmp_path):
     assert loaded.first_clear("x") is None
     assert loaded.first_natural("x") == choice.first_natural("x")
     run.write_text(RunDir.STEP, json.dumps({"schema": 1, "rule": "data"}))
-    with pytest.raises(DamagedRunFile, match="step is malformed"):
+    with pytest.raises(DamagedRunFile, match="step is malformed: seconds: missing"):
+        read_step(run)
+    # a bad field deep inside is named by its place, in the config's words
+    bad = {"schema": 1, **choice.as_json()}
+    bad["candidates"][1]["readings"][0]["threshold"] = "wide"
+    run.write_text(RunDir.STEP, json.dumps(bad))
+    with pytest.raises(
+        DamagedRunFile, match=r"candidates\[1\]\.readings\[0\]\.threshold: expected a finite number"
+    ):
+        read_step(run)
+    bad = {"schema": 1, **choice.as_json(), "frames": 0}
+    run.write_text(RunDir.STEP, json.dumps(bad))
+    with pytest.raises(DamagedRunFile, match="frames: expected a whole number >= 1, got 0"):
         read_step(run)
     run.file(RunDir.STEP).unlink()
     with pytest.raises(BadInput, match="playpen learn"):

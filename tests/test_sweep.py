@@ -223,3 +223,33 @@ def test_a_worker_that_joined_with_other_versions_fails_its_runs_naming_the_pack
     assert not result.ok
     assert "numpy" in (result.error or "")
     assert not task.folder.exists()  # refused before anything ran
+
+
+def test_sweep_json_is_read_by_its_declared_fields(tmp_path):
+    from playpen.errors import DamagedRunFile
+    from playpen.sweep.results import LawResult, RunResult, write_json
+
+    law = LawResult("a:up", "accepted", False, 0.9, (0.8, 0.95), 0.02, (("x", "<=", 1),))
+    result = RunResult("default", 3, "seed-3", "ok", None, {"f": True}, (law,), {}, {"explore": 1})
+    path = tmp_path / "sweep.json"
+    write_json(path, {"base": {}}, [result])
+    assert read_results(path) == ({"base": {}}, [result])
+    data = json.loads(path.read_text())
+    data["runs"][0]["laws"][0]["f"] = 1.5
+    path.write_text(json.dumps(data))
+    with pytest.raises(
+        DamagedRunFile, match=r"runs\[0\]\.laws\[0\]\.f: expected a number in \[0, 1\]"
+    ):
+        read_results(path)
+    data["runs"][0]["laws"][0]["f"] = 0.9
+    data["runs"][0]["status"] = "done"
+    path.write_text(json.dumps(data))
+    with pytest.raises(DamagedRunFile, match=r"runs\[0\]\.status: expected one of ok, failed"):
+        read_results(path)
+    data["runs"][0]["status"] = "ok"
+    data["runs"][0]["times"] = {"explore": "slow"}
+    path.write_text(json.dumps(data))
+    with pytest.raises(
+        DamagedRunFile, match=r"runs\[0\]\.times\.explore: expected a finite number"
+    ):
+        read_results(path)

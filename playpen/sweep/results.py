@@ -18,10 +18,11 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
 from playpen.atomic import write_text
 from playpen.errors import BadInput, DamagedRunFile
@@ -30,11 +31,20 @@ from playpen.report.findings import FINDINGS, paper_findings
 from playpen.run_laws import final_laws
 from playpen.rundir import RunDir
 from playpen.timings import read_timings
+from spec.fields import (
+    BadField,
+    Fraction,
+    NonNegativeFloat,
+    OneOf,
+    build_known,
+    check_fields,
+)
 
 __all__ = [
     "SWEEP_SCHEMA",
     "LawResult",
     "RunResult",
+    "RunResultHead",
     "read_results",
     "summarise",
     "write_csv",
@@ -48,17 +58,20 @@ OK, FAILED = "ok", "failed"
 @dataclass(frozen=True)
 class LawResult:
     """One candidate law of one run: its verdict (``marginal``: judged at the episode's
-    cap by its point estimates), F with its 95 % interval, its eps, and its context as
-    evaluated (``[feature, op, threshold]`` each)."""
+    cap by its point estimates), F with its 95 % interval (low, high), its eps, and its
+    context as evaluated (``[feature, op, threshold]`` each). Its fields are declared
+    in the config's vocabulary, which ``sweep.json``'s reader checks them by."""
 
     id: str
     verdict: str
     marginal: bool
-    f: float
-    f_low: float
-    f_high: float
+    f: Fraction
+    f_interval: tuple[Fraction, Fraction]
     epsilon: float
     context: tuple[tuple[str, str, float], ...]
+
+    def __post_init__(self) -> None:
+        check_fields(self)
 
     def as_json(self) -> dict[str, Any]:
         return {
@@ -66,25 +79,32 @@ class LawResult:
             "verdict": self.verdict,
             "marginal": self.marginal,
             "f": self.f,
-            "f_interval": [self.f_low, self.f_high],
+            "f_interval": list(self.f_interval),
             "epsilon": self.epsilon,
             "context": [list(atom) for atom in self.context],
         }
 
     @classmethod
-    def from_json(cls, data: Mapping[str, Any]) -> LawResult:
-        low, high = data["f_interval"]
-        context = tuple((str(v), str(op), float(t)) for v, op, t in data["context"])
-        return cls(
-            str(data["id"]),
-            str(data["verdict"]),
-            bool(data["marginal"]),
-            float(data["f"]),
-            float(low),
-            float(high),
-            float(data["epsilon"]),
-            context,
-        )
+    def from_json(cls, data: Mapping[str, Any], prefix: str = "") -> LawResult:
+        """The law :meth:`as_json` wrote; BadField, named by ``prefix`` and the field,
+        when it is malformed."""
+        return build_known(cls, data, prefix)
+
+
+@dataclass(frozen=True)
+class RunResultHead:
+    """A :class:`RunResult`'s own fields as ``sweep.json`` holds them, declared in the
+    config's vocabulary (its findings, laws, pushes and times are read beside them)."""
+
+    variant: str
+    seed: int
+    folder: str
+    status: Annotated[str, OneOf((OK, FAILED))]
+    error: str | None
+    wall_seconds: NonNegativeFloat
+
+    def __post_init__(self) -> None:
+        check_fields(self)
 
 
 @dataclass(frozen=True)
@@ -134,22 +154,46 @@ class RunResult:
         }
 
     @classmethod
-    def from_json(cls, data: Mapping[str, Any]) -> RunResult:
-        status = str(data["status"])
-        if status not in (OK, FAILED):
-            raise ValueError(f"status: expected {OK!r} or {FAILED!r}, got {status!r}")
+    def from_json(cls, data: Mapping[str, Any], prefix: str = "") -> RunResult:
+        """The result :meth:`as_json` wrote; BadField, named by ``prefix`` and the
+        field's place (``runs[3].laws[0].f``), when it is malformed."""
+        head = build_known(RunResultHead, data, prefix)
+        laws = data.get("laws")
+        if not isinstance(laws, list):
+            raise BadField(f"{prefix}laws", f"expected a list, got {laws!r}")
         return cls(
-            variant=str(data["variant"]),
-            seed=int(data["seed"]),
-            folder=str(data["folder"]),
-            status=status,
-            error=None if data["error"] is None else str(data["error"]),
-            findings={str(k): bool(v) for k, v in data["findings"].items()},
-            laws=tuple(LawResult.from_json(item) for item in data["laws"]),
-            pushes={str(k): bool(v) for k, v in data["pushes"].items()},
-            times={str(k): float(v) for k, v in data["times"].items()},
-            wall_seconds=float(data["wall_seconds"]),
+            variant=head.variant,
+            seed=head.seed,
+            folder=head.folder,
+            status=head.status,
+            error=head.error,
+            findings=_mapping(data, "findings", bool, prefix),
+            laws=tuple(
+                LawResult.from_json(item, f"{prefix}laws[{n}].") for n, item in enumerate(laws)
+            ),
+            pushes=_mapping(data, "pushes", bool, prefix),
+            times=_mapping(data, "times", float, prefix),
+            wall_seconds=head.wall_seconds,
         )
+
+
+def _mapping(data: Mapping[str, Any], key: str, kind: type, prefix: str) -> dict[str, Any]:
+    """``data[key]``, a mapping from names to flags (``bool``) or numbers (``float``);
+    BadField when it is not one."""
+    value = data.get(key)
+
+    def fits(item: Any) -> bool:
+        if kind is bool:
+            return isinstance(item, bool)
+        return isinstance(item, int | float) and not isinstance(item, bool) and math.isfinite(item)
+
+    words = "true or false" if kind is bool else "a finite number"
+    if not isinstance(value, Mapping):
+        raise BadField(f"{prefix}{key}", f"expected a mapping, got {value!r}")
+    for name, item in value.items():
+        if not fits(item):
+            raise BadField(f"{prefix}{key}.{name}", f"expected {words}, got {item!r}")
+    return {str(name): kind(item) for name, item in value.items()}
 
 
 def summarise(run: RunDir, variant: str, seed: int, wall_seconds: float = 0.0) -> RunResult:
@@ -192,8 +236,7 @@ def _law_result(law, figures) -> LawResult:
         figures.verdict.value,
         figures.marginal,
         interval.estimate,
-        interval.low,
-        interval.high,
+        (interval.low, interval.high),
         float(law.epsilon),
         context,
     )
@@ -219,10 +262,15 @@ def read_results(path: Path) -> tuple[dict[str, Any], list[RunResult]]:
     if not isinstance(data, dict) or data.get("schema") != SWEEP_SCHEMA:
         found = data.get("schema") if isinstance(data, dict) else None
         raise DamagedRunFile(f"{path}: expected sweep schema {SWEEP_SCHEMA}, found {found!r}")
+    description, runs = data.get("sweep"), data.get("runs")
+    if not isinstance(description, dict) or not isinstance(runs, list):
+        raise DamagedRunFile(f"{path}: expected a sweep's description and a list of its runs")
     try:
-        return dict(data["sweep"]), [RunResult.from_json(item) for item in data["runs"]]
-    except (KeyError, TypeError, ValueError) as err:
-        raise DamagedRunFile(f"{path}: a run's result is malformed ({err!r})") from None
+        return description, [
+            RunResult.from_json(item, f"runs[{n}].") for n, item in enumerate(runs)
+        ]
+    except BadField as err:
+        raise DamagedRunFile(f"{path}: a run's result is malformed: {err}") from None
 
 
 def write_csv(path: Path, results: Sequence[RunResult]) -> None:

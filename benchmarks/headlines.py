@@ -1,0 +1,559 @@
+"""The headline figures of the docs, written from the raw results the benchmarks kept.
+
+The README's "Latest figures" and the results page's table are not typed in:
+this script writes them from the JSON files named in
+``benchmarks/results/cited.toml`` (one entry per benchmark: the files, and a
+few words of context with no figure in them). For each benchmark a function
+here turns the files' figures into one line, states the benchmark's aim, and
+judges the aim from the same figures. Run it after a benchmark was run again
+and its new file cited::
+
+    .venv/bin/python benchmarks/headlines.py          # rewrite both pages
+    .venv/bin/python benchmarks/headlines.py --check  # exit 1 if either is stale
+
+(``make results`` runs the first; ``tests/test_figures.py`` the second.)
+The text between the pages' ``<!-- headlines -->`` and ``<!-- /headlines -->``
+markers is this script's; the rest of each page is prose.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import shlex
+import sys
+import tomllib
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from playpen.atomic import write_text
+
+__all__ = ["HEADLINES", "Headline", "Row", "main", "pages", "rows"]
+
+ROOT = Path(__file__).resolve().parent.parent
+RESULTS = ROOT / "benchmarks" / "results"
+CITED = RESULTS / "cited.toml"
+README = ROOT / "README.md"
+RESULTS_PAGE = ROOT / "docs" / "results.md"
+HISTORY = ROOT / "docs" / "benchmarks.md"
+BEGIN, END = "<!-- headlines -->", "<!-- /headlines -->"
+TIMES = "\N{MULTIPLICATION SIGN}"
+
+
+@dataclass(frozen=True)
+class Headline:
+    """One benchmark's figures in words, its aim, and whether the figures meet it."""
+
+    figures: str
+    aim: str
+    misses: tuple[str, ...] = ()
+    """What falls short of the aim, in words; none: the aim is met."""
+
+    @property
+    def met(self) -> bool:
+        return not self.misses
+
+
+@dataclass(frozen=True)
+class Row:
+    """One cited benchmark: its title, the commands of its files, the (first file's) date,
+    the context words, its headline and the files behind it."""
+
+    @property
+    def command(self) -> str:
+        return "`, then `".join(self.commands)
+
+    title: str
+    script: str
+    commands: tuple[str, ...]
+    date: str
+    note: str
+    headline: Headline
+    files: tuple[str, ...]
+
+
+# -- how figures are written -------------------------------------------------------------
+
+
+def pct(share: float) -> str:
+    """A share as a whole percentage."""
+    return f"{100 * share:.0f} %"
+
+
+def span(values: Iterable[float], digits: int, scale: float = 1.0) -> str:
+    """The least and the most of ``values`` (scaled), or the one value when they agree."""
+    low, high = (f"{scale * v:.{digits}f}" for v in (min(values), max(values)))
+    return low if low == high else f"{low}-{high}"
+
+
+def pct_span(values: Sequence[float]) -> str:
+    return f"{span(values, 0, 100)} %"
+
+
+def seeds_text(seeds: Sequence[int]) -> str:
+    """Seeds as ranges: ``0, 489-491``."""
+    ordered, parts = sorted(seeds), []
+    start = prev = ordered[0]
+    for seed in [*ordered[1:], None]:
+        if seed is not None and seed == prev + 1:
+            prev = seed
+            continue
+        parts.append(str(start) if start == prev else f"{start}-{prev}")
+        if seed is not None:
+            start = prev = seed
+    return ", ".join(parts)
+
+
+def verdict(headline: Headline) -> str:
+    return "met" if headline.met else f"not met: {'; '.join(headline.misses)}"
+
+
+def short_of(checks: Iterable[tuple[bool, str]]) -> tuple[str, ...]:
+    """The words of each check that failed."""
+    return tuple(words for held, words in checks if not held)
+
+
+# -- one function per benchmark: the figures of its cited files -> a headline -------------
+
+
+def push(results: Sequence[dict]) -> Headline:
+    runs = [run for result in results for run in result["figures"]["runs"]]
+    near = ", ".join(f"{r['seed']} {pct(r['planner']['within_0.05'])}" for r in runs)
+    far = [r["planner"]["within_0.10"] for r in runs]
+    medians = [r["plan_seconds"]["median"] for r in runs]
+    maxima = [r["plan_seconds"]["max"] for r in runs]
+    kinds = sorted({kind for r in runs for kind in r["fidelity"]})
+
+    def shares(prefix: str) -> list[float]:
+        return [r["fidelity"][k]["share"] for r in runs for k in kinds if k.startswith(prefix)]
+
+    fidelity = ", ".join(
+        f"{name} {pct_span(shares(prefix))}"
+        for name, prefix in (("moves", "move"), ("turns", "turn"), ("pushes", "push"))
+        if shares(prefix)
+    )
+    misses = short_of(
+        [
+            *((r["planner"]["within_0.05"] >= 0.95, f"{r['seed']} within 5 cm") for r in runs),
+            *((r["planner"]["within_0.10"] >= 0.98, f"{r['seed']} within 10 cm") for r in runs),
+            (max(medians) <= 0.1, "plan median"),
+            (max(maxima) <= 0.5, "plan max"),
+        ]
+    )
+    return Headline(
+        figures=(
+            f"within 5 cm, by seed: {near}; within 10 cm {pct_span(far)}; plans median "
+            f"{span(medians, 3)} s, max {span(maxima, 2)} s; the predicted effect came true "
+            f"on {fidelity} of their steps"
+        ),
+        aim="≥ 95 % within 5 cm and ≥ 98 % within 10 cm on each run; plan median ≤ 0.1 s, "
+        "max ≤ 0.5 s",
+        misses=misses,
+    )
+
+
+CHANGED_AIMS = {
+    "default": 0.95,
+    "half-speed turning": 0.95,
+    "reverse too": 0.95,
+    "faster drive": 0.95,
+    "right turn only": 0.90,
+}
+"""Each variant's aim within 5 cm (issue 36); a variant not named here has none."""
+
+
+def changed(results: Sequence[dict]) -> Headline:
+    variants = results[0]["figures"]["variants"]
+    parts, misses = [], []
+    for name, variant in variants.items():
+        pushes = variant.get("pushes")
+        law = f"push law on {variant['push_law']} of {variant['runs']} seeds"
+        if not pushes:
+            parts.append(f"{name}: {law}, no push")
+            continue
+        near = pushes["within_0.05"]
+        extra = f", {pushes['backed_up']} plans back up" if pushes.get("backed_up") else ""
+        parts.append(f"{name} {pct(near)} of {pushes['pushes']} ({law}{extra})")
+        if near < CHANGED_AIMS.get(name, 0.0):
+            misses.append(name)
+    far = [v["pushes"]["within_0.10"] for v in variants.values() if v.get("pushes")]
+    return Headline(
+        figures=f"within 5 cm: {'; '.join(parts)}; within 10 cm {pct_span(far)}",
+        aim="within 5 cm ≥ 95 % (the default, half-speed turning, reverse, faster drive), "
+        "≥ 90 % (right turn only)",
+        misses=tuple(misses),
+    )
+
+
+def evaluate(results: Sequence[dict]) -> Headline:
+    parts, misses = [], []
+    for result in results:
+        for name, group in result["figures"]["sets"].items():
+            counts = group["counts"]
+            missed = [
+                f"{run['seed']}: {', '.join(run['failed'])}"
+                for run in group["runs"]
+                if run["failed"]
+            ]
+            why = f" (missed on {'; '.join(missed)})" if missed else ""
+            parts.append(
+                f"{counts['all']} of {counts['seeds']} of {name} {seeds_text(group['seeds'])}{why}"
+            )
+            if counts["all"] < 0.9 * counts["seeds"]:
+                misses.append(name)
+    return Headline(
+        figures=f"all the paper's findings held on {'; '.join(parts)}",
+        aim="all the findings on ≥ 9 of every 10 seeds",
+        misses=tuple(misses),
+    )
+
+
+def run(results: Sequence[dict]) -> Headline:
+    figures = results[0]["figures"]
+    stages = figures["stages"]
+    named = ", ".join(
+        f"{name} {stages[name]['seconds']:.1f} s"
+        for name in ("explore", "ground", "evaluate", "push demos")
+        if name in stages
+    )
+    return Headline(
+        figures=(
+            f"`playpen run` of seed 0 in {figures['command_seconds']:.1f} s (the stages "
+            f"{figures['stages_seconds']:.1f} s: {named}); {figures['ratio']:.2f} {TIMES} bare "
+            "pybullet physics and laser for the same simulated time"
+        ),
+        aim="≤ 60 s",
+        misses=short_of([(figures["command_seconds"] <= 60, "the run's time")]),
+    )
+
+
+def explore(results: Sequence[dict]) -> Headline:
+    f = results[0]["figures"]
+    return Headline(
+        figures=(
+            f"{f['episodes']} {TIMES} {f['minutes']:.0f} simulated minutes in "
+            f"{f['explore_seconds']:.2f} s on one worker, {f['real_time_factor']:.0f} {TIMES} real "
+            f"time; {f['ratio']:.2f} {TIMES} the bare pybullet loop with the same physics steps "
+            f"and scans, {f['bare_seconds']:.2f} s"
+        ),
+        aim="≤ 30 s; ratio ≤ 1.3",
+        misses=short_of(
+            [(f["explore_seconds"] <= 30, "the time"), (f["ratio"] <= 1.3, "the ratio")]
+        ),
+    )
+
+
+def learn(results: Sequence[dict]) -> Headline:
+    f = results[0]["figures"]
+    sizes = f["sizes"]
+    each = ", ".join(f"10^{len(str(s['frames'])) - 1} frames {s['seconds']:.2f} s" for s in sizes)
+    largest = max(sizes, key=lambda s: s["frames"])
+    growth = f["growth"]
+    return Headline(
+        figures=(
+            f"{each}; growth exponent {growth['exponent']:.2f} (n log n: "
+            f"{growth['nlogn']:.2f}); {span([s['ratio'] for s in sizes], 0)} {TIMES} one sort of "
+            "every variable"
+        ),
+        aim="10^6 frames ≤ 10 s; growth ≤ n log n",
+        misses=short_of(
+            [
+                (largest["seconds"] <= 10, "the time"),
+                (growth["exponent"] <= growth["nlogn"], "the growth"),
+            ]
+        ),
+    )
+
+
+def planners(results: Sequence[dict]) -> Headline:
+    f = results[0]["figures"]
+    solved = f["planners"]
+    laws = [p for p in solved if "pose" not in p["problem"]]
+    pose = [p for p in solved if "pose" in p["problem"]]
+    cli = [p["pyperplan_cli_seconds"] for p in solved]
+    law_text = (
+        f"{span([p['pyperplan_cli_seconds'] for p in laws], 2)} s on the law problem, "
+        if laws
+        else ""
+    )
+    return Headline(
+        figures=(
+            f"pyperplan's command line {law_text}"
+            f"{span([p['pyperplan_cli_seconds'] for p in pose], 2)} s on the "
+            f"{len(pose)} pose problems; Fast Downward through unified-planning "
+            f"{span([p['fast_downward_seconds'] for p in pose], 2)} s; the search alone on a "
+            "task grounded once, Fast Downward "
+            f"{span([s['fast_downward_search_seconds'] for s in f['search']], 3)} s"
+        ),
+        aim="pyperplan's command line < 10 s on each problem",
+        misses=short_of([(max(cli) < 10, "the command line's time")]),
+    )
+
+
+def grounding(results: Sequence[dict]) -> Headline:
+    f = results[0]["figures"]
+    seeds = f["seeds"]
+    timing = [s["seconds_per_frame"] for s in seeds]
+    accuracy = [s["accuracy"] for s in seeds]
+    online = [t["online_median"] for t in timing]
+
+    def centimetres(figure: str, shape: str) -> str:
+        return span([a[figure][shape] for a in accuracy], 1, 100)
+
+    return Headline(
+        figures=(
+            f"the online step {span(online, 2, 1000)} ms a frame (median), "
+            f"{span([t['online_ratio'] for t in timing], 2)} {TIMES} the simulation's own time per "
+            f"frame; recognition {span([a['recognition'] for a in accuracy], 1, 100)} %; "
+            f"object position median, bin {centimetres('position_median_m', 'bin')} cm "
+            f"(p90 {centimetres('position_p90_m', 'bin')} cm), can "
+            f"{centimetres('position_median_m', 'can')} cm; every "
+            f"accuracy aim met on {f['seeds_meeting_aims']} of {len(seeds)} seeds"
+        ),
+        aim="≤ 1 ms a frame; the accuracy aims on every seed",
+        misses=short_of(
+            [
+                (max(online) <= 0.001, "the online step"),
+                (f["seeds_meeting_aims"] == len(seeds), "the accuracy"),
+            ]
+        ),
+    )
+
+
+def localise(results: Sequence[dict]) -> Headline:
+    f = results[0]["figures"]
+    seeds = f["seeds"]
+    mapping = [s["mapping"] for s in seeds]
+    return Headline(
+        figures=(
+            f"mapping as it goes: position p95 "
+            f"{span([m['position_p95_m'] for m in mapping], 1, 100)} cm, max "
+            f"{span([m['position_max_m'] for m in mapping], 1, 100)} cm; heading p95 "
+            f"{span([m['heading_p95_deg'] for m in mapping], 2)}°; dead reckoning alone p95 "
+            f"{span([s['dead_reckoning']['position_p95_m'] for s in seeds], 1, 100)} cm; the "
+            f"aims met on {f['seeds_meeting_aims']} of {len(seeds)} seeds "
+            f"({seeds_text([s['seed'] for s in seeds])})"
+        ),
+        aim="position p95 ≤ 3 cm, heading p95 ≤ 2°, no divergence, on every seed",
+        misses=short_of([(f["seeds_meeting_aims"] == len(seeds), "the aims on every seed")]),
+    )
+
+
+def classes(results: Sequence[dict]) -> Headline:
+    runs = [r for result in results for r in result["figures"]["runs"]]
+    return Headline(
+        figures=(
+            f"the bin's positions more than 3 cm off on "
+            f"{span([r['off_share']['bin'] for r in runs], 1, 100)} % of frames, median "
+            f"{span([r['position_median_m']['bin'] for r in runs], 1, 100)} cm, p90 "
+            f"{span([r['position_p90_m']['bin'] for r in runs], 1, 100)} cm; frames in view "
+            f"without a position {span([r['unposed'] for r in runs], 1, 100)} %; recognition "
+            f"{span([r['recognition'] for r in runs], 1, 100)} %; the boxy classes at most "
+            f"{span([r['boxy_can_share_max'] for r in runs], 1, 100)} % can, the round one "
+            f"{span([r['round_can_share_min'] for r in runs], 1, 100)} %"
+        ),
+        aim="boxy classes < 10 % can, the round one > 90 %",
+        misses=short_of(
+            [
+                (all(r["boxy_can_share_max"] < 0.1 for r in runs), "the boxy classes"),
+                (all(r["round_can_share_min"] > 0.9 for r in runs), "the round class"),
+            ]
+        ),
+    )
+
+
+def startup(results: Sequence[dict]) -> Headline:
+    commands = results[0]["figures"]["commands"]
+    timed = {name: c["median"] for name, c in commands.items() if name != "python -c pass"}
+    return Headline(
+        figures=(
+            ", ".join(f"`{name}` {seconds:.3f} s" for name, seconds in timed.items())
+            + f" (median), against {commands['python -c pass']['median']:.3f} s for "
+            "`python -c pass`"
+        ),
+        aim="each ≤ 0.3 s",
+        misses=tuple(name for name, seconds in timed.items() if seconds > 0.3),
+    )
+
+
+def sweep(results: Sequence[dict]) -> Headline:
+    f = results[0]["figures"]
+    return Headline(
+        figures=(
+            f"{f['runs']} runs (seeds {seeds_text(results[0]['seeds'])}) one after another "
+            "through the process pool "
+            f"{f['pool_seconds']:.1f} s, as `playpen sweep` on a {f['workers']}-worker Dask "
+            f"cluster {f['sweep_seconds']:.1f} s, ratio {f['ratio']:.2f}; the result files "
+            f"byte for byte the same in {f['same_result_files']} of {f['runs']}; all "
+            f"findings held in {f['all_findings_held']} of {f['runs']}"
+        ),
+        aim=f"≤ 1.10 {TIMES} the pool; the same files",
+        misses=short_of(
+            [(f["ratio"] <= 1.10, "the ratio"), (f["same_result_files"] == f["runs"], "the files")]
+        ),
+    )
+
+
+def faults(results: Sequence[dict]) -> Headline:
+    f = results[0]["figures"]
+    kinds = f["faults"]
+    crashes = sum(k["crashes"] for k in kinds.values())
+    each = ", ".join(f"{pct(k['success'])} ({name})" for name, k in kinds.items())
+    return Headline(
+        figures=(
+            f"{crashes} crashes (a record not written and read back whole counts as one); "
+            f"success within 10 cm: {each}"
+        ),
+        aim="no crash, no corrupt record",
+        misses=short_of([(crashes == 0, "crashes")]),
+    )
+
+
+HEADLINES: dict[str, tuple[str, Callable[[Sequence[dict]], Headline]]] = {
+    "bench_push": ("Pushes", push),
+    "bench_changed": ("Changed experiments", changed),
+    "bench_evaluate": ("The paper's findings", evaluate),
+    "bench_run": ("A whole run", run),
+    "bench_explore": ("Exploration", explore),
+    "bench_learn": ("Learning", learn),
+    "bench_planners": ("Planners", planners),
+    "bench_grounding": ("Grounding", grounding),
+    "bench_localise": ("The robot's own pose", localise),
+    "bench_classes": ("Shape classes", classes),
+    "bench_sweep": ("Sweeps", sweep),
+    "bench_faults": ("Faults", faults),
+    "bench_startup": ("Start-up", startup),
+}
+"""Each benchmark with a headline: its title and the function writing it, in page order."""
+
+
+# -- the pages -----------------------------------------------------------------------------
+
+
+def command_text(command: Sequence[str]) -> str:
+    """A kept command as a reader would type it: the script's own name, and no ``--out``
+    (a scratch path)."""
+    words = [Path(word).name if word.endswith(".py") else shlex.quote(word) for word in command[1:]]
+    shown, skip = [], False
+    for word in words:
+        if skip:
+            skip = False
+        elif word == "--out":
+            skip = True
+        else:
+            shown.append(word)
+    return " ".join(shown)
+
+
+def rows(cited: Path = CITED) -> list[Row]:
+    """The cited benchmarks, in :data:`HEADLINES`' order."""
+    entries = tomllib.loads(cited.read_text())
+    unknown = sorted(set(entries) - set(HEADLINES))
+    if unknown:
+        raise ValueError(
+            f"{cited.name}: no headline for {', '.join(unknown)}; "
+            f"expected one of {', '.join(HEADLINES)}"
+        )
+    made = []
+    for name, (title, headline) in HEADLINES.items():
+        if name not in entries:
+            continue
+        entry = entries[name]
+        files = tuple(entry["files"])
+        results = [json.loads((RESULTS / file).read_text()) for file in files]
+        for file, result in zip(files, results, strict=True):
+            if result["benchmark"] != name:
+                raise ValueError(
+                    f"{cited.name}: {file} is a result of {result['benchmark']}, not {name}"
+                )
+        stamp = results[0]["date"]
+        made.append(
+            Row(
+                title=title,
+                script=f"{name}.py",
+                commands=tuple(command_text(result["command"]) for result in results),
+                date=f"{stamp[:4]}-{stamp[4:6]}-{stamp[6:8]}",
+                note=entry.get("note", ""),
+                headline=headline(results),
+                files=files,
+            )
+        )
+    return made
+
+
+def _raw(files: Sequence[str], link: str) -> str:
+    if link == "readme":
+        return ", ".join(f"[raw](benchmarks/results/{file})" for file in files)
+    return ", ".join(f"`benchmarks/results/{file}`" for file in files)
+
+
+def readme_block(made: Sequence[Row]) -> str:
+    lines = []
+    for row in made:
+        note = f", {row.note}" if row.note else ""
+        lines.append(
+            f"- **{row.title}** (`{row.command}`{note}): {row.headline.figures}; aim "
+            f"{verdict(row.headline)} ({_raw(row.files, 'readme')})."
+        )
+    return "\n".join(lines)
+
+
+def results_block(made: Sequence[Row], history: str) -> str:
+    lines = ["| benchmark | latest figure | aim |", "| --- | --- | --- |"]
+    for row in made:
+        anchor = "benchmarks" + row.script.replace(".", "")
+        more = (
+            f" ([history](benchmarks.md#{anchor}))"
+            if f"## benchmarks/{row.script}" in history
+            else ""
+        )
+        note = f", {row.note}" if row.note else ""
+        lines.append(
+            f"| `{row.command}` | {row.date}{note}: {row.headline.figures} (raw: "
+            f"{_raw(row.files, 'page')}){more} | {row.headline.aim} "
+            f"({verdict(row.headline)}) |"
+        )
+    return "\n".join(lines)
+
+
+def _replaced(text: str, block: str, page: Path) -> str:
+    pattern = re.compile(re.escape(BEGIN) + r"\n(?:.*?\n)?" + re.escape(END), re.S)
+    if not pattern.search(text):
+        raise ValueError(f"{page.name}: no {BEGIN} ... {END} markers to write between")
+    return pattern.sub(lambda _: f"{BEGIN}\n{block}\n{END}", text, count=1)
+
+
+def pages(cited: Path = CITED) -> dict[Path, str]:
+    """The README and the results page as they should read, by path."""
+    made = rows(cited)
+    readme = _replaced(README.read_text(), readme_block(made), README)
+    page = _replaced(
+        RESULTS_PAGE.read_text(), results_block(made, HISTORY.read_text()), RESULTS_PAGE
+    )
+    return {README: readme, RESULTS_PAGE: page}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="exit 1 if a page is stale")
+    args = parser.parse_args(argv)
+    try:
+        wanted = pages()
+    except (ValueError, KeyError, OSError) as error:
+        print(f"headlines: {error}", file=sys.stderr)
+        return 2
+    stale = [path for path, text in wanted.items() if path.read_text() != text]
+    if args.check:
+        for path in stale:
+            print(f"{path.relative_to(ROOT)} is stale: run `make results`", file=sys.stderr)
+        return 1 if stale else 0
+    for path in stale:
+        write_text(path, wanted[path])
+        print(f"wrote {path.relative_to(ROOT)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
