@@ -115,3 +115,66 @@ def test_the_report_and_graph_are_written(evaluated):
     for name in RunDir.GRAPH:
         assert run.file(name).stat().st_size > 0
     assert "law0 -> law" in run.file("dependency.dot").read_text()
+
+
+def test_the_docs_law_tables_are_seed_0s(evaluated):
+    # the README's table of seed 0's laws as evaluated (F with its interval) and the
+    # guide's as mined (train F): each row's bounds and figures are the run's, rounded
+    # as written; a table left behind by a change of the laws fails here
+    from pathlib import Path
+
+    run, _, laws, results = evaluated
+    root = Path(__file__).resolve().parents[1]
+    judged = {r.law: r for r in results}
+
+    def evaluated_f(law_id: str) -> list[float]:
+        interval = judged[law_id].counts.f_measure
+        return [interval.estimate, interval.low, interval.high]
+
+    mined = {law.id: law for law in read_laws(run)}
+    tables = (
+        (root / "README.md", "| law | context | result | F evaluated |", laws, evaluated_f),
+        (
+            root / "docs" / "guide" / "running.md",
+            "| law | context | result | train F |",
+            mined.values(),
+            lambda law_id: [mined[law_id].train.f_measure],
+        ),
+    )
+    for page, header, shown, figures in tables:
+        by_id = {law.id: law for law in shown}
+        rows = _table_rows(page.read_text(), header)
+        assert len(rows) >= 6, f"{page.name}: no law table under {header!r}"
+        for ids, context, written in rows:
+            for law_id in ids:
+                bounds = sorted(round(float(a.threshold), 2) for a in by_id[law_id].context)
+                assert context == bounds, f"{page.name}, {law_id}: context {context}"
+                assert written == [round(v, 2) for v in figures(law_id)], (
+                    f"{page.name}, {law_id}: F {written}"
+                )
+
+
+def _table_rows(text: str, header: str) -> list[tuple[list[str], list[float], list[float]]]:
+    """A markdown table of laws under ``header``: per row the law ids it names (a row of
+    ``law up`` / ``down`` names two), the numbers of its context, sorted, and those of
+    its last column."""
+    import re
+
+    number = re.compile("[\N{MINUS SIGN}-]?\\d+\\.\\d+")
+    table = text.split(header, 1)[1].split("\n\n", 1)[0]
+    rows = []
+    for line in table.splitlines():
+        if not line.startswith("| `"):
+            continue
+        name, context, _, last = (cell.strip() for cell in line.strip("|").split("|"))
+        named = re.findall(r"`([^`]+)`", name)
+        feature, label = named[0].rsplit(" ", 1)
+        ids = [f"{feature}:{label}"] + [f"{feature}:{other}" for other in named[1:]]
+        bounds = sorted(_signed(n) for n in number.findall(context))
+        rows.append((ids, bounds, [float(n) for n in number.findall(last)]))
+    return rows
+
+
+def _signed(text: str) -> float:
+    """A number as the docs write it, with a minus sign for a negative one."""
+    return float(text.replace("\N{MINUS SIGN}", "-"))
