@@ -165,24 +165,27 @@ CHANGED_AIMS = {
 
 
 def changed(results: Sequence[dict]) -> Headline:
-    variants = results[0]["figures"]["variants"]
-    parts, misses = [], []
-    for name, variant in variants.items():
-        pushes = variant.get("pushes")
-        law = f"push law on {variant['push_law']} of {variant['runs']} seeds"
-        if not pushes:
-            parts.append(f"{name}: {law}, no push")
-            continue
-        near = pushes["within_0.05"]
-        extra = f", {pushes['backed_up']} plans back up" if pushes.get("backed_up") else ""
-        parts.append(f"{name} {pct(near)} of {pushes['pushes']} ({law}{extra})")
-        if near < CHANGED_AIMS.get(name, 0.0):
-            misses.append(name)
-    far = [v["pushes"]["within_0.10"] for v in variants.values() if v.get("pushes")]
+    sets, misses, far = [], [], []
+    for result in results:
+        seeds = seeds_text(result["seeds"])
+        parts = []
+        for name, variant in result["figures"]["variants"].items():
+            pushes = variant.get("pushes")
+            law = f"push law on {variant['push_law']} of {variant['runs']} seeds"
+            if not pushes:
+                parts.append(f"{name}: {law}, no push")
+                continue
+            near = pushes["within_0.05"]
+            far.append(pushes["within_0.10"])
+            backed = f", {pushes['backed_up']} plans back up" if pushes.get("backed_up") else ""
+            parts.append(f"{name} {pct(near)} of {pushes['pushes']} ({law}{backed})")
+            if near < CHANGED_AIMS.get(name, 0.0):
+                misses.append(f"{name} on {seeds}")
+        sets.append(f"on seeds {seeds}, {'; '.join(parts)}")
     return Headline(
-        figures=f"within 5 cm: {'; '.join(parts)}; within 10 cm {pct_span(far)}",
+        figures=f"within 5 cm {' — '.join(sets)}; within 10 cm {pct_span(far)}",
         aim="within 5 cm ≥ 95 % (the default, half-speed turning, reverse, faster drive), "
-        "≥ 90 % (right turn only)",
+        "≥ 90 % (right turn only), on each set of seeds",
         misses=tuple(misses),
     )
 
