@@ -15,7 +15,9 @@ graph. Three sets by default, side by side:
   exploration and the paper's protocol, which tells the budget's share from
   the protocol's.
 
-More sets: ``--set-seeds NAME=FIRST-LAST``, e.g. ``unseen=200-209``. Prints
+More sets: ``--set-seeds NAME=FIRST-LAST``, e.g. ``unseen=200-209``, or
+``--paper-set-seeds NAME=FIRST-LAST`` with the paper's budget and protocol
+(``--sets`` with no name runs only these). Prints
 one line per seed (findings that failed, undecided and marginal laws, stage
 times), then per set the rate of seeds where all findings held and the push
 law was accepted, and per finding the rate in each set. The baseline, from
@@ -109,13 +111,20 @@ def run_set(
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--sets", nargs="+", default=list(DEFAULT_SETS), choices=list(SETS))
+    parser.add_argument("--sets", nargs="*", default=list(DEFAULT_SETS), choices=list(SETS))
     parser.add_argument(
         "--set-seeds",
         action="append",
         default=[],
         metavar="NAME=FIRST-LAST",
         help="another set of seeds with the default config",
+    )
+    parser.add_argument(
+        "--paper-set-seeds",
+        action="append",
+        default=[],
+        metavar="NAME=FIRST-LAST",
+        help="another set of seeds with the paper's budget and protocol (as the paper set)",
     )
     parser.add_argument("--out", type=Path, help="keep the runs here (default: a temp folder)")
     parser.add_argument(
@@ -128,9 +137,11 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     args = parser.parse_args()
     sets = {name: SETS[name] for name in args.sets}
-    for item in args.set_seeds:
+    for item, extra in [(i, ()) for i in args.set_seeds] + [
+        (i, PAPER) for i in args.paper_set_seeds
+    ]:
         name, _, seeds = item.partition("=")
-        sets[name] = (parse_seeds(seeds), ())
+        sets[name] = (parse_seeds(seeds), extra)
     root = args.out or Path(tempfile.mkdtemp(prefix="playpen-bench-"))
     summary: dict[str, dict[str, int]] = {}
     totals: dict[str, float] = {}

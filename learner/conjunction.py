@@ -86,25 +86,67 @@ def _best_split(
     v: np.ndarray, positive: np.ndarray, total_positive: int
 ) -> tuple[float, str, float, int, int]:
     """Best (F, op, threshold, count, positives) over every threshold of one sorted variable."""
+    best = (0.0, "<=", math.nan, 0, 0)
+    for op in ("<=", ">="):
+        f, theta, count, pos = _best_side(v, positive, total_positive, op)
+        if f > best[0]:
+            best = (f, op, theta, count, pos)
+    return best
+
+
+def _best_side(
+    v: np.ndarray, positive: np.ndarray, total_positive: int, op: str
+) -> tuple[float, float, int, int]:
+    """Best (F, threshold, count, positives) of the atoms ``v op threshold`` over one sorted
+    variable (count 0: none, the variable takes one value)."""
     if v.size < 2:
-        return (0.0, "<=", math.nan, 0, 0)
+        return (0.0, math.nan, 0, 0)
     cum = np.cumsum(positive, dtype=np.int64)
     # split after index i (between v[i] and v[i+1]) only where the value changes
     cut = np.flatnonzero(v[1:] > v[:-1])
     if cut.size == 0:
-        return (0.0, "<=", math.nan, 0, 0)
-    n = v.size
+        return (0.0, math.nan, 0, 0)
     below_count = cut + 1
     below_pos = cum[cut]
-    above_count = n - below_count
-    above_pos = cum[-1] - below_pos
-    best = (0.0, "<=", math.nan, 0, 0)
-    for op, count, pos in (("<=", below_count, below_pos), (">=", above_count, above_pos)):
-        f = np.sqrt(pos / count * (pos / total_positive))
-        i = int(np.argmax(f))
-        if f[i] > best[0]:
-            theta = float((v[cut[i]] + v[cut[i] + 1]) / 2)
-            best = (float(f[i]), op, theta, int(count[i]), int(pos[i]))
+    if op == "<=":
+        count, pos = below_count, below_pos
+    else:
+        count, pos = v.size - below_count, cum[-1] - below_pos
+    f = np.sqrt(pos / count * (pos / total_positive))
+    i = int(np.argmax(f))
+    theta = float((v[cut[i]] + v[cut[i] + 1]) / 2)
+    return (float(f[i]), theta, int(count[i]), int(pos[i]))
+
+
+def _best_band(
+    variables: Mapping[str, np.ndarray],
+    positive: np.ndarray,
+    inside: np.ndarray,
+    orders: Mapping[str, np.ndarray],
+    total: int,
+    widths: Mapping[str, float],
+) -> tuple[float, tuple[Atom, Atom], int, int] | None:
+    """The best two-sided bound ``low <= v <= high`` of the branch ``inside`` over the
+    variables of ``widths``: for each, the best cut of one side, then the best cut of
+    the other side within it, either side first; a band narrower than the variable's
+    width (its threshold of significant change) is no band. (F, its two atoms, count,
+    positives), or None."""
+    best = None
+    for name in sorted(widths):
+        values = variables[name]
+        order = orders[name]
+        kept = order[inside[order]]  # the branch, still in sorted order
+        for first, second in (("<=", ">="), (">=", "<=")):
+            _, theta, count, _ = _best_side(values[kept], positive[kept], total, first)
+            if not count:
+                continue
+            near = Atom(variable=name, op=first, threshold=theta)
+            within = kept[near.holds(values[kept])]
+            f, other, count, pos = _best_side(values[within], positive[within], total, second)
+            if not count or abs(other - theta) < widths[name]:
+                continue
+            if best is None or f > best[0]:
+                best = (f, (near, Atom(variable=name, op=second, threshold=other)), count, pos)
     return best
 
 
@@ -117,6 +159,7 @@ def grow_conjunction(
     overlap: float = 1.0,
     inside: np.ndarray | None = None,
     orders: Mapping[str, np.ndarray] | None = None,
+    bands: Mapping[str, float] | None = None,
 ) -> Conjunction:
     """Grow the conjunction of atoms over ``variables`` that best isolates ``positive``.
 
@@ -125,6 +168,16 @@ def grow_conjunction(
     Only the examples of ``inside`` (default: all) take part; ``orders`` are
     the variables' :func:`sort_orders`, when the caller grows many
     conjunctions over the same variables.
+
+    ``bands``: the variables that may be bounded on both sides at once, each
+    with the least width of such a band. Where the greedy search would stop,
+    because its best single atom fails the gain or the z-test, the best band
+    (:func:`_best_band`) is judged by the same gain and test, as one atom, and
+    added as its two atoms if it passes. A bound the object's bearing needs on
+    both sides (ahead of the robot, neither left nor right) splits its evidence
+    between two one-sided atoms, each of which may fail the test alone where
+    the two together pass it. None (the default): the paper's greedy search of
+    one-sided atoms alone.
     """
     positive = np.asarray(positive, dtype=bool)
     inside = np.ones(len(positive), dtype=bool) if inside is None else inside.copy()
@@ -158,11 +211,23 @@ def grow_conjunction(
             max(rate * (1 - rate), 1e-12) * overlap / count * max(branch - count, 0) / branch
         )
         significant = spread > 0 and (pos / count - rate) / spread >= z
+        chosen: tuple[Atom, ...] = (Atom(variable=name, op=op, threshold=theta),)
         if not (gain_ok and significant):
-            break
-        atom = Atom(variable=name, op=op, threshold=theta)
-        atoms.append(atom)
-        inside &= atom.holds(variables[name])
+            band = None
+            if bands and len(atoms) + 2 <= max_atoms:
+                band = _best_band(variables, positive, inside, orders, total, bands)
+            if band is None:
+                break
+            f, chosen, count, pos = band
+            spread = math.sqrt(
+                max(rate * (1 - rate), 1e-12) * overlap / count * max(branch - count, 0) / branch
+            )
+            passed = spread > 0 and (pos / count - rate) / spread >= z
+            if not (f >= current_f + min_gain and passed):
+                break
+        for atom in chosen:
+            atoms.append(atom)
+            inside &= atom.holds(variables[atom.variable])
         precision = pos / count
         recall = pos / total
         current_f = f

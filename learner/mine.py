@@ -110,6 +110,7 @@ def _law(
         overlap=search.overlap,
         inside=valid,
         orders=search.orders,
+        bands=search.widths if spec.bands else None,
     )
     if not found.atoms:
         return None

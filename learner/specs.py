@@ -30,6 +30,12 @@ within one significant change of it show the change at least this often
 so the edge must work. 0.8 is evaluation's bar; 0 keeps the conjunction's
 bounds as they are.
 
+``bands``: where the greedy search of the context would stop, it also tries
+one two-sided bound ``low <= feature <= high`` on each perceptual feature,
+at least the feature's threshold of significant change wide, and judges it
+as one atom by the same gain and z-test (``learner.conjunction``). False:
+the paper's greedy search of one-sided bounds alone.
+
 ``interventions``: which frames no change may be measured across, because the
 experimenter's hand moved the object then. ``"seen"``: the frames where the robot
 saw the object turn up where no motion could have taken it (grounding's
@@ -88,6 +94,7 @@ class LearnSpec:
     average: Annotated[str, OneOf(STEP_RULES)] = "data"
     average_frames: PositiveInt = 1
     reading_noise: PositiveFloat = 0.003
+    bands: bool = True
 
     def at(self, step_seconds: float) -> LearnSpec:
         """This spec with its step fixed at ``step_seconds``."""

@@ -105,3 +105,39 @@ def test_a_split_of_pure_noise_is_not_significant():
     n = 400
     found = grow_conjunction({"v": rng.random(n)}, rng.random(n) < 0.5)
     assert found.atoms == ()
+
+
+def _ahead():
+    """Examples whose change happens where ``x`` lies between -1 and 1 (ahead), with a
+    few misses inside and a few strays outside, and a variable ``y`` of noise."""
+    x = np.linspace(-3, 3, 60)
+    ahead = np.abs(x) < 1
+    positive = ahead.copy()
+    positive[np.flatnonzero(ahead)[::10]] = False
+    positive[np.flatnonzero(~ahead)[::20]] = True
+    return {"x": x, "y": np.random.default_rng(0).normal(size=60)}, positive
+
+
+def test_a_bound_on_both_sides_is_found_where_each_side_alone_fails_the_test():
+    # with the examples overlapping threefold, either one-sided bound of x alone fails
+    # the z-test (its evidence is half the band's), and the paper's greedy stops empty;
+    # the band, judged as one atom by the same test, passes
+    variables, positive = _ahead()
+    assert grow_conjunction(variables, positive, overlap=3).atoms == ()
+    found = grow_conjunction(variables, positive, overlap=3, bands={"x": 0.2, "y": 0.2})
+    assert [(a.variable, a.op) for a in found.atoms] == [("x", "<="), ("x", ">=")]
+    low, high = sorted(a.threshold for a in found.atoms)
+    assert -1.2 < low < -0.8
+    assert 0.8 < high < 1.2
+    assert found.precision == pytest.approx(0.95)
+    # narrower than the variable's width, a band is no band; with five-fold overlap the
+    # band's evidence is too thin too
+    assert grow_conjunction(variables, positive, overlap=3, bands={"x": 2.5}).atoms == ()
+    assert grow_conjunction(variables, positive, overlap=5, bands={"x": 0.2}).atoms == ()
+
+
+def test_bands_leave_a_conjunction_the_greedy_finds_alone_as_it_was():
+    variables, positive = _ahead()
+    alone = grow_conjunction(variables, positive)
+    assert len(alone.atoms) == 2
+    assert grow_conjunction(variables, positive, bands={"x": 0.2, "y": 0.2}) == alone
