@@ -50,6 +50,8 @@ class Headline:
     aim: str
     misses: tuple[str, ...] = ()
     """What falls short of the aim, in words; none: the aim is met."""
+    brief: str = ""
+    """The figures as the README gives them, where they are shorter than ``figures``."""
 
     @property
     def met(self) -> bool:
@@ -165,10 +167,10 @@ CHANGED_AIMS = {
 
 
 def changed(results: Sequence[dict]) -> Headline:
-    sets, misses, far = [], [], []
+    sets, short, misses, far = [], [], [], []
     for result in results:
         seeds = seeds_text(result["seeds"])
-        parts = []
+        parts, brief = [], []
         for name, variant in result["figures"]["variants"].items():
             pushes = variant.get("pushes")
             law = f"push law on {variant['push_law']} of {variant['runs']} seeds"
@@ -179,19 +181,26 @@ def changed(results: Sequence[dict]) -> Headline:
             far.append(pushes["within_0.10"])
             backed = f", {pushes['backed_up']} plans back up" if pushes.get("backed_up") else ""
             parts.append(f"{name} {pct(near)} of {pushes['pushes']} ({law}{backed})")
+            brief.append(f"{name} {pct(near)} of {pushes['pushes']}")
             if near < CHANGED_AIMS.get(name, 0.0):
                 misses.append(f"{name} on {seeds}")
         sets.append(f"on seeds {seeds}, {'; '.join(parts)}")
+        short.append(f"on seeds {seeds}, {', '.join(brief)}")
     return Headline(
         figures=f"within 5 cm {' — '.join(sets)}; within 10 cm {pct_span(far)}",
         aim="within 5 cm ≥ 95 % (the default, half-speed turning, reverse, faster drive), "
         "≥ 90 % (right turn only), on each set of seeds",
         misses=tuple(misses),
+        brief=f"within 5 cm {'; '.join(short)}; within 10 cm {pct_span(far)}",
     )
 
 
+PAPER_PROTOCOL = "evaluate.protocol=paper"
+"""The override that marks a set judged by the paper's protocol, whose aim is 8 of 10."""
+
+
 def evaluate(results: Sequence[dict]) -> Headline:
-    parts, misses = [], []
+    parts, short, misses = [], [], []
     for result in results:
         for name, group in result["figures"]["sets"].items():
             counts = group["counts"]
@@ -200,16 +209,25 @@ def evaluate(results: Sequence[dict]) -> Headline:
                 for run in group["runs"]
                 if run["failed"]
             ]
-            why = f" (missed on {'; '.join(missed)})" if missed else ""
+            why = f"; missed on {'; '.join(missed)}" if missed else ""
+            paper = PAPER_PROTOCOL in group["overrides"]
+            how = f", `{' '.join(group['overrides'])}`" if group["overrides"] else ""
             parts.append(
-                f"{counts['all']} of {counts['seeds']} of {name} {seeds_text(group['seeds'])}{why}"
+                f"{counts['all']} of {counts['seeds']} of {name} "
+                f"({seeds_text(group['seeds'])}{how}{why})"
             )
-            if counts["all"] < 0.9 * counts["seeds"]:
+            protocol = ", the paper's protocol" if paper else ""
+            short.append(
+                f"{counts['all']} of {counts['seeds']} of {name} "
+                f"({seeds_text(group['seeds'])}{protocol})"
+            )
+            if counts["all"] < (0.8 if paper else 0.9) * counts["seeds"]:
                 misses.append(name)
     return Headline(
         figures=f"all the paper's findings held on {'; '.join(parts)}",
-        aim="all the findings on ≥ 9 of every 10 seeds",
+        aim="all the findings on ≥ 9 of every 10 seeds; with the paper's protocol ≥ 8 of 10",
         misses=tuple(misses),
+        brief=f"all the paper's findings held on {', '.join(short)}",
     )
 
 
@@ -497,7 +515,8 @@ def readme_block(made: Sequence[Row]) -> str:
     for row in made:
         note = f", {row.note}" if row.note else ""
         lines.append(
-            f"- **{row.title}** (`{row.command}`{note}): {row.headline.figures}; aim "
+            f"- **{row.title}** (`{row.command}`{note}): "
+            f"{row.headline.brief or row.headline.figures}; aim "
             f"{verdict(row.headline)} ({_raw(row.files, 'readme')})."
         )
     return "\n".join(lines)

@@ -19,8 +19,12 @@ the two-proportion test of the examples the atom keeps against those it
 leaves out, which is what "separates positives from negatives" means (an
 atom that cuts off a small corner where the change never happens is
 judged by that corner, not diluted by the branch it leaves intact).
-Otherwise, or after ``max_atoms`` atoms, the search stops. An example whose
-variable is NaN (a failed feature) never satisfies its atom.
+Otherwise, or after ``max_atoms`` atoms, the search stops, unless a
+two-sided bound ``low <= v <= high`` of one variable (``bands``), judged as
+one atom by the same two tests, passes where each of its sides alone did not:
+a bound the object's bearing needs on both sides splits its evidence between
+two atoms. An example whose variable is NaN (a failed feature) never
+satisfies its atom.
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ import zipfile
 import zlib
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
-from typing import IO
+from typing import IO, Any
 
 import numpy as np
 
@@ -28,7 +28,7 @@ from grounding.occupancy import OccupancyGrid
 from grounding.shapes import ShapeModel
 from grounding.store import perception_arrays, perception_from_arrays
 from playpen.atomic import write_atomic
-from playpen.config import Config, ConfigError, from_mapping, to_toml
+from playpen.config import Config, ConfigError, config_keys, from_mapping, to_toml
 from playpen.errors import BadInput, DamagedRunFile
 
 __all__ = [
@@ -181,6 +181,18 @@ class RunDir:
             data = tomllib.loads(path.read_text(encoding="utf-8"))
             if "schema" not in data:  # a run's config is written whole, schema first
                 raise ConfigError("expected the run's whole config, with its schema; got none")
+            # written whole, every key: one left out was cut off (a file cut after a
+            # line, or within a number, still parses) or did not exist when the run
+            # was made; either way a default would misstate how the run was made
+            missing = [key for key in config_keys() if not _holds(data, key)]
+            if missing:
+                shown = ", ".join(missing[:3]) + (
+                    f" and {len(missing) - 3} more" if missing[3:] else ""
+                )
+                raise ConfigError(
+                    f"expected every key of the run's config, lacks {shown} (cut short, or "
+                    "written before the key existed: make the run afresh with --force)"
+                )
             return from_mapping(data)
         except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError, ConfigError) as err:
             raise DamagedRunFile(f"{path}: cannot be read as a playpen config ({err})") from err
@@ -278,3 +290,12 @@ def _read_arrays(path: Path, what: str, schema: int) -> dict[str, np.ndarray]:
         got = None if found is None else found.tolist()
         raise DamagedRunFile(f"{path}: expected {what} schema {schema}, got {got}")
     return arrays
+
+
+def _holds(data: Mapping[str, Any], key: str) -> bool:
+    """Whether the nested mapping ``data`` holds the dotted ``key``."""
+    for part in key.split("."):
+        if not isinstance(data, Mapping) or part not in data:
+            return False
+        data = data[part]
+    return True

@@ -228,3 +228,26 @@ def test_a_damaged_verdict_names_the_law_and_the_field(
     (tmp_path / RunDir.EVALUATION).write_text(json.dumps(data))
     with pytest.raises(DamagedRunFile, match=rf"{re.escape(law)}: {field}: .*{says}"):
         read_evaluation(RunDir(tmp_path))
+
+
+def test_a_run_config_without_a_key_is_refused_naming_it(tmp_path):
+    # a run's config.toml is written whole: one cut at a line's end (or within a number)
+    # still parses, and its missing keys would read as defaults; refused instead, as is
+    # one written before a key existed, whose default would misstate how the run was made
+    from playpen.config import Config, to_toml
+    from playpen.errors import DamagedRunFile
+    from playpen.rundir import RunDir
+
+    run = RunDir(tmp_path)
+    text = to_toml(Config())
+    lines = text.splitlines(keepends=True)
+    cut = next(i for i, line in enumerate(lines) if line.startswith("bands = "))
+    run.file(RunDir.CONFIG).write_text("".join(lines[:cut] + lines[cut + 1 :]))
+    with pytest.raises(DamagedRunFile, match=r"lacks learn\.bands \(cut short, or written before"):
+        run.read_config()
+    half = text[: text.index("\n[plan]")]
+    run.file(RunDir.CONFIG).write_text(half)
+    with pytest.raises(DamagedRunFile, match=r"lacks plan\.\w+, plan\.\w+, plan\.\w+ and \d+ more"):
+        run.read_config()
+    run.file(RunDir.CONFIG).write_text(text)
+    assert run.read_config() == Config()

@@ -1,0 +1,220 @@
+"""Sequential verdicts, simulated: how often a law below the bar is accepted, by rule.
+
+Evaluation looks at a law's evidence every ``CHECK_EVERY`` (5) decisions and
+stops the first time its F's interval clears the bar (0.8) on either side
+(:func:`learner.evidence.judge`). Its intervals hold at one sample size, so
+looking often inflates the error, and so do runs that come in streaks. This
+script measures by how much, on synthetic evaluation episodes whose true F is
+known, and sets beside it the rule with confidence sequences
+(:mod:`learner.confseq`), which hold at every look.
+
+The episodes: ``DECISIONS`` decisions (15 simulated minutes at the 0.7 s
+step), the first look after ``EARLIEST`` (each of two objects' 60 s turn).
+Each decision runs the law with chance ``RUN_SHARE``; a run's change happens
+with chance P; a decision that does not run it sees the change with the
+chance that makes recall R; here P = R = F. Streaks: each run's outcome
+repeats the previous run's with chance ``rho``, else is drawn afresh (and
+likewise the changes without a run), which keeps the shares and gives the
+outcomes a lag-1 autocorrelation of ``rho``. Rules:
+
+- ``today``: :func:`learner.evidence.judge` (Wilson's and the delta method's
+  95 % intervals, at least 30 runs, judged at the cap by point estimates);
+- ``confseq``: the same stopping rule with the 95 % confidence sequences of
+  :func:`learner.confseq.f_measure` and ``proportion``;
+- ``confseq x k``: the same, counting the runs as ``k`` times fewer
+  (``inflation``), k = (1 + rho) / (1 - rho), the variance inflation of a
+  streak of lag-1 autocorrelation rho.
+
+Per rule, true F and rho it prints the share accepted (decided, and at the
+cap by the point estimates), the share of episodes in which the true F left
+the interval at some look (coverage is one minus it), and the mean runs and
+decisions to a verdict. The raw figures are kept in
+``benchmarks/results/bench_verdicts-<time>.json``.
+
+    .venv/bin/python benchmarks/bench_verdicts.py                 # 2000 episodes a case
+    .venv/bin/python benchmarks/bench_verdicts.py --episodes 200 --rhos 0 0.5
+
+The streaks' rho is a parameter here: the autocorrelation of recorded
+evaluation episodes' runs is not measured yet (issue 38).
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import math
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+from keep import keep_result
+
+from learner import confseq
+from learner.evidence import Counts, Interval, Verdict, judge
+
+DECISIONS = round(15 * 60 / 0.7)
+EARLIEST = round(2 * 60 / 0.7)
+CHECK_EVERY = 5
+RUN_SHARE = 0.3
+BAR, MIN_APPLICABILITY, MIN_RUNS = 0.8, 0.05, 30
+
+
+def episode(f: float, rho: float, rng: np.random.Generator) -> tuple[np.ndarray, ...]:
+    """One synthetic episode's per-decision ``ran``, ``hit`` (ran, and the change
+    happened) and ``changed`` (the change happened) (module docstring)."""
+    ran = rng.random(DECISIONS) < RUN_SHARE
+    p = r = f
+    # a change without a run: recall = q p / (q p + (1 - q) c)
+    c = RUN_SHARE * p * (1 - r) / (r * (1 - RUN_SHARE))
+    hit = _streaky(ran, p, rho, rng)
+    stray = _streaky(~ran, c, rho, rng)
+    return ran, hit, hit | stray
+
+
+def _streaky(where: np.ndarray, chance: float, rho: float, rng: np.random.Generator) -> np.ndarray:
+    """Outcomes at ``where``, each the previous one's with chance ``rho``, else fresh."""
+    out = np.zeros(len(where), dtype=bool)
+    index = np.flatnonzero(where)
+    fresh = rng.random(len(index)) < chance
+    keep = rng.random(len(index)) < rho
+    values = np.empty(len(index), dtype=bool)
+    last = False
+    for k in range(len(index)):
+        last = last if (k and keep[k]) else fresh[k]
+        values[k] = last
+    out[index] = values
+    return out
+
+
+@functools.cache
+def _proportion(successes: int, trials: int, alpha: float, inflation: float) -> Interval:
+    return confseq.proportion(successes, trials, alpha, inflation)
+
+
+def _cs_f(hits: int, runs: int, changes: int, inflation: float) -> Interval:
+    precision = _proportion(hits, runs, 0.025, inflation)
+    recall = _proportion(hits, changes, 0.025, inflation)
+    estimate = math.sqrt(precision.estimate * recall.estimate)
+    low = min(math.sqrt(precision.low * recall.low), estimate)
+    return Interval(estimate, low, max(math.sqrt(precision.high * recall.high), estimate))
+
+
+def judged(rule: str, f_true: float, rho: float, ran, hit, changed) -> dict:
+    """The verdict of one episode under ``rule``: accepted, decided, runs and decisions
+    at the verdict, and whether the true F left the interval at some look."""
+    inflation = 1.0 if rule == "confseq" else (1 + rho) / (1 - rho)
+    runs_at, hits_at, changes_at = np.cumsum(ran), np.cumsum(hit), np.cumsum(changed)
+    missed = False
+    looks = range(EARLIEST, DECISIONS + 1, CHECK_EVERY)
+    for n in looks:
+        runs, hits, changes = int(runs_at[n - 1]), int(hits_at[n - 1]), int(changes_at[n - 1])
+        counts = Counts(n, runs, runs, 0, hits, changes)
+        at_cap = n + CHECK_EVERY > DECISIONS
+        if rule == "today":
+            f = counts.f_measure
+            found = judge(counts, BAR, MIN_APPLICABILITY, MIN_RUNS, at_cap)
+            verdict = None if found is None else (found.verdict is Verdict.ACCEPTED, found.decided)
+        else:
+            f = _cs_f(hits, runs, changes, inflation)
+            applicability = _proportion(runs, n, 0.05, inflation)
+            verdict = _cs_judge(f, applicability, runs, n, at_cap)
+        missed = missed or not (f.low <= f_true <= f.high)
+        if verdict is not None:
+            accepted, decided = verdict
+            return {
+                "accepted": accepted,
+                "decided": decided,
+                "runs": runs,
+                "decisions": n,
+                "missed": missed,
+            }
+    raise AssertionError("the cap always judges")
+
+
+def _cs_judge(f: Interval, applicability: Interval, runs: int, decisions: int, at_cap: bool):
+    """:func:`learner.evidence.judge`'s rule on confidence sequences: (accepted, decided),
+    or None to go on."""
+    if decisions >= MIN_RUNS and applicability.below(MIN_APPLICABILITY):
+        return (False, True)
+    if runs >= MIN_RUNS:
+        if f.below(BAR):
+            return (False, True)
+        if f.above(BAR) and applicability.above(MIN_APPLICABILITY):
+            return (True, True)
+    if not at_cap:
+        return None
+    return (runs >= MIN_RUNS and f.estimate >= BAR, False)
+
+
+def case(args: tuple[str, float, float, int, int]) -> dict:
+    """One rule, true F and rho over ``episodes`` episodes of seed ``seed``."""
+    rule, f_true, rho, episodes, seed = args
+    rng = np.random.default_rng([seed, round(f_true * 100), round(rho * 100)])
+    done = [judged(rule, f_true, rho, *episode(f_true, rho, rng)) for _ in range(episodes)]
+    return {
+        "rule": rule,
+        "f": f_true,
+        "rho": rho,
+        "episodes": episodes,
+        "accepted": sum(d["accepted"] for d in done) / episodes,
+        "accepted_decided": sum(d["accepted"] and d["decided"] for d in done) / episodes,
+        "decided": sum(d["decided"] for d in done) / episodes,
+        "left_interval": sum(d["missed"] for d in done) / episodes,
+        "mean_runs": float(np.mean([d["runs"] for d in done])),
+        "mean_decisions": float(np.mean([d["decisions"] for d in done])),
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--episodes", type=int, default=2000)
+    parser.add_argument("--fs", type=float, nargs="+", default=[0.70, 0.75, 0.80, 0.85])
+    parser.add_argument("--rhos", type=float, nargs="+", default=[0.0, 0.3, 0.5])
+    parser.add_argument("--rules", nargs="+", default=["today", "confseq", "confseq x k"])
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    args = parser.parse_args()
+    jobs = [
+        (rule, f, rho, args.episodes, args.seed)
+        for rho in args.rhos
+        for f in args.fs
+        for rule in args.rules
+        if not (rule == "confseq x k" and rho == 0.0)
+    ]
+    began = time.perf_counter()
+    with ProcessPoolExecutor(max_workers=args.workers) as pool:
+        rows = list(pool.map(case, jobs))
+    wall = time.perf_counter() - began
+    print(
+        f"{args.episodes} episodes a case, looks every {CHECK_EVERY} decisions from "
+        f"{EARLIEST} to {DECISIONS}, runs on {RUN_SHARE:.0%} of decisions; wall {wall:.0f} s"
+    )
+    print(
+        f"{'rho':>4} {'F':>5} {'rule':12} {'accepted':>9} {'decided':>8} {'left CI':>8} "
+        f"{'runs':>6} {'decisions':>9}"
+    )
+    for row in rows:
+        print(
+            f"{row['rho']:4.1f} {row['f']:5.2f} {row['rule']:12} {row['accepted']:9.1%} "
+            f"{row['accepted_decided']:8.1%} {row['left_interval']:8.1%} "
+            f"{row['mean_runs']:6.0f} {row['mean_decisions']:9.0f}"
+        )
+    path = keep_result(
+        "bench_verdicts",
+        [args.seed],
+        {
+            "episodes": args.episodes,
+            "check_every": CHECK_EVERY,
+            "earliest": EARLIEST,
+            "decisions": DECISIONS,
+            "run_share": RUN_SHARE,
+            "wall_seconds": wall,
+            "cases": rows,
+        },
+    )
+    print(f"\nkept {path}")
+
+
+if __name__ == "__main__":
+    main()
