@@ -432,6 +432,37 @@ def faults(results: Sequence[dict]) -> Headline:
     )
 
 
+def verdicts(results: Sequence[dict]) -> Headline:
+    f = results[0]["figures"]
+    cases = f["cases"]
+
+    def at(rule: str, true_f: float) -> list[dict]:
+        return sorted(
+            (c for c in cases if c["rule"] == rule and c["f"] == true_f), key=lambda c: c["rho"]
+        )
+
+    rhos = ", ".join(f"{c['rho']:g}" for c in at("today", 0.75))
+
+    def shares(rule: str, key: str) -> str:
+        return ", ".join(f"{100 * c[key]:.1f} %" for c in at(rule, 0.75))
+
+    today_runs = [c["mean_decisions"] for c in cases if c["rule"] == "today"]
+    sequence_runs = [c["mean_decisions"] for c in cases if c["rule"] == "confseq"]
+    worst = max(c["accepted"] for c in at("today", 0.75))
+    return Headline(
+        figures=(
+            f"{f['episodes']} simulated episodes a case, runs correlated at rho {rhos}: a law "
+            f"of true F 0.75 accepted by today's rule in {shares('today', 'accepted')}, its F "
+            f"interval left by the truth at some look in {shares('today', 'left_interval')}; "
+            f"with confidence sequences accepted in {shares('confseq', 'accepted')}, left in "
+            f"{shares('confseq', 'left_interval')}; decisions to a verdict "
+            f"{span(today_runs, 0)} today, {span(sequence_runs, 0)} with the sequences"
+        ),
+        aim="false acceptance ≤ 5 % at true F 0.75 with correlated runs (issue 38)",
+        misses=() if worst <= 0.05 else ("today's rule",),
+    )
+
+
 HEADLINES: dict[str, tuple[str, Callable[[Sequence[dict]], Headline]]] = {
     "bench_push": ("Pushes", push),
     "bench_changed": ("Changed experiments", changed),
@@ -446,6 +477,7 @@ HEADLINES: dict[str, tuple[str, Callable[[Sequence[dict]], Headline]]] = {
     "bench_sweep": ("Sweeps", sweep),
     "bench_faults": ("Faults", faults),
     "bench_startup": ("Start-up", startup),
+    "bench_verdicts": ("Sequential verdicts", verdicts),
 }
 """Each benchmark with a headline: its title and the function writing it, in page order."""
 
