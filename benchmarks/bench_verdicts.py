@@ -34,8 +34,10 @@ decisions to a verdict. The raw figures are kept in
     .venv/bin/python benchmarks/bench_verdicts.py                 # 2000 episodes a case
     .venv/bin/python benchmarks/bench_verdicts.py --episodes 200 --rhos 0 0.5
 
-The streaks' rho is a parameter here: the autocorrelation of recorded
-evaluation episodes' runs is not measured yet (issue 38).
+``--rho-from RUN`` measures the streaks of an evaluated run's own episodes
+(:func:`measured_rho`) and adds the rho it finds to the cases.
+
+    .venv/bin/python benchmarks/bench_verdicts.py --rho-from runs/default runs/seed-1
 """
 
 from __future__ import annotations
@@ -46,6 +48,7 @@ import math
 import os
 import time
 from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 
 import numpy as np
 from keep import keep_result
@@ -166,6 +169,47 @@ def case(args: tuple[str, float, float, int, int]) -> dict:
     }
 
 
+def measured_rho(path: Path) -> dict:
+    """The lag-1 autocorrelation of the runs' outcomes (the change happened or not, run
+    after run) in the evaluation episodes of the run in ``path``: each law's episode run
+    again from its streams, with every law of the run for the executive to call (the
+    evaluation itself offers the laws evaluated before it), pooled over the laws with
+    ten runs or more, each about its own mean (``across`` and ``within``: the pooled
+    sums, for pooling over runs)."""
+    from playpen.records import learned_config, read_laws
+    from playpen.rundir import RunDir
+    from playpen.stages.episode import law_episode
+    from playpen.stages.judgement import run_outcomes
+
+    run = RunDir(path)
+    config = learned_config(run)
+    laws = read_laws(run)
+    grid, models = run.read_perception()
+    across = within = 0.0
+    per_law = {}
+    for index, law in enumerate(laws):
+        episode, _ = law_episode(config, laws, index, grid, models)
+        found = run_outcomes(config, law, episode)
+        if found is None or found.runs.sum() < 10:
+            continue
+        x = found.happened[found.runs].astype(float)
+        x -= x.mean()
+        lagged, spread = float(np.dot(x[:-1], x[1:])), float(np.dot(x, x))
+        per_law[law.id] = {
+            "runs": len(x),
+            "rho": lagged / spread if spread else math.nan,
+        }
+        across += lagged
+        within += spread
+    return {
+        "run": str(path),
+        "rho": across / within if within else math.nan,
+        "across": across,
+        "within": within,
+        "laws": per_law,
+    }
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=2000)
@@ -174,7 +218,28 @@ def main() -> None:
     parser.add_argument("--rules", nargs="+", default=["today", "confseq", "confseq x k"])
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument(
+        "--rho-from",
+        type=Path,
+        nargs="+",
+        help="evaluated runs: measure their runs' streaks and add the pooled rho as a case",
+    )
     args = parser.parse_args()
+    recorded = None
+    if args.rho_from:
+        with ProcessPoolExecutor(max_workers=args.workers) as pool:
+            each = list(pool.map(measured_rho, args.rho_from))
+        for one in each:
+            for law, row in one["laws"].items():
+                print(
+                    f"{one['run']}  {law:44s} {row['runs']:4d} runs, "
+                    f"lag-1 autocorrelation {row['rho']:+.2f}"
+                )
+        within = sum(one["within"] for one in each)
+        rho = sum(one["across"] for one in each) / within if within else math.nan
+        recorded = {"rho": rho, "runs": each}
+        print(f"pooled over {len(each)} runs: rho {rho:+.3f}\n")
+        args.rhos = sorted({*args.rhos, round(max(rho, 0.0), 2)})
     jobs = [
         (rule, f, rho, args.episodes, args.seed)
         for rho in args.rhos
@@ -211,6 +276,7 @@ def main() -> None:
             "run_share": RUN_SHARE,
             "wall_seconds": wall,
             "cases": rows,
+            "recorded": recorded,
         },
     )
     print(f"\nkept {path}")

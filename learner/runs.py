@@ -18,6 +18,8 @@ arrays into examples is the application's.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from learner.deltas import Examples
@@ -26,7 +28,7 @@ from learner.evidence import Counts
 from learner.labels import labelled
 from learner.laws import ControlLaw
 
-__all__ = ["changes_in_context", "count_runs", "law_labels"]
+__all__ = ["Outcomes", "changes_in_context", "count_runs", "law_labels", "outcomes"]
 
 
 def law_labels(law: ControlLaw, ex: Examples) -> np.ndarray:
@@ -42,6 +44,42 @@ def law_labels(law: ControlLaw, ex: Examples) -> np.ndarray:
     return labelled(law.mode, delta, law.epsilon, law.epsilon_prime, ex.features[reference])
 
 
+@dataclass(frozen=True)
+class Outcomes:
+    """A law's evaluation, decision by decision, in time order: where its context held
+    (``in_context``), where it was a run (its property perceived at the start: its
+    change measured, or ``lost``), and where its change ``happened``."""
+
+    in_context: np.ndarray
+    runs: np.ndarray
+    lost: np.ndarray
+    happened: np.ndarray
+    delta: np.ndarray
+
+    @property
+    def counts(self) -> Counts:
+        return Counts(
+            decisions=len(self.runs),
+            in_context=int(self.in_context.sum()),
+            runs=int(self.runs.sum()),
+            lost=int((self.runs & self.lost).sum()),
+            hits=int((self.runs & self.happened).sum()),
+            changes=int(self.happened.sum()),
+        )
+
+
+def outcomes(law: ControlLaw, ex: Examples, decided: np.ndarray, ran: np.ndarray) -> Outcomes:
+    """The law's :class:`Outcomes` over the examples ``ex`` that start where a command was
+    ``decided`` (per frame), its context holding where it ``ran``."""
+    at = decided[ex.start]
+    delta = ex.deltas[law.property][at]
+    defined = np.isfinite(delta).all(axis=1)
+    lost = ex.lost[law.property][at]
+    happened = law_labels(law, ex)[at] & defined
+    in_context = ran[ex.start][at]
+    return Outcomes(in_context, in_context & (defined | lost), lost, happened, delta)
+
+
 def count_runs(
     law: ControlLaw, ex: Examples, decided: np.ndarray, ran: np.ndarray, source: str
 ) -> tuple[Counts, Effect]:
@@ -49,22 +87,8 @@ def count_runs(
     ``decided`` (per frame), its runs those where its context held (``ran``), and its
     effect (``source``'s): the size of its property's change per step over the runs in
     which the change happened."""
-    at = decided[ex.start]
-    delta = ex.deltas[law.property][at]
-    defined = np.isfinite(delta).all(axis=1)
-    lost = ex.lost[law.property][at]
-    happened = law_labels(law, ex)[at] & defined
-    in_context = ran[ex.start][at]
-    runs = in_context & (defined | lost)
-    counts = Counts(
-        decisions=int(at.sum()),
-        in_context=int(in_context.sum()),
-        runs=int(runs.sum()),
-        lost=int((runs & lost).sum()),
-        hits=int((runs & happened).sum()),
-        changes=int(happened.sum()),
-    )
-    return counts, Effect.of(delta[runs & happened], source)
+    found = outcomes(law, ex, decided, ran)
+    return found.counts, Effect.of(found.delta[found.runs & found.happened], source)
 
 
 def changes_in_context(law: ControlLaw, ex: Examples, source: str) -> Effect:

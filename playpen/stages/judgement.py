@@ -20,13 +20,13 @@ from learner.deltas import examples
 from learner.effects import SOURCES, Effect
 from learner.evidence import Counts
 from learner.laws import ControlLaw
-from learner.runs import changes_in_context, count_runs
+from learner.runs import Outcomes, changes_in_context, count_runs, outcomes
 from playpen.config import Config
 from playpen.stages.learn import learner_trace
 
 EVALUATION, EXPLORATION = SOURCES
 
-__all__ = ["explored_effect", "measure"]
+__all__ = ["explored_effect", "measure", "run_outcomes"]
 
 
 def _perceived(law: ControlLaw, arrays: Mapping[str, np.ndarray]) -> tuple[str, ...]:
@@ -56,6 +56,19 @@ def measure(
         return Counts(decisions, in_context, 0, 0, 0, 0), Effect.of(np.empty(0), EVALUATION)
     ex = examples(learner_trace(config, dict(episode), present), step, stride=1)
     return count_runs(law, ex, episode["decided"], episode["ran"], EVALUATION)
+
+
+def run_outcomes(
+    config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]
+) -> Outcomes | None:
+    """The law's outcomes decision by decision over ``episode``, as :func:`measure`
+    counts them (None: its property was never perceived there)."""
+    step, _ = config.learn.frames(config.rate_hz)
+    present = _perceived(law, episode)
+    if law.property not in present or len(episode["motor"]) <= step:
+        return None
+    ex = examples(learner_trace(config, dict(episode), present), step, stride=1)
+    return outcomes(law, ex, episode["decided"], episode["ran"])
 
 
 def explored_effect(
