@@ -449,9 +449,16 @@ def verdicts(results: Sequence[dict]) -> Headline:
     today_runs = [c["mean_decisions"] for c in cases if c["rule"] == "today"]
     sequence_runs = [c["mean_decisions"] for c in cases if c["rule"] == "confseq"]
     worst = max(c["accepted"] for c in at("today", 0.75))
+    recorded = f.get("recorded")
+    measured = (
+        f"; rho measured on {len(recorded['runs'])} evaluated runs' episodes: {recorded['rho']:.2f}"
+        if recorded
+        else ""
+    )
     return Headline(
         figures=(
-            f"{f['episodes']} simulated episodes a case, runs correlated at rho {rhos}: a law "
+            f"{f['episodes']} simulated episodes a case, runs correlated at rho {rhos}"
+            f"{measured}: a law "
             f"of true F 0.75 accepted by today's rule in {shares('today', 'accepted')}, its F "
             f"interval left by the truth at some look in {shares('today', 'left_interval')}; "
             f"with confidence sequences accepted in {shares('confseq', 'accepted')}, left in "
@@ -486,8 +493,8 @@ HEADLINES: dict[str, tuple[str, Callable[[Sequence[dict]], Headline]]] = {
 
 
 def command_text(command: Sequence[str]) -> str:
-    """A kept command as a reader would type it: the script's own name, and no ``--out``
-    (a scratch path)."""
+    """A kept command as a reader would type it: the script's own name, no ``--out`` (a
+    scratch path), and scratch folders by their names (``…/seed-510 … seed-519``)."""
     words = [Path(word).name if word.endswith(".py") else shlex.quote(word) for word in command[1:]]
     shown, skip = [], False
     for word in words:
@@ -497,7 +504,16 @@ def command_text(command: Sequence[str]) -> str:
             skip = True
         else:
             shown.append(word)
-    return " ".join(shown)
+    # scratch folders (absolute paths) by their names, a run of several as its ends
+    folded: list[str] = []
+    for word in shown:
+        if word.startswith("/") and folded and folded[-1].startswith("…/"):
+            folded[-1] = folded[-1].split(" ", 1)[0] + f" … {Path(word).name}"
+        elif word.startswith("/"):
+            folded.append(f"…/{Path(word).name}")
+        else:
+            folded.append(word)
+    return " ".join(folded)
 
 
 def rows(cited: Path = CITED) -> list[Row]:

@@ -82,7 +82,8 @@ def explore(
     run = RunDir(out)
     run.prepare()
     if run.has(RunDir.CONFIG):
-        changed = config_diff(run.read_config(), config)
+        written, missing = run.read_config_as_written()
+        changed = [*missing, *config_diff(written, config)]  # a key it lacks differs too
         if changed and not force:
             raise BadInput(
                 f"--out {out}: holds a run with another config ({', '.join(changed[:3])} "

@@ -175,25 +175,34 @@ class RunDir:
         return self.write_text(self.CONFIG, to_toml(config))
 
     def read_config(self) -> Config:
-        """The run's config; a damaged or foreign file raises DamagedRunFile."""
+        """The run's config; a damaged or foreign file, or one without every key the
+        config declares, raises DamagedRunFile."""
+        config, missing = self.read_config_as_written()
+        if missing:
+            shown = ", ".join(missing[:3]) + (
+                f" and {len(missing) - 3} more" if missing[3:] else ""
+            )
+            raise DamagedRunFile(
+                f"{self.file(self.CONFIG)}: cannot be read as a playpen config (expected every "
+                f"key of the run's config, lacks {shown}: cut short, or written before the key "
+                "existed; make the run afresh with `playpen run --force`)"
+            )
+        return config
+
+    def read_config_as_written(self) -> tuple[Config, list[str]]:
+        """The run's config with the defaults for the keys its file lacks, and those keys.
+
+        A run's config is written whole, every key: one left out was cut off (a file
+        cut after a line, or within a number, still parses) or did not exist when the
+        run was made; either way its default would misstate how the run was made, so
+        only a caller about to write the config afresh (``--force``) reads it so. A
+        damaged or foreign file raises DamagedRunFile."""
         path = self.file(self.CONFIG)
         try:
             data = tomllib.loads(path.read_text(encoding="utf-8"))
             if "schema" not in data:  # a run's config is written whole, schema first
                 raise ConfigError("expected the run's whole config, with its schema; got none")
-            # written whole, every key: one left out was cut off (a file cut after a
-            # line, or within a number, still parses) or did not exist when the run
-            # was made; either way a default would misstate how the run was made
-            missing = [key for key in config_keys() if not _holds(data, key)]
-            if missing:
-                shown = ", ".join(missing[:3]) + (
-                    f" and {len(missing) - 3} more" if missing[3:] else ""
-                )
-                raise ConfigError(
-                    f"expected every key of the run's config, lacks {shown} (cut short, or "
-                    "written before the key existed: make the run afresh with --force)"
-                )
-            return from_mapping(data)
+            return from_mapping(data), [key for key in config_keys() if not _holds(data, key)]
         except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError, ConfigError) as err:
             raise DamagedRunFile(f"{path}: cannot be read as a playpen config ({err})") from err
 

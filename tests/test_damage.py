@@ -243,7 +243,7 @@ def test_a_run_config_without_a_key_is_refused_naming_it(tmp_path):
     lines = text.splitlines(keepends=True)
     cut = next(i for i, line in enumerate(lines) if line.startswith("bands = "))
     run.file(RunDir.CONFIG).write_text("".join(lines[:cut] + lines[cut + 1 :]))
-    with pytest.raises(DamagedRunFile, match=r"lacks learn\.bands \(cut short, or written before"):
+    with pytest.raises(DamagedRunFile, match=r"lacks learn\.bands: cut short, or written before"):
         run.read_config()
     half = text[: text.index("\n[plan]")]
     run.file(RunDir.CONFIG).write_text(half)
@@ -251,3 +251,18 @@ def test_a_run_config_without_a_key_is_refused_naming_it(tmp_path):
         run.read_config()
     run.file(RunDir.CONFIG).write_text(text)
     assert run.read_config() == Config()
+
+
+def test_a_run_made_before_a_key_existed_is_another_config(tmp_path, capsys):
+    # `playpen run` into it names the key as differing, and --force would redo it
+    from playpen.config import Config, to_toml
+    from playpen.rundir import RunDir
+
+    lines = to_toml(Config()).splitlines(keepends=True)
+    RunDir(tmp_path).file(RunDir.CONFIG).write_text(
+        "".join(line for line in lines if not line.startswith("bands = "))
+    )
+    code, _, err = run_cli(capsys, "run", "--out", str(tmp_path))
+    assert code == 2
+    assert "holds a run with another config (learn.bands differ)" in err
+    assert "--force" in err
