@@ -197,11 +197,15 @@ def changed(results: Sequence[dict]) -> Headline:
 
 PAPER_PROTOCOL = "evaluate.protocol=paper"
 """The override that marks a set judged by the paper's protocol, whose aim is 8 of 10."""
+PAPER_BUDGET = {"explore.episodes=4", PAPER_PROTOCOL}
+"""The overrides of the paper's budget and protocol; a set with any other has no aim (a
+point of a learning curve, say)."""
 
 
 def evaluate(results: Sequence[dict]) -> Headline:
     parts, short, misses = [], [], []
     for result in results:
+        everywhere = list(result["figures"].get("overrides", []))
         for name, group in result["figures"]["sets"].items():
             counts = group["counts"]
             missed = [
@@ -210,22 +214,26 @@ def evaluate(results: Sequence[dict]) -> Headline:
                 if run["failed"]
             ]
             why = f"; missed on {'; '.join(missed)}" if missed else ""
-            paper = PAPER_PROTOCOL in group["overrides"]
-            how = f", `{' '.join(group['overrides'])}`" if group["overrides"] else ""
+            overrides = [*everywhere, *group["overrides"]]
+            paper = PAPER_PROTOCOL in overrides
+            how = f", `{' '.join(overrides)}`" if overrides else ""
             parts.append(
                 f"{counts['all']} of {counts['seeds']} of {name} "
                 f"({seeds_text(group['seeds'])}{how}{why})"
             )
             protocol = ", the paper's protocol" if paper else ""
+            protocol += "".join(f", `{o}`" for o in everywhere)
             short.append(
                 f"{counts['all']} of {counts['seeds']} of {name} "
                 f"({seeds_text(group['seeds'])}{protocol})"
             )
-            if counts["all"] < (0.8 if paper else 0.9) * counts["seeds"]:
+            aimed = set(overrides) <= PAPER_BUDGET
+            if aimed and counts["all"] < (0.8 if paper else 0.9) * counts["seeds"]:
                 misses.append(name)
     return Headline(
         figures=f"all the paper's findings held on {'; '.join(parts)}",
-        aim="all the findings on ≥ 9 of every 10 seeds; with the paper's protocol ≥ 8 of 10",
+        aim="all the findings on ≥ 9 of every 10 seeds; with the paper's budget and protocol "
+        "≥ 8 of 10 (a set with other overrides: no aim)",
         misses=tuple(misses),
         brief=f"all the paper's findings held on {', '.join(short)}",
     )
