@@ -154,6 +154,30 @@ def _best_band(
     return best
 
 
+@dataclass(frozen=True)
+class _Test:
+    """Whether a candidate (an atom, or a band as one) is kept: it raises F by at least
+    ``min_gain``, and the positive rate inside it beats the branch's (``rate``) by the
+    one-sided z-test, counting ``overlap`` examples as one."""
+
+    rate: float
+    branch: int
+    current_f: float
+    min_gain: float
+    overlap: float
+    z: float
+
+    def passes(self, f: float, count: int, pos: int) -> bool:
+        # the inside is drawn from the branch: finite-population correction (the test
+        # of inside against the examples the atom leaves out)
+        rate, branch = self.rate, self.branch
+        spread = math.sqrt(
+            max(rate * (1 - rate), 1e-12) * self.overlap / count * max(branch - count, 0) / branch
+        )
+        significant = spread > 0 and (pos / count - rate) / spread >= self.z
+        return f >= self.current_f + self.min_gain and significant
+
+
 def grow_conjunction(
     variables: Mapping[str, np.ndarray],
     positive: np.ndarray,
@@ -206,29 +230,17 @@ def grow_conjunction(
         if best is None:
             break
         f, name, op, theta, count, pos = best
-        rate = precision
-        gain_ok = f >= current_f + min_gain
         branch = int(inside.sum())
-        # the inside is drawn from the branch: finite-population correction
-        # (the test of inside against the examples the atom leaves out)
-        spread = math.sqrt(
-            max(rate * (1 - rate), 1e-12) * overlap / count * max(branch - count, 0) / branch
-        )
-        significant = spread > 0 and (pos / count - rate) / spread >= z
+        # each candidate against the branch as it stands: precision its positive rate
+        test = _Test(precision, branch, current_f, min_gain, overlap, z)
         chosen: tuple[Atom, ...] = (Atom(variable=name, op=op, threshold=theta),)
-        if not (gain_ok and significant):
+        if not test.passes(f, count, pos):
             band = None
             if bands and len(atoms) + 2 <= max_atoms:
                 band = _best_band(variables, positive, inside, orders, total, bands)
-            if band is None:
+            if band is None or not test.passes(band[0], band[2], band[3]):
                 break
             f, chosen, count, pos = band
-            spread = math.sqrt(
-                max(rate * (1 - rate), 1e-12) * overlap / count * max(branch - count, 0) / branch
-            )
-            passed = spread > 0 and (pos / count - rate) / spread >= z
-            if not (f >= current_f + min_gain and passed):
-                break
         for atom in chosen:
             atoms.append(atom)
             inside &= atom.holds(variables[atom.variable])
