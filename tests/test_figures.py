@@ -11,7 +11,7 @@ typed in by hand, or left behind when a benchmark was run again, fails here.
 
 from __future__ import annotations
 
-import importlib.util
+import importlib
 import json
 import math
 import re
@@ -86,18 +86,17 @@ def test_the_check_catches_a_figure_typed_in():
     assert not _matches("0.5", "s", [0.0199])
 
 
-def _headlines():
-    """``benchmarks/headlines.py``, a script beside the benchmarks, as a module."""
-    path = ROOT / "benchmarks" / "headlines.py"
-    spec = importlib.util.spec_from_file_location("headlines", path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules.setdefault("headlines", module)
-    spec.loader.exec_module(module)
-    return module
+def _benchmark(name: str):
+    """A script beside the benchmarks (``benchmarks/<name>.py``), imported as they import
+    one another, with their folder on the path."""
+    folder = str(ROOT / "benchmarks")
+    if folder not in sys.path:
+        sys.path.insert(0, folder)
+    return importlib.import_module(name)
 
 
 def test_the_headlines_are_written_from_the_cited_results():
-    headlines = _headlines()
+    headlines = _benchmark("headlines")
     for path, text in headlines.pages().items():
         assert path.read_text() == text, (
             f"{path.relative_to(ROOT)} is stale against benchmarks/results/cited.toml: "
@@ -107,18 +106,18 @@ def test_the_headlines_are_written_from_the_cited_results():
 
 def test_a_headline_judges_its_aim_from_the_figures():
     # the same push benchmark's figures, one run's share below the aim: the verdict turns
-    headlines = _headlines()
+    lines = _benchmark("figure_lines")
     result = json.loads((RESULTS / "bench_push-20261224T094650Z.json").read_text())
-    assert headlines.push([result]).met
+    assert lines.push([result]).met
     result["figures"]["runs"][1]["planner"]["within_0.05"] = 0.9
-    judged = headlines.push([result])
+    judged = lines.push([result])
     assert not judged.met
     assert judged.misses == (f"{result['figures']['runs'][1]['seed']} within 5 cm",)
     assert "489 90 %" in judged.figures
 
 
 def test_a_cited_file_of_another_benchmark_is_refused(tmp_path):
-    headlines = _headlines()
+    headlines = _benchmark("headlines")
     cited = tmp_path / "cited.toml"
     cited.write_text('[bench_push]\nfiles = ["bench_run-20261224T064031Z.json"]\n')
     with pytest.raises(ValueError, match="is a result of bench_run, not bench_push"):
