@@ -95,14 +95,6 @@ def _proportion(successes: int, trials: int, alpha: float, inflation: float) -> 
     return confseq.proportion(successes, trials, alpha, inflation)
 
 
-def _cs_f(hits: int, runs: int, changes: int, inflation: float) -> Interval:
-    precision = _proportion(hits, runs, 0.025, inflation)
-    recall = _proportion(hits, changes, 0.025, inflation)
-    estimate = math.sqrt(precision.estimate * recall.estimate)
-    low = min(math.sqrt(precision.low * recall.low), estimate)
-    return Interval(estimate, low, max(math.sqrt(precision.high * recall.high), estimate))
-
-
 def judged(rule: str, f_true: float, rho: float, ran, hit, changed) -> dict:
     """The verdict of one episode under ``rule``: accepted, decided, runs and decisions
     at the verdict, and whether the true F left the interval at some look."""
@@ -115,39 +107,22 @@ def judged(rule: str, f_true: float, rho: float, ran, hit, changed) -> dict:
         counts = Counts(n, runs, runs, 0, hits, changes)
         at_cap = n + CHECK_EVERY > DECISIONS
         if rule == "today":
-            f = counts.f_measure
-            found = judge(counts, BAR, MIN_APPLICABILITY, MIN_RUNS, at_cap)
-            verdict = None if found is None else (found.verdict is Verdict.ACCEPTED, found.decided)
-        else:
-            f = _cs_f(hits, runs, changes, inflation)
+            f, applicability = counts.f_measure, counts.applicability
+        else:  # the same rule on the confidence sequences (their proportions cached)
+            precision = _proportion(hits, runs, 0.025, inflation)
+            f = confseq.f_between(precision, _proportion(hits, changes, 0.025, inflation))
             applicability = _proportion(runs, n, 0.05, inflation)
-            verdict = _cs_judge(f, applicability, runs, n, at_cap)
+        found = judge(counts, BAR, MIN_APPLICABILITY, MIN_RUNS, at_cap, f, applicability)
         missed = missed or not (f.low <= f_true <= f.high)
-        if verdict is not None:
-            accepted, decided = verdict
+        if found is not None:
             return {
-                "accepted": accepted,
-                "decided": decided,
+                "accepted": found.verdict is Verdict.ACCEPTED,
+                "decided": found.decided,
                 "runs": runs,
                 "decisions": n,
                 "missed": missed,
             }
     raise AssertionError("the cap always judges")
-
-
-def _cs_judge(f: Interval, applicability: Interval, runs: int, decisions: int, at_cap: bool):
-    """:func:`learner.evidence.judge`'s rule on confidence sequences: (accepted, decided),
-    or None to go on."""
-    if decisions >= MIN_RUNS and applicability.below(MIN_APPLICABILITY):
-        return (False, True)
-    if runs >= MIN_RUNS:
-        if f.below(BAR):
-            return (False, True)
-        if f.above(BAR) and applicability.above(MIN_APPLICABILITY):
-            return (True, True)
-    if not at_cap:
-        return None
-    return (runs >= MIN_RUNS and f.estimate >= BAR, False)
 
 
 def case(args: tuple[str, float, float, int, int]) -> dict:

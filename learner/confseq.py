@@ -42,7 +42,7 @@ import math
 
 from learner.evidence import Interval
 
-__all__ = ["f_measure", "log_mixture", "proportion"]
+__all__ = ["f_between", "f_measure", "log_mixture", "proportion"]
 
 _STEPS = 60
 """Bisection steps: the ends to 2^-60 of the unit interval."""
@@ -102,6 +102,11 @@ def f_measure(
         )
     precision = proportion(hits, runs, alpha / 2, inflation)
     recall = proportion(hits, changes, alpha / 2, inflation)
+    return f_between(precision, recall)
+
+
+def f_between(precision: Interval, recall: Interval) -> Interval:
+    """F = sqrt(precision * recall) between the products of the two intervals' ends."""
     estimate = math.sqrt(precision.estimate * recall.estimate)
     low = math.sqrt(precision.low * recall.low)
     high = math.sqrt(precision.high * recall.high)

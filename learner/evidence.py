@@ -188,10 +188,16 @@ def judge(
     min_applicability: float,
     min_runs: int,
     at_cap: bool,
+    f: Interval | None = None,
+    applicability: Interval | None = None,
 ) -> Judgement | None:
-    """The sequential stopping rule (module docstring): a judgement, or None to go on."""
-    f = counts.f_measure
-    applicability = counts.applicability
+    """The sequential stopping rule (module docstring): a judgement, or None to go on.
+
+    ``f``, ``applicability``: the intervals to judge by, where not the counts' own
+    (Wilson's and the delta method's): confidence sequences, say
+    (:mod:`learner.confseq`)."""
+    f = counts.f_measure if f is None else f
+    applicability = counts.applicability if applicability is None else applicability
     if counts.decisions >= min_runs and applicability.below(min_applicability):
         return Judgement(Verdict.DISCARDED, decided=True, marginal=False)
     if counts.runs >= min_runs:

@@ -67,6 +67,11 @@ class Outcomes:
             changes=int(self.happened.sum()),
         )
 
+    def effect(self, source: str) -> Effect:
+        """The size of the property's change per step over the runs in which it happened
+        (``source``'s :class:`~learner.effects.Effect`)."""
+        return Effect.of(self.delta[self.runs & self.happened], source)
+
 
 def outcomes(law: ControlLaw, ex: Examples, decided: np.ndarray, ran: np.ndarray) -> Outcomes:
     """The law's :class:`Outcomes` over the examples ``ex`` that start where a command was
@@ -88,7 +93,7 @@ def count_runs(
     effect (``source``'s): the size of its property's change per step over the runs in
     which the change happened."""
     found = outcomes(law, ex, decided, ran)
-    return found.counts, Effect.of(found.delta[found.runs & found.happened], source)
+    return found.counts, found.effect(source)
 
 
 def changes_in_context(law: ControlLaw, ex: Examples, source: str) -> Effect:

@@ -3,7 +3,7 @@
 :func:`measure` turns an episode's arrays into the learner's examples (the
 learner's view of the arrays, :func:`playpen.stages.learn.learner_trace`, at
 the run's step) and counts the law's runs over them by the learner's own
-rules (:func:`learner.runs.count_runs`: a run in which the law's property
+rules (:func:`learner.runs.outcomes`: a run in which the law's property
 stopped being perceived is lost, and counts as a miss);
 :func:`explored_effect` measures a law's effect over the exploration
 instead, where its evaluation ran it too few times.
@@ -20,7 +20,7 @@ from learner.deltas import examples
 from learner.effects import SOURCES, Effect
 from learner.evidence import Counts
 from learner.laws import ControlLaw
-from learner.runs import Outcomes, changes_in_context, count_runs, outcomes
+from learner.runs import Outcomes, changes_in_context, outcomes
 from playpen.config import Config
 from playpen.stages.learn import learner_trace
 
@@ -47,22 +47,22 @@ def measure(
     ``episode``, ``decided`` (a command was chosen at this frame) and ``ran``
     (the law's context held and its command was sent).
     """
-    n = len(episode["motor"])
-    step, _ = config.learn.frames(config.rate_hz)
-    present = _perceived(law, episode)
-    if law.property not in present or n <= step:
+    found = run_outcomes(config, law, episode)
+    if found is None:  # no run could be measured: the decisions alone are counted
+        n = len(episode["motor"])
+        step, _ = config.learn.frames(config.rate_hz)
         decisions = int(episode["decided"][: max(n - step, 0)].sum())
         in_context = int((episode["decided"] & episode["ran"])[: max(n - step, 0)].sum())
         return Counts(decisions, in_context, 0, 0, 0, 0), Effect.of(np.empty(0), EVALUATION)
-    ex = examples(learner_trace(config, dict(episode), present), step, stride=1)
-    return count_runs(law, ex, episode["decided"], episode["ran"], EVALUATION)
+    return found.counts, found.effect(EVALUATION)
 
 
 def run_outcomes(
     config: Config, law: ControlLaw, episode: Mapping[str, np.ndarray]
 ) -> Outcomes | None:
-    """The law's outcomes decision by decision over ``episode``, as :func:`measure`
-    counts them (None: its property was never perceived there)."""
+    """The law's outcomes decision by decision over ``episode``, which :func:`measure`
+    counts (None: its property was never perceived there, or the episode is shorter
+    than a step)."""
     step, _ = config.learn.frames(config.rate_hz)
     present = _perceived(law, episode)
     if law.property not in present or len(episode["motor"]) <= step:
