@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from typing import Annotated
 
 from grounding.specs import DEFAULT_POSE_SOURCE, POSE_SOURCES, LocaliseSpec
+from learner.intervals import INTERVALS, IntervalRule
 from planner.engines import PLANNERS
 from planner.executive import PAPER, Chaining
 from planner.sizing import MANOEUVRES
@@ -23,6 +24,8 @@ from sim.specs import (
 )
 from spec.fields import (
     Fraction,
+    Gt,
+    Lt,
     NonEmpty,
     NonNegativeFloat,
     NonNegativeInt,
@@ -83,17 +86,30 @@ class EvaluateSpec:
 
     ``protocol``: ``"sequential"`` (the default) runs each episode until the
     evidence decides (``learner.evidence.judge``): the law run at least
-    ``min_runs`` times and the 95 % interval of its F wholly above or below
+    ``min_runs`` times and the interval of its F wholly above or below
     ``min_f_measure``, or at most ``max_minutes`` of simulated time, after
     which a law run ``min_runs`` times is judged by its point estimates
     (marked marginal) and one run fewer times is undecided. ``"paper"`` is the
     paper's protocol: one episode of ``minutes``, judged by its point
     estimates, no refinement, and the paper's executive (``last_stretch`` and
-    ``memory`` off). ``min_runs`` = 30: at 30 runs of a law that
-    always works the interval of F is about [0.95, 1], clear of 0.8, so a
-    good law is decided as soon as it may; at F 0.9 (precision 0.81, recall
-    1) the interval clears 0.8 after 30-60 runs, later when recall is below 1
-    (docs/decisions.md, "Sequential evaluation").
+    ``memory`` off). ``min_runs`` = 30: a law that always works is decided
+    at 32 runs (below, ``intervals``), so a good law is decided about as soon
+    as it may.
+
+    ``intervals``: ``"anytime"`` (the default) judges by confidence sequences,
+    which hold however often the evidence is looked at
+    (``learner.intervals``); ``"fixed"`` by Wilson's and the delta method's
+    intervals, which hold at one look only (the rule before 2026-12-24,
+    docs/decisions.md, "Verdicts valid whenever they stop"). ``alpha`` is the
+    chance allowed that a law whose true F is below the bar is accepted,
+    counting every look at it: a law that may be refined is judged up to
+    ``1 + refine_rounds`` times, and each evaluation gets an equal share of
+    ``alpha`` (:attr:`rule`). With the defaults each evaluation's F sequence
+    holds at 95 % at every look, its lower side at 97.5 %; a law that always
+    works is accepted after 28 runs, one whose precision is 0.95 (recall 1)
+    after about 50. Under the anytime intervals a refined law (a second look)
+    is never judged at the cap by its point estimates: what its sequence has
+    not decided by then is discarded.
 
     ``refine_rounds``: a law that is discarded is learned again from the
     exploration plus its own evaluation episodes (the experience of running
@@ -120,6 +136,8 @@ class EvaluateSpec:
     """
 
     protocol: Annotated[str, OneOf(PROTOCOLS)] = "sequential"
+    intervals: Annotated[str, OneOf(INTERVALS)] = "anytime"
+    alpha: Annotated[float, Gt(0.0), Lt(1.0)] = 0.05
     minutes: PositiveFloat = 5.0
     min_runs: NonNegativeInt = 30
     max_minutes: PositiveFloat = 15.0
@@ -155,6 +173,17 @@ class EvaluateSpec:
     def rounds(self) -> int:
         """Refinement rounds the protocol allows."""
         return self.refine_rounds if self.sequential else 0
+
+    @property
+    def rule(self) -> IntervalRule:
+        """The intervals each of a law's evaluations is judged by. Anytime: each
+        evaluation's false acceptance, the lower side's half of its sequences' error,
+        is an equal share of ``alpha`` among the ``1 + rounds`` looks the protocol
+        allows, and its sequences hold at ``1 - alpha`` at least. Fixed: ``alpha``
+        for each look, as always."""
+        if self.intervals == "fixed":
+            return IntervalRule("fixed", self.alpha)
+        return IntervalRule("anytime", min(self.alpha, 2 * self.alpha / (1 + self.rounds)))
 
 
 @dataclass(frozen=True)

@@ -15,15 +15,24 @@ with chance P; a decision that does not run it sees the change with the
 chance that makes recall R; here P = R = F. Streaks: each run's outcome
 repeats the previous run's with chance ``rho``, else is drawn afresh (and
 likewise the changes without a run), which keeps the shares and gives the
-outcomes a lag-1 autocorrelation of ``rho``. Rules:
+outcomes a lag-1 autocorrelation of ``rho``. Rules, each
+:func:`learner.evidence.judge`'s stopping rule (at least 30 runs, judged at the
+cap by the point estimates) on other intervals:
 
-- ``today``: :func:`learner.evidence.judge` (Wilson's and the delta method's
-  95 % intervals, at least 30 runs, judged at the cap by point estimates);
-- ``confseq``: the same stopping rule with the 95 % confidence sequences of
-  :func:`learner.confseq.f_measure` and ``proportion``;
-- ``confseq x k``: the same, counting the runs as ``k`` times fewer
-  (``inflation``), k = (1 + rho) / (1 - rho), the variance inflation of a
-  streak of lag-1 autocorrelation rho.
+- ``today``: Wilson's and the delta method's fixed-sample 95 % intervals
+  (``learner.intervals.IntervalRule("fixed", 0.05)``, evaluation's rule
+  before confidence sequences);
+- ``beta mixture``: the two-sided beta mixture's confidence sequences
+  (:func:`learner.confseq.proportion`, F's from precision's and recall's at
+  0.025 each);
+- ``anytime``: the one-sided mixtures' confidence sequences at 0.05
+  (``IntervalRule("anytime", 0.05)``, evaluation's default);
+- ``today, two looks`` and ``anytime, two looks``: a law discarded by its
+  first episode is judged again in a second, independent one, and is
+  accepted if either accepts it, as evaluation's refinement does (here the
+  second law is as good as the first, the worst case); under the anytime
+  intervals the second look is not judged at the cap by its point estimates
+  (``agent.specs.EvaluateSpec``), as in evaluation.
 
 Per rule, true F and rho it prints the share accepted (decided, and at the
 cap by the point estimates), the share of episodes in which the true F left
@@ -54,7 +63,8 @@ import numpy as np
 from keep import keep_result
 
 from learner import confseq
-from learner.evidence import Counts, Interval, Verdict, judge
+from learner.evidence import Counts, Interval, Judgement, Verdict, judge
+from learner.intervals import IntervalRule
 
 DECISIONS = round(15 * 60 / 0.7)
 EARLIEST = round(2 * 60 / 0.7)
@@ -90,29 +100,46 @@ def _streaky(where: np.ndarray, chance: float, rho: float, rng: np.random.Genera
     return out
 
 
+RULES = {
+    "today": IntervalRule("fixed", 0.05),
+    "anytime": IntervalRule("anytime", 0.05),
+}
+"""The rules that are evaluation's own interval rules, by name (the others: ``judged``)."""
+TWO_LOOKS = ", two looks"
+
+
 @functools.cache
-def _proportion(successes: int, trials: int, alpha: float, inflation: float) -> Interval:
-    return confseq.proportion(successes, trials, alpha, inflation)
+def _proportion(successes: int, trials: int, alpha: float) -> Interval:
+    return confseq.proportion(successes, trials, alpha)
 
 
-def judged(rule: str, f_true: float, rho: float, ran, hit, changed) -> dict:
+@functools.cache
+def _judge(
+    rule: str, counts: Counts, at_cap: bool, by_estimate: bool
+) -> tuple[Judgement | None, Interval]:
+    """The judgement of ``counts`` under ``rule``, and the F interval it judged by."""
+    if rule in RULES:
+        found = RULES[rule].figures(counts)
+        f, applicability = found["f_measure"], found["applicability"]
+    else:  # the beta mixture's sequences
+        c = counts
+        precision = _proportion(c.hits, c.runs, 0.025)
+        f = confseq.f_between(precision, _proportion(c.hits, c.changes, 0.025))
+        applicability = _proportion(c.in_context, c.decisions, 0.05)
+    found = judge(counts, BAR, MIN_APPLICABILITY, MIN_RUNS, at_cap, f, applicability, by_estimate)
+    return found, f
+
+
+def judged(rule: str, f_true: float, ran, hit, changed, by_estimate: bool = True) -> dict:
     """The verdict of one episode under ``rule``: accepted, decided, runs and decisions
     at the verdict, and whether the true F left the interval at some look."""
-    inflation = 1.0 if rule == "confseq" else (1 + rho) / (1 - rho)
     runs_at, hits_at, changes_at = np.cumsum(ran), np.cumsum(hit), np.cumsum(changed)
     missed = False
     looks = range(EARLIEST, DECISIONS + 1, CHECK_EVERY)
     for n in looks:
         runs, hits, changes = int(runs_at[n - 1]), int(hits_at[n - 1]), int(changes_at[n - 1])
         counts = Counts(n, runs, runs, 0, hits, changes)
-        at_cap = n + CHECK_EVERY > DECISIONS
-        if rule == "today":
-            f, applicability = counts.f_measure, counts.applicability
-        else:  # the same rule on the confidence sequences (their proportions cached)
-            precision = _proportion(hits, runs, 0.025, inflation)
-            f = confseq.f_between(precision, _proportion(hits, changes, 0.025, inflation))
-            applicability = _proportion(runs, n, 0.05, inflation)
-        found = judge(counts, BAR, MIN_APPLICABILITY, MIN_RUNS, at_cap, f, applicability)
+        found, f = _judge(rule, counts, n + CHECK_EVERY > DECISIONS, by_estimate)
         missed = missed or not (f.low <= f_true <= f.high)
         if found is not None:
             return {
@@ -125,11 +152,29 @@ def judged(rule: str, f_true: float, rho: float, ran, hit, changed) -> dict:
     raise AssertionError("the cap always judges")
 
 
+def looked(rule: str, f_true: float, rho: float, rng: np.random.Generator) -> dict:
+    """One law under ``rule``: one episode, or, for a rule with two looks, a second
+    episode when the first discards it (accepted if either accepts; the runs and
+    decisions are both episodes', the interval left if it was left in either)."""
+    base = rule.removesuffix(TWO_LOOKS)
+    first = judged(base, f_true, *episode(f_true, rho, rng))
+    if not rule.endswith(TWO_LOOKS) or first["accepted"]:
+        return first
+    second = judged(base, f_true, *episode(f_true, rho, rng), by_estimate=base == "today")
+    return {
+        "accepted": second["accepted"],
+        "decided": second["decided"],
+        "runs": first["runs"] + second["runs"],
+        "decisions": first["decisions"] + second["decisions"],
+        "missed": first["missed"] or second["missed"],
+    }
+
+
 def case(args: tuple[str, float, float, int, int]) -> dict:
     """One rule, true F and rho over ``episodes`` episodes of seed ``seed``."""
     rule, f_true, rho, episodes, seed = args
     rng = np.random.default_rng([seed, round(f_true * 100), round(rho * 100)])
-    done = [judged(rule, f_true, rho, *episode(f_true, rho, rng)) for _ in range(episodes)]
+    done = [looked(rule, f_true, rho, rng) for _ in range(episodes)]
     return {
         "rule": rule,
         "f": f_true,
@@ -190,7 +235,17 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=2000)
     parser.add_argument("--fs", type=float, nargs="+", default=[0.70, 0.75, 0.80, 0.85])
     parser.add_argument("--rhos", type=float, nargs="+", default=[0.0, 0.3, 0.5])
-    parser.add_argument("--rules", nargs="+", default=["today", "confseq", "confseq x k"])
+    parser.add_argument(
+        "--rules",
+        nargs="+",
+        default=[
+            "today",
+            "beta mixture",
+            "anytime",
+            "today, two looks",
+            "anytime, two looks",
+        ],
+    )
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument(
@@ -220,7 +275,6 @@ def main() -> None:
         for rho in args.rhos
         for f in args.fs
         for rule in args.rules
-        if not (rule == "confseq x k" and rho == 0.0)
     ]
     began = time.perf_counter()
     with ProcessPoolExecutor(max_workers=args.workers) as pool:
@@ -231,12 +285,12 @@ def main() -> None:
         f"{EARLIEST} to {DECISIONS}, runs on {RUN_SHARE:.0%} of decisions; wall {wall:.0f} s"
     )
     print(
-        f"{'rho':>4} {'F':>5} {'rule':12} {'accepted':>9} {'decided':>8} {'left CI':>8} "
+        f"{'rho':>4} {'F':>5} {'rule':26} {'accepted':>9} {'decided':>8} {'left CI':>8} "
         f"{'runs':>6} {'decisions':>9}"
     )
     for row in rows:
         print(
-            f"{row['rho']:4.1f} {row['f']:5.2f} {row['rule']:12} {row['accepted']:9.1%} "
+            f"{row['rho']:4.2f} {row['f']:5.2f} {row['rule']:26} {row['accepted']:9.1%} "
             f"{row['accepted_decided']:8.1%} {row['left_interval']:8.1%} "
             f"{row['mean_runs']:6.0f} {row['mean_decisions']:9.0f}"
         )

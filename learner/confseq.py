@@ -34,15 +34,49 @@ F = sqrt(precision * recall): with precision's sequence and recall's each at
 ``alpha / 2``, both hold at every look with chance at least 1 - alpha (a
 union bound), and F, which grows with each, lies between the products of
 their ends (:func:`f_measure`).
+
+**One side at a time** (:func:`sequence`, :func:`f_sequence`: what evaluation
+judges by). The beta mixture spends its prior on alternatives on both sides
+of ``p``; a bound below ``p`` needs only those above it. For the lower end,
+the mixture of the likelihood ratios of the alternatives ``q`` in [p, 1],
+uniformly (Robbins 1970's one-sided mixture; Howard et al. 2021, section
+3.2),
+
+    K_t(p) = integral over [p, 1] of q^s (1 - q)^(t - s) dq / ((1 - p) p^s (1 - p)^(t - s)),
+
+is again a nonnegative martingale with K_0 = 1 for trials of chance ``p``, so
+P(K_t(p) >= 1/alpha for some t) <= alpha. The lower end is the least ``p``
+with K_t(p) < 1/alpha; the upper end is the lower end of the failures' share,
+from one. :func:`sequence` puts ``alpha / 2`` on each side. At ``s = t`` the
+integral has a closed form, K_t(p) = (1 - p^(t+1)) / ((1 - p)(t + 1) p^t):
+after 30 successes in 30 trials the lower end at 0.0125 is 0.8152, where the
+two-sided beta mixture's at 0.025 is 0.7887 (and Wilson's fixed-sample 95 %
+interval's 0.8865, which holds at one look only).
+
+>>> round(lower(30, 30, 0.0125), 4), round(proportion(30, 30, 0.025).low, 4)
+(0.8152, 0.7887)
 """
 
 from __future__ import annotations
 
+import functools
 import math
+
+from scipy.special import betainc, betaln
 
 from learner.evidence import Interval
 
-__all__ = ["f_between", "f_measure", "log_mixture", "proportion"]
+__all__ = [
+    "f_between",
+    "f_measure",
+    "f_sequence",
+    "log_mixture",
+    "log_one_sided",
+    "lower",
+    "proportion",
+    "sequence",
+    "upper",
+]
 
 _STEPS = 60
 """Bisection steps: the ends to 2^-60 of the unit interval."""
@@ -111,6 +145,88 @@ def f_between(precision: Interval, recall: Interval) -> Interval:
     low = math.sqrt(precision.low * recall.low)
     high = math.sqrt(precision.high * recall.high)
     return Interval(estimate, min(low, estimate), max(high, estimate))
+
+
+def log_one_sided(p: float, successes: float, trials: float) -> float:
+    """log K_t(p), the one-sided mixture's likelihood ratio against ``p`` over the
+    alternatives in [p, 1] (module docstring): +inf at p = 0 with a success, -inf
+    at p = 1 (no alternative lies above it)."""
+    failures = trials - successes
+    if p <= 0.0:
+        return math.inf if successes > 0 else -math.log1p(failures)
+    if p >= 1.0:
+        return -math.inf
+    # integral over [p, 1] of q^s (1 - q)^f dq = B(s + 1, f + 1) I_(1-p)(f + 1, s + 1)
+    tail = float(betainc(failures + 1.0, successes + 1.0, 1.0 - p))
+    if tail <= 0.0:
+        return -math.inf
+    own = (successes * math.log(p) if successes else 0.0) + (failures + 1.0) * math.log1p(-p)
+    return float(betaln(successes + 1.0, failures + 1.0)) + math.log(tail) - own
+
+
+def lower(successes: int, trials: int, alpha: float, inflation: float = 1.0) -> float:
+    """The one-sided confidence sequence's lower end for a proportion after
+    ``successes`` of ``trials``: the least p with K_t(p) < 1/alpha (0 trials: 0).
+    ``inflation`` as for :func:`proportion`."""
+    _check(successes, trials, alpha, inflation)
+    return _lower(successes, trials, alpha, inflation)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _lower(successes: int, trials: int, alpha: float, inflation: float) -> float:
+    """:func:`lower`, remembered: evaluation asks for the same counts look after look."""
+    if trials == 0 or successes == 0:
+        return 0.0
+    s, t = successes / inflation, trials / inflation
+    bar = math.log(1.0 / alpha)
+
+    def outside(p: float) -> bool:
+        return log_one_sided(p, s, t) >= bar
+
+    if not outside(0.0):
+        return 0.0
+    return _edge(outside, inside=successes / trials, out=0.0)
+
+
+def upper(successes: int, trials: int, alpha: float, inflation: float = 1.0) -> float:
+    """The one-sided confidence sequence's upper end: one less the failures' lower end."""
+    return 1.0 - lower(trials - successes, trials, alpha, inflation)
+
+
+def sequence(successes: int, trials: int, alpha: float = 0.05, inflation: float = 1.0) -> Interval:
+    """A proportion's point estimate between the one-sided sequences' ends, each at
+    ``alpha / 2``: the true proportion is outside at some look with chance at most
+    ``alpha`` (0 trials: [0, 1])."""
+    _check(successes, trials, alpha, inflation)
+    if trials == 0:
+        return Interval(0.0, 0.0, 1.0)
+    estimate = successes / trials
+    low = lower(successes, trials, alpha / 2, inflation)
+    high = upper(successes, trials, alpha / 2, inflation)
+    return Interval(estimate, min(low, estimate), max(high, estimate))
+
+
+def f_sequence(
+    hits: int, runs: int, changes: int, alpha: float = 0.05, inflation: float = 1.0
+) -> Interval:
+    """F = sqrt(precision * recall) between the ends of precision's and recall's
+    :func:`sequence`, each at ``alpha / 2``: F is outside at some look with chance at
+    most ``alpha``."""
+    if not (0 <= hits <= runs and hits <= changes):
+        raise ValueError(
+            f"f_sequence: expected hits <= runs and hits <= changes, got {hits}, {runs}, {changes}"
+        )
+    precision = sequence(hits, runs, alpha / 2, inflation)
+    return f_between(precision, sequence(hits, changes, alpha / 2, inflation))
+
+
+def _check(successes: int, trials: int, alpha: float, inflation: float) -> None:
+    if not 0 <= successes <= trials:
+        raise ValueError(f"confseq: expected 0 <= successes <= trials, got {successes}/{trials}")
+    if not 0 < alpha < 1 or inflation < 1:
+        raise ValueError(
+            f"confseq: expected 0 < alpha < 1, inflation >= 1, got {alpha}, {inflation}"
+        )
 
 
 def _edge(outside, inside: float, out: float) -> float:

@@ -23,7 +23,9 @@ below the bar (with applicability's interval likewise clear of its own bar),
 or once applicability's interval lies wholly below its bar (the robot can
 hardly ever bring the law's context about, whatever the law's F). At the
 cap a law run ``min_runs`` times is judged by its point estimates and marked
-*marginal*; one run fewer times is *undecided*.
+*marginal* (or, where the caller allows no judging by point estimates,
+``by_estimate=False``, discarded and marked marginal); one run fewer times is
+*undecided*.
 
 >>> wilson(0, 10).high < 0.31 and wilson(10, 10).low > 0.69
 True
@@ -190,12 +192,14 @@ def judge(
     at_cap: bool,
     f: Interval | None = None,
     applicability: Interval | None = None,
+    by_estimate: bool = True,
 ) -> Judgement | None:
     """The sequential stopping rule (module docstring): a judgement, or None to go on.
 
     ``f``, ``applicability``: the intervals to judge by, where not the counts' own
     (Wilson's and the delta method's): confidence sequences, say
-    (:mod:`learner.confseq`)."""
+    (:mod:`learner.confseq`). ``by_estimate``: whether the cap judges by the point
+    estimates (else a law the intervals did not decide is discarded there)."""
     f = counts.f_measure if f is None else f
     applicability = counts.applicability if applicability is None else applicability
     if counts.decisions >= min_runs and applicability.below(min_applicability):
@@ -210,5 +214,6 @@ def judge(
     if counts.runs < min_runs:
         return Judgement(Verdict.UNDECIDED, decided=False, marginal=False)
     passed = f.estimate >= min_f_measure and applicability.estimate >= min_applicability
+    passed = passed and by_estimate
     verdict = Verdict.ACCEPTED if passed else Verdict.DISCARDED
     return Judgement(verdict, decided=False, marginal=True)

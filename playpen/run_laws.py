@@ -77,7 +77,7 @@ def no_pose_reason(run: RunDir) -> str | None:
     judged = [evaluation[law] for law in pushes if law in evaluation]
     if judged and not any(figures.accepted for figures in judged):
         figures = judged[0]
-        f = figures.counts.f_measure
+        f = figures.f_interval
         return (
             f"the push law {figures.law!r} was {figures.verdict.value} by its evaluation (F "
             f"{f.estimate:.2f} [{f.low:.2f}, {f.high:.2f}] over {figures.counts.runs} runs), "
@@ -109,7 +109,7 @@ def yaw_refusal(run: RunDir) -> str:
         )
     judged = []
     for law, figures in found.items():
-        f = figures.counts.f_measure
+        f = figures.f_interval
         judged.append(
             f"{law!r} was {figures.verdict.value} (F {f.estimate:.2f} [{f.low:.2f}, "
             f"{f.high:.2f}] over {figures.counts.runs} runs)"

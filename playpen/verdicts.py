@@ -2,8 +2,11 @@
 
 :class:`LawEvaluation` is one law's line of ``evaluation.json`` (schema 3):
 the verdict (``accepted``, ``discarded`` or ``undecided``), the counts, the
-point estimates with their 95 % intervals, the episode's length, the protocol
-that judged it, the law's measured effect (the size of its change per step
+point estimates with the intervals that judged them (``intervals``: their
+kind and the error they allow, :class:`learner.intervals.IntervalRule`; files
+written before 2026-12-24 have none and were judged by the fixed-sample
+95 % intervals), the episode's length, the protocol that judged it, the
+law's measured effect (the size of its change per step
 where it happened, :class:`learner.effects.Effect`; ``null`` in files written
 before effects were measured), and for a refined law the refined law and its
 first evaluation beside it.
@@ -18,9 +21,19 @@ from typing import Annotated, Any
 from agent.specs import PROTOCOLS
 from learner.effects import Effect
 from learner.evidence import Counts, Interval, Judgement, Verdict
+from learner.intervals import FIXED_95, INTERVALS, IntervalRule
 from learner.laws import ControlLaw
 from planner.dependency import atom_text
-from spec.fields import BadField, NonNegativeInt, OneOf, build, build_known, check_fields
+from spec.fields import (
+    BadField,
+    Gt,
+    Lt,
+    NonNegativeInt,
+    OneOf,
+    build,
+    build_known,
+    check_fields,
+)
 
 __all__ = ["EVALUATION_SCHEMA", "LawEvaluation", "evaluation_line", "from_json"]
 
@@ -34,7 +47,8 @@ class LawEvaluation:
     ``decided``: the evidence settled the verdict before the episode's cap;
     ``marginal``: judged at the cap by the point estimates, an interval
     straddling its bar. ``frames``: the episode's length. ``first``: for a
-    refined law, the evaluation of the law as first learned.
+    refined law, the evaluation of the law as first learned. ``rule``: the
+    intervals that judged it.
     """
 
     law: str
@@ -47,6 +61,7 @@ class LawEvaluation:
     refined: ControlLaw | None = None
     first: LawEvaluation | None = None
     effect: Effect | None = None
+    rule: IntervalRule = FIXED_95
 
     @classmethod
     def of(
@@ -57,8 +72,9 @@ class LawEvaluation:
         frames: int,
         protocol: str,
         effect: Effect | None = None,
+        rule: IntervalRule = FIXED_95,
     ) -> LawEvaluation:
-        """The evaluation of ``law`` from its counts and their judgement."""
+        """The evaluation of ``law`` from its counts and their judgement by ``rule``."""
         return cls(
             law,
             judgement.verdict,
@@ -68,6 +84,7 @@ class LawEvaluation:
             frames,
             protocol,
             effect=effect,
+            rule=rule,
         )
 
     @property
@@ -96,14 +113,13 @@ class LawEvaluation:
         return self.counts.applicability.estimate
 
     def intervals(self) -> dict[str, Interval]:
-        """The 95 % intervals of the four figures, by name."""
-        c = self.counts
-        return {
-            "precision": c.precision,
-            "recall": c.recall,
-            "f_measure": c.f_measure,
-            "applicability": c.applicability,
-        }
+        """The four figures with the intervals of the rule that judged them, by name."""
+        return self.rule.figures(self.counts)
+
+    @property
+    def f_interval(self) -> Interval:
+        """F with the interval that judged it."""
+        return self.intervals()["f_measure"]
 
     def as_json(self) -> dict[str, Any]:
         """The figures as plain data (without the law's id, which keys them)."""
@@ -114,6 +130,7 @@ class LawEvaluation:
             "marginal": self.marginal,
             "protocol": self.protocol,
             "frames": self.frames,
+            "intervals": self.rule.as_json(),
         }
         for name, interval in self.intervals().items():
             data[name] = interval.estimate
@@ -141,6 +158,8 @@ def from_json(law: str, data: Mapping[str, Any]) -> LawEvaluation:
     effect = data.get("effect")
     counts = build(Counts, data["counts"], "counts.")
     head = build_known(VerdictHead, data)
+    written = data.get("intervals")
+    rule = FIXED_95 if written is None else _rule(build(RuleHead, written, "intervals."))
     result = LawEvaluation(
         law=law,
         verdict=Verdict(head.verdict),
@@ -152,6 +171,7 @@ def from_json(law: str, data: Mapping[str, Any]) -> LawEvaluation:
         refined=None if refined is None else ControlLaw.from_json(refined),
         first=None if first is None else from_json(law, first),
         effect=None if effect is None else Effect.from_json(effect),
+        rule=rule,
     )
     if result.accepted != head.accepted:
         raise BadField("accepted", f"{head.accepted} disagrees with {result.verdict.value}")
@@ -175,6 +195,22 @@ class VerdictHead:
         check_fields(self)
 
 
+@dataclass(frozen=True)
+class RuleHead:
+    """The ``intervals`` of a law's figures in ``evaluation.json``: their kind and the
+    error they allow (:class:`learner.intervals.IntervalRule`)."""
+
+    kind: Annotated[str, OneOf(INTERVALS)]
+    alpha: Annotated[float, Gt(0.0), Lt(1.0)]
+
+    def __post_init__(self) -> None:
+        check_fields(self)
+
+
+def _rule(head: RuleHead) -> IntervalRule:
+    return IntervalRule(head.kind, head.alpha)
+
+
 def _atoms(law: ControlLaw) -> str:
     return " and ".join(atom_text(a) for a in law.context) or "anywhere"
 
@@ -182,7 +218,7 @@ def _atoms(law: ControlLaw) -> str:
 def evaluation_line(result: LawEvaluation) -> str:
     """One line for a terminal: the verdict, its figures with intervals, and the counts."""
     c = result.counts
-    f = c.f_measure
+    f = result.f_interval
     verdict = result.verdict.value
     if result.marginal:
         verdict += " (marginal: judged at the cap by the point estimate)"

@@ -46,7 +46,8 @@ def test_every_verdict_is_backed_by_its_runs_or_left_undecided(evaluated):
     run, _, _, results = evaluated
     spec = run.read_config().evaluate
     for result in results:
-        f, a, counts = result.counts.f_measure, result.counts.applicability, result.counts
+        judged, counts = result.intervals(), result.counts  # the intervals that judged it
+        f, a = judged["f_measure"], judged["applicability"]
         if result.verdict is Verdict.UNDECIDED:
             assert counts.runs < spec.min_runs
             continue
@@ -128,7 +129,7 @@ def test_the_docs_law_tables_are_seed_0s(evaluated):
     judged = {r.law: r for r in results}
 
     def evaluated_f(law_id: str) -> list[float]:
-        interval = judged[law_id].counts.f_measure
+        interval = judged[law_id].f_interval
         return [interval.estimate, interval.low, interval.high]
 
     mined = {law.id: law for law in read_laws(run)}

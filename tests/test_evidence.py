@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from learner.evidence import Counts, Verdict, f_interval, judge, wilson
+from learner.intervals import IntervalRule
 
 
 @pytest.mark.parametrize(
@@ -134,3 +135,46 @@ def test_a_law_whose_context_never_holds_is_discarded_on_applicability():
 def test_counts_must_hold_together():
     with pytest.raises(ValueError, match="inconsistent"):
         Counts(decisions=5, in_context=6, runs=1, lost=0, hits=0, changes=0)
+
+
+def test_a_refined_law_the_intervals_did_not_decide_is_discarded_at_the_cap():
+    # F 0.82, its interval straddling 0.8: judged by its point estimate at a first look, discarded
+    # (and marked marginal) where the cap may not judge by point estimates
+    counts = Counts(300, 100, 100, 0, 70, 72)
+    first = judge(counts, 0.8, 0.05, 30, at_cap=True)
+    second = judge(counts, 0.8, 0.05, 30, at_cap=True, by_estimate=False)
+    assert first.verdict is Verdict.ACCEPTED
+    assert first.marginal
+    assert second.verdict is Verdict.DISCARDED
+    assert second.marginal
+    assert not second.decided
+
+
+def test_the_fixed_rule_is_the_counts_own_and_the_anytime_rule_is_wider():
+    counts = Counts(300, 120, 120, 0, 110, 115)
+    fixed = IntervalRule("fixed", 0.05).figures(counts)
+    anytime = IntervalRule("anytime", 0.05).figures(counts)
+    assert fixed["f_measure"] == counts.f_measure
+    assert fixed["applicability"] == counts.applicability
+    for name in ("precision", "recall", "f_measure", "applicability"):
+        assert anytime[name].low < fixed[name].low
+        assert anytime[name].estimate == fixed[name].estimate
+    # a perfect law: accepted by the anytime rule at 28 runs, not before
+    for runs, accepted in ((27, False), (28, True)):
+        perfect = Counts(runs, runs, runs, 0, runs, runs)
+        judgement = IntervalRule("anytime", 0.05).judge(perfect, 0.8, 0.05, 0, at_cap=False)
+        assert (judgement is not None and judgement.verdict is Verdict.ACCEPTED) is accepted
+    with pytest.raises(ValueError, match="one of"):
+        IntervalRule("peeking", 0.05)
+
+
+def test_evaluation_splits_its_false_acceptance_between_the_looks():
+    from agent.specs import EvaluateSpec
+
+    # one round of refinement: two looks at 0.025 of false acceptance each, so the
+    # sequences hold at 0.05; none: 0.05 two-sided, its lower side 0.025; two rounds
+    # three looks at 1/60 each
+    assert EvaluateSpec().rule == IntervalRule("anytime", 0.05)
+    assert EvaluateSpec(refine_rounds=0).rule == IntervalRule("anytime", 0.05)
+    assert EvaluateSpec(refine_rounds=2).rule.alpha == pytest.approx(2 * 0.05 / 3)
+    assert EvaluateSpec(intervals="fixed", refine_rounds=2).rule == IntervalRule("fixed", 0.05)

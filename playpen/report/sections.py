@@ -124,8 +124,9 @@ def table_section(
         "",
         "Applicability is the share of the law's evaluation decisions in which its context held; "
         "precision, recall and F-measure (their geometric mean) are measured by running the law, "
-        "not from training, with 95 % intervals in brackets (Wilson's for applicability, the "
-        "delta method for F). A run whose property stopped being perceived during the step is "
+        "not from training, with the intervals that judged them in brackets ("
+        + _rule_text(evaluation)
+        + "). A run whose property stopped being perceived during the step is "
         "*lost* and counts as a miss. A law that was discarded and learned again from its own "
         "episode has two rows: its first evaluation, and the refined law's in a fresh episode.",
         "",
@@ -136,6 +137,17 @@ def table_section(
     if undecided:
         lines += [undecided, ""]
     return "\n".join(lines)
+
+
+def _rule_text(evaluation: Mapping[str, LawEvaluation]) -> str:
+    rules = {figures.rule for figures in evaluation.values()}
+    if rules and all(rule.kind == "anytime" for rule in rules):
+        alphas = ", ".join(f"{rule.alpha:g}" for rule in sorted(rules, key=lambda r: r.alpha))
+        return (
+            f"confidence sequences, valid however often they were looked at, at {alphas} for "
+            "each evaluation of a law"
+        )
+    return "fixed-sample 95 %: Wilson's for the proportions, the delta method for F"
 
 
 def _protocol_text(protocols: set[str]) -> str:
@@ -179,7 +191,7 @@ def _undecided_text(
                 "verdict needs (raise `evaluate.max_minutes`)."
             )
             continue
-        f = figures.counts.f_measure
+        f = figures.f_interval
         gap = abs(f.estimate - bar)
         half = (f.high - f.low) / 2
         if gap == 0 or per_minute == 0:

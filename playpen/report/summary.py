@@ -18,13 +18,13 @@ def print_summary(folder: RunDir, times: dict[str, float]) -> None:
 
     evaluation = read_evaluation(folder)
     laws = Table(title="accepted laws", show_edge=False)
-    for column in ("law", "F [95 %]", "applicability", "runs"):
+    for column in ("law", "F [interval]", "applicability", "runs"):
         laws.add_column(column)
     for law_id, figures in evaluation.items():
         if figures.accepted:
             marks = " (refined)" if figures.refined is not None else ""
             marks += " (marginal)" if figures.marginal else ""
-            f = figures.counts.f_measure
+            f = figures.f_interval
             laws.add_row(
                 escape(law_id + marks),
                 f"{f.estimate:.2f} [{f.low:.2f}, {f.high:.2f}]",

@@ -4,8 +4,9 @@
 ``i`` of the run's candidates with the config's protocol (``evaluate.protocol``).
 Under ``sequential`` the robot's loop asks, every :data:`CHECK_EVERY`
 decisions once every object has had its turn, whether the evidence decides
-(:func:`learner.evidence.judge`: at least ``evaluate.min_runs`` runs and the
-95 % interval of F clear of ``evaluate.min_f_measure``), and the episode ends
+(:func:`learner.evidence.judge` on the intervals of ``evaluate.rule``: at
+least ``evaluate.min_runs`` runs and the interval of F clear of
+``evaluate.min_f_measure``), and the episode ends
 at the first yes, else at ``evaluate.max_minutes``. ``paper`` is one episode
 of ``evaluate.minutes``, judged by its point estimates; its objects share it
 equally.
@@ -32,7 +33,7 @@ from grounding.occupancy import OccupancyGrid
 from grounding.shapes import ShapeModel
 from learner.deltas import Examples, examples, join_examples, select
 from learner.effects import Effect
-from learner.evidence import Counts, Judgement, judge
+from learner.evidence import Counts, Judgement
 from learner.laws import ControlLaw
 from learner.mine import change_thresholds, relearn_law
 from playpen.config import Config
@@ -78,7 +79,7 @@ def law_episode(
     found: list[tuple[Counts, Effect, Judgement | None]] = []
 
     def decides(episode: dict[str, np.ndarray]) -> bool:
-        found.append(_judge(config, target, episode, at_cap=False))
+        found.append(_judge(config, target, episode, False, attempt))
         return found[-1][2] is not None
 
     schedule = EvaluationSchedule(
@@ -104,20 +105,27 @@ def law_episode(
     if found and found[-1][2] is not None:
         counts, effect, judgement = found[-1]
     else:
-        counts, effect, judgement = _judge(config, target, episode, at_cap=True)
+        counts, effect, judgement = _judge(config, target, episode, True, attempt)
     assert judgement is not None
-    result = LawEvaluation.of(target.id, counts, judgement, frames, spec.protocol, effect)
+    result = LawEvaluation.of(
+        target.id, counts, judgement, frames, spec.protocol, effect, spec.rule
+    )
     return episode, result
 
 
 def _judge(
-    config: Config, law: ControlLaw, episode: dict[str, np.ndarray], at_cap: bool
+    config: Config, law: ControlLaw, episode: dict[str, np.ndarray], at_cap: bool, attempt: int
 ) -> tuple[Counts, Effect, Judgement | None]:
-    """The law's counts and effect over ``episode`` and what they decide (None: go on)."""
+    """The law's counts and effect over ``episode`` and what they decide (None: go on).
+    A refined law (``attempt`` > 0) under the anytime intervals is not judged at the
+    cap by its point estimates (``evaluate.intervals``)."""
     spec = config.evaluate
     min_runs = spec.min_runs if spec.sequential else 0
     counts, effect = measure(config, law, episode)
-    judgement = judge(counts, spec.min_f_measure, spec.min_applicability, min_runs, at_cap)
+    by_estimate = attempt == 0 or spec.intervals == "fixed"
+    judgement = spec.rule.judge(
+        counts, spec.min_f_measure, spec.min_applicability, min_runs, at_cap, by_estimate
+    )
     return counts, effect, judgement
 
 

@@ -29,7 +29,8 @@ the law's label (up, down or direction, with the law's own eps and eps')
 holds over the step; a run whose property stopped being perceived during the
 step is *lost*, a miss. precision = P(happened | ran), recall = P(ran |
 happened), F-measure = sqrt(precision * recall), applicability = P(context
-held) over the decisions, each with a 95 % interval.
+held) over the decisions, each with the interval of ``evaluate.rule``
+(confidence sequences by default, :mod:`learner.intervals`).
 
 A law that is discarded is refined (:func:`playpen.stages.episode.refine`,
 ``evaluate.refine_rounds`` times at most; never under the paper's protocol):

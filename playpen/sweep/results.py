@@ -229,7 +229,7 @@ def summarise(run: RunDir, variant: str, seed: int, wall_seconds: float = 0.0) -
 
 
 def _law_result(law, figures) -> LawResult:
-    interval = figures.counts.f_measure
+    interval = figures.f_interval
     context = tuple((a.variable, a.op, float(a.threshold)) for a in law.context)
     return LawResult(
         law.id,
