@@ -42,6 +42,12 @@ decisions to a verdict. The raw figures are kept in
 
     .venv/bin/python benchmarks/bench_verdicts.py                 # 2000 episodes a case
     .venv/bin/python benchmarks/bench_verdicts.py --episodes 200 --rhos 0 0.5
+    .venv/bin/python benchmarks/bench_verdicts.py --rules today "beta mixture" anytime
+
+The default cases: rho 0 and 0.47 (the streaks measured on fresh seeds
+510-519's evaluation episodes, ``bench_verdicts-20261224T120308Z.json``), true
+F 0.70, 0.75, 0.80 and 0.85, and the rules but the beta mixture (measured
+before, in that file); about 35 minutes on one core.
 
 ``--rho-from RUN`` measures the streaks of an evaluated run's own episodes
 (:func:`measured_rho`) and adds the rho it finds to the cases.
@@ -234,13 +240,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=2000)
     parser.add_argument("--fs", type=float, nargs="+", default=[0.70, 0.75, 0.80, 0.85])
-    parser.add_argument("--rhos", type=float, nargs="+", default=[0.0, 0.3, 0.5])
+    parser.add_argument("--rhos", type=float, nargs="+", default=[0.0, 0.47])
     parser.add_argument(
         "--rules",
         nargs="+",
         default=[
             "today",
-            "beta mixture",
             "anytime",
             "today, two looks",
             "anytime, two looks",

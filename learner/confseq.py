@@ -62,6 +62,7 @@ from __future__ import annotations
 import functools
 import math
 
+from scipy.optimize import brentq
 from scipy.special import betainc, betaln
 
 from learner.evidence import Interval
@@ -80,6 +81,11 @@ __all__ = [
 
 _STEPS = 60
 """Bisection steps: the ends to 2^-60 of the unit interval."""
+_XTOL = 1e-12
+"""The one-sided ends' tolerance (Brent's method)."""
+_TINY = 1e-300
+"""The least proportion tried for a lower end (below it, 0)."""
+_EPS = 2.220446049250313e-16
 
 
 def log_mixture(p: float, successes: float, trials: float, a: float = 1.0, b: float = 1.0) -> float:
@@ -180,12 +186,16 @@ def _lower(successes: int, trials: int, alpha: float, inflation: float) -> float
     s, t = successes / inflation, trials / inflation
     bar = math.log(1.0 / alpha)
 
-    def outside(p: float) -> bool:
-        return log_one_sided(p, s, t) >= bar
+    def excess(p: float) -> float:
+        return log_one_sided(p, s, t) - bar
 
-    if not outside(0.0):
+    # log K falls with p (its alternatives lie above p), and at the estimate it is at
+    # most 0 (no alternative fits better than the estimate itself): one root between
+    if excess(_TINY) < 0.0:
         return 0.0
-    return _edge(outside, inside=successes / trials, out=0.0)
+    estimate = successes / trials
+    root = brentq(excess, _TINY, estimate, xtol=_XTOL, rtol=4 * _EPS)
+    return min(root + 2 * _XTOL, estimate)  # the end inside the set
 
 
 def upper(successes: int, trials: int, alpha: float, inflation: float = 1.0) -> float:
