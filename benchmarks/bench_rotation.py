@@ -225,7 +225,7 @@ def _draw(
         ((left, "in contact, left of centre"), (right, "in contact, right of centre")),
     )
     for axis, pairs in zip(axes, panels, strict=True):
-        for sel, label in pairs:
+        for colour, (sel, label) in enumerate(pairs):
             if not sel.any():
                 continue
             axis.hist(
@@ -233,6 +233,7 @@ def _draw(
                 bins=bins,
                 density=True,
                 alpha=0.6,
+                color=f"C{colour}",
                 label=f"{label} (n {int(sel.sum())})",
             )
         for x in (-eps, eps):
