@@ -10,7 +10,9 @@ every run's threshold and a change beyond them is one the learner labels.
 Each panel's legend gives n (overlapping examples, one a stride) and the share
 beyond eps in the direction the side should turn the box (up from the left,
 down from the right). ``--grid PNG`` also draws one panel per run (a row per
-seed, a column per step), in degrees, dashed at that run's eps.
+seed, a column per step), in degrees, dashed at that run's eps. Pass one set of
+results (one run per seed at each step): a later result for the same seed and
+step replaces an earlier one.
 
     .venv/bin/python benchmarks/draw_rotation_steps.py benchmarks/results/bench_rotation-*.json \\
         --png docs/images/rotation-steps-pooled.png --grid docs/images/rotation-steps-seeds.png
