@@ -107,9 +107,19 @@ class EvaluateSpec:
     ``alpha`` (:attr:`rule`). With the defaults each evaluation's F sequence
     holds at 95 % at every look, its lower side at 97.5 %; a law that always
     works is accepted after 28 runs, one whose precision is 0.95 (recall 1)
-    after about 50. Under the anytime intervals a refined law (a second look)
-    is never judged at the cap by its point estimates: what its sequence has
-    not decided by then is discarded.
+    after about 50. The sequences' error is what ``alpha`` bounds; a law they
+    have not decided by the cap is judged there by its point estimates (the
+    paper's judgement), which the budget does not cover: at true F 0.75, with
+    runs as streaky as evaluation's, that accepts about 4 % of laws at one
+    look and about 8 % over a first and a refined look.
+
+    ``refined_by_estimate``: whether a refined law (a second look) the
+    sequences have not decided by the cap is judged by its point estimates,
+    as a first one is (the default), or discarded there, which keeps false
+    acceptance over both looks near one look's, at the price of refined laws
+    of true F 0.8-0.9, which 15 minutes of runs cannot tell from 0.75: on
+    fresh seeds 540-549 it lost the push law on one and the approach law on
+    another (docs/decisions.md, "Verdicts valid whenever they stop").
 
     ``refine_rounds``: a law that is discarded is learned again from the
     exploration plus its own evaluation episodes (the experience of running
@@ -146,6 +156,7 @@ class EvaluateSpec:
     min_applicability: Fraction = 0.05
     refine_rounds: NonNegativeInt = 1
     refine_share: Fraction = 0.1
+    refined_by_estimate: bool = True
     last_stretch: bool = True
     memory: bool = True
 

@@ -30,9 +30,10 @@ cap by the point estimates) on other intervals:
 - ``today, two looks`` and ``anytime, two looks``: a law discarded by its
   first episode is judged again in a second, independent one, and is
   accepted if either accepts it, as evaluation's refinement does (here the
-  second law is as good as the first, the worst case); under the anytime
-  intervals the second look is not judged at the cap by its point estimates
-  (``agent.specs.EvaluateSpec``), as in evaluation.
+  second law is as good as the first, the worst case);
+- ``anytime, two looks, strict``: the same, but the second look is not
+  judged at the cap by its point estimates (``evaluate.refined_by_estimate
+  = false``).
 
 Per rule, true F and rho it prints the share accepted (decided, and at the
 cap by the point estimates), the share of episodes in which the true F left
@@ -112,6 +113,7 @@ RULES = {
 }
 """The rules that are evaluation's own interval rules, by name (the others: ``judged``)."""
 TWO_LOOKS = ", two looks"
+STRICT = ", strict"
 
 
 @functools.cache
@@ -162,11 +164,13 @@ def looked(rule: str, f_true: float, rho: float, rng: np.random.Generator) -> di
     """One law under ``rule``: one episode, or, for a rule with two looks, a second
     episode when the first discards it (accepted if either accepts; the runs and
     decisions are both episodes', the interval left if it was left in either)."""
-    base = rule.removesuffix(TWO_LOOKS)
+    strict = rule.endswith(STRICT)
+    looks_twice = rule.removesuffix(STRICT).endswith(TWO_LOOKS)
+    base = rule.removesuffix(STRICT).removesuffix(TWO_LOOKS)
     first = judged(base, f_true, *episode(f_true, rho, rng))
-    if not rule.endswith(TWO_LOOKS) or first["accepted"]:
+    if not looks_twice or first["accepted"]:
         return first
-    second = judged(base, f_true, *episode(f_true, rho, rng), by_estimate=base == "today")
+    second = judged(base, f_true, *episode(f_true, rho, rng), by_estimate=not strict)
     return {
         "accepted": second["accepted"],
         "decided": second["decided"],
@@ -249,6 +253,7 @@ def main() -> None:
             "anytime",
             "today, two looks",
             "anytime, two looks",
+            "anytime, two looks, strict",
         ],
     )
     parser.add_argument("--seed", type=int, default=0)

@@ -117,12 +117,12 @@ def _judge(
     config: Config, law: ControlLaw, episode: dict[str, np.ndarray], at_cap: bool, attempt: int
 ) -> tuple[Counts, Effect, Judgement | None]:
     """The law's counts and effect over ``episode`` and what they decide (None: go on).
-    A refined law (``attempt`` > 0) under the anytime intervals is not judged at the
-    cap by its point estimates (``evaluate.intervals``)."""
+    A refined law (``attempt`` > 0) is judged at the cap by its point estimates only
+    if ``evaluate.refined_by_estimate``."""
     spec = config.evaluate
     min_runs = spec.min_runs if spec.sequential else 0
     counts, effect = measure(config, law, episode)
-    by_estimate = attempt == 0 or spec.intervals == "fixed"
+    by_estimate = attempt == 0 or spec.refined_by_estimate
     judgement = spec.rule.judge(
         counts, spec.min_f_measure, spec.min_applicability, min_runs, at_cap, by_estimate
     )
