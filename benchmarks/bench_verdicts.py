@@ -10,7 +10,9 @@ known, and sets beside it the rule with confidence sequences
 
 The episodes: ``DECISIONS`` decisions (15 simulated minutes at the 0.7 s
 step), the first look after ``EARLIEST`` (each of two objects' 60 s turn).
-Each decision runs the law with chance ``RUN_SHARE``; a run's change happens
+Each decision runs the law with chance ``RUN_SHARE`` (0.3; ``--run-share``:
+the push law runs on about a tenth of its episode's decisions, 127 of 795 on
+seed 0, and so reaches the cap with a third of the runs); a run's change happens
 with chance P; a decision that does not run it sees the change with the
 chance that makes recall R; here P = R = F. Streaks: each run's outcome
 repeats the previous run's with chance ``rho``, else is drawn afresh (and
@@ -80,13 +82,15 @@ RUN_SHARE = 0.3
 BAR, MIN_APPLICABILITY, MIN_RUNS = 0.8, 0.05, 30
 
 
-def episode(f: float, rho: float, rng: np.random.Generator) -> tuple[np.ndarray, ...]:
+def episode(
+    f: float, rho: float, rng: np.random.Generator, share: float = RUN_SHARE
+) -> tuple[np.ndarray, ...]:
     """One synthetic episode's per-decision ``ran``, ``hit`` (ran, and the change
     happened) and ``changed`` (the change happened) (module docstring)."""
-    ran = rng.random(DECISIONS) < RUN_SHARE
+    ran = rng.random(DECISIONS) < share
     p = r = f
     # a change without a run: recall = q p / (q p + (1 - q) c)
-    c = RUN_SHARE * p * (1 - r) / (r * (1 - RUN_SHARE))
+    c = share * p * (1 - r) / (r * (1 - share))
     hit = _streaky(ran, p, rho, rng)
     stray = _streaky(~ran, c, rho, rng)
     return ran, hit, hit | stray
@@ -160,17 +164,19 @@ def judged(rule: str, f_true: float, ran, hit, changed, by_estimate: bool = True
     raise AssertionError("the cap always judges")
 
 
-def looked(rule: str, f_true: float, rho: float, rng: np.random.Generator) -> dict:
+def looked(
+    rule: str, f_true: float, rho: float, rng: np.random.Generator, share: float = RUN_SHARE
+) -> dict:
     """One law under ``rule``: one episode, or, for a rule with two looks, a second
     episode when the first discards it (accepted if either accepts; the runs and
     decisions are both episodes', the interval left if it was left in either)."""
     strict = rule.endswith(STRICT)
     looks_twice = rule.removesuffix(STRICT).endswith(TWO_LOOKS)
     base = rule.removesuffix(STRICT).removesuffix(TWO_LOOKS)
-    first = judged(base, f_true, *episode(f_true, rho, rng))
+    first = judged(base, f_true, *episode(f_true, rho, rng, share))
     if not looks_twice or first["accepted"]:
         return first
-    second = judged(base, f_true, *episode(f_true, rho, rng), by_estimate=not strict)
+    second = judged(base, f_true, *episode(f_true, rho, rng, share), by_estimate=not strict)
     return {
         "accepted": second["accepted"],
         "decided": second["decided"],
@@ -180,15 +186,16 @@ def looked(rule: str, f_true: float, rho: float, rng: np.random.Generator) -> di
     }
 
 
-def case(args: tuple[str, float, float, int, int]) -> dict:
+def case(args: tuple[str, float, float, int, int, float]) -> dict:
     """One rule, true F and rho over ``episodes`` episodes of seed ``seed``."""
-    rule, f_true, rho, episodes, seed = args
+    rule, f_true, rho, episodes, seed, share = args
     rng = np.random.default_rng([seed, round(f_true * 100), round(rho * 100)])
-    done = [looked(rule, f_true, rho, rng) for _ in range(episodes)]
+    done = [looked(rule, f_true, rho, rng, share) for _ in range(episodes)]
     return {
         "rule": rule,
         "f": f_true,
         "rho": rho,
+        "run_share": share,
         "episodes": episodes,
         "accepted": sum(d["accepted"] for d in done) / episodes,
         "accepted_decided": sum(d["accepted"] and d["decided"] for d in done) / episodes,
@@ -257,6 +264,12 @@ def main() -> None:
         ],
     )
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--run-share",
+        type=float,
+        default=RUN_SHARE,
+        help="the share of decisions that run the law (the push law's is about 0.1)",
+    )
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument(
         "--rho-from",
@@ -281,7 +294,7 @@ def main() -> None:
         print(f"pooled over {len(each)} runs: rho {rho:+.3f}\n")
         args.rhos = sorted({*args.rhos, round(max(rho, 0.0), 2)})
     jobs = [
-        (rule, f, rho, args.episodes, args.seed)
+        (rule, f, rho, args.episodes, args.seed, args.run_share)
         for rho in args.rhos
         for f in args.fs
         for rule in args.rules
@@ -292,7 +305,7 @@ def main() -> None:
     wall = time.perf_counter() - began
     print(
         f"{args.episodes} episodes a case, looks every {CHECK_EVERY} decisions from "
-        f"{EARLIEST} to {DECISIONS}, runs on {RUN_SHARE:.0%} of decisions; wall {wall:.0f} s"
+        f"{EARLIEST} to {DECISIONS}, runs on {args.run_share:.0%} of decisions; wall {wall:.0f} s"
     )
     print(
         f"{'rho':>4} {'F':>5} {'rule':26} {'accepted':>9} {'decided':>8} {'left CI':>8} "
@@ -312,7 +325,7 @@ def main() -> None:
             "check_every": CHECK_EVERY,
             "earliest": EARLIEST,
             "decisions": DECISIONS,
-            "run_share": RUN_SHARE,
+            "run_share": args.run_share,
             "wall_seconds": wall,
             "cases": rows,
             "recorded": recorded,

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 
+from figure_verdicts import verdicts
 from figure_words import TIMES, Headline, pct, pct_span, seeds_text, short_of, span
 
 __all__ = ["HEADLINES", "Headline"]
@@ -337,52 +338,6 @@ def faults(results: Sequence[dict]) -> Headline:
         ),
         aim="no crash, no corrupt record",
         misses=short_of([(crashes == 0, "crashes")]),
-    )
-
-
-def verdicts(results: Sequence[dict]) -> Headline:
-    f = results[0]["figures"]
-    cases = f["cases"]
-
-    def at(rule: str, true_f: float) -> list[dict]:
-        return sorted(
-            (c for c in cases if c["rule"] == rule and c["f"] == true_f), key=lambda c: c["rho"]
-        )
-
-    rhos = ", ".join(f"{c['rho']:g}" for c in at("today", 0.75))
-
-    def shares(rule: str, key: str, true_f: float = 0.75) -> str:
-        return " and ".join(f"{100 * c[key]:.1f} %" for c in at(rule, true_f))
-
-    def decisions(rule: str) -> str:
-        return span([c["mean_decisions"] for c in cases if c["rule"] == rule], 0)
-
-    evaluation, twice = "anytime", "anytime, two looks"
-    correlated = [c for c in at(twice, 0.75) + at(evaluation, 0.75) if c["rho"] > 0]
-    worst_accepted = max(c["accepted"] for c in correlated)
-    worst_left = max(c["left_interval"] for c in cases if c["rule"] == evaluation)
-    misses = []
-    if worst_accepted > 0.05:
-        misses.append(f"false acceptance {100 * worst_accepted:.1f} %")
-    if worst_left > 0.05:
-        misses.append(f"coverage {100 * (1 - worst_left):.1f} %")
-    return Headline(
-        figures=(
-            f"{f['episodes']} simulated episodes a case, runs correlated at rho {rhos} (0.47 "
-            "measured on fresh runs' evaluation episodes): a law of true F 0.75 accepted by "
-            f"the rule before (fixed-sample intervals) in {shares('today', 'accepted')} "
-            f"({shares('today, two looks', 'accepted')} with a refinement's second look); by "
-            f"evaluation's confidence sequences in {shares(evaluation, 'accepted')} "
-            f"({shares(twice, 'accepted')}); the truth outside F's "
-            f"interval at some look: {shares('today', 'left_interval')} before, at most "
-            f"{100 * worst_left:.1f} % with the sequences; decisions to a verdict "
-            f"{decisions('today')} before, {decisions(evaluation)} with the sequences"
-        ),
-        aim=(
-            "false acceptance ≤ 5 % at true F 0.75 with correlated runs; coverage ≥ 95 % at "
-            "every look (issue 38)"
-        ),
-        misses=tuple(misses),
     )
 
 
