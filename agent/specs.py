@@ -111,7 +111,9 @@ class EvaluateSpec:
     have not decided by the cap is judged there by its point estimates (the
     paper's judgement), which the budget does not cover: at true F 0.75, with
     runs as streaky as evaluation's, that accepts about 4 % of laws at one
-    look and about 8 % over a first and a refined look.
+    look and 7 % over a first and a refined look when the law runs on 30 % of
+    the decisions, 15 % and 29 % when it runs on a tenth, as the push law
+    does.
 
     ``refined_by_estimate``: whether a refined law (a second look) the
     sequences have not decided by the cap is judged by its point estimates,

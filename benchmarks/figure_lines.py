@@ -10,6 +10,7 @@ writes the README's and the results page's lines from them.
 
 from __future__ import annotations
 
+import statistics
 from collections.abc import Callable, Sequence
 
 from figure_verdicts import verdicts
@@ -141,21 +142,37 @@ def evaluate(results: Sequence[dict]) -> Headline:
 
 
 def run(results: Sequence[dict]) -> Headline:
-    figures = results[0]["figures"]
+    """The last file's run; where files of other commits are cited too (runs alternating
+    with the code before), the median of each commit's command times and their ratio."""
+    figures = results[-1]["figures"]
     stages = figures["stages"]
     named = ", ".join(
         f"{name} {stages[name]['seconds']:.1f} s"
         for name in ("explore", "ground", "evaluate", "push demos")
         if name in stages
     )
+    now = results[-1]["commit"]
+    mine = [r["figures"]["command_seconds"] for r in results if r["commit"] == now]
+    before = [r["figures"]["command_seconds"] for r in results if r["commit"] != now]
+    checks = [(figures["command_seconds"] <= 60, "the run's time")]
+    against, aim = "", "≤ 60 s"
+    if before:
+        ratio = statistics.median(mine) / statistics.median(before)
+        against = (
+            f"; alternating with the code before ({len(before)} and {len(mine)} runs): median "
+            f"{statistics.median(mine):.1f} s against {statistics.median(before):.1f} s, "
+            f"{ratio:.2f} {TIMES}"
+        )
+        aim += "; ≤ 10 % longer than the code before (issue 38)"
+        checks.append((ratio <= 1.10, "10 % of the code before"))
     return Headline(
         figures=(
             f"`playpen run` of seed 0 in {figures['command_seconds']:.1f} s (the stages "
             f"{figures['stages_seconds']:.1f} s: {named}); {figures['ratio']:.2f} {TIMES} bare "
-            "pybullet physics and laser for the same simulated time"
+            f"pybullet physics and laser for the same simulated time{against}"
         ),
-        aim="≤ 60 s",
-        misses=short_of([(figures["command_seconds"] <= 60, "the run's time")]),
+        aim=aim,
+        misses=short_of(checks),
     )
 
 

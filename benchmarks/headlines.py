@@ -50,7 +50,8 @@ class Row:
 
     @property
     def command(self) -> str:
-        return "`, then `".join(self.commands)
+        """The files' commands in order, each said once."""
+        return "`, then `".join(dict.fromkeys(self.commands))
 
     title: str
     script: str

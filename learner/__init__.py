@@ -9,8 +9,10 @@ against the law of unrelated directions), ``labels`` (up, down, direction),
 ``conjunction`` (the greedy, vectorised search for the context and result
 atoms), ``edges`` (context bounds moved inward until they hold at their
 edge), ``laws`` (the law type and its JSON form), ``mine`` (candidate laws
-from a trace; one law learned again), ``evidence`` (intervals of a law's
-figures when run, and the sequential stopping rule).
+from a trace; one law learned again), ``evidence`` (a law's counts when run,
+their fixed-sample intervals, and the sequential stopping rule), ``confseq``
+(confidence sequences, which hold at every look), ``intervals`` (which of
+the two judges a law).
 
 Layer rule: imports nothing of Playpen's but ``spec``; ``planner``, ``agent`` and
 ``playpen`` import it.
