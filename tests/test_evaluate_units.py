@@ -203,3 +203,27 @@ def test_a_law_calls_only_laws_already_accepted():
 )
 def test_an_episode_fits_shape_models_only_when_a_law_in_play_reads_the_pose(laws, reads):
     assert _reads_object_pose(laws) is reads
+
+
+def test_a_refined_law_is_judged_at_the_cap_as_the_config_says(monkeypatch):
+    # counts whose sequences straddle the bar at the cap, with the estimate above it:
+    # a first look is judged by the estimate; a refined one too by default, and is
+    # discarded when evaluate.refined_by_estimate is off
+    from learner.evidence import Counts, Verdict
+    from playpen.stages import episode as stage
+
+    counts = Counts(decisions=800, in_context=120, runs=120, lost=0, hits=100, changes=104)
+    monkeypatch.setattr(stage, "measure", lambda config, law, episode: (counts, None))
+    config = Config()
+    strict = dataclasses.replace(
+        config, evaluate=dataclasses.replace(config.evaluate, refined_by_estimate=False)
+    )
+    law = hand_law("min-distance", "down", drive=0.15)
+    verdicts = [
+        stage._judge(c, law, {}, True, attempt)[2]
+        for c, attempt in ((config, 0), (config, 1), (strict, 0), (strict, 1))
+    ]
+    assert all(v.marginal and not v.decided for v in verdicts)
+    assert [v.verdict for v in verdicts] == [Verdict.ACCEPTED] * 3 + [Verdict.DISCARDED]
+    # the counts' fixed-sample interval would have decided them: the sequences did not
+    assert counts.f_measure.low >= config.evaluate.min_f_measure
