@@ -92,22 +92,27 @@ class EvaluateSpec:
     (marked marginal) and one run fewer times is undecided. ``"paper"`` is the
     paper's protocol: one episode of ``minutes``, judged by its point
     estimates, no refinement, and the paper's executive (``last_stretch`` and
-    ``memory`` off). ``min_runs`` = 30: a law that always works is decided
-    at 32 runs (below, ``intervals``), so a good law is decided about as soon
-    as it may.
+    ``memory`` off). ``min_runs`` = 30: the sequences alone would accept a law
+    that always works at 28 runs (below, ``intervals``), so the floor binds
+    and a good law is decided about as soon as it may.
 
     ``intervals``: ``"anytime"`` (the default) judges by confidence sequences,
     which hold however often the evidence is looked at
     (``learner.intervals``); ``"fixed"`` by Wilson's and the delta method's
     intervals, which hold at one look only (the rule before 2026-12-24,
-    docs/decisions.md, "Verdicts valid whenever they stop"). ``alpha`` is the
+    docs/decisions.md, "Verdicts valid whenever they stop"); the paper's
+    protocol looks once, at its episode's end, and gets the fixed ones under
+    either. ``alpha`` is the
     chance allowed that a law whose true F is below the bar is accepted,
     counting every look at it: a law that may be refined is judged up to
     ``1 + refine_rounds`` times, and each evaluation gets an equal share of
     ``alpha`` (:attr:`rule`). With the defaults each evaluation's F sequence
     holds at 95 % at every look, its lower side at 97.5 %; a law that always
-    works is accepted after 28 runs, one whose precision is 0.95 (recall 1)
-    after about 50. The sequences' error is what ``alpha`` bounds; a law they
+    works would be accepted after 28 runs (30, with ``min_runs``), one whose
+    precision is 0.95 (recall 1) after about 40. The guarantee is for runs
+    independent given the past; evaluation's come in streaks, and
+    ``benchmarks/bench_verdicts.py`` measures coverage under them. The
+    sequences' error is what ``alpha`` bounds; a law they
     have not decided by the cap is judged there by its point estimates (the
     paper's judgement), which the budget does not cover: at true F 0.75, with
     runs as streaky as evaluation's, that accepts about 4 % of laws at one
@@ -192,9 +197,10 @@ class EvaluateSpec:
         """The intervals each of a law's evaluations is judged by. Anytime: each
         evaluation's false acceptance, the lower side's half of its sequences' error,
         is an equal share of ``alpha`` among the ``1 + rounds`` looks the protocol
-        allows, and its sequences hold at ``1 - alpha`` at least. Fixed: ``alpha``
-        for each look, as always."""
-        if self.intervals == "fixed":
+        allows, and its sequences hold at ``1 - alpha`` at least. Fixed, and under the
+        paper's protocol (one look, at the end, by the point estimates): the
+        fixed-sample intervals at ``alpha``, for each look."""
+        if self.intervals == "fixed" or not self.sequential:  # the paper's looks once
             return IntervalRule("fixed", self.alpha)
         return IntervalRule("anytime", min(self.alpha, 2 * self.alpha / (1 + self.rounds)))
 

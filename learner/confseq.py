@@ -62,9 +62,6 @@ from __future__ import annotations
 import functools
 import math
 
-from scipy.optimize import brentq
-from scipy.special import betainc, betaln
-
 from learner.evidence import Interval
 
 __all__ = [
@@ -157,6 +154,8 @@ def log_one_sided(p: float, successes: float, trials: float) -> float:
     """log K_t(p), the one-sided mixture's likelihood ratio against ``p`` over the
     alternatives in [p, 1] (module docstring): +inf at p = 0 with a success, -inf
     at p = 1 (no alternative lies above it)."""
+    from scipy.special import betainc, betaln  # here: the config imports this module
+
     failures = trials - successes
     if p <= 0.0:
         return math.inf if successes > 0 else -math.log1p(failures)
@@ -181,6 +180,8 @@ def lower(successes: int, trials: int, alpha: float, inflation: float = 1.0) -> 
 @functools.lru_cache(maxsize=1 << 16)
 def _lower(successes: int, trials: int, alpha: float, inflation: float) -> float:
     """:func:`lower`, remembered: evaluation asks for the same counts look after look."""
+    from scipy.optimize import brentq
+
     if trials == 0 or successes == 0:
         return 0.0
     s, t = successes / inflation, trials / inflation

@@ -7,10 +7,12 @@ A law's evaluation counts its runs (:class:`learner.evidence.Counts`); an
   mixtures, ``sequence`` for precision, recall and applicability and
   ``f_sequence`` for F), which hold at every look at once. Evaluation looks at
   the evidence every few decisions and stops at the first look that decides,
-  so this is the rule whose error is what it says: F is outside its
-  sequence at some look with chance at most ``alpha``, and a law whose true
-  F is below the bar is accepted on its sequence with chance at most
-  ``alpha / 2`` (the lower side's share), however often it is looked at.
+  so this is the rule whose error is what it says, for runs independent
+  given the past: F is outside its sequence at some look with chance at
+  most ``alpha``, and a law whose true F is below the bar is accepted on its
+  sequence with chance at most ``alpha / 2`` (the lower side's share),
+  however often it is looked at. Evaluation's runs come in streaks;
+  ``benchmarks/bench_verdicts.py`` measures the coverage under them.
 - ``"fixed"``: Wilson's score interval and the delta method's for F
   (:class:`~learner.evidence.Counts`' own), each at 1 - ``alpha``; they hold
   at one sample size fixed in advance, and looking at them often accepts such

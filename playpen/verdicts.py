@@ -71,8 +71,8 @@ class LawEvaluation:
         judgement: Judgement,
         frames: int,
         protocol: str,
-        effect: Effect | None = None,
-        rule: IntervalRule = FIXED_95,
+        effect: Effect | None,
+        rule: IntervalRule,
     ) -> LawEvaluation:
         """The evaluation of ``law`` from its counts and their judgement by ``rule``."""
         return cls(

@@ -140,14 +140,17 @@ def table_section(
 
 
 def _rule_text(evaluation: Mapping[str, LawEvaluation]) -> str:
-    rules = {figures.rule for figures in evaluation.values()}
-    if rules and all(rule.kind == "anytime" for rule in rules):
-        alphas = ", ".join(f"{rule.alpha:g}" for rule in sorted(rules, key=lambda r: r.alpha))
-        return (
-            f"confidence sequences, valid however often they were looked at, at {alphas} for "
-            "each evaluation of a law"
-        )
-    return "fixed-sample 95 %: Wilson's for the proportions, the delta method for F"
+    rules = sorted({figures.rule for figures in evaluation.values()}, key=lambda r: r.kind)
+    words = []
+    for rule in rules:
+        level = f"{100 * (1 - rule.alpha):.3g} %"
+        if rule.kind == "anytime":
+            words.append(f"confidence sequences at {level}, which hold at every look")
+        else:
+            words.append(
+                f"fixed-sample {level}: Wilson's for the proportions, the delta method for F"
+            )
+    return "; ".join(words) or "none"
 
 
 def _protocol_text(protocols: set[str]) -> str:
@@ -193,7 +196,7 @@ def _undecided_text(
             continue
         f = figures.f_interval
         gap = abs(f.estimate - bar)
-        half = (f.high - f.low) / 2
+        half = f.estimate - f.low if f.estimate >= bar else f.high - f.estimate
         if gap == 0 or per_minute == 0:
             continue
         total = runs * (half / gap) ** 2

@@ -2,7 +2,7 @@
 
 A worker sends back a :class:`RunResult`, small plain data read off the run
 folder it made: the paper's findings (``playpen.report.findings``), every
-candidate law's verdict, F-measure with its 95 % interval, its threshold of
+candidate law's verdict, F-measure with the interval that judged it, its threshold of
 significant change and its context, the push demos' outcomes, the stage
 times and the folder's path; or, for a run that failed, the error's line.
 
@@ -58,7 +58,7 @@ OK, FAILED = "ok", "failed"
 @dataclass(frozen=True)
 class LawResult:
     """One candidate law of one run: its verdict (``marginal``: judged at the episode's
-    cap by its point estimates), F with its 95 % interval (low, high), its eps, and its
+    cap by its point estimates), F with the interval that judged it (low, high), its eps, and its
     context as evaluated (``[feature, op, threshold]`` each). Its fields are declared
     in the config's vocabulary, which ``sweep.json``'s reader checks them by."""
 
