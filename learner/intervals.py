@@ -37,7 +37,7 @@ from dataclasses import dataclass
 from statistics import NormalDist
 
 from learner import confseq
-from learner.evidence import Counts, Interval, Judgement, f_interval, judge, wilson
+from learner.evidence import Z95, Counts, Interval, Judgement, f_interval, judge, wilson
 
 __all__ = ["FIXED_95", "INTERVALS", "IntervalRule"]
 
@@ -63,14 +63,8 @@ class IntervalRule:
         (``judged_only``: F and applicability alone, the two a verdict reads)."""
         c = counts
         if self.kind == "fixed":
-            z = NormalDist().inv_cdf(1 - self.alpha / 2)
-            if math.isclose(self.alpha, 0.05):  # the counts' own, to the last bit
-                return {
-                    "precision": c.precision,
-                    "recall": c.recall,
-                    "f_measure": c.f_measure,
-                    "applicability": c.applicability,
-                }
+            # at 0.05 the counts' own z, to the last bit (inv_cdf differs in it)
+            z = Z95 if math.isclose(self.alpha, 0.05) else NormalDist().inv_cdf(1 - self.alpha / 2)
             return {
                 "precision": wilson(c.hits, c.runs, z),
                 "recall": wilson(c.hits, c.changes, z),

@@ -20,6 +20,7 @@ from learner.thresholds import Threshold
 from planner.dependency import dependency_graph, draw, to_dot
 from playpen.config import Config
 from playpen.records import read_averaging, read_step
+from playpen.report.candidates import table_section
 from playpen.report.figures import draw_exploration, draw_thresholds
 from playpen.report.sections import (
     config_section,
@@ -28,7 +29,6 @@ from playpen.report.sections import (
     findings_section,
     graph_section,
     laws_section,
-    table_section,
     thresholds_section,
     timings_section,
 )
