@@ -15,7 +15,8 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from agent.body import Body, Sensed
+from agent.body import Body, Perception, Sensed
+from agent.curiosity import Curiosity, OutcomeCounts, outcome
 from agent.loop import run
 from agent.record import ExplorationRecord
 from agent.specs import BodySpec
@@ -41,6 +42,42 @@ class _Babbling:
         return self.policy.act(sensed.percept.pose)
 
 
+class _Curious(_Babbling):
+    """Curious babbling (:mod:`agent.curiosity`) as a frame policy: each new command is
+    chosen by ``curiosity`` from ``counts``, which learn each full hold's outcome."""
+
+    def __init__(
+        self,
+        policy: ExplorationPolicy,
+        curiosity: Curiosity,
+        counts: OutcomeCounts,
+        rng: np.random.Generator,
+    ) -> None:
+        super().__init__(policy)
+        self.curiosity = curiosity
+        self.counts = counts
+        self._rng = rng
+        self._open: tuple[int, int, dict] | None = None  # cell, command, features at start
+
+    def decide(self, frame: int, sensed: Sensed) -> Command:
+        features = dict(sensed.percept.features)
+        cell = self.curiosity.cell(features)
+
+        def pick() -> int:
+            if self._open is not None:  # the last hold ran whole: learn its outcome
+                start, command, before = self._open
+                result = outcome(before, features, self.curiosity.thresholds)
+                self.counts.add(start, command, result)
+            choice = self.curiosity.choose(self.counts, cell, self._rng)
+            self._open = (cell, choice, features)
+            return choice
+
+        command = self.policy.act(sensed.percept.pose, pick)
+        if self.policy.holding is None:
+            self._open = None  # homing cut the hold short: it teaches nothing
+        return command
+
+
 def explore_episode(
     spec: BodySpec,
     motors: Sequence[tuple[float, float]],
@@ -49,6 +86,7 @@ def explore_episode(
     object_name: str,
     streams: ExploreStreams,
     progress: Callable[[int], None] | None = None,
+    curious: tuple[Perception, Curiosity, OutcomeCounts] | None = None,
 ) -> dict[str, np.ndarray]:
     """``frames`` frames of babbling with ``object_name`` in the playpen.
 
@@ -61,12 +99,18 @@ def explore_episode(
     fault that struck as the frame's command was held; records only), plus the
     laser's ``angles`` and the world's ``object_names``.
     ``progress`` is called with a number of frames just done.
+
+    ``curious``: babble curiously (:mod:`agent.curiosity`), perceiving online with
+    the perception given, choosing by the curiosity given, and adding each hold's
+    outcome to the counts given (they are updated in place).
     """
     record = ExplorationRecord(frames, spec.laser.rays)
     with Body(
         spec,
         streams.noise,
         hand_rng=streams.hand,
+        perception=curious[0] if curious is not None else None,
+        grounding_rng=streams.grounding if curious is not None else None,
         odometry_rng=streams.odometry,
         faults_rng=streams.faults,
     ) as body:
@@ -74,7 +118,10 @@ def explore_episode(
         policy = ExplorationPolicy(
             motors, hold_frames, spec.world.playpen_radius, spec.rate_hz, streams.policy
         )
-        run(body, _Babbling(policy), record, frames, progress, _REPORT_EVERY)
+        babbler = _Babbling(policy)
+        if curious is not None:
+            babbler = _Curious(policy, curious[1], curious[2], streams.policy)
+        run(body, babbler, record, frames, progress, _REPORT_EVERY)
         angles = body.world.angles.copy()
         object_names = np.array(body.world.object_names)
     return {**record.arrays, "angles": angles, "object_names": object_names}

@@ -35,7 +35,18 @@ from spec.fields import (
     check_fields,
 )
 
-__all__ = ["MOTORS", "PROTOCOLS", "BodySpec", "EvaluateSpec", "ExploreSpec", "PlanSpec"]
+__all__ = [
+    "EXPLORE_POLICIES",
+    "MOTORS",
+    "PROTOCOLS",
+    "BodySpec",
+    "EvaluateSpec",
+    "ExploreSpec",
+    "PlanSpec",
+]
+
+EXPLORE_POLICIES = ("random", "curious")
+"""How exploration babbles: uniformly at random (the paper's), or curiously."""
 
 MOTORS = ("drive", "turn")
 """The robot's motors, in the order of a :class:`~sim.types.Command`'s values."""
@@ -51,6 +62,16 @@ class ExploreSpec:
     its object in ~2 % of frames, and 4 x 5 minutes hold too few pushes for the
     push law to pass the learner's tests (docs/decisions.md, "Exploration
     length").
+
+    ``policy``: ``"random"`` (the default, the paper's) draws each command
+    uniformly; ``"curious"`` babbles the first episode at random, learns to
+    perceive the object from it, and in the others prefers the commands whose
+    outcome in the perceived cell its experience predicts worst
+    (:mod:`agent.curiosity`): ``curiosity_bins`` bands of the object's
+    distance and of its bearing make the cells, and ``curiosity_temperature``
+    (nats) softens the choice (small: the most uncertain command nearly
+    always; large: nearly uniform). Curious episodes run one after another,
+    each learning from those before it.
     """
 
     episodes: PositiveInt = 8
@@ -61,6 +82,9 @@ class ExploreSpec:
         (0.0, 0.3),
         (0.0, -0.3),
     )
+    policy: Annotated[str, OneOf(EXPLORE_POLICIES)] = "random"
+    curiosity_bins: PositiveInt = 3
+    curiosity_temperature: PositiveFloat = 0.25
 
     def __post_init__(self) -> None:
         check_fields(self)

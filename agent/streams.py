@@ -43,7 +43,7 @@ class Stream(IntEnum):
 
     EXPLORE = 0
     """Exploration episode ``e``: laser noise, the experimenter's hand, the babbling, the
-    wheel encoders, the faults."""
+    wheel encoders, the faults, online grounding."""
     GROUND = 1
     """Grounding of exploration episode ``e``: the robot-pose feature noise."""
     EVALUATE = 2
@@ -69,13 +69,15 @@ def generator(seed: int, stream: Stream, *key: int) -> np.random.Generator:
 @dataclass(frozen=True)
 class ExploreStreams:
     """Exploration episode ``e``'s generators: the laser's noise, the experimenter's
-    hand, the babbling policy's choices, the wheel encoders' errors, the faults."""
+    hand, the babbling policy's choices, the wheel encoders' errors, the faults, and
+    the noise of grounding's pose features (a curious babbler perceives online)."""
 
     noise: np.random.Generator
     hand: np.random.Generator
     policy: np.random.Generator
     odometry: np.random.Generator
     faults: np.random.Generator
+    grounding: np.random.Generator
 
     @classmethod
     def of(cls, seed: int, episode: int) -> ExploreStreams:

@@ -16,7 +16,7 @@ Exploration holds its commands for seconds and uses none.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -79,11 +79,21 @@ class ExplorationPolicy:
         self._held = None
         return self._homing(pose)
 
-    def act(self, pose: Pose2D) -> Command:
-        """The command for this frame, given the robot's pose in the map frame."""
+    @property
+    def holding(self) -> Command | None:
+        """The babbled command being held (None while homing or before the first)."""
+        return self._held
+
+    def act(self, pose: Pose2D, pick: Callable[[], int] | None = None) -> Command:
+        """The command for this frame, given the robot's pose in the map frame.
+
+        ``pick``, when given, chooses each new babbled command (its index in
+        :attr:`commands`) instead of the uniform draw: a curious babbler's choice.
+        """
         if self.inside(pose):
             if self._held is None or self._left_frames == 0:
-                self._held = self.commands[int(self._rng.integers(len(self.commands)))]
+                index = pick() if pick is not None else int(self._rng.integers(len(self.commands)))
+                self._held = self.commands[index]
                 self._left_frames = self._hold_frames
             self._left_frames -= 1
             return self._held

@@ -9,6 +9,15 @@ hand, the policy's choices, the wheel encoders and the faults), so episodes
 are independent and can run in any order or process. ``hand_moved[k]`` is
 True when the experimenter moved the object between frames ``k - 1`` and
 ``k`` (and at every episode's first frame, when it put the object down).
+
+With ``explore.policy = "curious"`` (:mod:`agent.curiosity`) the first
+episode babbles at random; the robot learns its perception from it (the grid
+and shape library, as grounding learns them from a whole trace) and reads
+its curiosity's cells and thresholds from it grounded; then the other
+episodes run one after another, perceiving online, each choosing from the
+outcome counts of those before it. Each kept curious episode keeps the
+counts as they stood at its end, so an interrupted exploration goes on from
+there, the same as an uninterrupted one.
 """
 
 from __future__ import annotations
@@ -19,22 +28,36 @@ from pathlib import Path
 
 import numpy as np
 
+from agent.body import Perception
+from agent.curiosity import Curiosity, OutcomeCounts
 from agent.explore import explore_episode
-from agent.streams import ExploreStreams
+from agent.streams import ExploreStreams, Stream, generator
+from grounding.batch import ground_frames, learn_perception
 from playpen.config import Config
 from playpen.pool import worker_pool
 from playpen.rundir import TRACE_SCHEMA, RunDir
+from playpen.stages.ground import exploration_poses
 
 __all__ = ["explore_one", "run_exploration"]
 
 Progress = Callable[[int], None]
 """Called with a number of frames just finished."""
 
+Curious = tuple[Perception, Curiosity, OutcomeCounts]
+"""What a curious episode babbles by: perception, curiosity, and the counts so far."""
+
+_COUNTS = "curiosity_counts"
+"""A kept curious episode's outcome counts at its end (not part of the trace)."""
+
 
 def explore_one(
-    config: Config, episode: int, progress: Progress | None = None
+    config: Config,
+    episode: int,
+    progress: Progress | None = None,
+    curious: Curious | None = None,
 ) -> dict[str, np.ndarray]:
-    """Run exploration episode ``episode`` and return its per-frame arrays."""
+    """Run exploration episode ``episode`` and return its per-frame arrays (``curious``:
+    babble curiously by it, adding to its counts)."""
     n = config.frames_per_episode
     names = config.experimenter.objects
     arrays = explore_episode(
@@ -45,12 +68,44 @@ def explore_one(
         names[episode % len(names)],
         ExploreStreams.of(config.seed, episode),
         progress,
+        curious,
     )
     return {
         "t": np.arange(n) / config.rate_hz,
         "episode": np.full(n, episode, dtype=np.int32),
         **arrays,
     }
+
+
+def first_look(config: Config, part: dict[str, np.ndarray]) -> tuple[Perception, Curiosity]:
+    """What a curious babbler learns from its first episode, ``part``: the perception
+    grounding learns from it, and the curiosity's cells and thresholds from it grounded."""
+    poses = exploration_poses(config, part)
+    angles, max_range = part["angles"], config.laser.max_range
+    spec, session = config.grounding, part["episode"]
+    learned = learn_perception(part["ranges"], angles, poses, part["t"], max_range, spec, session)
+    grounded = ground_frames(
+        learned.grid,
+        learned.models,
+        part["ranges"],
+        angles,
+        poses,
+        part["t"],
+        max_range,
+        spec,
+        generator(config.seed, Stream.GROUND, int(session[0])),
+        session=session,
+        images=learned.images,
+    )
+    explore = config.explore
+    curiosity = Curiosity.learn(
+        grounded.features,
+        grounded.object_track,
+        max(1, round(config.learn.step_seconds * config.rate_hz)),
+        explore.curiosity_bins,
+        explore.curiosity_temperature,
+    )
+    return Perception(learned.grid, tuple(learned.models), spec), curiosity
 
 
 def _episode_job(args: tuple[Config, int]) -> dict[str, np.ndarray]:
@@ -111,6 +166,8 @@ def run_exploration(
         if keep is not None:
             RunDir(keep).write_arrays(_kept(keep, e).name, part)
 
+    if config.explore.policy == "curious":
+        _explore_curiously(config, parts, finished, progress)
     todo = [e for e in episodes if e not in parts]
     workers = max(1, min(workers, len(todo)))
     with worker_pool(workers, pool) as executor:
@@ -126,9 +183,35 @@ def run_exploration(
     ordered = [parts[e] for e in episodes]
     shared = ("angles", "object_names")
     trace = {
-        key: np.concatenate([p[key] for p in ordered]) for key in ordered[0] if key not in shared
+        key: np.concatenate([p[key] for p in ordered])
+        for key in ordered[0]
+        if key not in shared and key != _COUNTS
     }
     trace.update({key: ordered[0][key] for key in shared})
     trace["schema"] = np.array(TRACE_SCHEMA)
     trace["rate_hz"] = np.array(config.rate_hz)
     return trace
+
+
+def _explore_curiously(
+    config: Config,
+    parts: dict[int, dict[str, np.ndarray]],
+    finished: Callable[[int, dict[str, np.ndarray]], None],
+    progress: Progress | None,
+) -> None:
+    """Run the curious episodes not yet in ``parts``, in order (see the module docstring);
+    ``finished`` keeps each."""
+    if 0 not in parts:
+        finished(0, explore_one(config, 0, progress))
+    later = range(1, config.explore.episodes)
+    if all(e in parts for e in later):
+        return
+    perception, curiosity = first_look(config, parts[0])
+    commands = len(config.explore.motor_commands)
+    counts = OutcomeCounts(curiosity.cells, commands)
+    for e in later:
+        if e in parts and _COUNTS in parts[e]:
+            counts = OutcomeCounts(curiosity.cells, commands, parts[e][_COUNTS])
+            continue
+        part = explore_one(config, e, progress, (perception, curiosity, counts))
+        finished(e, {**part, _COUNTS: counts.counts.copy()})

@@ -1,0 +1,167 @@
+"""Curious babbling against random babbling: the paper's findings against minutes of babbling.
+
+Runs the paper's protocol (4 exploration episodes, each law judged once by
+the paper's evaluation, no refinement) on every seed, for each babbling
+policy (``explore.policy``: ``random``, the paper's, and ``curious``,
+:mod:`agent.curiosity`) and each episode length in ``--minutes`` (default
+1.25, 2.5 and 5: 5, 10 and 20 simulated minutes of babbling in all; 20 is
+the paper's budget). Prints, for each policy and budget, the seeds on which
+all the paper's findings held (and the push law was accepted), keeps the raw
+result, and with ``--png`` draws the learning curve: findings held against
+simulated minutes of babbling, one line a policy, with each point's 95 %
+Wilson interval.
+
+Aims (issue 38): curious babbling holds all the findings on at least 9 of 10
+fresh seeds at the paper's budget (4 x 5 min), and on at least 7 of 10 at
+half of it (4 x 2.5 min). Random babbling held them on 8 of 10 (500-509) and
+3 of 10 (520-529).
+
+    .venv/bin/python benchmarks/bench_curiosity.py --seeds 570-579 \\
+        --png docs/images/curiosity-curve.png
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import tempfile
+from pathlib import Path
+
+from keep import keep_result
+
+from playpen.config import Config, apply_overrides
+from playpen.report.findings import PUSH
+from playpen.sweep import SweepSpec, Variant, parse_seeds, run_sweep
+
+PROTOCOL = ("explore.episodes=4", "evaluate.protocol=paper")
+"""The paper's protocol: four episodes of babbling, each law judged once, no refinement."""
+POLICIES = ("random", "curious")
+STAGES = ("explore", "learn", "evaluate")
+PAPER_MINUTES = 5.0
+"""An episode's length in the paper's budget (4 x 5 simulated minutes)."""
+
+
+def variant(policy: str, minutes: float) -> Variant:
+    """The sweep's variant for one policy at one episode length."""
+    overrides = (*PROTOCOL, f"explore.policy={policy}", f"explore.minutes={minutes:g}")
+    return Variant(f"{policy}-{minutes:g}", overrides)
+
+
+def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """The 95 % Wilson interval of k successes in n."""
+    if n == 0:
+        return 0.0, 1.0
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def draw(curve: dict[str, list[dict]], seeds: int, png: Path) -> None:
+    """The learning curve: seeds with all findings held against minutes of babbling."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
+    for (policy, points), colour in zip(curve.items(), ("C7", "C0"), strict=False):
+        x = [p["babbling_minutes"] for p in points]
+        y = [p["all"] / p["seeds"] for p in points]
+        low = [y_ - wilson(p["all"], p["seeds"])[0] for y_, p in zip(y, points, strict=True)]
+        high = [wilson(p["all"], p["seeds"])[1] - y_ for y_, p in zip(y, points, strict=True)]
+        ax.errorbar(x, y, yerr=[low, high], marker="o", capsize=3, color=colour, label=policy)
+    ax.axvline(4 * PAPER_MINUTES, color="0.6", linestyle=":", linewidth=1)
+    ax.text(4 * PAPER_MINUTES, 0.02, " the paper's 20 min", color="0.4", fontsize=8)
+    ax.set_xlabel("simulated minutes of babbling (4 episodes)")
+    ax.set_ylabel(f"seeds with all the paper's findings (of {seeds})")
+    ax.set_ylim(-0.02, 1.05)
+    ax.set_title("The paper's protocol: random against curious babbling", fontsize=10)
+    ax.legend(loc="upper left")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png)
+    plt.close(fig)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=parse_seeds, required=True, help="e.g. 570-579")
+    parser.add_argument("--minutes", type=float, nargs="+", default=[1.25, 2.5, 5.0])
+    parser.add_argument("--policies", nargs="+", default=list(POLICIES), choices=POLICIES)
+    parser.add_argument("--set", dest="overrides", action="append", default=[])
+    parser.add_argument("--out", type=Path, help="keep the runs here (default: a temp folder)")
+    parser.add_argument("--png", type=Path, help="draw the learning curve here")
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    args = parser.parse_args()
+    seeds = tuple(args.seeds)
+    variants = tuple(variant(p, m) for p in args.policies for m in args.minutes)
+    base = apply_overrides(Config(), args.overrides)
+    root = args.out or Path(tempfile.mkdtemp(prefix="playpen-curiosity-"))
+    outcome = run_sweep(SweepSpec(base, variants, seeds, STAGES), root, workers=args.workers)
+    by_variant: dict[str, list] = {}
+    for result in outcome.results:
+        by_variant.setdefault(result.variant, []).append(result)
+    curve: dict[str, list[dict]] = {}
+    print(f"{'policy':>8s} {'babbling':>9s} {'all findings':>13s} {'push accepted':>14s}")
+    for policy in args.policies:
+        for minutes in args.minutes:
+            results = by_variant[variant(policy, minutes).name]
+            runs = []
+            for r in sorted(results, key=lambda r: r.seed):
+                laws = {law.id: law.verdict for law in r.laws}
+                failed = [f for f, ok in r.findings.items() if not ok] if r.ok else ["run failed"]
+                runs.append(
+                    {
+                        "seed": r.seed,
+                        "failed": failed,
+                        "push": laws.get(PUSH, "not learned"),
+                        "times": dict(r.times),
+                    }
+                )
+            held = sum(not run["failed"] for run in runs)
+            push = sum(run["push"] == "accepted" for run in runs)
+            point = {
+                "minutes_per_episode": minutes,
+                "babbling_minutes": 4 * minutes,
+                "seeds": len(runs),
+                "all": held,
+                "push": push,
+                "wilson": wilson(held, len(runs)),
+                "runs": runs,
+            }
+            curve.setdefault(policy, []).append(point)
+            print(
+                f"{policy:>8s} {4 * minutes:7.1f} m {held:>7d} / {len(runs):<3d}"
+                f" {push:>8d} / {len(runs):<3d}",
+                flush=True,
+            )
+    aims = {"curious at the paper's budget": (PAPER_MINUTES, 9), "curious at half": (2.5, 7)}
+    verdicts = {}
+    for label, (minutes, need) in aims.items():
+        points = [p for p in curve.get("curious", []) if p["minutes_per_episode"] == minutes]
+        if points:
+            met = points[0]["all"] >= need * points[0]["seeds"] / 10
+            verdicts[label] = {"held": points[0]["all"], "seeds": points[0]["seeds"], "met": met}
+            state = "met" if met else "not met"
+            print(
+                f"{label}: {points[0]['all']} of {points[0]['seeds']} (aim {need} of 10): {state}"
+            )
+    if args.png:
+        draw(curve, len(seeds), args.png)
+        print(f"learning curve: {args.png}")
+    figures = {
+        "curve": curve,
+        "aims": verdicts,
+        "overrides": args.overrides,
+        "workers": args.workers,
+        "wall_seconds": outcome.seconds,
+        "out": str(root),
+    }
+    print(f"kept {keep_result('bench_curiosity', seeds, figures)}")
+
+
+if __name__ == "__main__":
+    main()
