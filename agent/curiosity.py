@@ -70,6 +70,7 @@ class Curiosity:
     bearing_edges: tuple[float, ...]
     thresholds: Mapping[str, float]
     temperature: float
+    lookahead: float = 0.0
 
     @classmethod
     def learn(
@@ -79,6 +80,7 @@ class Curiosity:
         step_frames: int,
         bins: int,
         temperature: float,
+        lookahead: float = 0.0,
     ) -> Curiosity:
         """Read cells and thresholds from a grounded episode of random babbling.
 
@@ -109,7 +111,7 @@ class Curiosity:
                 thresholds[name] = change_threshold(magnitude).value
             except BadTrace:
                 thresholds[name] = float("inf")
-        return cls(edges(distance), edges(bearing), thresholds, temperature)
+        return cls(edges(distance), edges(bearing), thresholds, temperature, lookahead)
 
     @property
     def cells(self) -> int:
@@ -128,7 +130,7 @@ class Curiosity:
 
     def choose(self, counts: OutcomeCounts, cell: int, rng: np.random.Generator) -> int:
         """A command's index, drawn with probability growing with its outcome's entropy."""
-        entropy = counts.entropy(cell)
+        entropy = counts.values(self.lookahead)[cell]
         weights = np.exp((entropy - entropy.max()) / self.temperature)
         return int(rng.choice(len(weights), p=weights / weights.sum()))
 
@@ -156,15 +158,36 @@ def outcome(
 class OutcomeCounts:
     """Counts of outcomes by cell and command, and their predictive entropy."""
 
-    def __init__(self, cells: int, commands: int, counts: np.ndarray | None = None) -> None:
-        shape = (cells, commands, OUTCOMES)
-        if counts is not None and np.shape(counts) != shape:
-            raise ValueError(f"counts: expected shape {shape}, got {np.shape(counts)}")
-        self.counts = np.zeros(shape) if counts is None else np.array(counts, dtype=float)
+    def __init__(
+        self,
+        cells: int,
+        commands: int,
+        counts: np.ndarray | None = None,
+        moves: np.ndarray | None = None,
+    ) -> None:
+        self.counts = _checked("counts", counts, (cells, commands, OUTCOMES))
+        self.moves = _checked("moves", moves, (cells, commands, cells))
 
-    def add(self, cell: int, command: int, result: int) -> None:
-        """One more hold of ``command`` in ``cell`` that had outcome ``result``."""
+    def add(self, cell: int, command: int, result: int, after: int | None = None) -> None:
+        """One more hold of ``command`` in ``cell`` that had outcome ``result`` (and
+        ended in cell ``after``)."""
         self.counts[cell, command, result] += 1.0
+        if after is not None:
+            self.moves[cell, command, after] += 1.0
+
+    def values(self, discount: float, sweeps: int = 60) -> np.ndarray:
+        """Cells x commands: a command's outcome entropy in a cell plus, discounted, the
+        most to be had in the cells it leads to (value iteration on the counted
+        moves between cells, each cell's row under a uniform prior of mass one)."""
+        cells = self.counts.shape[0]
+        reward = np.stack([self.entropy(c) for c in range(cells)])
+        if discount <= 0.0:
+            return reward
+        p = (self.moves + 1.0 / cells) / (self.moves.sum(axis=2, keepdims=True) + 1.0)
+        q = reward.copy()
+        for _ in range(sweeps):
+            q = reward + discount * p @ q.max(axis=1)
+        return q
 
     def entropy(self, cell: int) -> np.ndarray:
         """Each command's predictive entropy of outcomes in ``cell`` (nats), under a
@@ -172,3 +195,12 @@ class OutcomeCounts:
         seen = self.counts[cell]
         p = (seen + 1.0 / OUTCOMES) / (seen.sum(axis=1, keepdims=True) + 1.0)
         return -(p * np.log(p)).sum(axis=1)
+
+
+def _checked(name: str, given: np.ndarray | None, shape: tuple[int, ...]) -> np.ndarray:
+    """A copy of ``given`` counts (zeros when None), checked to have ``shape``."""
+    if given is None:
+        return np.zeros(shape)
+    if np.shape(given) != shape:
+        raise ValueError(f"{name}: expected shape {shape}, got {np.shape(given)}")
+    return np.array(given, dtype=float)

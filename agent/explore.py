@@ -67,7 +67,7 @@ class _Curious(_Babbling):
             if self._open is not None:  # the last hold ran whole: learn its outcome
                 start, command, before = self._open
                 result = outcome(before, features, self.curiosity.thresholds)
-                self.counts.add(start, command, result)
+                self.counts.add(start, command, result, cell)
             choice = self.curiosity.choose(self.counts, cell, self._rng)
             self._open = (cell, choice, features)
             return choice

@@ -85,6 +85,7 @@ class ExploreSpec:
     policy: Annotated[str, OneOf(EXPLORE_POLICIES)] = "random"
     curiosity_bins: PositiveInt = 3
     curiosity_temperature: PositiveFloat = 0.25
+    curiosity_lookahead: Annotated[NonNegativeFloat, Lt(1.0)] = 0.0
 
     def __post_init__(self) -> None:
         check_fields(self)

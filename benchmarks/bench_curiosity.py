@@ -9,7 +9,9 @@ the paper's budget). Prints, for each policy and budget, the seeds on which
 all the paper's findings held (and the push law was accepted), keeps the raw
 result, and with ``--png`` draws the learning curve: findings held against
 simulated minutes of babbling, one line a policy, with each point's 95 %
-Wilson interval.
+Wilson interval. ``--with RESULT.json`` adds the curves of an earlier kept
+result on the same seeds (e.g. random babbling, run once) for the policies
+not run now, to the table, the picture and the kept result.
 
 Aims (issue 38): curious babbling holds all the findings on at least 9 of 10
 fresh seeds at the paper's budget (4 x 5 min), and on at least 7 of 10 at
@@ -23,6 +25,7 @@ half of it (4 x 2.5 min). Random babbling held them on 8 of 10 (500-509) and
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import os
 import tempfile
@@ -95,8 +98,17 @@ def main() -> None:
     parser.add_argument("--out", type=Path, help="keep the runs here (default: a temp folder)")
     parser.add_argument("--png", type=Path, help="draw the learning curve here")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--with", dest="earlier", type=Path, action="append", default=[])
     args = parser.parse_args()
     seeds = tuple(args.seeds)
+    earlier = {}
+    for path in args.earlier:
+        kept = json.loads(path.read_text())
+        if tuple(kept["seeds"]) != seeds:
+            parser.error(f"--with {path}: expected seeds {seeds[0]}-{seeds[-1]}, it has others")
+        for policy, points in kept["figures"]["curve"].items():
+            if policy not in args.policies:
+                earlier[policy] = points
     variants = tuple(variant(p, m) for p in args.policies for m in args.minutes)
     base = apply_overrides(Config(), args.overrides)
     root = args.out or Path(tempfile.mkdtemp(prefix="playpen-curiosity-"))
@@ -104,7 +116,11 @@ def main() -> None:
     by_variant: dict[str, list] = {}
     for result in outcome.results:
         by_variant.setdefault(result.variant, []).append(result)
-    curve: dict[str, list[dict]] = {}
+    curve: dict[str, list[dict]] = dict(earlier)
+    for policy, points in earlier.items():
+        for point in points:
+            held = f"{point['all']} / {point['seeds']}"
+            print(f"{policy} {point['babbling_minutes']:.1f} m (kept): {held}")
     print(f"{'policy':>8s} {'babbling':>9s} {'all findings':>13s} {'push accepted':>14s}")
     for policy in args.policies:
         for minutes in args.minutes:
@@ -156,6 +172,7 @@ def main() -> None:
         "curve": curve,
         "aims": verdicts,
         "overrides": args.overrides,
+        "with": [str(path) for path in args.earlier],
         "workers": args.workers,
         "wall_seconds": outcome.seconds,
         "out": str(root),

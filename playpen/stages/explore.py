@@ -46,8 +46,9 @@ Progress = Callable[[int], None]
 Curious = tuple[Perception, Curiosity, OutcomeCounts]
 """What a curious episode babbles by: perception, curiosity, and the counts so far."""
 
-_COUNTS = "curiosity_counts"
-"""A kept curious episode's outcome counts at its end (not part of the trace)."""
+_COUNTS = ("curiosity_counts", "curiosity_moves")
+"""A kept curious episode's outcome counts and moves between cells at its end (not part
+of the trace)."""
 
 
 def explore_one(
@@ -104,6 +105,7 @@ def first_look(config: Config, part: dict[str, np.ndarray]) -> tuple[Perception,
         max(1, round(config.learn.step_seconds * config.rate_hz)),
         explore.curiosity_bins,
         explore.curiosity_temperature,
+        explore.curiosity_lookahead,
     )
     return Perception(learned.grid, tuple(learned.models), spec), curiosity
 
@@ -185,7 +187,7 @@ def run_exploration(
     trace = {
         key: np.concatenate([p[key] for p in ordered])
         for key in ordered[0]
-        if key not in shared and key != _COUNTS
+        if key not in shared and key not in _COUNTS
     }
     trace.update({key: ordered[0][key] for key in shared})
     trace["schema"] = np.array(TRACE_SCHEMA)
@@ -210,8 +212,8 @@ def _explore_curiously(
     commands = len(config.explore.motor_commands)
     counts = OutcomeCounts(curiosity.cells, commands)
     for e in later:
-        if e in parts and _COUNTS in parts[e]:
-            counts = OutcomeCounts(curiosity.cells, commands, parts[e][_COUNTS])
+        if e in parts and all(key in parts[e] for key in _COUNTS):
+            counts = OutcomeCounts(curiosity.cells, commands, *(parts[e][k] for k in _COUNTS))
             continue
         part = explore_one(config, e, progress, (perception, curiosity, counts))
-        finished(e, {**part, _COUNTS: counts.counts.copy()})
+        finished(e, {**part, _COUNTS[0]: counts.counts.copy(), _COUNTS[1]: counts.moves.copy()})
