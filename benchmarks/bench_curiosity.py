@@ -51,6 +51,12 @@ def variant(policy: str, minutes: float) -> Variant:
     return Variant(f"{policy}-{minutes:g}", overrides)
 
 
+def mined(law) -> bool:
+    """Whether the learner mined the paper's push law with its contact bound (``min-distance
+    <= d`` in its context), before evaluation judged it."""
+    return law is not None and any(f == "min-distance" and op == "<=" for f, op, _ in law.context)
+
+
 def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
     """The 95 % Wilson interval of k successes in n."""
     if n == 0:
@@ -62,27 +68,55 @@ def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
 
 
 def draw(curve: dict[str, list[dict]], seeds: int, png: Path) -> None:
-    """The learning curve: seeds with all findings held against minutes of babbling."""
+    """The learning curve, two panels against minutes of babbling: the seeds on which all
+    the findings held, and those on which the learner mined the contact push law (before
+    evaluation judged it) and on which evaluation accepted it."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
-    for (policy, points), colour in zip(curve.items(), ("C7", "C0"), strict=False):
-        x = [p["babbling_minutes"] for p in points]
-        y = [p["all"] / p["seeds"] for p in points]
-        low = [y_ - wilson(p["all"], p["seeds"])[0] for y_, p in zip(y, points, strict=True)]
-        high = [wilson(p["all"], p["seeds"])[1] - y_ for y_, p in zip(y, points, strict=True)]
-        ax.errorbar(x, y, yerr=[low, high], marker="o", capsize=3, color=colour, label=policy)
-    ax.axvline(4 * PAPER_MINUTES, color="0.6", linestyle=":", linewidth=1)
-    ax.text(4 * PAPER_MINUTES, 0.02, " the paper's 20 min", color="0.4", fontsize=8)
-    ax.set_xlabel("simulated minutes of babbling (4 episodes)")
-    ax.set_ylabel(f"seeds with all the paper's findings (of {seeds})")
-    ax.set_ylim(-0.02, 1.05)
-    ax.set_title("The paper's protocol: random against curious babbling", fontsize=10)
-    ax.legend(loc="upper left")
-    ax.grid(alpha=0.3)
+    fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.0), dpi=120, sharey=True)
+    panels = (
+        (axes[0], (("all", "-", ""),), "all the paper's findings held"),
+        (axes[1], (("push_mined", "--", " mined"), ("push", "-", " accepted")), "the push law"),
+    )
+    for ax, keys, title in panels:
+        for (policy, points), colour in zip(curve.items(), ("C7", "C0"), strict=False):
+            x = [p["babbling_minutes"] for p in points]
+            for key, style, words in keys:
+                if not all(key in p for p in points):
+                    continue
+                k = [p[key] for p in points]
+                n = [p["seeds"] for p in points]
+                bounds = [wilson(a, b) for a, b in zip(k, n, strict=True)]
+                y = [a / b for a, b in zip(k, n, strict=True)]
+                errors = [
+                    [v - lo for v, (lo, _) in zip(y, bounds, strict=True)],
+                    [hi - v for v, (_, hi) in zip(y, bounds, strict=True)],
+                ]
+                ax.errorbar(
+                    x,
+                    y,
+                    yerr=errors,
+                    marker="o",
+                    capsize=3,
+                    color=colour,
+                    linestyle=style,
+                    label=f"{policy}{words}",
+                )
+        ax.axvline(4 * PAPER_MINUTES, color="0.6", linestyle=":", linewidth=1)
+        ax.set_xlabel("simulated minutes of babbling (4 episodes)")
+        ax.set_title(title, fontsize=10)
+        ax.set_ylim(-0.02, 1.05)
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper left", fontsize=8)
+    axes[0].set_ylabel(f"share of {seeds} seeds (95 % Wilson interval)")
+    fig.suptitle(
+        "The paper's protocol (each law judged once): random against curious babbling; "
+        "dotted: the paper's 20 minutes",
+        fontsize=10,
+    )
     fig.tight_layout()
     png.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(png)
@@ -121,37 +155,45 @@ def main() -> None:
         for point in points:
             held = f"{point['all']} / {point['seeds']}"
             print(f"{policy} {point['babbling_minutes']:.1f} m (kept): {held}")
-    print(f"{'policy':>8s} {'babbling':>9s} {'all findings':>13s} {'push accepted':>14s}")
+    print(
+        f"{'policy':>8s} {'babbling':>9s} {'all findings':>13s} {'push accepted':>14s}"
+        f" {'push mined':>11s}"
+    )
     for policy in args.policies:
         for minutes in args.minutes:
             results = by_variant[variant(policy, minutes).name]
             runs = []
             for r in sorted(results, key=lambda r: r.seed):
-                laws = {law.id: law.verdict for law in r.laws}
+                laws = {law.id: law for law in r.laws}
                 failed = [f for f, ok in r.findings.items() if not ok] if r.ok else ["run failed"]
+                push_law = laws.get(PUSH)
                 runs.append(
                     {
                         "seed": r.seed,
                         "failed": failed,
-                        "push": laws.get(PUSH, "not learned"),
+                        "push": push_law.verdict if push_law else "not learned",
+                        "push_mined": mined(push_law),
+                        "push_f": push_law.f if push_law else None,
                         "times": dict(r.times),
                     }
                 )
             held = sum(not run["failed"] for run in runs)
             push = sum(run["push"] == "accepted" for run in runs)
+            learned = sum(run["push_mined"] for run in runs)
             point = {
                 "minutes_per_episode": minutes,
                 "babbling_minutes": 4 * minutes,
                 "seeds": len(runs),
                 "all": held,
                 "push": push,
+                "push_mined": learned,
                 "wilson": wilson(held, len(runs)),
                 "runs": runs,
             }
             curve.setdefault(policy, []).append(point)
             print(
                 f"{policy:>8s} {4 * minutes:7.1f} m {held:>7d} / {len(runs):<3d}"
-                f" {push:>8d} / {len(runs):<3d}",
+                f" {push:>8d} / {len(runs):<3d} {learned:>5d} / {len(runs):<3d}",
                 flush=True,
             )
     aims = {"curious at the paper's budget": (PAPER_MINUTES, 9), "curious at half": (2.5, 7)}

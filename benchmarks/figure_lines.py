@@ -13,6 +13,7 @@ from __future__ import annotations
 import statistics
 from collections.abc import Callable, Sequence
 
+from figure_curiosity import curiosity
 from figure_verdicts import verdicts
 from figure_words import TIMES, Headline, pct, pct_span, seeds_text, short_of, span
 
@@ -373,5 +374,6 @@ HEADLINES: dict[str, tuple[str, Callable[[Sequence[dict]], Headline]]] = {
     "bench_faults": ("Faults", faults),
     "bench_startup": ("Start-up", startup),
     "bench_verdicts": ("Sequential verdicts", verdicts),
+    "bench_curiosity": ("Curious babbling", curiosity),
 }
 """Each benchmark with a headline: its title and the function writing it, in page order."""
