@@ -33,6 +33,7 @@ nav:
       - Planning with the laws: guide/planning.md
       - The push task in Gymnasium: guide/gymnasium.md
       - Turning the object: guide/turning.md
+      - Curious babbling: guide/curiosity.md
   - Reference:
       - Command line: reference/cli.md
       - Config: reference/config.md

@@ -37,13 +37,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from grounding.features import named
 from learner.errors import BadTrace
 from learner.thresholds import change_threshold
+from spec import kinds
 
 __all__ = ["OUTCOMES", "Curiosity", "OutcomeCounts", "outcome"]
 
-DISTANCE, BEARING, POSITION = "min-distance", "mean-index", "object-position"
-"""The perceived features a curious babbler's cells and outcomes are made of."""
+DISTANCE, BEARING, POSITION = (
+    named(kinds.OBJECT, kind) for kind in (kinds.DISTANCE, kinds.BEARING, kinds.POSITION)
+)
+"""The perceived features a curious babbler's cells and outcomes are made of: the object's
+distance, bearing and position, found by their kinds."""
 
 OUT_OF_VIEW, INTO_VIEW = 0, 1
 OUTCOMES = 2 + 3 * 3 * 2

@@ -70,8 +70,10 @@ class ExploreSpec:
     (:mod:`agent.curiosity`): ``curiosity_bins`` bands of the object's
     distance and of its bearing make the cells, and ``curiosity_temperature``
     (nats) softens the choice (small: the most uncertain command nearly
-    always; large: nearly uniform). Curious episodes run one after another,
-    each learning from those before it.
+    always; large: nearly uniform); ``curiosity_lookahead`` > 0 adds, at that
+    discount, the uncertainty of the cells a command leads to. Curious episodes
+    run one after another, each learning from those before it
+    (docs/guide/curiosity.md).
     """
 
     episodes: PositiveInt = 8

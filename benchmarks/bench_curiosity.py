@@ -82,8 +82,9 @@ def draw(curve: dict[str, list[dict]], seeds: int, png: Path) -> None:
         (axes[1], (("push_mined", "--", " mined"), ("push", "-", " accepted")), "the push law"),
     )
     for ax, keys, title in panels:
-        for (policy, points), colour in zip(curve.items(), ("C7", "C0"), strict=False):
-            x = [p["babbling_minutes"] for p in points]
+        pairs = zip(curve.items(), ("C7", "C0"), (-0.15, 0.15), strict=False)
+        for (policy, points), colour, shift in pairs:
+            x = [p["babbling_minutes"] + shift for p in points]  # apart, to see both bars
             for key, style, words in keys:
                 if not all(key in p for p in points):
                     continue
