@@ -28,6 +28,14 @@ thresholds, so that nothing about the playpen or the object is typed in:
   or the object came into view, or went out of it.
 
 A hold cut short (the robot left the playpen and homed) teaches nothing.
+
+With a ``lookahead`` (a discount in [0, 1)) a command's value is its
+entropy in the present cell plus, discounted, the most to be had in the
+cells it has led to, by value iteration on the counted moves between cells
+(:meth:`OutcomeCounts.values`): the robot heads for where there is more to
+learn, as in Storck, Hochreiter & Schmidhuber's *Reinforcement driven
+information acquisition* (1995). It is off by default: on the development
+seeds it did no better (docs/decisions.md, "Curious babbling").
 """
 
 from __future__ import annotations
@@ -69,7 +77,8 @@ def _sign(change: float, threshold: float) -> int:
 @dataclass(frozen=True)
 class Curiosity:
     """What a curious babbler perceives by: each feature's band edges and threshold of
-    significant change, and the softness of its choice (``temperature``, nats)."""
+    significant change, the softness of its choice (``temperature``, nats) and the
+    discount of what a command leads to (``lookahead``; 0: the present cell only)."""
 
     distance_edges: tuple[float, ...]
     bearing_edges: tuple[float, ...]
@@ -134,9 +143,10 @@ class Curiosity:
         return 1 + row * (len(self.bearing_edges) + 1) + column
 
     def choose(self, counts: OutcomeCounts, cell: int, rng: np.random.Generator) -> int:
-        """A command's index, drawn with probability growing with its outcome's entropy."""
-        entropy = counts.values(self.lookahead)[cell]
-        weights = np.exp((entropy - entropy.max()) / self.temperature)
+        """A command's index, drawn with probability growing with its value in ``cell``
+        (its outcome's entropy, and with a lookahead what it leads to)."""
+        value = counts.values(self.lookahead)[cell]
+        weights = np.exp((value - value.max()) / self.temperature)
         return int(rng.choice(len(weights), p=weights / weights.sum()))
 
 

@@ -42,6 +42,16 @@ __all__ = [
 ]
 
 
+_CHOICE = {
+    "random": ", drawn at random",
+    "curious": (
+        " (at random in the first episode; in the others preferring the commands whose "
+        "outcome it predicted worst: curious babbling)"
+    ),
+}
+"""How the exploration's report says each babbling policy chose its commands."""
+
+
 def laws_section(laws: Sequence[ControlLaw], evaluation: Mapping[str, LawEvaluation]) -> str:
     """The accepted laws, written as the paper's Figure 3 writes them."""
     kept = kept_laws(laws, evaluation)
@@ -161,7 +171,8 @@ def exploration_section(trace: Mapping[str, np.ndarray], config: Config) -> str:
             "",
             f"{config.explore.episodes} episodes of {config.explore.minutes:g} simulated "
             f"minutes, {len(trace['t'])} frames at {config.rate_hz:g} Hz; the robot babbles "
-            f"a command from its motor set every {config.explore.hold_seconds:g} s, and the "
+            f"a command from its motor set every {config.explore.hold_seconds:g} s"
+            f"{_CHOICE[config.explore.policy]}, and the "
             f"experimenter's hand moved an object {placements} times ({skipped}). Paths are "
             "the simulator's truth; the dots are where the robot perceived the object, which "
             "is all it knew.",
