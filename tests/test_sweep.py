@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from playpen.config import Config, apply_overrides
-from playpen.errors import BadInput
+from playpen.errors import BadInput, DamagedRunFile
 from playpen.fingerprints import fingerprints
 from playpen.sweep import SweepSpec, Variant, parse_grid, parse_seeds, parse_stages, run_sweep
 from playpen.sweep.results import read_results
@@ -223,6 +223,31 @@ def test_a_worker_that_joined_with_other_versions_fails_its_runs_naming_the_pack
     assert not result.ok
     assert "numpy" in (result.error or "")
     assert not task.folder.exists()  # refused before anything ran
+
+
+def test_sweep_json_keeps_the_rule_each_law_was_judged_by(tmp_path):
+    from playpen.sweep.results import LawResult, RunResult, write_json
+
+    law = LawResult(
+        "a:up", "accepted", False, 0.9, (0.8, 0.95), 0.02, (("x", "<=", 1),), "anytime", 0.05
+    )
+    result = RunResult("default", 3, "seed-3", "ok", None, {"f": True}, (law,), {}, {})
+    path = tmp_path / "sweep.json"
+    write_json(path, {"base": {}}, [result])
+    data = json.loads(path.read_text())
+    assert (data["runs"][0]["laws"][0]["intervals"], data["runs"][0]["laws"][0]["alpha"]) == (
+        "anytime",
+        0.05,
+    )
+    for key in ("intervals", "alpha"):  # a sweep.json from before they were kept
+        del data["runs"][0]["laws"][0][key]
+    path.write_text(json.dumps(data))
+    (old,) = read_results(path)[1][0].laws
+    assert (old.intervals, old.alpha) == ("fixed", 0.05)
+    data["runs"][0]["laws"][0]["intervals"] = "peeking"
+    path.write_text(json.dumps(data))
+    with pytest.raises(DamagedRunFile, match=r"laws\[0\]\.intervals: expected one of"):
+        read_results(path)
 
 
 def test_sweep_json_is_read_by_its_declared_fields(tmp_path):

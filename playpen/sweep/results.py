@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any
 
+from learner.intervals import FIXED_95, INTERVALS
 from playpen.atomic import write_text
 from playpen.errors import BadInput, DamagedRunFile
 from playpen.records import read_evaluation, read_laws
@@ -34,6 +35,8 @@ from playpen.timings import read_timings
 from spec.fields import (
     BadField,
     Fraction,
+    Gt,
+    Lt,
     NonNegativeFloat,
     OneOf,
     build_known,
@@ -58,9 +61,11 @@ OK, FAILED = "ok", "failed"
 @dataclass(frozen=True)
 class LawResult:
     """One candidate law of one run: its verdict (``marginal``: judged at the episode's
-    cap by its point estimates), F with the interval that judged it (low, high), its eps, and its
-    context as evaluated (``[feature, op, threshold]`` each). Its fields are declared
-    in the config's vocabulary, which ``sweep.json``'s reader checks them by."""
+    cap by its point estimates), F with the interval that judged it (low, high), its eps, its
+    context as evaluated (``[feature, op, threshold]`` each), and the rule of the interval
+    (``intervals``: ``"anytime"`` or ``"fixed"``, at error ``alpha``; a ``sweep.json`` written
+    before they were kept reads as the fixed rule at 0.05, the only one then). Its fields are
+    declared in the config's vocabulary, which ``sweep.json``'s reader checks them by."""
 
     id: str
     verdict: str
@@ -69,6 +74,8 @@ class LawResult:
     f_interval: tuple[Fraction, Fraction]
     epsilon: float
     context: tuple[tuple[str, str, float], ...]
+    intervals: Annotated[str, OneOf(INTERVALS)] = FIXED_95.kind
+    alpha: Annotated[float, Gt(0.0), Lt(1.0)] = FIXED_95.alpha
 
     def __post_init__(self) -> None:
         check_fields(self)
@@ -82,6 +89,8 @@ class LawResult:
             "f_interval": list(self.f_interval),
             "epsilon": self.epsilon,
             "context": [list(atom) for atom in self.context],
+            "intervals": self.intervals,
+            "alpha": self.alpha,
         }
 
     @classmethod
@@ -239,6 +248,8 @@ def _law_result(law, figures) -> LawResult:
         (interval.low, interval.high),
         float(law.epsilon),
         context,
+        figures.rule.kind,
+        figures.rule.alpha,
     )
 
 
