@@ -60,10 +60,9 @@ class _Curious(_Babbling):
         self._open: tuple[int, int, dict] | None = None  # cell, command, features at start
 
     def decide(self, frame: int, sensed: Sensed) -> Command:
-        features = dict(sensed.percept.features)
-        cell = self.curiosity.cell(features)
-
-        def pick() -> int:
+        def pick() -> int:  # called only when a new command is due: once a hold
+            features = dict(sensed.percept.features)
+            cell = self.curiosity.cell(features)
             if self._open is not None:  # the last hold ran whole: learn its outcome
                 start, command, before = self._open
                 result = outcome(before, features, self.curiosity.thresholds)

@@ -23,8 +23,8 @@ from sim.specs import (
     WorldSpec,
 )
 from spec.fields import (
+    ErrorRate,
     Fraction,
-    Gt,
     Lt,
     NonEmpty,
     NonNegativeFloat,
@@ -181,7 +181,7 @@ class EvaluateSpec:
 
     protocol: Annotated[str, OneOf(PROTOCOLS)] = "sequential"
     intervals: Annotated[str, OneOf(INTERVALS)] = "anytime"
-    alpha: Annotated[float, Gt(0.0), Lt(1.0)] = 0.05
+    alpha: ErrorRate = 0.05
     minutes: PositiveFloat = 5.0
     min_runs: NonNegativeInt = 30
     max_minutes: PositiveFloat = 15.0

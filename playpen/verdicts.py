@@ -26,8 +26,7 @@ from learner.laws import ControlLaw
 from planner.dependency import atom_text
 from spec.fields import (
     BadField,
-    Gt,
-    Lt,
+    ErrorRate,
     NonNegativeInt,
     OneOf,
     build,
@@ -201,7 +200,7 @@ class RuleHead:
     error they allow (:class:`learner.intervals.IntervalRule`)."""
 
     kind: Annotated[str, OneOf(INTERVALS)]
-    alpha: Annotated[float, Gt(0.0), Lt(1.0)]
+    alpha: ErrorRate
 
     def __post_init__(self) -> None:
         check_fields(self)

@@ -53,6 +53,7 @@ from annotated_types import Ge, GroupedMetadata, Gt, Interval, Le, Lt, MinLen
 
 __all__ = [
     "BadField",
+    "ErrorRate",
     "Fraction",
     "Ge",
     "Gt",
@@ -100,6 +101,8 @@ class OneOf:
 PositiveFloat = Annotated[float, Gt(0)]
 NonNegativeFloat = Annotated[float, Ge(0)]
 Fraction = Annotated[float, Interval(ge=0, le=1)]
+ErrorRate = Annotated[float, Gt(0.0), Lt(1.0)]
+"""A chance of error allowed (an interval's alpha): strictly between 0 and 1."""
 PositiveInt = Annotated[int, Ge(1)]
 NonNegativeInt = Annotated[int, Ge(0)]
 NonEmpty = MinLen(1)

@@ -31,12 +31,11 @@ import numpy as np
 from agent.body import Perception
 from agent.curiosity import Curiosity, OutcomeCounts
 from agent.explore import explore_episode
-from agent.streams import ExploreStreams, Stream, generator
-from grounding.batch import ground_frames, learn_perception
+from agent.streams import ExploreStreams
 from playpen.config import Config
 from playpen.pool import worker_pool
 from playpen.rundir import TRACE_SCHEMA, RunDir
-from playpen.stages.ground import exploration_poses
+from playpen.stages.ground import ground_exploration
 
 __all__ = ["explore_one", "run_exploration"]
 
@@ -81,23 +80,7 @@ def explore_one(
 def first_look(config: Config, part: dict[str, np.ndarray]) -> tuple[Perception, Curiosity]:
     """What a curious babbler learns from its first episode, ``part``: the perception
     grounding learns from it, and the curiosity's cells and thresholds from it grounded."""
-    poses = exploration_poses(config, part)
-    angles, max_range = part["angles"], config.laser.max_range
-    spec, session = config.grounding, part["episode"]
-    learned = learn_perception(part["ranges"], angles, poses, part["t"], max_range, spec, session)
-    grounded = ground_frames(
-        learned.grid,
-        learned.models,
-        part["ranges"],
-        angles,
-        poses,
-        part["t"],
-        max_range,
-        spec,
-        generator(config.seed, Stream.GROUND, int(session[0])),
-        session=session,
-        images=learned.images,
-    )
+    grounded = ground_exploration(config, part)
     explore = config.explore
     curiosity = Curiosity.learn(
         grounded.features,
@@ -107,7 +90,7 @@ def first_look(config: Config, part: dict[str, np.ndarray]) -> tuple[Perception,
         explore.curiosity_temperature,
         explore.curiosity_lookahead,
     )
-    return Perception(learned.grid, tuple(learned.models), spec), curiosity
+    return Perception(grounded.grid, tuple(grounded.models), config.grounding), curiosity
 
 
 def _episode_job(args: tuple[Config, int]) -> dict[str, np.ndarray]:

@@ -34,9 +34,8 @@ from playpen.rundir import RunDir
 from playpen.timings import read_timings
 from spec.fields import (
     BadField,
+    ErrorRate,
     Fraction,
-    Gt,
-    Lt,
     NonNegativeFloat,
     OneOf,
     build_known,
@@ -75,7 +74,7 @@ class LawResult:
     epsilon: float
     context: tuple[tuple[str, str, float], ...]
     intervals: Annotated[str, OneOf(INTERVALS)] = FIXED_95.kind
-    alpha: Annotated[float, Gt(0.0), Lt(1.0)] = FIXED_95.alpha
+    alpha: ErrorRate = FIXED_95.alpha
 
     def __post_init__(self) -> None:
         check_fields(self)
